@@ -1,0 +1,157 @@
+//! Structure-of-arrays particle storage.
+//!
+//! Particles are stored in three consecutive ranges: fluid `0..n_fluid`, wall
+//! `n_fluid..n_owned`, and halo copies `n_owned..len` (copies of particles owned elsewhere,
+//! kept for a future domain decomposition; no code creates them yet). Each field is one
+//! `Vec`, so a pass over the pair list streams only the fields it reads.
+//!
+//! Built-in fields: position `x`, velocity `u`, ghost velocity `ug` (the velocity a wall
+//! particle shows to the viscous term; equal to `u` for fluid particles, see
+//! [`crate::boundary`]), density `rho`, pressure `p`, mass `m` and a global `id` that survives
+//! re-ordering. The volume is derived: `V_i = m_i / rho_i`.
+
+use crate::vector::Vector;
+use std::ops::Range;
+
+/// What a particle is.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kind {
+    /// Moves with the flow.
+    Fluid,
+    /// Fixed boundary particle.
+    Wall,
+}
+
+/// One particle's initial values, used to build a [`Particles`] set.
+#[derive(Clone, Copy, Debug)]
+pub struct Particle<const D: usize> {
+    pub x: Vector<D>,
+    pub u: Vector<D>,
+    pub rho: f64,
+    pub p: f64,
+    pub m: f64,
+}
+
+/// Structure-of-arrays storage of fluid, wall and (later) halo particles.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Particles<const D: usize> {
+    pub x: Vec<Vector<D>>,
+    pub u: Vec<Vector<D>>,
+    pub ug: Vec<Vector<D>>,
+    pub rho: Vec<f64>,
+    pub p: Vec<f64>,
+    pub m: Vec<f64>,
+    pub id: Vec<u64>,
+    n_fluid: usize,
+    n_owned: usize,
+}
+
+impl<const D: usize> Particles<D> {
+    /// Builds storage from fluid and wall particles; ids are assigned in order.
+    pub fn new(fluid: &[Particle<D>], walls: &[Particle<D>]) -> Self {
+        let mut s = Self {
+            n_fluid: fluid.len(),
+            n_owned: fluid.len() + walls.len(),
+            ..Self::default()
+        };
+        for q in fluid.iter().chain(walls) {
+            s.x.push(q.x);
+            s.u.push(q.u);
+            s.ug.push(q.u);
+            s.rho.push(q.rho);
+            s.p.push(q.p);
+            s.m.push(q.m);
+            s.id.push(s.id.len() as u64);
+        }
+        s
+    }
+
+    /// Number of particles stored (fluid, wall and halo).
+    pub fn len(&self) -> usize {
+        self.x.len()
+    }
+
+    /// True when no particle is stored.
+    pub fn is_empty(&self) -> bool {
+        self.x.is_empty()
+    }
+
+    /// Number of fluid particles.
+    pub fn n_fluid(&self) -> usize {
+        self.n_fluid
+    }
+
+    /// Indices of fluid particles.
+    pub fn fluid(&self) -> Range<usize> {
+        0..self.n_fluid
+    }
+
+    /// Indices of wall particles.
+    pub fn walls(&self) -> Range<usize> {
+        self.n_fluid..self.n_owned
+    }
+
+    /// Indices of particles this process owns (fluid and wall, no halo).
+    pub fn owned(&self) -> Range<usize> {
+        0..self.n_owned
+    }
+
+    /// What particle `i` is.
+    pub fn kind(&self, i: usize) -> Kind {
+        if i < self.n_fluid {
+            Kind::Fluid
+        } else {
+            Kind::Wall
+        }
+    }
+
+    /// Volume `V_i = m_i / rho_i`.
+    #[inline(always)]
+    pub fn volume(&self, i: usize) -> f64 {
+        self.m[i] / self.rho[i]
+    }
+
+    /// Applies a permutation within the fluid range (`order[k]` is the old index of the new
+    /// particle `k`), e.g. for spatial re-ordering. Walls and halo keep their places.
+    pub fn permute_fluid(&mut self, order: &[usize]) {
+        assert_eq!(
+            order.len(),
+            self.n_fluid,
+            "permutation must cover the fluid range"
+        );
+        fn apply<T: Copy>(v: &mut [T], order: &[usize]) {
+            let old: Vec<T> = order.iter().map(|&k| v[k]).collect();
+            v[..old.len()].copy_from_slice(&old);
+        }
+        apply(&mut self.x, order);
+        apply(&mut self.u, order);
+        apply(&mut self.ug, order);
+        apply(&mut self.rho, order);
+        apply(&mut self.p, order);
+        apply(&mut self.m, order);
+        apply(&mut self.id, order);
+    }
+
+    /// Total mass of the fluid.
+    pub fn fluid_mass(&self) -> f64 {
+        self.m[self.fluid()].iter().sum()
+    }
+
+    /// Kinetic energy of the fluid, `sum_i m_i |u_i|^2 / 2`.
+    pub fn kinetic_energy(&self) -> f64 {
+        self.fluid()
+            .map(|i| 0.5 * self.m[i] * self.u[i].norm_squared())
+            .sum()
+    }
+
+    /// Linear momentum of the fluid, `sum_i m_i u_i`.
+    pub fn momentum(&self) -> Vector<D> {
+        self.fluid()
+            .fold(Vector::<D>::zeros(), |acc, i| acc + self.u[i] * self.m[i])
+    }
+
+    /// Largest fluid speed.
+    pub fn max_speed(&self) -> f64 {
+        self.fluid().map(|i| self.u[i].norm()).fold(0.0, f64::max)
+    }
+}
