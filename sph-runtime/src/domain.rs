@@ -55,9 +55,12 @@ impl<const D: usize> Domain<D> {
     #[inline]
     pub fn wrap(&self, x: &mut Vector<D>) {
         for a in 0..D {
-            if self.periodic[a] {
+            if self.periodic[a] && !(self.min[a]..self.max[a]).contains(&x[a]) {
                 let l = self.max[a] - self.min[a];
                 x[a] = self.min[a] + (x[a] - self.min[a]).rem_euclid(l);
+                if x[a] >= self.max[a] {
+                    x[a] = self.min[a]; // rem_euclid can round up to exactly l
+                }
             }
         }
     }

@@ -1,16 +1,37 @@
 //! Runtime for SPH schemes: what generated and hand-written schemes run on.
 //!
-//! - [`particles`]: structure-of-arrays storage of fluid, wall and halo particles;
+//! - [`particles`]: structure-of-arrays storage of fluid, wall and (later) halo particles;
 //! - [`kernel`]: smoothing kernels `W` and `F = -(1/r) dW/dr`;
 //! - [`neighbours`]: pair lists (cell-list rebuild, the paper's incremental update, Verlet);
-//! - [`domain`]: the box, periodic axes and the minimum image.
+//! - [`pair_pass`]: the executor that traverses the pair list;
+//! - [`scheme`]: the trait every scheme implements;
+//! - [`boundary`]: DBC and Adami et al. (2012) walls;
+//! - [`integrator`], [`timestep`], [`body_force`]: time stepping;
+//! - [`shifting`]: δ⁺-SPH particle shifting;
+//! - [`guard`]: stops a run at the first NaN or out-of-band density;
+//! - [`simulation`]: all of the above, one step at a time;
+//! - [`output`]: ParaView (`.vtu`/`.pvd`) files;
+//! - [`lattice`]: particle blocks and wall layers for building scenes.
 
+pub mod body_force;
+pub mod boundary;
 pub mod domain;
+pub mod guard;
+pub mod integrator;
 pub mod kernel;
+pub mod lattice;
 pub mod neighbours;
+pub mod output;
+pub mod pair_pass;
 pub mod particles;
+pub mod scheme;
+pub mod shifting;
+pub mod simulation;
+pub mod timestep;
 pub mod vector;
 
 pub use domain::Domain;
 pub use particles::{Kind, Particle, Particles};
+pub use scheme::{RateContext, RateSet, Rates, Scheme};
+pub use simulation::{Simulation, SimulationConfig};
 pub use vector::{Vector, Vector2};

@@ -54,7 +54,10 @@ impl<const D: usize> CellGrid<D> {
     /// True when this grid was made for the same box and radius.
     pub fn matches(&self, domain: &Domain<D>, radius: f64) -> bool {
         let other = Self::new(domain, radius);
-        self.n_cells == other.n_cells && self.cell_size == other.cell_size && self.min == other.min
+        self.n_cells == other.n_cells
+            && self.cell_size == other.cell_size
+            && self.min == other.min
+            && self.periodic == other.periodic
     }
 
     /// Total number of cells.

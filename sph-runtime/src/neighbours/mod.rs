@@ -15,13 +15,17 @@
 
 pub mod brute_force;
 pub mod cell_grid;
+pub mod incremental;
 pub mod pair_list;
 pub mod rebuild;
+pub mod verlet;
 
 pub use brute_force::brute_force;
 pub use cell_grid::CellGrid;
+pub use incremental::IncrementalBins;
 pub use pair_list::PairList;
 pub use rebuild::CellListRebuild;
+pub use verlet::VerletList;
 
 use crate::domain::Domain;
 use crate::vector::Vector;
@@ -34,4 +38,27 @@ pub trait NeighbourSearch<const D: usize>: Send {
     fn radius(&self) -> f64;
     /// A short name for reports.
     fn name(&self) -> &'static str;
+}
+
+/// Which neighbour search to use, by name.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum SearchKind {
+    /// [`CellListRebuild`]: a fresh cell-list search every step.
+    Rebuild,
+    /// [`IncrementalBins`]: the paper's §5 update of the particles that changed bin.
+    Incremental,
+    /// [`VerletList`] with the given skin.
+    Verlet {
+        /// Extra radius of the candidate list; rebuilt after a move of `skin / 2`.
+        skin: f64,
+    },
+}
+
+/// Builds the neighbour search `kind` for interaction radius `radius`.
+pub fn make_search<const D: usize>(kind: SearchKind, radius: f64) -> Box<dyn NeighbourSearch<D>> {
+    match kind {
+        SearchKind::Rebuild => Box::new(CellListRebuild::new(radius)),
+        SearchKind::Incremental => Box::new(IncrementalBins::new(radius)),
+        SearchKind::Verlet { skin } => Box::new(VerletList::new(radius, skin)),
+    }
 }

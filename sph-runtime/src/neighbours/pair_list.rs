@@ -42,7 +42,7 @@ impl PairList {
         for (i, r) in rows.iter().enumerate() {
             let r = r.as_ref();
             list.cols.extend_from_slice(r);
-            list.rows.extend(std::iter::repeat(i as u32).take(r.len()));
+            list.rows.extend(std::iter::repeat_n(i as u32, r.len()));
             list.offsets.push(list.cols.len() as u32);
         }
         list
@@ -54,7 +54,7 @@ impl PairList {
         self.rows.reserve(self.cols.len());
         for i in 0..self.n_rows() {
             let n = (self.offsets[i + 1] - self.offsets[i]) as usize;
-            self.rows.extend(std::iter::repeat(i as u32).take(n));
+            self.rows.extend(std::iter::repeat_n(i as u32, n));
         }
     }
 

@@ -1,0 +1,5 @@
+//! Particle shifting: small position corrections that keep the particle distribution regular.
+
+pub mod sun2017_delta_plus;
+
+pub use sun2017_delta_plus::Shifting;
