@@ -1,1 +1,5 @@
-fn main() {}
+//! The `sph` program; see [`sph::cli`].
+
+fn main() -> std::process::ExitCode {
+    sph::cli::main()
+}

@@ -1,0 +1,35 @@
+//! The `sph` program.
+//!
+//! ```text
+//! sph run [SCENE] [--out DIR] [--end-time T] [--png-at T] [--quiet]
+//! ```
+//!
+//! Exit codes: 0 success; 1 the run failed (the guard stopped it, or output could not be
+//! written); 2 the command line or the scene is invalid (nothing has been written).
+
+pub mod run;
+
+use clap::{Parser, Subcommand};
+use std::process::ExitCode;
+
+/// A symbolic SPH scheme compiler: run WCSPH scenes and write ParaView output.
+#[derive(Debug, Parser)]
+#[command(name = "sph", version, about)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// What `sph` can do.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Runs a scene and writes frames (`.vtu` + `.pvd`), `diagnostics.csv` and `frame.png`.
+    Run(run::RunArgs),
+}
+
+/// Parses the command line and runs it.
+pub fn main() -> ExitCode {
+    match Cli::parse().command {
+        Command::Run(args) => run::run(&args),
+    }
+}

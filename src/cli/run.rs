@@ -1,0 +1,479 @@
+//! `sph run`: builds a scene, runs it to its end time and writes its output.
+//!
+//! Into the output folder (default `out/<scene name>`), only once the scene is valid:
+//!
+//! - `frame_NNNNN.vtu` every `run.output_interval` (and the final state), listed by time in
+//!   `<name>.pvd`, which is rewritten after every frame;
+//! - `diagnostics.csv`: one row per frame, columns
+//!   `step,t,dt,kinetic_energy,max_speed,min_rho,max_rho,pairs` and the scene measure's own;
+//! - `frame.png`: the final frame (or the frame closest to `--png-at`), fluid coloured by
+//!   speed from blue (still) to red (the frame's largest speed), walls grey;
+//! - when the guard stops the run: `last_good.vtu` (the state before the failing step) and
+//!   `failed.vtu` (the state it produced).
+
+use crate::scenes::builtin::{builtin, builtin_names};
+use crate::scenes::load::{build_parsed, parse_scene, SceneFileError};
+use crate::scenes::{Scene, SceneMeasure};
+use anyhow::{Context, Result};
+use clap::Args;
+use indicatif::{ProgressBar, ProgressStyle};
+use plotters::prelude::*;
+use sph_runtime::output::{write_vtu, PvdCollection};
+use sph_runtime::{Particles, Simulation};
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+use std::time::{Duration, Instant};
+
+/// The scene run when none is named.
+pub const DEFAULT_SCENE: &str = "dam_break";
+
+/// Width of `frame.png` in pixels.
+const PNG_WIDTH: u32 = 900;
+
+/// Arguments of `sph run`.
+#[derive(Debug, Args)]
+pub struct RunArgs {
+    /// A scene file (`.toml`) or the name of a built-in scene (default: `dam_break`).
+    pub scene: Option<String>,
+    /// Output folder (default: `out/<scene name>`).
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// End time, replacing the scene's `run.end_time`.
+    #[arg(long, value_name = "T")]
+    pub end_time: Option<f64>,
+    /// Draw `frame.png` from the output frame closest to this time (default: the last).
+    #[arg(long, value_name = "T")]
+    pub png_at: Option<f64>,
+    /// No progress bar and no start-up line; errors and the summary are still printed.
+    #[arg(long)]
+    pub quiet: bool,
+}
+
+/// Runs `sph run`; see the module documentation for exit codes and files.
+pub fn run(args: &RunArgs) -> ExitCode {
+    let (mut scene, name) = match prepare(args) {
+        Ok(s) => s,
+        Err(message) => {
+            eprintln!("{message}");
+            return ExitCode::from(2);
+        }
+    };
+    let dir = args
+        .out
+        .clone()
+        .unwrap_or_else(|| Path::new("out").join(&name));
+    match execute(args, &mut scene, &name, &dir) {
+        Ok(Outcome::Finished) => ExitCode::SUCCESS,
+        Ok(Outcome::Stopped) => ExitCode::from(1),
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            ExitCode::from(1)
+        }
+    }
+}
+
+/// Reads, parses and builds the scene, with the command line's changes; `Err` is the message
+/// to print. Writes nothing.
+fn prepare(args: &RunArgs) -> Result<(Scene, String), String> {
+    let (text, origin) = scene_source(args.scene.as_deref().unwrap_or(DEFAULT_SCENE))?;
+    let show = |e: SceneFileError| e.with_snippet();
+    let mut spec = parse_scene(&text, &origin).map_err(show)?;
+    if let Some(t) = args.end_time {
+        if !(t.is_finite() && t > 0.0) {
+            return Err(format!(
+                "error: --end-time must be a positive number, got {t}"
+            ));
+        }
+        spec.run.end_time = t;
+    }
+    if let Some(t) = args.png_at {
+        if !(t.is_finite() && t >= 0.0) {
+            return Err(format!(
+                "error: --png-at must be a time of zero or more, got {t}"
+            ));
+        }
+    }
+    let scene = build_parsed(&spec, &text, &origin).map_err(show)?;
+    let name = file_name_safe(&scene.spec.name);
+    Ok((scene, name))
+}
+
+/// The text of the scene `arg` (a file, or else a built-in scene) and its name for errors.
+fn scene_source(arg: &str) -> Result<(String, String), String> {
+    let path = Path::new(arg);
+    if path.is_file() {
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| format!("{arg}: cannot read the scene file: {e}"))?;
+        return Ok((text, arg.to_owned()));
+    }
+    if let Some(text) = builtin(arg) {
+        return Ok((text.to_owned(), format!("builtin:{arg}")));
+    }
+    let looks_like_path = arg.contains(['/', '\\']) || arg.ends_with(".toml");
+    Err(if looks_like_path {
+        format!("{arg}: cannot read the scene file: no such file")
+    } else {
+        format!(
+            "error: `{arg}` is neither a scene file nor a built-in scene (built-in: {})",
+            builtin_names().join(", ")
+        )
+    })
+}
+
+/// `name` with anything but letters, digits, `-`, `_` and `.` replaced by `_`.
+fn file_name_safe(name: &str) -> String {
+    let s: String = name
+        .chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || "-_.".contains(c) {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect();
+    if s.is_empty() || s.starts_with('.') {
+        format!("scene{s}")
+    } else {
+        s
+    }
+}
+
+enum Outcome {
+    Finished,
+    Stopped,
+}
+
+/// The frames, the collection and the diagnostics of a run.
+struct Output {
+    dir: PathBuf,
+    pvd: PvdCollection,
+    csv: csv::Writer<std::fs::File>,
+    frames: usize,
+    last_frame_time: f64,
+    time: Duration,
+    /// The frame `frame.png` will show: wanted time, then `(distance, time, particles)`.
+    png_at: Option<f64>,
+    png_frame: Option<(f64, f64, Particles<2>)>,
+}
+
+impl Output {
+    fn create(
+        dir: &Path,
+        name: &str,
+        measure: &dyn SceneMeasure,
+        png_at: Option<f64>,
+    ) -> Result<Self> {
+        std::fs::create_dir_all(dir)
+            .with_context(|| format!("cannot create the output folder {}", dir.display()))?;
+        // Left by an earlier failed run into the same folder, they would describe that run.
+        for stale in ["last_good.vtu", "failed.vtu"] {
+            let _ = std::fs::remove_file(dir.join(stale));
+        }
+        let csv_path = dir.join("diagnostics.csv");
+        let mut csv = csv::Writer::from_path(&csv_path)
+            .with_context(|| format!("cannot create {}", csv_path.display()))?;
+        let mut header: Vec<String> = [
+            "step",
+            "t",
+            "dt",
+            "kinetic_energy",
+            "max_speed",
+            "min_rho",
+            "max_rho",
+            "pairs",
+        ]
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+        header.extend(measure.names());
+        csv.write_record(&header)?;
+        csv.flush()?;
+        Ok(Self {
+            dir: dir.to_owned(),
+            pvd: PvdCollection::new(dir.join(format!("{name}.pvd"))),
+            csv,
+            frames: 0,
+            last_frame_time: f64::NAN,
+            time: Duration::ZERO,
+            png_at,
+            png_frame: None,
+        })
+    }
+
+    /// Writes a frame, its `.pvd` entry and its diagnostics row.
+    fn frame(&mut self, sim: &Simulation<2>, measure: &dyn SceneMeasure, dt: f64) -> Result<()> {
+        let start = Instant::now();
+        let file = format!("frame_{:05}.vtu", self.frames);
+        let path = self.dir.join(&file);
+        write_vtu(&path, &sim.particles)
+            .with_context(|| format!("cannot write {}", path.display()))?;
+        self.pvd
+            .push(sim.time(), file)
+            .with_context(|| format!("cannot write {}", self.pvd.path().display()))?;
+        self.frames += 1;
+        self.last_frame_time = sim.time();
+
+        let p = &sim.particles;
+        let (min_rho, max_rho) = p.fluid().fold((f64::NAN, f64::NAN), |(lo, hi), i| {
+            (lo.min(p.rho[i]), hi.max(p.rho[i]))
+        });
+        let mut row = vec![sim.steps().to_string()];
+        row.extend(
+            [
+                sim.time(),
+                dt,
+                p.kinetic_energy(),
+                p.max_speed(),
+                min_rho,
+                max_rho,
+            ]
+            .map(number),
+        );
+        row.push(sim.pairs.len().to_string());
+        row.extend(measure.values(sim).into_iter().map(number));
+        self.csv.write_record(&row)?;
+        self.csv.flush()?;
+
+        if let Some(want) = self.png_at {
+            let distance = (sim.time() - want).abs();
+            let closer = match &self.png_frame {
+                Some((d, _, _)) => distance < *d,
+                None => true,
+            };
+            if closer {
+                self.png_frame = Some((distance, sim.time(), p.clone()));
+            }
+        }
+        self.time += start.elapsed();
+        Ok(())
+    }
+}
+
+/// A number for the CSV file: shortest round-trip form, exponent form when long.
+fn number(v: f64) -> String {
+    let plain = format!("{v}");
+    if plain.len() > 12 && v != 0.0 {
+        let exp = format!("{v:e}");
+        if exp.len() < plain.len() {
+            return exp;
+        }
+    }
+    plain
+}
+
+fn progress_bar(quiet: bool) -> ProgressBar {
+    if quiet || !std::io::stderr().is_terminal() {
+        return ProgressBar::hidden();
+    }
+    let bar = ProgressBar::new(10_000);
+    if let Ok(style) =
+        ProgressStyle::with_template("[{bar:30.cyan/blue}] {percent:>3}% {msg} (ETA {eta})")
+    {
+        bar.set_style(style.progress_chars("=> "));
+    }
+    bar
+}
+
+fn execute(args: &RunArgs, scene: &mut Scene, name: &str, dir: &Path) -> Result<Outcome> {
+    let end = scene.spec.run.end_time;
+    let interval = scene.spec.run.output_interval;
+    let n = scene.sim.particles.len();
+    if !args.quiet {
+        let p = &scene.sim.particles;
+        println!(
+            "{name}: {} particles ({} fluid, {} wall), dx = {}, to t = {end}, writing to {}",
+            n,
+            p.n_fluid(),
+            p.walls().len(),
+            scene.dx,
+            dir.display()
+        );
+    }
+    let mut out = Output::create(dir, name, scene.measure.as_ref(), args.png_at)?;
+    let sim = &mut scene.sim;
+    let measure = scene.measure.as_ref();
+    out.frame(sim, measure, 0.0)?;
+
+    let bar = progress_bar(args.quiet);
+    bar.set_message(format!("step 0 t = 0 n = {n}"));
+    let started = Instant::now();
+    let mut last_draw = started;
+    let mut next_frame = 1u64;
+    let mut pair_sum: u128 = 0;
+    let mut dt = 0.0;
+    while sim.time() < end {
+        match sim.step() {
+            Ok(info) => {
+                pair_sum += info.pairs as u128;
+                dt = info.dt;
+            }
+            Err(report) => {
+                bar.abandon();
+                eprintln!("the guard stopped the run: {report}");
+                let good = dir.join("last_good.vtu");
+                let failed = dir.join("failed.vtu");
+                write_vtu(&good, sim.last_good())
+                    .with_context(|| format!("cannot write {}", good.display()))?;
+                write_vtu(&failed, &sim.particles)
+                    .with_context(|| format!("cannot write {}", failed.display()))?;
+                eprintln!(
+                    "wrote {} (the state before step {}) and {} (the state it produced)",
+                    good.display(),
+                    report.step,
+                    failed.display()
+                );
+                summary(sim, started.elapsed(), out.time, pair_sum, &out, None);
+                return Ok(Outcome::Stopped);
+            }
+        }
+        let t = sim.time();
+        if t >= next_frame as f64 * interval * (1.0 - 1e-12) {
+            out.frame(sim, measure, dt)?;
+            // A step longer than the interval passes several output times: skip those.
+            next_frame = ((t / interval) * (1.0 + 1e-12)).floor() as u64 + 1;
+        }
+        if last_draw.elapsed() > Duration::from_millis(50) {
+            last_draw = Instant::now();
+            bar.set_message(format!("step {} t = {t:.4e} n = {n}", sim.steps()));
+            bar.set_position(((t / end).min(1.0) * 10_000.0) as u64);
+        }
+    }
+    if out.last_frame_time != sim.time() {
+        out.frame(sim, measure, dt)?;
+    }
+    bar.finish_and_clear();
+    let wall = started.elapsed();
+
+    let png = dir.join("frame.png");
+    let (png_time, particles) = match &out.png_frame {
+        Some((_, t, p)) => (*t, p),
+        None => (sim.time(), &sim.particles),
+    };
+    draw_frame(&png, particles, scene.dx)
+        .with_context(|| format!("cannot write {}", png.display()))?;
+    summary(sim, wall, out.time, pair_sum, &out, Some(png_time));
+    Ok(Outcome::Finished)
+}
+
+fn summary(
+    sim: &Simulation<2>,
+    wall: Duration,
+    output: Duration,
+    pair_sum: u128,
+    out: &Output,
+    png: Option<f64>,
+) {
+    let s = wall.as_secs_f64().max(1e-9);
+    let steps = sim.steps();
+    let n = sim.particles.len() as f64;
+    println!(
+        "{steps} steps to t = {:.6} in {:.3} s (of which output {:.3} s): {:.3e} particle-steps/s, {:.3e} pair interactions/s",
+        sim.time(),
+        wall.as_secs_f64(),
+        output.as_secs_f64(),
+        n * steps as f64 / s,
+        pair_sum as f64 / s,
+    );
+    let png = png.map_or(String::new(), |t| format!(", frame.png (t = {t:.6})"));
+    println!(
+        "wrote {}: {} frame{}, {}, diagnostics.csv{png}",
+        out.dir.display(),
+        out.frames,
+        if out.frames == 1 { "" } else { "s" },
+        out.pvd
+            .path()
+            .file_name()
+            .map_or(String::new(), |f| f.to_string_lossy().into_owned()),
+    );
+}
+
+/// Colour for a normalised speed `s` in `[0, 1]`: blue through cyan, green and yellow to red.
+fn speed_colour(s: f64) -> HSLColor {
+    let s = if s.is_finite() {
+        s.clamp(0.0, 1.0)
+    } else {
+        1.0
+    };
+    HSLColor((1.0 - s) * 240.0 / 360.0, 1.0, 0.5)
+}
+
+/// Draws `particles` into a PNG about [`PNG_WIDTH`] pixels wide with equal axis scaling:
+/// fluid coloured by speed (blue still, red the largest speed), walls grey, white background.
+pub fn draw_frame(path: &Path, particles: &Particles<2>, dx: f64) -> Result<()> {
+    let owned = particles.owned();
+    let finite = |i: &usize| particles.x[*i].iter().all(|c| c.is_finite());
+    let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+    for i in owned.clone().filter(finite) {
+        for c in 0..2 {
+            lo[c] = lo[c].min(particles.x[i][c]);
+            hi[c] = hi[c].max(particles.x[i][c]);
+        }
+    }
+    if lo[0] > hi[0] {
+        (lo, hi) = ([0.0; 2], [1.0; 2]);
+    }
+    let pad = dx.max(1e-12);
+    let (w, h) = ((hi[0] - lo[0]) + 2.0 * pad, (hi[1] - lo[1]) + 2.0 * pad);
+    let margin = 10.0;
+    let inner = PNG_WIDTH as f64 - 2.0 * margin;
+    // Equal scaling; a very tall scene is made narrower rather than taller than 3x the width.
+    let scale = (inner / w).min(3.0 * inner / h);
+    let width = (w * scale + 2.0 * margin).round() as u32;
+    let height = (h * scale + 2.0 * margin).round().max(2.0 * margin + 1.0) as u32;
+    let radius = ((0.5 * dx * scale).round() as i32).max(1);
+    let pixel = |i: usize| {
+        let x = margin + (particles.x[i][0] - lo[0] + pad) * scale;
+        let y = height as f64 - margin - (particles.x[i][1] - lo[1] + pad) * scale;
+        (x.round() as i32, y.round() as i32)
+    };
+    let max_speed = particles.max_speed();
+
+    let root = BitMapBackend::new(path, (width, height)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let grey = RGBColor(150, 150, 150).filled();
+    for i in particles.walls().filter(finite) {
+        root.draw(&Circle::new(pixel(i), radius, grey))?;
+    }
+    for i in particles.fluid().filter(finite) {
+        let s = if max_speed > 0.0 {
+            particles.u[i].norm() / max_speed
+        } else {
+            0.0
+        };
+        root.draw(&Circle::new(pixel(i), radius, speed_colour(s).filled()))?;
+    }
+    root.present()?;
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers_stay_short_and_exact() {
+        for v in [0.0, 0.05, 1.0, 1234.5, 1e-20, 6.02e23, 0.1 + 0.2, -3.5e-7] {
+            let s = number(v);
+            assert_eq!(s.parse::<f64>().unwrap(), v, "{s}");
+            assert!(s.len() <= 24, "{s}");
+        }
+        assert_eq!(number(0.05), "0.05");
+        assert_eq!(number(1e-20), "1e-20");
+    }
+
+    #[test]
+    fn scene_names_become_safe_file_names() {
+        assert_eq!(file_name_safe("dam_break"), "dam_break");
+        assert_eq!(file_name_safe("a/b c"), "a_b_c");
+        assert_eq!(file_name_safe(""), "scene");
+    }
+
+    #[test]
+    fn unknown_scene_names_list_the_builtins() {
+        let e = scene_source("no_such_scene").unwrap_err();
+        assert!(e.contains("dam_break"), "{e}");
+        assert!(scene_source("taylor_green").is_ok());
+    }
+}

@@ -1,0 +1,25 @@
+//! The scene files shipped in `scenes/`, embedded in the binary.
+
+/// `(name, TOML text)` of every built-in scene; the first is the default.
+pub const BUILTIN: [(&str, &str); 4] = [
+    ("dam_break", include_str!("../../scenes/dam_break.toml")),
+    (
+        "hydrostatic_tank",
+        include_str!("../../scenes/hydrostatic_tank.toml"),
+    ),
+    (
+        "taylor_green",
+        include_str!("../../scenes/taylor_green.toml"),
+    ),
+    ("poiseuille", include_str!("../../scenes/poiseuille.toml")),
+];
+
+/// The TOML text of the built-in scene `name`.
+pub fn builtin(name: &str) -> Option<&'static str> {
+    BUILTIN.iter().find(|(n, _)| *n == name).map(|(_, s)| *s)
+}
+
+/// Names of the built-in scenes.
+pub fn builtin_names() -> Vec<&'static str> {
+    BUILTIN.iter().map(|(n, _)| *n).collect()
+}

@@ -1,0 +1,151 @@
+//! Dam break: a water column `a` wide and `H` high released against the left wall of a tank.
+//!
+//! The fluid starts at rest with hydrostatic pressure `p = rho0 g (H - y)` (density from the
+//! inverse equation of state) and uniform mass `m = rho0 dx^2`. Walls fill `layers` rows
+//! around the tank's left, right and bottom sides.
+//!
+//! Measures, for comparison with Martin & Moyce (1952): the surge front
+//! `x_front / a = (max_i x_i + dx/2) / a` (the front particle's centre plus half a spacing, so
+//! that the front starts at exactly `a`), the residual column height at the left wall
+//! `(max y_i over x_i < 2 dx, + dx/2) / H`, and the dimensionless time `T = t sqrt(g/a)` — the
+//! right scaling for the square column (`n = 1` in Martin & Moyce's `T = n t sqrt(g/a)`).
+
+use super::spec::{DamBreakGeometry, SceneSpec};
+use super::{cells, wall_layers, Layout, SceneError, SceneMeasure};
+use crate::reference::PaperWcsph;
+use sph_runtime::lattice::{block, walls, Sides};
+use sph_runtime::{Domain, Particle, Particles, Simulation, Vector2};
+
+/// Builds the dam-break layout and its measure.
+pub fn build(
+    spec: &SceneSpec,
+    g: &DamBreakGeometry,
+    dx: f64,
+    params: &PaperWcsph,
+) -> Result<(Layout, Box<dyn SceneMeasure>), SceneError> {
+    let gravity = spec
+        .fluid
+        .gravity
+        .map(|g| Vector2::new(g[0], g[1]))
+        .unwrap_or_default();
+    if gravity.y >= 0.0 || gravity.x != 0.0 {
+        return Err(SceneError::new(
+            "fluid.gravity",
+            "the dam break needs gravity pointing down, e.g. [0.0, -9.81]",
+        ));
+    }
+    let gmag = -gravity.y;
+    let nx = cells("geometry.column_width", g.column_width, dx)?;
+    let ny = cells("geometry.column_height", g.column_height, dx)?;
+    let ntx = cells("geometry.tank_length", g.tank_length, dx)?;
+    let nty = cells("geometry.tank_height", g.tank_height, dx)?;
+    if ntx <= nx {
+        return Err(SceneError::new(
+            "geometry.tank_length",
+            "the tank must be longer than the column is wide",
+        ));
+    }
+    let layers = wall_layers(params, dx);
+    let m = params.rho0 * dx * dx;
+    let h_col = g.column_height;
+    let fluid: Vec<_> = block(Vector2::zeros(), nx, ny, dx)
+        .into_iter()
+        .map(|x| {
+            let p = params.rho0 * gmag * (h_col - x.y);
+            Particle {
+                x,
+                u: Vector2::zeros(),
+                rho: params.density(p),
+                p,
+                m,
+            }
+        })
+        .collect();
+    let sides = Sides {
+        left: true,
+        right: true,
+        bottom: true,
+        top: false,
+    };
+    let wall: Vec<_> = walls(Vector2::zeros(), ntx, nty, dx, layers, sides)
+        .into_iter()
+        .map(|x| Particle {
+            x,
+            u: Vector2::zeros(),
+            rho: params.rho0,
+            p: 0.0,
+            m,
+        })
+        .collect();
+    let pad = layers as f64 * dx;
+    let domain = Domain::new(
+        Vector2::new(-pad, -pad),
+        Vector2::new(g.tank_length + pad, g.tank_height),
+    );
+    let measure = SurgeFront {
+        a: g.column_width,
+        height: h_col,
+        dx,
+        g: gmag,
+    };
+    Ok((
+        Layout {
+            particles: Particles::new(&fluid, &wall),
+            domain,
+        },
+        Box::new(measure),
+    ))
+}
+
+/// Surge front and residual height.
+#[derive(Clone, Copy, Debug)]
+pub struct SurgeFront {
+    pub a: f64,
+    pub height: f64,
+    pub dx: f64,
+    pub g: f64,
+}
+
+impl SurgeFront {
+    /// `x_front / a`.
+    pub fn front(&self, p: &Particles<2>) -> f64 {
+        let xmax = p
+            .fluid()
+            .map(|i| p.x[i].x)
+            .fold(f64::NEG_INFINITY, f64::max);
+        (xmax + 0.5 * self.dx) / self.a
+    }
+
+    /// Residual column height at the left wall over the initial height.
+    pub fn residual_height(&self, p: &Particles<2>) -> f64 {
+        let ymax = p
+            .fluid()
+            .filter(|&i| p.x[i].x < 2.0 * self.dx)
+            .map(|i| p.x[i].y)
+            .fold(0.0, f64::max);
+        (ymax + 0.5 * self.dx) / self.height
+    }
+
+    /// `T = t sqrt(g / a)`.
+    pub fn dimensionless_time(&self, t: f64) -> f64 {
+        t * (self.g / self.a).sqrt()
+    }
+}
+
+impl SceneMeasure for SurgeFront {
+    fn names(&self) -> Vec<String> {
+        vec![
+            "T_sqrt_g_over_a".into(),
+            "front_over_a".into(),
+            "height_over_H".into(),
+        ]
+    }
+    fn values(&self, sim: &Simulation<2>) -> Vec<f64> {
+        let p = &sim.particles;
+        vec![
+            self.dimensionless_time(sim.time()),
+            self.front(p),
+            self.residual_height(p),
+        ]
+    }
+}

@@ -1,0 +1,184 @@
+//! Hydrostatic tank: fluid of depth `H` at rest in a tank, gravity ramped in (Adami et al. 2012,
+//! §6, as set up in PySPH's `hydrostatic_tank.py`).
+//!
+//! The fluid starts at `rho = rho0`, `p = 0`, and gravity is ramped in smoothly over
+//! `fluid.gravity_ramp` (see `sph_runtime::body_force`); with no ramp the fluid starts with
+//! the hydrostatic pressure instead.
+//!
+//! Measures: the centre-line pressure error
+//! `e_p = sqrt(mean_k (p(y_k) - rho0 f(t) g (H - y_k))^2) / (rho0 g H)` at the 19 points
+//! `y_k = k H / 20`, `k = 1..19`, with `p(y)` the Shepard interpolant
+//! `sum_j p_j W_j V_j / sum_j W_j V_j` over fluid particles, and `max |u| / sqrt(g H)`.
+
+use super::spec::{HydrostaticGeometry, SceneSpec};
+use super::{cells, wall_layers, Layout, SceneError, SceneMeasure};
+use crate::reference::PaperWcsph;
+use sph_runtime::body_force::BodyForce;
+use sph_runtime::kernel::{Kernel, SmoothingKernel};
+use sph_runtime::lattice::{block, walls, Sides};
+use sph_runtime::{Domain, Particle, Particles, Simulation, SimulationConfig, Vector2};
+
+/// Builds the tank layout and its measure.
+pub fn build(
+    spec: &SceneSpec,
+    g: &HydrostaticGeometry,
+    dx: f64,
+    params: &PaperWcsph,
+    config: &SimulationConfig<2>,
+) -> Result<(Layout, Box<dyn SceneMeasure>), SceneError> {
+    let gravity = spec
+        .fluid
+        .gravity
+        .map(|g| Vector2::new(g[0], g[1]))
+        .unwrap_or_default();
+    if gravity.y >= 0.0 || gravity.x != 0.0 {
+        return Err(SceneError::new(
+            "fluid.gravity",
+            "the hydrostatic tank needs gravity pointing down, e.g. [0.0, -9.81]",
+        ));
+    }
+    let gmag = -gravity.y;
+    let nx = cells("geometry.width", g.width, dx)?;
+    let ny = cells("geometry.depth", g.depth, dx)?;
+    let nty = cells("geometry.tank_height", g.tank_height, dx)?;
+    if nty < ny {
+        return Err(SceneError::new(
+            "geometry.tank_height",
+            "the tank must be at least as high as the fluid is deep",
+        ));
+    }
+    let layers = wall_layers(params, dx);
+    let m = params.rho0 * dx * dx;
+    let ramped = config.body_force.ramp_time > 0.0;
+    let fluid: Vec<_> = block(Vector2::zeros(), nx, ny, dx)
+        .into_iter()
+        .map(|x| {
+            let p = if ramped {
+                0.0
+            } else {
+                params.rho0 * gmag * (g.depth - x.y)
+            };
+            Particle {
+                x,
+                u: Vector2::zeros(),
+                rho: params.density(p),
+                p,
+                m,
+            }
+        })
+        .collect();
+    let sides = Sides {
+        left: true,
+        right: true,
+        bottom: true,
+        top: false,
+    };
+    let wall: Vec<_> = walls(Vector2::zeros(), nx, nty, dx, layers, sides)
+        .into_iter()
+        .map(|x| Particle {
+            x,
+            u: Vector2::zeros(),
+            rho: params.rho0,
+            p: 0.0,
+            m,
+        })
+        .collect();
+    let pad = layers as f64 * dx;
+    let domain = Domain::new(
+        Vector2::new(-pad, -pad),
+        Vector2::new(g.width + pad, g.tank_height),
+    );
+    let measure = CentreLinePressure {
+        x: 0.5 * g.width,
+        depth: g.depth,
+        rho0: params.rho0,
+        g: gmag,
+        body_force: config.body_force,
+        kernel: params.kernel,
+    };
+    Ok((
+        Layout {
+            particles: Particles::new(&fluid, &wall),
+            domain,
+        },
+        Box::new(measure),
+    ))
+}
+
+/// Pressure along the tank's centre line compared with `rho0 f(t) g (H - y)`.
+#[derive(Clone, Copy, Debug)]
+pub struct CentreLinePressure {
+    pub x: f64,
+    pub depth: f64,
+    pub rho0: f64,
+    pub g: f64,
+    pub body_force: BodyForce<2>,
+    pub kernel: Kernel,
+}
+
+impl CentreLinePressure {
+    /// Shepard-interpolated pressure at `y` on the centre line.
+    pub fn pressure_at(&self, p: &Particles<2>, y: f64) -> f64 {
+        let probe = Vector2::new(self.x, y);
+        let (mut num, mut den) = (0.0, 0.0);
+        for i in p.fluid() {
+            let w = self.kernel.w((p.x[i] - probe).norm_squared());
+            if w > 0.0 {
+                let v = p.volume(i);
+                num += p.p[i] * w * v;
+                den += w * v;
+            }
+        }
+        if den > 0.0 {
+            num / den
+        } else {
+            0.0
+        }
+    }
+
+    /// `(y_k / H, p(y_k) / (rho0 g H), expected)` at the 19 probe points.
+    pub fn profile(&self, p: &Particles<2>, t: f64) -> Vec<(f64, f64, f64)> {
+        let scale = self.rho0 * self.g * self.depth;
+        let f = self.body_force.factor(t);
+        (1..20)
+            .map(|k| {
+                let y = self.depth * k as f64 / 20.0;
+                (
+                    y / self.depth,
+                    self.pressure_at(p, y) / scale,
+                    f * (self.depth - y) / self.depth,
+                )
+            })
+            .collect()
+    }
+
+    /// RMS pressure error relative to `rho0 g H`.
+    pub fn rms_error(&self, p: &Particles<2>, t: f64) -> f64 {
+        let prof = self.profile(p, t);
+        (prof.iter().map(|(_, s, e)| (s - e).powi(2)).sum::<f64>() / prof.len() as f64).sqrt()
+    }
+
+    /// Largest fluid speed over `sqrt(g H)`.
+    pub fn speed_ratio(&self, p: &Particles<2>) -> f64 {
+        p.max_speed() / (self.g * self.depth).sqrt()
+    }
+}
+
+impl SceneMeasure for CentreLinePressure {
+    fn names(&self) -> Vec<String> {
+        vec![
+            "t_sqrt_g_over_H".into(),
+            "pressure_rms_error".into(),
+            "max_speed_over_sqrt_gH".into(),
+        ]
+    }
+    fn values(&self, sim: &Simulation<2>) -> Vec<f64> {
+        let p = &sim.particles;
+        let t = sim.time();
+        vec![
+            t * (self.g / self.depth).sqrt(),
+            self.rms_error(p, t),
+            self.speed_ratio(p),
+        ]
+    }
+}

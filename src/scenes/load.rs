@@ -1,0 +1,585 @@
+//! Reading scene files, with errors that point at a line and column.
+//!
+//! A scene can be wrong in two ways:
+//!
+//! - it is not valid TOML, or does not fit the format of [`super::spec`] (a misspelt key, a
+//!   string where a number belongs, a missing table). `toml` reports these with a byte span;
+//!   it is turned into `line:column` and the dotted key found at that place;
+//! - it fits the format but a value is out of range ([`SceneSpec::build`] returns a
+//!   [`SceneError`] naming a dotted key such as `fluid.c0`). The key is looked up in the
+//!   source with `toml_edit`'s spans; when the key is not in the file (its default was used)
+//!   the error points at the nearest table that is, and says so.
+//!
+//! Either way the error prints like a compiler's:
+//!
+//! ```text
+//! scenes/x.toml:12:1: key `fluid.c0`: must be a positive number, got -1
+//! ```
+
+use super::spec::{
+    DamBreakGeometry, HydrostaticGeometry, PoiseuilleGeometry, SceneSpec, TaylorGreenGeometry,
+};
+use super::{Scene, SceneError};
+use serde::de::{self, DeserializeOwned, IntoDeserializer};
+use serde::Deserialize;
+use std::fmt;
+use std::marker::PhantomData;
+use std::ops::Range;
+use std::path::Path;
+use toml_edit::{ImDocument, Item, TableLike};
+
+/// A scene file that cannot be read, parsed or built.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SceneFileError {
+    /// Where the text came from (a path, or `builtin:NAME`).
+    pub origin: String,
+    /// 1-based line and column (in characters) of the offending place, when known.
+    pub location: Option<(usize, usize)>,
+    /// Dotted key the error is about, when known.
+    pub key: Option<String>,
+    /// What is wrong.
+    pub message: String,
+    /// The source line at `location`, for a caret display.
+    pub source_line: Option<String>,
+}
+
+impl SceneFileError {
+    fn new(
+        origin: &str,
+        text: &str,
+        offset: Option<usize>,
+        key: Option<String>,
+        message: String,
+    ) -> Self {
+        let location = offset.map(|o| line_column(text, o));
+        let source_line = location
+            .and_then(|(l, _)| text.lines().nth(l - 1))
+            .map(str::to_owned);
+        Self {
+            origin: origin.to_owned(),
+            location,
+            key,
+            message,
+            source_line,
+        }
+    }
+
+    /// The error followed by the source line and a caret under the column, when known.
+    pub fn with_snippet(&self) -> String {
+        match (&self.source_line, self.location) {
+            (Some(line), Some((l, c))) => {
+                let gutter = l.to_string().len();
+                format!(
+                    "{self}\n{:gutter$} |\n{l} | {line}\n{:gutter$} | {:>c$}",
+                    "",
+                    "",
+                    "^",
+                    gutter = gutter,
+                    c = c
+                )
+            }
+            _ => self.to_string(),
+        }
+    }
+}
+
+impl fmt::Display for SceneFileError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}", self.origin)?;
+        if let Some((line, col)) = self.location {
+            write!(f, ":{line}:{col}")?;
+        }
+        write!(f, ": ")?;
+        if let Some(key) = &self.key {
+            write!(f, "key `{key}`: ")?;
+        }
+        write!(f, "{}", self.message)
+    }
+}
+
+impl std::error::Error for SceneFileError {}
+
+/// 1-based line and column (in characters) of byte `offset` in `text`.
+fn line_column(text: &str, offset: usize) -> (usize, usize) {
+    let mut offset = offset.min(text.len());
+    while !text.is_char_boundary(offset) {
+        offset -= 1;
+    }
+    let before = &text[..offset];
+    let line = before.matches('\n').count() + 1;
+    let line_start = before.rfind('\n').map_or(0, |i| i + 1);
+    let column = text[line_start..offset].chars().count() + 1;
+    (line, column)
+}
+
+/// Parses a scene. `origin` names the text in errors (usually its path).
+pub fn parse_scene(text: &str, origin: &str) -> Result<SceneSpec, SceneFileError> {
+    toml::from_str::<SceneSpec>(text).map_err(|e| toml_error(text, origin, &e))
+}
+
+/// Reads and parses a scene file.
+pub fn load_scene(path: &Path) -> Result<SceneSpec, SceneFileError> {
+    let origin = path.display().to_string();
+    parse_scene(&read(path, &origin)?, &origin)
+}
+
+/// Parses a scene and builds it ([`SceneSpec::build`]), pointing value errors at their key.
+pub fn build_scene(text: &str, origin: &str) -> Result<Scene, SceneFileError> {
+    build_parsed(&parse_scene(text, origin)?, text, origin)
+}
+
+/// Reads, parses and builds a scene file.
+pub fn build_scene_file(path: &Path) -> Result<Scene, SceneFileError> {
+    let origin = path.display().to_string();
+    build_scene(&read(path, &origin)?, &origin)
+}
+
+/// Builds an already parsed `spec` (perhaps changed since, e.g. a new end time), mapping a
+/// [`SceneError`] to its place in `text`, the source `spec` was parsed from.
+pub fn build_parsed(spec: &SceneSpec, text: &str, origin: &str) -> Result<Scene, SceneFileError> {
+    spec.build()
+        .map_err(|e| locate_scene_error(text, origin, &e))
+}
+
+/// Points a [`SceneError`] at its key in `text`.
+pub fn locate_scene_error(text: &str, origin: &str, e: &SceneError) -> SceneFileError {
+    let Ok(doc) = ImDocument::parse(text) else {
+        return SceneFileError::new(origin, text, None, Some(e.key.clone()), e.message.clone());
+    };
+    let (offset, missing) = find_key(&doc, &e.key);
+    let message = match missing {
+        None => e.message.clone(),
+        Some(parent) if parent.is_empty() => {
+            format!(
+                "{} (the key is not in the file: its default was used)",
+                e.message
+            )
+        }
+        Some(parent) => {
+            format!(
+                "{} (the key is not in the file, nor in `[{parent}]`: its default was used)",
+                e.message
+            )
+        }
+    };
+    SceneFileError::new(
+        origin,
+        text,
+        Some(offset.unwrap_or(0)),
+        Some(e.key.clone()),
+        message,
+    )
+}
+
+fn read(path: &Path, origin: &str) -> Result<String, SceneFileError> {
+    std::fs::read_to_string(path).map_err(|e| SceneFileError {
+        origin: origin.to_owned(),
+        location: None,
+        key: None,
+        message: format!("cannot read the scene file: {e}"),
+        source_line: None,
+    })
+}
+
+/// Byte offset of dotted `key` in `doc`. When the key is absent: the offset of the deepest
+/// existing parent (its table header or key; `None` for the root) and that parent's dotted
+/// name as the second value.
+fn find_key(doc: &ImDocument<&str>, key: &str) -> (Option<usize>, Option<String>) {
+    let mut table: &dyn TableLike = doc.as_table();
+    let mut found: Option<usize> = None;
+    let mut path: Vec<&str> = Vec::new();
+    let segments: Vec<&str> = key.split('.').collect();
+    for (n, seg) in segments.iter().enumerate() {
+        let Some((k, item)) = table.get_key_value(seg) else {
+            return (found, Some(path.join(".")));
+        };
+        path.push(seg);
+        found = k.span().or_else(|| item.span()).map(|s| s.start).or(found);
+        if n + 1 == segments.len() {
+            return (found, None);
+        }
+        match item.as_table_like() {
+            Some(t) => {
+                // A `[table]` header is the better place to point at than its first key.
+                if let Item::Table(t) = item {
+                    found = t.span().map(|s| s.start).or(found);
+                }
+                table = t;
+            }
+            // A value where the key wants a table: point at the value.
+            None => return (found, None),
+        }
+    }
+    (found, None)
+}
+
+/// A place in the document: a key (or table header) and its value.
+struct Entry {
+    path: Vec<String>,
+    span: Range<usize>,
+}
+
+/// Every key, value and table header in the document, with its dotted path.
+fn entries(doc: &ImDocument<&str>) -> Vec<Entry> {
+    fn walk(table: &dyn TableLike, path: &mut Vec<String>, out: &mut Vec<Entry>) {
+        for (name, item) in table.iter() {
+            path.push(name.to_owned());
+            if let Some(k) = table.key(name).and_then(|k| k.span()) {
+                out.push(Entry {
+                    path: path.clone(),
+                    span: k,
+                });
+            }
+            if let Some(s) = item.span() {
+                out.push(Entry {
+                    path: path.clone(),
+                    span: s,
+                });
+            }
+            match item {
+                Item::Table(t) => walk(t, path, out),
+                Item::Value(toml_edit::Value::InlineTable(t)) => walk(t, path, out),
+                Item::ArrayOfTables(a) => {
+                    for t in a.iter() {
+                        if let Some(s) = t.span() {
+                            out.push(Entry {
+                                path: path.clone(),
+                                span: s,
+                            });
+                        }
+                        walk(t, path, out);
+                    }
+                }
+                _ => {}
+            }
+            path.pop();
+        }
+    }
+    let mut out = Vec::new();
+    walk(doc.as_table(), &mut Vec::new(), &mut out);
+    out
+}
+
+/// The dotted key at byte `offset`: the innermost key, value or table header covering it.
+fn key_at(doc: &ImDocument<&str>, offset: usize) -> Option<Vec<String>> {
+    entries(doc)
+        .into_iter()
+        .filter(|e| e.span.start <= offset && offset < e.span.end.max(e.span.start + 1))
+        .min_by_key(|e| (e.span.end - e.span.start, std::cmp::Reverse(e.path.len())))
+        .map(|e| e.path)
+}
+
+/// The item at dotted `path`.
+fn item_at<'a>(doc: &'a ImDocument<&str>, path: &[String]) -> Option<&'a Item> {
+    let mut item = doc.as_item();
+    for seg in path {
+        item = item.as_table_like()?.get(seg)?;
+    }
+    Some(item)
+}
+
+/// The name between the first pair of backticks after `prefix` in `message`.
+fn quoted_after<'m>(message: &'m str, prefix: &str) -> Option<&'m str> {
+    let rest = message.strip_prefix(prefix)?.strip_prefix('`')?;
+    rest.split('`').next()
+}
+
+/// Turns a `toml` error (syntax or shape) into a located error naming its key.
+fn toml_error(text: &str, origin: &str, e: &toml::de::Error) -> SceneFileError {
+    let located = locate_toml_error(text, origin, e);
+    if located.key.as_deref() == Some("geometry") {
+        // `geometry` is an internally tagged enum: serde buffers the table before choosing
+        // the variant, and errors inside it lose their place. Read the table again straight
+        // into the variant's struct to find it.
+        if let Some(Err(inner)) = probe_geometry(text) {
+            return locate_toml_error(text, origin, &inner);
+        }
+    }
+    located
+}
+
+fn locate_toml_error(text: &str, origin: &str, e: &toml::de::Error) -> SceneFileError {
+    // `toml`'s message may span several lines ("invalid string\nexpected ..."): keep one.
+    let message = e
+        .message()
+        .trim()
+        .lines()
+        .map(str::trim)
+        .collect::<Vec<_>>()
+        .join("; ");
+    let Some(span) = e.span() else {
+        return SceneFileError::new(origin, text, None, None, message);
+    };
+    let mut offset = span.start;
+    let Ok(doc) = ImDocument::parse(text) else {
+        // Not TOML at all: the span is the syntax error's place; there is no key to name.
+        return SceneFileError::new(origin, text, Some(offset), None, message);
+    };
+    let mut path = key_at(&doc, offset).unwrap_or_default();
+    // Errors raised inside buffered content (the `geometry` table is an internally tagged
+    // enum) carry the span of the whole table; find the named field in it.
+    let named = quoted_after(&message, "unknown field ")
+        .or_else(|| quoted_after(&message, "missing field "));
+    if let Some(name) = named {
+        if path.last().map(String::as_str) != Some(name) {
+            let inner = item_at(&doc, &path)
+                .and_then(Item::as_table_like)
+                .and_then(|t| t.get_key_value(name));
+            if let Some((k, _)) = inner {
+                offset = k.span().map_or(offset, |s| s.start);
+            }
+            path.push(name.to_owned());
+        }
+    }
+    let key = (!path.is_empty()).then(|| path.join("."));
+    SceneFileError::new(origin, text, Some(offset), key, message)
+}
+
+/// Deserializes `geometry` as the struct its `type` names; `None` for an unknown type.
+fn probe_geometry(text: &str) -> Option<Result<(), toml::de::Error>> {
+    fn probe<G: DeserializeOwned>(text: &str) -> Result<(), toml::de::Error> {
+        toml::from_str::<GeometryProbe<G>>(text).map(|_| ())
+    }
+    let doc = ImDocument::parse(text).ok()?;
+    let kind = doc.get("geometry")?.get("type")?.as_str()?;
+    Some(match kind {
+        "dam_break" => probe::<DamBreakGeometry>(text),
+        "hydrostatic_tank" => probe::<HydrostaticGeometry>(text),
+        "taylor_green" => probe::<TaylorGreenGeometry>(text),
+        "poiseuille" => probe::<PoiseuilleGeometry>(text),
+        _ => return None,
+    })
+}
+
+/// The `geometry` table of a scene read as `G` (other tables are ignored).
+#[derive(Deserialize)]
+#[serde(bound = "G: DeserializeOwned")]
+struct GeometryProbe<G> {
+    #[allow(dead_code)]
+    geometry: WithoutType<G>,
+}
+
+/// A table read as `G` after dropping its `type` key, field by field from the source, so
+/// every error keeps its span.
+struct WithoutType<G>(#[allow(dead_code)] G);
+
+impl<'de, G: Deserialize<'de>> Deserialize<'de> for WithoutType<G> {
+    fn deserialize<D: de::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct Visit<G>(PhantomData<G>);
+        impl<'de, G: Deserialize<'de>> de::Visitor<'de> for Visit<G> {
+            type Value = WithoutType<G>;
+            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+                f.write_str("a table")
+            }
+            fn visit_map<A: de::MapAccess<'de>>(self, map: A) -> Result<Self::Value, A::Error> {
+                G::deserialize(de::value::MapAccessDeserializer::new(SkipType(map)))
+                    .map(WithoutType)
+            }
+        }
+        d.deserialize_map(Visit(PhantomData))
+    }
+}
+
+/// A map without its `type` entry.
+struct SkipType<A>(A);
+
+impl<'de, A: de::MapAccess<'de>> de::MapAccess<'de> for SkipType<A> {
+    type Error = A::Error;
+    fn next_key_seed<K: de::DeserializeSeed<'de>>(
+        &mut self,
+        seed: K,
+    ) -> Result<Option<K::Value>, A::Error> {
+        while let Some(key) = self.0.next_key::<String>()? {
+            if key == "type" {
+                self.0.next_value::<de::IgnoredAny>()?;
+                continue;
+            }
+            return seed
+                .deserialize(IntoDeserializer::<A::Error>::into_deserializer(key))
+                .map(Some);
+        }
+        Ok(None)
+    }
+    fn next_value_seed<V: de::DeserializeSeed<'de>>(
+        &mut self,
+        seed: V,
+    ) -> Result<V::Value, A::Error> {
+        self.0.next_value_seed(seed)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scenes::builtin::{builtin, BUILTIN};
+
+    const SCENE: &str = r#"name = "tiny"
+
+[geometry]
+type = "taylor_green"
+length = 1.0
+u0 = 1.0
+
+[discretisation]
+resolution = 10
+h_over_dx = 1.3
+kernel = "gaussian"
+
+[fluid]
+rho0 = 1.0
+c0 = 10.0
+viscosity = { model = "paper", nu = 0.01 }
+
+[run]
+end_time = 0.1
+output_interval = 0.05
+"#;
+
+    fn line_of(text: &str, needle: &str) -> usize {
+        text.lines()
+            .position(|l| l.contains(needle))
+            .expect("needle in text")
+            + 1
+    }
+
+    #[test]
+    fn the_test_scene_builds() {
+        let scene = build_scene(SCENE, "tiny.toml").expect("valid scene");
+        assert_eq!(scene.spec.name, "tiny");
+    }
+
+    #[test]
+    fn every_builtin_scene_parses() {
+        for (name, text) in BUILTIN {
+            let spec = parse_scene(text, name).unwrap_or_else(|e| panic!("{e}"));
+            assert_eq!(spec.name, name);
+        }
+        assert!(parse_scene(builtin("dam_break").unwrap(), "dam_break").is_ok());
+    }
+
+    #[test]
+    fn unknown_key_is_named_with_its_line() {
+        let text = SCENE.replace("resolution = 10", "resolutoin = 10");
+        let e = parse_scene(&text, "x.toml").unwrap_err();
+        let line = line_of(&text, "resolutoin");
+        assert_eq!(e.location, Some((line, 1)), "{e}");
+        assert_eq!(e.key.as_deref(), Some("discretisation.resolutoin"));
+        let shown = e.to_string();
+        assert!(shown.starts_with(&format!("x.toml:{line}:1: ")), "{shown}");
+        assert!(shown.contains("resolutoin"), "{shown}");
+    }
+
+    #[test]
+    fn unknown_key_in_the_geometry_is_found_inside_the_table() {
+        let text = SCENE.replace("u0 = 1.0", "u_0 = 1.0");
+        let e = parse_scene(&text, "x.toml").unwrap_err();
+        assert_eq!(e.location, Some((line_of(&text, "u_0"), 1)), "{e}");
+        assert_eq!(e.key.as_deref(), Some("geometry.u_0"), "{e}");
+    }
+
+    #[test]
+    fn negative_c0_names_the_key_and_its_line() {
+        let text = SCENE.replace("c0 = 10.0", "c0 = -1");
+        let spec = parse_scene(&text, "x.toml").expect("parses");
+        let e = build_parsed(&spec, &text, "x.toml")
+            .err()
+            .expect("c0 < 0 is refused");
+        assert_eq!(e.key.as_deref(), Some("fluid.c0"));
+        assert_eq!(e.location, Some((line_of(&text, "c0 = -1"), 1)));
+        assert_eq!(
+            e.to_string(),
+            format!(
+                "x.toml:{}:1: key `fluid.c0`: must be a positive number, got -1",
+                line_of(&text, "c0 = -1")
+            )
+        );
+    }
+
+    #[test]
+    fn a_key_in_an_inline_table_is_found() {
+        let text = SCENE.replace("nu = 0.01", "nu = -0.01");
+        let e = build_scene(&text, "x.toml")
+            .err()
+            .expect("nu < 0 is refused");
+        assert_eq!(e.key.as_deref(), Some("fluid.viscosity.nu"));
+        let line = line_of(&text, "nu = -0.01");
+        let col = text.lines().nth(line - 1).unwrap().find("nu =").unwrap() + 1;
+        assert_eq!(e.location, Some((line, col)), "{e}");
+    }
+
+    #[test]
+    fn a_missing_key_points_at_its_table_and_says_so() {
+        let text = SCENE.replace("[run]\n", "[integrator]\ncfl = 0.25\n\n[run]\n");
+        let mut spec = parse_scene(&text, "x.toml").expect("parses");
+        spec.integrator.force = 0.0;
+        let e = build_parsed(&spec, &text, "x.toml")
+            .err()
+            .expect("force = 0 is refused");
+        assert_eq!(e.key.as_deref(), Some("integrator.force"));
+        assert_eq!(e.location, Some((line_of(&text, "[integrator]"), 1)), "{e}");
+        assert!(e.message.contains("not in the file"), "{e}");
+    }
+
+    #[test]
+    fn wrong_type_gives_the_line_and_key() {
+        let text = SCENE.replace("rho0 = 1.0", "rho0 = \"water\"");
+        let e = parse_scene(&text, "x.toml").unwrap_err();
+        let line = line_of(&text, "rho0 =");
+        assert_eq!(e.location.map(|l| l.0), Some(line), "{e}");
+        assert_eq!(e.key.as_deref(), Some("fluid.rho0"), "{e}");
+        assert!(e.to_string().starts_with(&format!("x.toml:{line}:")), "{e}");
+    }
+
+    #[test]
+    fn wrong_type_in_the_geometry_gives_the_line_and_key() {
+        let text = SCENE.replace("length = 1.0", "length = \"one\"");
+        let e = parse_scene(&text, "x.toml").unwrap_err();
+        let line = line_of(&text, "length =");
+        assert_eq!(e.location, Some((line, 10)), "{e}");
+        assert_eq!(e.key.as_deref(), Some("geometry.length"), "{e}");
+    }
+
+    #[test]
+    fn a_missing_geometry_key_is_named() {
+        let text = SCENE.replace("u0 = 1.0\n", "");
+        let e = parse_scene(&text, "x.toml").unwrap_err();
+        assert_eq!(e.key.as_deref(), Some("geometry.u0"), "{e}");
+        assert!(e.message.contains("missing field `u0`"), "{e}");
+    }
+
+    #[test]
+    fn a_misspelt_geometry_type_is_found() {
+        let text = SCENE.replace("type = \"taylor_green\"", "type = \"taylor_gren\"");
+        let e = parse_scene(&text, "x.toml").unwrap_err();
+        assert!(e.message.contains("taylor_gren"), "{e}");
+        assert_eq!(e.location, Some((line_of(&text, "taylor_gren"), 8)), "{e}");
+        assert_eq!(e.key.as_deref(), Some("geometry.type"), "{e}");
+    }
+
+    #[test]
+    fn syntax_error_gives_the_line() {
+        let text = SCENE.replace("c0 = 10.0", "c0 = = 10.0");
+        let e = parse_scene(&text, "x.toml").unwrap_err();
+        assert_eq!(
+            e.location.map(|l| l.0),
+            Some(line_of(&text, "c0 = =")),
+            "{e}"
+        );
+        assert!(!e.to_string().contains('\n'), "{e}");
+    }
+
+    #[test]
+    fn missing_table_is_named() {
+        let text = SCENE.replace("[run]\nend_time = 0.1\noutput_interval = 0.05\n", "");
+        let e = parse_scene(&text, "x.toml").unwrap_err();
+        assert!(e.to_string().contains("run"), "{e}");
+    }
+
+    #[test]
+    fn line_column_counts_characters() {
+        let text = "a\nbé = 1\n";
+        assert_eq!(line_column(text, 0), (1, 1));
+        assert_eq!(line_column(text, 2), (2, 1));
+        assert_eq!(line_column(text, text.find('=').unwrap()), (2, 4));
+    }
+}

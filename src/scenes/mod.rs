@@ -1,0 +1,309 @@
+//! Scenes: a TOML file (see [`spec`]) turned into a ready-to-run simulation and the scene's
+//! own measure (surge front, pressure error, ...).
+//!
+//! | scene | file | effects | measure |
+//! | --- | --- | --- | --- |
+//! | dam break (square column) | [`dam_break`] | gravity, walls, diffusion, viscosity | surge front vs Martin & Moyce (1952) |
+//! | hydrostatic tank | [`hydrostatic_tank`] | ramped gravity, walls, diffusion | centre-line pressure vs `rho g (H - y)` |
+//! | Taylor–Green vortex | [`taylor_green`] | viscosity, periodic box | velocity vs the analytic decay |
+//! | Poiseuille channel | [`poiseuille`] | body force, viscosity, walls, periodic x | profile vs the series solution |
+
+pub mod builtin;
+pub mod dam_break;
+pub mod hydrostatic_tank;
+pub mod load;
+pub mod poiseuille;
+pub mod spec;
+pub mod taylor_green;
+
+use crate::reference::{Diffusion, LoopReference, MatrixReference, PaperWcsph, Viscosity};
+use spec::*;
+use sph_runtime::body_force::BodyForce;
+use sph_runtime::boundary::WallModel;
+use sph_runtime::guard::Guard;
+use sph_runtime::integrator::Integrator;
+use sph_runtime::kernel::{Kernel, KernelKind, SmoothingKernel};
+use sph_runtime::neighbours::SearchKind;
+use sph_runtime::pair_pass::Execution;
+use sph_runtime::shifting::Shifting;
+use sph_runtime::timestep::TimestepConfig;
+use sph_runtime::{Domain, Particles, Scheme, Simulation, SimulationConfig, Vector2};
+use std::fmt;
+
+/// A problem with a scene's values, naming the key (dotted path, e.g. `fluid.c0`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct SceneError {
+    pub key: String,
+    pub message: String,
+}
+
+impl SceneError {
+    pub fn new(key: impl Into<String>, message: impl Into<String>) -> Self {
+        Self {
+            key: key.into(),
+            message: message.into(),
+        }
+    }
+}
+
+impl fmt::Display for SceneError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "key `{}`: {}", self.key, self.message)
+    }
+}
+
+impl std::error::Error for SceneError {}
+
+/// A scene's own measurements, written as extra columns of `diagnostics.csv`.
+pub trait SceneMeasure: Send {
+    /// Column names.
+    fn names(&self) -> Vec<String>;
+    /// Values at the simulation's current state, one per name.
+    fn values(&self, sim: &Simulation<2>) -> Vec<f64>;
+}
+
+/// Particles and box made by a geometry.
+pub struct Layout {
+    pub particles: Particles<2>,
+    pub domain: Domain<2>,
+}
+
+/// A scene ready to run.
+pub struct Scene {
+    pub spec: SceneSpec,
+    /// Particle spacing.
+    pub dx: f64,
+    pub sim: Simulation<2>,
+    pub measure: Box<dyn SceneMeasure>,
+}
+
+fn positive(key: &str, v: f64) -> Result<f64, SceneError> {
+    if v.is_finite() && v > 0.0 {
+        Ok(v)
+    } else {
+        Err(SceneError::new(
+            key,
+            format!("must be a positive number, got {v}"),
+        ))
+    }
+}
+
+impl SceneSpec {
+    /// The scene's reference length: what `discretisation.resolution` particles span.
+    pub fn reference_length(&self) -> f64 {
+        match &self.geometry {
+            Geometry::DamBreak(g) => g.column_width,
+            Geometry::HydrostaticTank(g) => g.depth,
+            Geometry::TaylorGreen(g) => g.length,
+            Geometry::Poiseuille(g) => g.width,
+        }
+    }
+
+    /// Particle spacing.
+    pub fn dx(&self) -> f64 {
+        self.reference_length() / self.discretisation.resolution as f64
+    }
+
+    /// The kernel the scene asks for.
+    pub fn kernel(&self) -> Result<Kernel, SceneError> {
+        let d = &self.discretisation;
+        if d.resolution == 0 {
+            return Err(SceneError::new(
+                "discretisation.resolution",
+                "must be at least 1",
+            ));
+        }
+        let h = positive("discretisation.h_over_dx", d.h_over_dx)? * self.dx();
+        let kind = match (d.kernel, d.cutoff) {
+            (KernelName::Gaussian, c) => KernelKind::Gaussian {
+                cutoff: positive("discretisation.cutoff", c.unwrap_or(3.0))?,
+            },
+            (_, Some(_)) => {
+                return Err(SceneError::new(
+                    "discretisation.cutoff",
+                    "only the Gaussian kernel takes a cut-off (compact kernels end at 2h)",
+                ))
+            }
+            (KernelName::WendlandC2, None) => KernelKind::WendlandC2,
+            (KernelName::CubicSpline, None) => KernelKind::CubicSpline,
+        };
+        Ok(Kernel::new(kind, h, 2))
+    }
+
+    /// The paper's scheme with the scene's terms.
+    pub fn scheme_params(&self) -> Result<PaperWcsph, SceneError> {
+        let kernel = self.kernel()?;
+        let f = &self.fluid;
+        let rho0 = positive("fluid.rho0", f.rho0)?;
+        let c0 = positive("fluid.c0", f.c0)?;
+        let v = &f.viscosity;
+        let nu = match (v.model, v.nu, v.alpha) {
+            (ViscosityModel::None, None, None) => 0.0,
+            (ViscosityModel::None, _, _) => {
+                return Err(SceneError::new(
+                    "fluid.viscosity.model",
+                    "`nu` or `alpha` is given but the model is `none`",
+                ))
+            }
+            (_, Some(_), Some(_)) => {
+                return Err(SceneError::new(
+                    "fluid.viscosity.alpha",
+                    "give either `nu` or `alpha`, not both",
+                ))
+            }
+            (_, Some(nu), None) => positive("fluid.viscosity.nu", nu)?,
+            (_, None, Some(alpha)) => {
+                positive("fluid.viscosity.alpha", alpha)? * kernel.h() * c0 / 8.0
+            }
+            (_, None, None) => {
+                return Err(SceneError::new("fluid.viscosity", "needs `nu` or `alpha`"))
+            }
+        };
+        let viscosity = match v.model {
+            ViscosityModel::None => Viscosity::None,
+            ViscosityModel::Paper => Viscosity::Paper { nu },
+            ViscosityModel::Morris => Viscosity::Morris { nu },
+        };
+        let d = &f.diffusion;
+        let diffusion = match (d.model, d.delta) {
+            (DiffusionModel::None, None) => Diffusion::None,
+            (DiffusionModel::PaperPrinted, None) => Diffusion::PaperPrinted,
+            (DiffusionModel::MolteniColagrossi, Some(delta)) => Diffusion::MolteniColagrossi {
+                delta: positive("fluid.diffusion.delta", delta)?,
+            },
+            (DiffusionModel::MolteniColagrossi, None) => {
+                return Err(SceneError::new(
+                    "fluid.diffusion.delta",
+                    "Molteni–Colagrossi diffusion needs `delta` (typically 0.1)",
+                ))
+            }
+            (_, Some(_)) => {
+                return Err(SceneError::new(
+                    "fluid.diffusion.delta",
+                    "`delta` belongs to the `molteni_colagrossi` model only",
+                ))
+            }
+        };
+        Ok(PaperWcsph {
+            kernel,
+            rho0,
+            c0,
+            diffusion,
+            diffusion_with_walls: d.with_walls,
+            viscosity,
+        })
+    }
+
+    /// The simulation settings.
+    pub fn config(&self) -> Result<SimulationConfig<2>, SceneError> {
+        let dx = self.dx();
+        let mut c = SimulationConfig::new(dx);
+        let i = &self.integrator;
+        c.integrator = match i.kind {
+            IntegratorName::Euler => Integrator::Euler,
+            IntegratorName::KickDriftKick => Integrator::KickDriftKick,
+        };
+        c.timestep = TimestepConfig {
+            cfl: positive("integrator.cfl", i.cfl)?,
+            force: positive("integrator.force", i.force)?,
+            viscous: positive("integrator.viscous", i.viscous)?,
+            fixed: i
+                .fixed_dt
+                .map(|dt| positive("integrator.fixed_dt", dt))
+                .transpose()?,
+            max_dt: None,
+        };
+        c.walls = match self.walls.model {
+            WallModelName::Adami => WallModel::Adami2012,
+            WallModelName::Dbc => WallModel::Dbc,
+        };
+        if self.fluid.gravity_ramp < 0.0 || !self.fluid.gravity_ramp.is_finite() {
+            return Err(SceneError::new(
+                "fluid.gravity_ramp",
+                "must be zero or positive",
+            ));
+        }
+        let g = self.fluid.gravity.unwrap_or([0.0, 0.0]);
+        c.body_force = BodyForce {
+            g: Vector2::new(g[0], g[1]),
+            ramp_time: self.fluid.gravity_ramp,
+        };
+        if let Geometry::Poiseuille(p) = &self.geometry {
+            c.body_force.g += Vector2::new(p.force, 0.0);
+        }
+        c.shifting = self.shifting.as_ref().map(|s| Shifting {
+            beta: s.beta,
+            anti_clumping: s.anti_clumping,
+            velocity_scale: s.velocity_scale,
+            surface_threshold: s.surface_threshold,
+            ..Shifting::default()
+        });
+        c.guard = Guard {
+            density_band: positive("run.density_band", self.run.density_band)?,
+        };
+        c.exec = match self.run.threads {
+            ThreadsSpec::Serial => Execution::Serial,
+            ThreadsSpec::Parallel => Execution::Parallel,
+        };
+        c.search = match (self.discretisation.search, self.discretisation.verlet_skin) {
+            (SearchName::Rebuild, None) => SearchKind::Rebuild,
+            (SearchName::Incremental, None) => SearchKind::Incremental,
+            (SearchName::Verlet, skin) => SearchKind::Verlet {
+                skin: positive("discretisation.verlet_skin", skin.unwrap_or(0.5))? * dx,
+            },
+            (_, Some(_)) => {
+                return Err(SceneError::new(
+                    "discretisation.verlet_skin",
+                    "a skin belongs to the `verlet` search only",
+                ))
+            }
+        };
+        Ok(c)
+    }
+
+    /// Checks every value and builds the scene. Nothing is written anywhere.
+    pub fn build(&self) -> Result<Scene, SceneError> {
+        positive("run.end_time", self.run.end_time)?;
+        positive("run.output_interval", self.run.output_interval)?;
+        let params = self.scheme_params()?;
+        let config = self.config()?;
+        let dx = self.dx();
+        let (layout, measure): (Layout, Box<dyn SceneMeasure>) = match &self.geometry {
+            Geometry::DamBreak(g) => dam_break::build(self, g, dx, &params)?,
+            Geometry::HydrostaticTank(g) => hydrostatic_tank::build(self, g, dx, &params, &config)?,
+            Geometry::TaylorGreen(g) => taylor_green::build(g, dx, &params)?,
+            Geometry::Poiseuille(g) => poiseuille::build(g, dx, &params)?,
+        };
+        let scheme: Box<dyn Scheme<2>> = match self.scheme.implementation {
+            Implementation::Loop => Box::new(LoopReference::new(params)),
+            Implementation::Matrix => Box::new(MatrixReference::new(params)),
+        };
+        let sim = Simulation::new(layout.particles, layout.domain, scheme, config)
+            .map_err(|m| SceneError::new("discretisation.h_over_dx", m))?;
+        Ok(Scene {
+            spec: self.clone(),
+            dx,
+            sim,
+            measure,
+        })
+    }
+}
+
+/// Number of lattice cells of size `dx` in `length`, refusing lengths that are not a
+/// whole number of cells (to 1e-6).
+pub(crate) fn cells(key: &str, length: f64, dx: f64) -> Result<usize, SceneError> {
+    let length = positive(key, length)?;
+    let n = (length / dx).round();
+    if n < 1.0 || ((length / dx) - n).abs() > 1e-6 {
+        return Err(SceneError::new(
+            key,
+            format!("{length} is not a whole number of particle spacings (dx = {dx}); adjust it or the resolution"),
+        ));
+    }
+    Ok(n as usize)
+}
+
+/// Number of wall layers the kernel needs.
+pub(crate) fn wall_layers(params: &PaperWcsph, dx: f64) -> usize {
+    sph_runtime::lattice::layers_for(params.kernel.support(), dx)
+}

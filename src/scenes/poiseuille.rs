@@ -1,0 +1,148 @@
+//! Body-force driven Poiseuille flow between walls at `y = 0` and `y = L`, periodic in `x`
+//! (Morris, Fox & Zhu 1997). Starting from rest, the series solution is
+//!
+//! ```text
+//! u(y, t) = F/(2 nu) y (L - y)
+//!           - sum_{n>=0} 4 F L^2 / (nu pi^3 (2n+1)^3) sin((2n+1) pi y / L) exp(-(2n+1)^2 pi^2 nu t / L^2)
+//! ```
+//!
+//! with steady maximum `F L^2 / (8 nu)`. Measure: the mean `u_x` of each lattice layer
+//! compared with the series at the layer's centre, as a relative L2 error
+//! `sqrt(sum_k (u_k - u(y_k, t))^2 / sum_k u(y_k, t)^2)`.
+
+use super::spec::PoiseuilleGeometry;
+use super::{cells, wall_layers, Layout, SceneError, SceneMeasure};
+use crate::reference::PaperWcsph;
+use sph_runtime::lattice::{block, walls, Sides};
+use sph_runtime::{Domain, Particle, Particles, Simulation, Vector2};
+use std::f64::consts::PI;
+
+/// The series solution and the layer-averaged profile.
+#[derive(Clone, Copy, Debug)]
+pub struct PoiseuilleSeries {
+    pub width: f64,
+    pub force: f64,
+    pub nu: f64,
+    pub dx: f64,
+    pub layers: usize,
+}
+
+impl PoiseuilleSeries {
+    /// `u(y, t)` from the series, summed to 200 terms.
+    pub fn velocity(&self, y: f64, t: f64) -> f64 {
+        let (l, f, nu) = (self.width, self.force, self.nu);
+        let steady = f / (2.0 * nu) * y * (l - y);
+        let transient: f64 = (0..200)
+            .map(|n| {
+                let k = (2 * n + 1) as f64;
+                4.0 * f * l * l / (nu * PI.powi(3) * k.powi(3))
+                    * (k * PI * y / l).sin()
+                    * (-(k * k) * PI * PI * nu * t / (l * l)).exp()
+            })
+            .sum();
+        steady - transient
+    }
+
+    /// `(y_k, mean u_x of layer k)` for each lattice layer.
+    pub fn profile(&self, p: &Particles<2>) -> Vec<(f64, f64)> {
+        let mut sum = vec![0.0; self.layers];
+        let mut count = vec![0usize; self.layers];
+        for i in p.fluid() {
+            let k = ((p.x[i].y / self.dx).floor().max(0.0) as usize).min(self.layers - 1);
+            sum[k] += p.u[i].x;
+            count[k] += 1;
+        }
+        (0..self.layers)
+            .map(|k| {
+                (
+                    (k as f64 + 0.5) * self.dx,
+                    if count[k] > 0 {
+                        sum[k] / count[k] as f64
+                    } else {
+                        0.0
+                    },
+                )
+            })
+            .collect()
+    }
+
+    /// Relative L2 error of the layer profile against the series at time `t`.
+    pub fn l2_error(&self, p: &Particles<2>, t: f64) -> f64 {
+        let (mut num, mut den) = (0.0, 0.0);
+        for (y, u) in self.profile(p) {
+            let e = self.velocity(y, t);
+            num += (u - e).powi(2);
+            den += e * e;
+        }
+        (num / den).sqrt()
+    }
+}
+
+/// Builds the channel and its measure.
+pub fn build(
+    g: &PoiseuilleGeometry,
+    dx: f64,
+    params: &PaperWcsph,
+) -> Result<(Layout, Box<dyn SceneMeasure>), SceneError> {
+    let nx = cells("geometry.length", g.length, dx)?;
+    let ny = cells("geometry.width", g.width, dx)?;
+    let nu = params.viscosity.nu();
+    if nu <= 0.0 {
+        return Err(SceneError::new(
+            "fluid.viscosity",
+            "Poiseuille flow needs a viscosity",
+        ));
+    }
+    let layers = wall_layers(params, dx);
+    let m = params.rho0 * dx * dx;
+    let make = |x| Particle {
+        x,
+        u: Vector2::zeros(),
+        rho: params.rho0,
+        p: 0.0,
+        m,
+    };
+    let fluid: Vec<_> = block(Vector2::zeros(), nx, ny, dx)
+        .into_iter()
+        .map(make)
+        .collect();
+    let sides = Sides {
+        left: false,
+        right: false,
+        bottom: true,
+        top: true,
+    };
+    let wall: Vec<_> = walls(Vector2::zeros(), nx, ny, dx, layers, sides)
+        .into_iter()
+        .map(make)
+        .collect();
+    let pad = layers as f64 * dx;
+    let domain = Domain::new(
+        Vector2::new(0.0, -pad),
+        Vector2::new(g.length, g.width + pad),
+    )
+    .with_periodic([true, false]);
+    let series = PoiseuilleSeries {
+        width: g.width,
+        force: g.force,
+        nu,
+        dx,
+        layers: ny,
+    };
+    Ok((
+        Layout {
+            particles: Particles::new(&fluid, &wall),
+            domain,
+        },
+        Box::new(series),
+    ))
+}
+
+impl SceneMeasure for PoiseuilleSeries {
+    fn names(&self) -> Vec<String> {
+        vec!["profile_l2_error".into()]
+    }
+    fn values(&self, sim: &Simulation<2>) -> Vec<f64> {
+        vec![self.l2_error(&sim.particles, sim.time())]
+    }
+}

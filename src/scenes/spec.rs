@@ -1,0 +1,312 @@
+//! The scene file format: what a TOML scene in `scenes/` may say.
+//!
+//! Every table rejects unknown keys, so a misspelt key is an error naming it. Lengths and
+//! times are in the scene's own units (SI for the shipped scenes, unless a scene says
+//! otherwise); see each scene's file for its geometry and measure.
+
+use serde::Deserialize;
+
+/// A whole scene file.
+#[derive(Clone, Debug, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct SceneSpec {
+    /// Name used for output folders and reports.
+    pub name: String,
+    /// One-line description.
+    #[serde(default)]
+    pub description: String,
+    pub geometry: Geometry,
+    pub discretisation: Discretisation,
+    pub fluid: Fluid,
+    #[serde(default)]
+    pub walls: Walls,
+    #[serde(default)]
+    pub integrator: IntegratorSpec,
+    #[serde(default)]
+    pub shifting: Option<ShiftingSpec>,
+    pub run: Run,
+    #[serde(default)]
+    pub scheme: SchemeSpec,
+}
+
+/// Which built-in geometry and its parameters.
+#[derive(Clone, Debug, Deserialize, PartialEq)]
+#[serde(tag = "type", rename_all = "snake_case")]
+pub enum Geometry {
+    DamBreak(DamBreakGeometry),
+    HydrostaticTank(HydrostaticGeometry),
+    TaylorGreen(TaylorGreenGeometry),
+    Poiseuille(PoiseuilleGeometry),
+}
+
+/// A water column of width `column_width` and height `column_height` against the left wall
+/// of a tank of length `tank_length` and wall height `tank_height`.
+#[derive(Clone, Debug, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct DamBreakGeometry {
+    pub column_width: f64,
+    pub column_height: f64,
+    pub tank_length: f64,
+    pub tank_height: f64,
+}
+
+/// Fluid at rest of depth `depth` filling a tank of width `width`.
+#[derive(Clone, Debug, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct HydrostaticGeometry {
+    pub width: f64,
+    pub depth: f64,
+    pub tank_height: f64,
+}
+
+/// Periodic unit-period box of side `length` with the Taylor–Green vortex of speed `u0`.
+#[derive(Clone, Debug, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct TaylorGreenGeometry {
+    pub length: f64,
+    pub u0: f64,
+}
+
+/// Channel of width `width` between walls at `y = 0` and `y = width`, periodic in `x` over
+/// `length`, driven by a body force `force` along `x`.
+#[derive(Clone, Debug, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct PoiseuilleGeometry {
+    pub width: f64,
+    pub length: f64,
+    pub force: f64,
+}
+
+/// Particle spacing, kernel and neighbour search.
+#[derive(Clone, Debug, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct Discretisation {
+    /// Particles across the scene's reference length (column width, depth, box side or
+    /// channel width).
+    pub resolution: usize,
+    /// Smoothing length over particle spacing.
+    pub h_over_dx: f64,
+    pub kernel: KernelName,
+    /// Cut-off radius in units of `h` (Gaussian only).
+    #[serde(default)]
+    pub cutoff: Option<f64>,
+    #[serde(default)]
+    pub search: SearchName,
+    /// Verlet skin, in particle spacings.
+    #[serde(default)]
+    pub verlet_skin: Option<f64>,
+}
+
+/// Kernel names.
+#[derive(Clone, Copy, Debug, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum KernelName {
+    Gaussian,
+    WendlandC2,
+    CubicSpline,
+}
+
+/// Neighbour search names.
+#[derive(Clone, Copy, Debug, Default, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum SearchName {
+    #[default]
+    Rebuild,
+    Incremental,
+    Verlet,
+}
+
+/// Fluid properties and the physical terms of the scheme.
+#[derive(Clone, Debug, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct Fluid {
+    pub rho0: f64,
+    /// Artificial sound speed.
+    pub c0: f64,
+    /// Gravity vector (default none).
+    #[serde(default)]
+    pub gravity: Option<[f64; 2]>,
+    /// Gravity ramp time (0: applied at once).
+    #[serde(default)]
+    pub gravity_ramp: f64,
+    #[serde(default)]
+    pub viscosity: ViscositySpec,
+    #[serde(default)]
+    pub diffusion: DiffusionSpec,
+}
+
+/// Viscous term: the paper's `pi_ij` form or Morris et al. (1997), with a kinematic viscosity
+/// `nu`, or an artificial one given as `alpha` (`nu = alpha h c0 / (2 (d + 2))`).
+#[derive(Clone, Debug, Default, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct ViscositySpec {
+    #[serde(default)]
+    pub model: ViscosityModel,
+    pub nu: Option<f64>,
+    pub alpha: Option<f64>,
+}
+
+/// Viscosity model names.
+#[derive(Clone, Copy, Debug, Default, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum ViscosityModel {
+    #[default]
+    None,
+    Paper,
+    Morris,
+}
+
+/// Density diffusion.
+#[derive(Clone, Debug, Default, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct DiffusionSpec {
+    #[serde(default)]
+    pub model: DiffusionModel,
+    /// `delta` of Molteni–Colagrossi.
+    pub delta: Option<f64>,
+    /// Include wall particles in the diffusion sum.
+    #[serde(default)]
+    pub with_walls: bool,
+}
+
+/// Diffusion model names.
+#[derive(Clone, Copy, Debug, Default, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum DiffusionModel {
+    #[default]
+    None,
+    /// The paper's §1 as printed (coefficient `c0`).
+    PaperPrinted,
+    MolteniColagrossi,
+}
+
+/// Wall model.
+#[derive(Clone, Debug, Default, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct Walls {
+    #[serde(default)]
+    pub model: WallModelName,
+}
+
+/// Wall model names.
+#[derive(Clone, Copy, Debug, Default, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum WallModelName {
+    #[default]
+    Adami,
+    Dbc,
+}
+
+/// Time integration.
+#[derive(Clone, Debug, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct IntegratorSpec {
+    #[serde(default)]
+    pub kind: IntegratorName,
+    #[serde(default = "default_cfl")]
+    pub cfl: f64,
+    #[serde(default = "default_force")]
+    pub force: f64,
+    #[serde(default = "default_viscous")]
+    pub viscous: f64,
+    pub fixed_dt: Option<f64>,
+}
+
+fn default_cfl() -> f64 {
+    0.25
+}
+fn default_force() -> f64 {
+    0.25
+}
+fn default_viscous() -> f64 {
+    0.125
+}
+
+impl Default for IntegratorSpec {
+    fn default() -> Self {
+        Self {
+            kind: IntegratorName::default(),
+            cfl: 0.25,
+            force: 0.25,
+            viscous: 0.125,
+            fixed_dt: None,
+        }
+    }
+}
+
+/// Integrator names.
+#[derive(Clone, Copy, Debug, Default, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum IntegratorName {
+    Euler,
+    #[default]
+    KickDriftKick,
+}
+
+/// δ⁺-SPH shifting.
+#[derive(Clone, Debug, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct ShiftingSpec {
+    #[serde(default = "default_true")]
+    pub anti_clumping: bool,
+    #[serde(default = "default_beta")]
+    pub beta: f64,
+    /// Fixed velocity scale (default: the current largest speed).
+    pub velocity_scale: Option<f64>,
+    /// Kernel-sum threshold below which particles are not shifted.
+    pub surface_threshold: Option<f64>,
+}
+
+fn default_true() -> bool {
+    true
+}
+fn default_beta() -> f64 {
+    4.0
+}
+
+/// How long to run and what to write.
+#[derive(Clone, Debug, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct Run {
+    /// End time, in the scene's units of time.
+    pub end_time: f64,
+    /// Time between output frames.
+    pub output_interval: f64,
+    /// Largest allowed `|rho/rho0 - 1|` before the run stops.
+    #[serde(default = "default_band")]
+    pub density_band: f64,
+    #[serde(default)]
+    pub threads: ThreadsSpec,
+}
+
+fn default_band() -> f64 {
+    0.2
+}
+
+/// Serial or parallel pair passes.
+#[derive(Clone, Copy, Debug, Default, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum ThreadsSpec {
+    Serial,
+    #[default]
+    Parallel,
+}
+
+/// Which implementation of the scheme to run.
+#[derive(Clone, Debug, Default, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct SchemeSpec {
+    #[serde(default)]
+    pub implementation: Implementation,
+}
+
+/// Implementations of the paper's scheme.
+#[derive(Clone, Copy, Debug, Default, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum Implementation {
+    /// The hand-written neighbour loop.
+    #[default]
+    Loop,
+    /// The literal matrix formulation.
+    Matrix,
+}

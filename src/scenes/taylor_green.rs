@@ -1,0 +1,124 @@
+//! Taylor–Green vortex in a periodic box of side `L` (the analytic solution used by PySPH and
+//! TrixiParticles.jl):
+//!
+//! ```text
+//! u = -U e^{bt} cos(2 pi x/L) sin(2 pi y/L),   v = U e^{bt} sin(2 pi x/L) cos(2 pi y/L),
+//! p = -rho0 U^2 e^{2bt} (cos(4 pi x/L) + cos(4 pi y/L)) / 4,     b = -8 pi^2 nu / L^2
+//! ```
+//!
+//! Particles start on the lattice with the analytic velocity and pressure (density from the
+//! inverse equation of state, mass `rho dx^2` so every volume is `dx^2`). No background
+//! pressure is added. Measures at time `t`: `max |u| / (U e^{bt})` and the relative L2 error
+//! of the velocity field at the particles' current positions,
+//! `sqrt(sum_i |u_i - u_exact(x_i, t)|^2 / sum_i |u_exact(x_i, t)|^2)`.
+
+use super::spec::TaylorGreenGeometry;
+use super::{cells, Layout, SceneError, SceneMeasure};
+use crate::reference::PaperWcsph;
+use sph_runtime::lattice::block;
+use sph_runtime::{Domain, Particle, Particles, Simulation, Vector2};
+use std::f64::consts::PI;
+
+/// The analytic Taylor–Green solution.
+#[derive(Clone, Copy, Debug)]
+pub struct TaylorGreen {
+    pub length: f64,
+    pub u0: f64,
+    pub nu: f64,
+    pub rho0: f64,
+}
+
+impl TaylorGreen {
+    /// Decay rate `b = -8 pi^2 nu / L^2`.
+    pub fn decay_rate(&self) -> f64 {
+        -8.0 * PI * PI * self.nu / (self.length * self.length)
+    }
+
+    /// Velocity at `x`, time `t`.
+    pub fn velocity(&self, x: &Vector2, t: f64) -> Vector2 {
+        let k = 2.0 * PI / self.length;
+        let a = self.u0 * (self.decay_rate() * t).exp();
+        Vector2::new(
+            -a * (k * x.x).cos() * (k * x.y).sin(),
+            a * (k * x.x).sin() * (k * x.y).cos(),
+        )
+    }
+
+    /// Pressure at `x`, time `t`.
+    pub fn pressure(&self, x: &Vector2, t: f64) -> f64 {
+        let k = 4.0 * PI / self.length;
+        let a = self.u0 * (self.decay_rate() * t).exp();
+        -self.rho0 * a * a * ((k * x.x).cos() + (k * x.y).cos()) / 4.0
+    }
+
+    /// `max |u|` of the exact field, `U e^{bt}`.
+    pub fn max_speed(&self, t: f64) -> f64 {
+        self.u0 * (self.decay_rate() * t).exp()
+    }
+
+    /// `max_i |u_i| / (U e^{bt})`.
+    pub fn max_speed_ratio(&self, p: &Particles<2>, t: f64) -> f64 {
+        p.max_speed() / self.max_speed(t)
+    }
+
+    /// Relative L2 error of the velocity at the particles.
+    pub fn l2_error(&self, p: &Particles<2>, t: f64) -> f64 {
+        let (mut num, mut den) = (0.0, 0.0);
+        for i in p.fluid() {
+            let e = self.velocity(&p.x[i], t);
+            num += (p.u[i] - e).norm_squared();
+            den += e.norm_squared();
+        }
+        (num / den).sqrt()
+    }
+}
+
+/// Builds the periodic box and its measure.
+pub fn build(
+    g: &TaylorGreenGeometry,
+    dx: f64,
+    params: &PaperWcsph,
+) -> Result<(Layout, Box<dyn SceneMeasure>), SceneError> {
+    let n = cells("geometry.length", g.length, dx)?;
+    let tg = TaylorGreen {
+        length: g.length,
+        u0: g.u0,
+        nu: params.viscosity.nu(),
+        rho0: params.rho0,
+    };
+    let fluid: Vec<_> = block(Vector2::zeros(), n, n, dx)
+        .into_iter()
+        .map(|x| {
+            let p = tg.pressure(&x, 0.0);
+            let rho = params.density(p);
+            Particle {
+                x,
+                u: tg.velocity(&x, 0.0),
+                rho,
+                p,
+                m: rho * dx * dx,
+            }
+        })
+        .collect();
+    let domain =
+        Domain::new(Vector2::zeros(), Vector2::new(g.length, g.length)).with_periodic([true, true]);
+    Ok((
+        Layout {
+            particles: Particles::new(&fluid, &[]),
+            domain,
+        },
+        Box::new(tg),
+    ))
+}
+
+impl SceneMeasure for TaylorGreen {
+    fn names(&self) -> Vec<String> {
+        vec!["max_speed_ratio".into(), "velocity_l2_error".into()]
+    }
+    fn values(&self, sim: &Simulation<2>) -> Vec<f64> {
+        vec![
+            self.max_speed_ratio(&sim.particles, sim.time()),
+            self.l2_error(&sim.particles, sim.time()),
+        ]
+    }
+}

@@ -1,0 +1,110 @@
+//! The `sph` program end to end: a bad scene is refused before anything is written, and a
+//! short Taylor–Green run writes every output file.
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+/// A fresh, empty folder under the system's temporary folder.
+fn temp_dir(tag: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("sph-cli-{tag}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn sph(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_sph"))
+        .args(args)
+        .output()
+        .expect("sph runs")
+}
+
+#[test]
+fn a_misspelt_key_is_refused_and_nothing_is_written() {
+    let dir = temp_dir("bad");
+    let text = sph::scenes::builtin::builtin("taylor_green")
+        .unwrap()
+        .replace("resolution =", "resolutoin =");
+    let line = text
+        .lines()
+        .position(|l| l.starts_with("resolutoin"))
+        .unwrap()
+        + 1;
+    let scene = dir.join("bad.toml");
+    std::fs::write(&scene, &text).unwrap();
+    let out = dir.join("out");
+
+    let run = sph(&[
+        "run",
+        scene.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--quiet",
+    ]);
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert_eq!(run.status.code(), Some(2), "{stderr}");
+    assert!(stderr.contains("resolutoin"), "{stderr}");
+    assert!(stderr.contains(&format!("bad.toml:{line}:")), "{stderr}");
+    assert!(
+        !out.exists(),
+        "the output folder must not be created for an invalid scene"
+    );
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn a_short_taylor_green_run_writes_its_output() {
+    let dir = temp_dir("tgv");
+    let out = dir.join("out");
+    let run = sph(&[
+        "run",
+        "taylor_green",
+        "--end-time",
+        "0.02",
+        "--out",
+        out.to_str().unwrap(),
+        "--quiet",
+    ]);
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert_eq!(
+        run.status.code(),
+        Some(0),
+        "stderr: {stderr}\nstdout: {}",
+        String::from_utf8_lossy(&run.stdout)
+    );
+
+    let csv = std::fs::read_to_string(out.join("diagnostics.csv")).unwrap();
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    assert!(
+        header.contains(&"t") && header.contains(&"kinetic_energy"),
+        "{header:?}"
+    );
+    let rows: Vec<&str> = lines.collect();
+    assert!(rows.len() >= 2, "{csv}");
+    let t_col = header.iter().position(|h| *h == "t").unwrap();
+    let t_last: f64 = rows
+        .last()
+        .unwrap()
+        .split(',')
+        .nth(t_col)
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert!(t_last >= 0.02, "the last row is at the end time: {csv}");
+
+    let names: Vec<String> = std::fs::read_dir(&out)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    assert!(names.iter().any(|n| n.ends_with(".pvd")), "{names:?}");
+    assert!(
+        names
+            .iter()
+            .any(|n| n.starts_with("frame_") && n.ends_with(".vtu")),
+        "{names:?}"
+    );
+    let png = std::fs::read(out.join("frame.png")).unwrap();
+    assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n");
+    std::fs::remove_dir_all(&dir).ok();
+}
