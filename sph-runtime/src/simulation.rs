@@ -54,6 +54,11 @@ impl<const D: usize> SimulationConfig<D> {
     }
 }
 
+/// A simulation that cannot be set up (e.g. a periodic box shorter than two kernel radii).
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("{0}")]
+pub struct SetupError(pub String);
+
 /// What one step did.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct StepInfo {
@@ -88,9 +93,9 @@ impl<const D: usize> Simulation<D> {
         domain: Domain<D>,
         scheme: Box<dyn Scheme<D>>,
         config: SimulationConfig<D>,
-    ) -> Result<Self, String> {
+    ) -> Result<Self, SetupError> {
         let kernel = scheme.kernel();
-        domain.check_radius(kernel.support())?;
+        domain.check_radius(kernel.support()).map_err(SetupError)?;
         let search = make_search(config.search, kernel.support());
         let mut sim = Self {
             last_good: particles.clone(),
@@ -194,6 +199,11 @@ impl<const D: usize> Simulation<D> {
             on_step(self, &info);
         }
         Ok(())
+    }
+
+    /// Steps until `t_end`.
+    pub fn run_to(&mut self, t_end: f64) -> Result<(), Box<GuardReport>> {
+        self.run_until(t_end, |_, _| {})
     }
 
     /// `p = p(rho)` for fluid particles.

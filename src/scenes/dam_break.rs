@@ -133,6 +133,9 @@ impl SurgeFront {
 }
 
 impl SceneMeasure for SurgeFront {
+    fn as_any(&self) -> &dyn std::any::Any {
+        self
+    }
     fn names(&self) -> Vec<String> {
         vec![
             "T_sqrt_g_over_a".into(),

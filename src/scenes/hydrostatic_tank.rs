@@ -165,6 +165,9 @@ impl CentreLinePressure {
 }
 
 impl SceneMeasure for CentreLinePressure {
+    fn as_any(&self) -> &dyn std::any::Any {
+        self
+    }
     fn names(&self) -> Vec<String> {
         vec![
             "t_sqrt_g_over_H".into(),

@@ -56,6 +56,8 @@ impl std::error::Error for SceneError {}
 
 /// A scene's own measurements, written as extra columns of `diagnostics.csv`.
 pub trait SceneMeasure: Send {
+    /// The measure as `Any`, so callers can reach its concrete type (see [`Scene::measure_as`]).
+    fn as_any(&self) -> &dyn std::any::Any;
     /// Column names.
     fn names(&self) -> Vec<String>;
     /// Values at the simulation's current state, one per name.
@@ -75,6 +77,13 @@ pub struct Scene {
     pub dx: f64,
     pub sim: Simulation<2>,
     pub measure: Box<dyn SceneMeasure>,
+}
+
+impl Scene {
+    /// The scene's measure as its concrete type, e.g. `scene.measure_as::<SurgeFront>()`.
+    pub fn measure_as<T: 'static>(&self) -> Option<&T> {
+        self.measure.as_any().downcast_ref()
+    }
 }
 
 fn positive(key: &str, v: f64) -> Result<f64, SceneError> {
@@ -279,7 +288,7 @@ impl SceneSpec {
             Implementation::Matrix => Box::new(MatrixReference::new(params)),
         };
         let sim = Simulation::new(layout.particles, layout.domain, scheme, config)
-            .map_err(|m| SceneError::new("discretisation.h_over_dx", m))?;
+            .map_err(|e| SceneError::new("discretisation.h_over_dx", e.0))?;
         Ok(Scene {
             spec: self.clone(),
             dx,

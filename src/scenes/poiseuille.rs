@@ -139,6 +139,9 @@ pub fn build(
 }
 
 impl SceneMeasure for PoiseuilleSeries {
+    fn as_any(&self) -> &dyn std::any::Any {
+        self
+    }
     fn names(&self) -> Vec<String> {
         vec!["profile_l2_error".into()]
     }

@@ -112,6 +112,9 @@ pub fn build(
 }
 
 impl SceneMeasure for TaylorGreen {
+    fn as_any(&self) -> &dyn std::any::Any {
+        self
+    }
     fn names(&self) -> Vec<String> {
         vec!["max_speed_ratio".into(), "velocity_l2_error".into()]
     }

@@ -1,0 +1,198 @@
+//! The hand-written loop and the literal matrix formulation of the paper's scheme compute the
+//! same rates to 1e-12 relative on seeded random particle sets, with walls and with periodic
+//! axes, for every combination of diffusion and viscosity options.
+
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use sph::reference::{Diffusion, LoopReference, MatrixReference, PaperWcsph, Viscosity};
+use sph_runtime::kernel::{Kernel, KernelKind};
+use sph_runtime::neighbours::{CellListRebuild, NeighbourSearch, PairList};
+use sph_runtime::pair_pass::Execution;
+use sph_runtime::{Domain, Particle, Particles, RateContext, RateSet, Rates, Scheme, Vector2};
+
+/// A jittered lattice of fluid in [0, n dx]^2 plus, unless periodic, two wall layers below.
+fn random_set(seed: u64, n: usize, periodic: bool) -> (Particles<2>, Domain<2>) {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let dx = 0.1;
+    let rho0 = 1000.0;
+    let mut fluid = Vec::new();
+    for j in 0..n {
+        for i in 0..n {
+            let x = Vector2::new(
+                (i as f64 + 0.5 + rng.gen_range(-0.3..0.3)) * dx,
+                (j as f64 + 0.5 + rng.gen_range(-0.3..0.3)) * dx,
+            );
+            let u = Vector2::new(rng.gen_range(-1.0..1.0), rng.gen_range(-1.0..1.0));
+            let rho = rho0 * rng.gen_range(0.98..1.02);
+            fluid.push(Particle {
+                x,
+                u,
+                rho,
+                p: 0.0,
+                m: rho0 * dx * dx,
+            });
+        }
+    }
+    let mut walls = Vec::new();
+    if !periodic {
+        for j in 0..2 {
+            for i in 0..n {
+                let x = Vector2::new((i as f64 + 0.5) * dx, -(j as f64 + 0.5) * dx);
+                walls.push(Particle {
+                    x,
+                    u: Vector2::zeros(),
+                    rho: rho0 * rng.gen_range(0.99..1.01),
+                    p: 0.0,
+                    m: rho0 * dx * dx,
+                });
+            }
+        }
+    }
+    let mut p = Particles::new(&fluid, &walls);
+    for w in p.walls() {
+        p.ug[w] = Vector2::new(rng.gen_range(-0.5..0.5), rng.gen_range(-0.5..0.5));
+        // as a wall model would
+    }
+    let l = n as f64 * dx;
+    let domain = if periodic {
+        Domain::new(Vector2::zeros(), Vector2::new(l, l)).with_periodic([true, true])
+    } else {
+        Domain::new(Vector2::new(0.0, -0.2), Vector2::new(l, l))
+    };
+    (p, domain)
+}
+
+fn rates(
+    s: &dyn Scheme<2>,
+    p: &Particles<2>,
+    pairs: &PairList,
+    d: &Domain<2>,
+    walls_evolve: bool,
+) -> Rates<2> {
+    let mut out = Rates::zeros(p.len());
+    let ctx = RateContext {
+        particles: p,
+        pairs,
+        domain: d,
+        body_force: Vector2::new(0.0, -9.81),
+        wall_density_rates: walls_evolve,
+        set: RateSet::All,
+        exec: Execution::Parallel,
+    };
+    s.rates(&ctx, &mut out);
+    out
+}
+
+/// `max |a - b| / max |a|`.
+fn rel(a: impl Iterator<Item = f64> + Clone, b: impl Iterator<Item = f64>) -> f64 {
+    let scale = a.clone().fold(0.0f64, |m, v| m.max(v.abs()));
+    a.zip(b).fold(0.0f64, |m, (x, y)| m.max((x - y).abs())) / scale
+}
+
+#[test]
+fn loop_and_matrix_references_agree() {
+    let mut worst: f64 = 0.0;
+    for (seed, n, periodic) in [(1, 12, false), (2, 20, false), (3, 16, true), (4, 25, true)] {
+        let (mut p, domain) = random_set(seed, n, periodic);
+        for kernel_kind in [KernelKind::Gaussian { cutoff: 3.0 }, KernelKind::WendlandC2] {
+            let kernel = Kernel::new(kernel_kind, 0.13, 2);
+            let mut pairs = PairList::default();
+            CellListRebuild::new(sph_runtime::kernel::SmoothingKernel::support(&kernel))
+                .update(&p.x, &domain, &mut pairs);
+            for viscosity in [
+                Viscosity::None,
+                Viscosity::Paper { nu: 1e-3 },
+                Viscosity::Morris { nu: 1e-3 },
+            ] {
+                for diffusion in [
+                    Diffusion::None,
+                    Diffusion::PaperPrinted,
+                    Diffusion::MolteniColagrossi { delta: 0.1 },
+                ] {
+                    for (with_walls, walls_evolve) in [(false, false), (true, true)] {
+                        let params = PaperWcsph {
+                            kernel,
+                            rho0: 1000.0,
+                            c0: 20.0,
+                            diffusion,
+                            diffusion_with_walls: with_walls,
+                            viscosity,
+                        };
+                        for i in 0..p.len() {
+                            p.p[i] = params.pressure(p.rho[i]);
+                        }
+                        let a = rates(
+                            &LoopReference::new(params),
+                            &p,
+                            &pairs,
+                            &domain,
+                            walls_evolve,
+                        );
+                        let b = rates(
+                            &MatrixReference::new(params),
+                            &p,
+                            &pairs,
+                            &domain,
+                            walls_evolve,
+                        );
+                        let rows = if walls_evolve { p.owned() } else { p.fluid() };
+                        let e_rho = rel(
+                            rows.clone().map(|i| a.drho[i]),
+                            rows.clone().map(|i| b.drho[i]),
+                        );
+                        let e_u = (0..2)
+                            .map(|c| {
+                                rel(p.fluid().map(|i| a.du[i][c]), p.fluid().map(|i| b.du[i][c]))
+                            })
+                            .fold(0.0, f64::max);
+                        assert!(e_rho < 1e-12 && e_u < 1e-12, "seed {seed} {kernel_kind:?} {viscosity:?} {diffusion:?}: drho {e_rho:e}, du {e_u:e}");
+                        assert!(
+                            a.drho[rows].iter().any(|&v| v != 0.0),
+                            "density rates must not be trivially zero"
+                        );
+                        worst = worst.max(e_rho).max(e_u);
+                    }
+                }
+            }
+        }
+    }
+    println!("loop vs matrix reference: largest relative difference {worst:e}");
+}
+
+#[test]
+fn split_passes_equal_the_fused_pass() {
+    let (mut p, domain) = random_set(7, 15, false);
+    let kernel = Kernel::new(KernelKind::WendlandC2, 0.13, 2);
+    let params = PaperWcsph {
+        kernel,
+        rho0: 1000.0,
+        c0: 20.0,
+        diffusion: Diffusion::MolteniColagrossi { delta: 0.1 },
+        diffusion_with_walls: true,
+        viscosity: Viscosity::Paper { nu: 1e-3 },
+    };
+    for i in 0..p.len() {
+        p.p[i] = params.pressure(p.rho[i]);
+    }
+    let mut pairs = PairList::default();
+    CellListRebuild::new(0.26).update(&p.x, &domain, &mut pairs);
+    let s = LoopReference::new(params);
+    let all = rates(&s, &p, &pairs, &domain, true);
+    let mut split = Rates::zeros(p.len());
+    for set in [RateSet::Density, RateSet::Momentum] {
+        let ctx = RateContext {
+            particles: &p,
+            pairs: &pairs,
+            domain: &domain,
+            body_force: Vector2::new(0.0, -9.81),
+            wall_density_rates: true,
+            set,
+            exec: Execution::Serial,
+        };
+        s.rates(&ctx, &mut split);
+    }
+    assert_eq!(
+        all, split,
+        "serial split passes must reproduce the parallel fused pass bit for bit"
+    );
+}

@@ -1,0 +1,72 @@
+//! Dam break (square column a x a, a/dx = 40) against Martin & Moyce (1952), read with
+//! T = t sqrt(g/a).
+//!
+//! Acceptance: mean relative front error over T in [0.5, 2.5] within 12%; the front never
+//! behind the data by more than 5% (frictionless SPH runs ahead); the front speed below
+//! Ritter's frictionless bound 2 sqrt(g a).
+
+mod common;
+
+use sph::scenes::dam_break::SurgeFront;
+
+#[test]
+fn surge_front_follows_martin_and_moyce() {
+    let spec = common::scene("dam_break");
+    let mut scene = spec.build().unwrap();
+    let (a, g) = (0.1, 9.81);
+    let measure = SurgeFront {
+        a,
+        height: a,
+        dx: scene.dx,
+        g,
+    };
+    let mut history: Vec<(f64, f64)> = Vec::new();
+    let t_end = 2.6 / (g / a).sqrt();
+    scene
+        .sim
+        .run_until(t_end, |sim, _| {
+            history.push((
+                measure.dimensionless_time(sim.time()),
+                measure.front(&sim.particles),
+            ))
+        })
+        .unwrap();
+
+    let data: Vec<(f64, f64)> = common::reference_csv("martin_moyce_square_column_surge_front.csv")
+        .iter()
+        .map(|r| (r[0], r[1]))
+        .collect();
+    let mut errors = Vec::new();
+    for &(t, x) in data.iter().filter(|(t, _)| (0.5..=2.5).contains(t)) {
+        let sph = common::interpolate(&history, t);
+        errors.push((t, (sph - x) / x));
+    }
+    let mean = errors.iter().map(|e| e.1.abs()).sum::<f64>() / errors.len() as f64;
+    let behind = errors.iter().map(|e| e.1).fold(f64::INFINITY, f64::min);
+    let ahead = errors.iter().map(|e| e.1).fold(f64::NEG_INFINITY, f64::max);
+    // Front speed over the window, in units of sqrt(g a), from a finite difference over dT = 0.1.
+    let speed = errors
+        .iter()
+        .map(|&(t, _)| {
+            (common::interpolate(&history, t + 0.05) - common::interpolate(&history, t - 0.05))
+                / 0.1
+        })
+        .fold(0.0, f64::max);
+    for (t, e) in &errors {
+        println!("dam_break T = {t:.2}: front error {:+.1}%", 100.0 * e);
+    }
+    println!(
+        "dam_break a/dx = 40: mean |error| {:.1}%, most behind {:+.1}%, most ahead {:+.1}%, max front speed {:.2} sqrt(g a)",
+        100.0 * mean,
+        100.0 * behind,
+        100.0 * ahead,
+        speed
+    );
+    assert!(errors.len() >= 10);
+    assert!(mean < 0.12, "mean front error {mean}");
+    assert!(behind > -0.05, "front behind the data by {behind}");
+    assert!(
+        speed < 2.0,
+        "front speed {speed} sqrt(g a) exceeds Ritter's bound"
+    );
+}

@@ -1,0 +1,88 @@
+//! Poiseuille flow against the series solution of Morris et al. (1997).
+//!
+//! Acceptance: with Adami walls (and the Morris viscous operator) the steady profile is
+//! within 2% (relative L2) of the series and within 5% at t = 0.1 L^2/nu. The DBC-wall and
+//! paper-viscosity figures are measured and printed beside it.
+
+mod common;
+
+use sph::scenes::poiseuille::PoiseuilleSeries;
+use sph::scenes::spec::{SceneSpec, ViscosityModel, WallModelName};
+
+/// Runs the channel and returns the profile errors at t = 0.1 L^2/nu and t = L^2/nu.
+fn errors(spec: &SceneSpec) -> (f64, f64) {
+    let mut scene = spec.build().unwrap();
+    let series = match &spec.geometry {
+        sph::scenes::spec::Geometry::Poiseuille(g) => PoiseuilleSeries {
+            width: g.width,
+            force: g.force,
+            nu: spec.fluid.viscosity.nu.unwrap(),
+            dx: scene.dx,
+            layers: spec.discretisation.resolution,
+        },
+        _ => unreachable!(),
+    };
+    let viscous_time = 1.0e-3f64.powi(2) / 1.0e-6;
+    scene.sim.run_to(0.1 * viscous_time).unwrap();
+    let early = series.l2_error(&scene.sim.particles, scene.sim.time());
+    scene.sim.run_to(viscous_time).unwrap();
+    let steady = series.l2_error(&scene.sim.particles, scene.sim.time());
+    (early, steady)
+}
+
+#[test]
+fn series_matches_the_reference_table() {
+    // Our series against the independently computed table in tests/data.
+    let s = PoiseuilleSeries {
+        width: 1e-3,
+        force: 2e-4,
+        nu: 1e-6,
+        dx: 5e-5,
+        layers: 20,
+    };
+    let times = [0.0225, 0.045, 0.1125, 0.225, 1.0];
+    for row in common::reference_csv("poiseuille_morris1997_series.csv") {
+        let y = row[0] * 1e-3;
+        for (k, t) in times.iter().enumerate() {
+            assert!(
+                (s.velocity(y, *t) - row[k + 1]).abs() < 1e-11,
+                "y/L={} t={t}",
+                row[0]
+            );
+        }
+        assert!((s.velocity(y, 1e3) - row[6]).abs() < 1e-12);
+    }
+}
+
+#[test]
+fn adami_walls_and_morris_viscosity_match_the_series() {
+    let spec = common::scene("poiseuille");
+    let (early, steady) = errors(&spec);
+    println!(
+        "poiseuille Adami + Morris: L2 error {early:.4} at t = 0.1 L^2/nu, {steady:.4} steady"
+    );
+
+    let mut dbc = spec.clone();
+    dbc.walls.model = WallModelName::Dbc;
+    let mut paper = spec.clone();
+    paper.fluid.viscosity.model = ViscosityModel::Paper;
+    let mut both = dbc.clone();
+    both.fluid.viscosity.model = ViscosityModel::Paper;
+    let mut others = Vec::new();
+    for (name, s) in [
+        ("DBC + Morris", &dbc),
+        ("Adami + paper viscosity", &paper),
+        ("DBC + paper viscosity (as printed)", &both),
+    ] {
+        let (e, st) = errors(s);
+        println!("poiseuille {name}: L2 error {e:.4} at t = 0.1 L^2/nu, {st:.4} steady");
+        others.push(st);
+    }
+    assert!(steady < 0.02, "steady profile error {steady} (bound 2%)");
+    assert!(
+        early < 0.05,
+        "profile error at t = 0.1 L^2/nu {early} (bound 5%)"
+    );
+    // Each fix must buy accuracy: every other combination is worse in the steady state.
+    assert!(others.iter().all(|&e| e > steady), "{others:?} vs {steady}");
+}
