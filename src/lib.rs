@@ -1,10 +1,28 @@
 //! `sph`: a symbolic SPH scheme compiler — the scheme library, the scenes and the `sph` program.
 //!
+//! - [`sph_scheme!`]: write a WCSPH variant as equations; get a type implementing
+//!   [`runtime::Scheme`];
+//! - [`schemes`]: the library of variants written that way;
 //! - [`reference`]: the source paper's WCSPH scheme written by hand (loop and matrix forms);
-//! - `scenes`: dam break, hydrostatic tank, Taylor–Green and Poiseuille, from TOML files.
+//! - [`check`]: compare any scheme's rates with a reference on random particle sets;
+//! - [`scenes`]: dam break, hydrostatic tank, Taylor–Green and Poiseuille, from TOML files;
+//! - [`cli`]: the `sph` program.
 
+// Generated code names the runtime as `::sph::__private::runtime`; this makes that path
+// resolve inside this crate too.
+extern crate self as sph;
+
+pub mod check;
 pub mod cli;
 pub mod reference;
 pub mod scenes;
+pub mod schemes;
 
+pub use sph_macros::sph_scheme;
 pub use sph_runtime as runtime;
+
+/// What generated code calls. Not a public API: it may change with any release.
+#[doc(hidden)]
+pub mod __private {
+    pub use sph_runtime as runtime;
+}

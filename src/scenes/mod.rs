@@ -286,6 +286,7 @@ impl SceneSpec {
         let scheme: Box<dyn Scheme<2>> = match self.scheme.implementation {
             Implementation::Loop => Box::new(LoopReference::new(params)),
             Implementation::Matrix => Box::new(MatrixReference::new(params)),
+            Implementation::Generated => generated_scheme(&params)?,
         };
         let sim = Simulation::new(layout.particles, layout.domain, scheme, config)
             .map_err(|e| SceneError::new("discretisation.h_over_dx", e.0))?;
@@ -296,6 +297,57 @@ impl SceneSpec {
             measure,
         })
     }
+}
+
+/// The compiled `sph_scheme!` variant of the paper's scheme with the scene's terms.
+fn generated_scheme(params: &PaperWcsph) -> Result<Box<dyn Scheme<2>>, SceneError> {
+    use crate::schemes::*;
+    let delta = match params.diffusion {
+        Diffusion::None => 0.0,
+        Diffusion::MolteniColagrossi { delta } => delta,
+        Diffusion::PaperPrinted => {
+            return Err(SceneError::new(
+                "fluid.diffusion.model",
+                "the compiled schemes use the corrected Molteni–Colagrossi form; run `paper_printed` with `implementation = \"loop\"`",
+            ))
+        }
+    };
+    let (c0, rho0, k) = (params.c0, params.rho0, params.kernel);
+    Ok(match (params.viscosity, params.diffusion_with_walls) {
+        (Viscosity::Morris { nu }, true) => Box::new(Mueller2024Morris::with_kernel(
+            k,
+            Mueller2024MorrisParams {
+                c0,
+                rho0,
+                nu,
+                delta,
+            },
+        )),
+        (Viscosity::Morris { .. }, false) => {
+            return Err(SceneError::new(
+                "fluid.diffusion.with_walls",
+                "the compiled Morris variant includes wall particles in the diffusion",
+            ))
+        }
+        (v, true) => Box::new(Mueller2024::with_kernel(
+            k,
+            Mueller2024Params {
+                c0,
+                rho0,
+                nu: v.nu(),
+                delta,
+            },
+        )),
+        (v, false) => Box::new(Mueller2024FluidDiffusion::with_kernel(
+            k,
+            Mueller2024FluidDiffusionParams {
+                c0,
+                rho0,
+                nu: v.nu(),
+                delta,
+            },
+        )),
+    })
 }
 
 /// Number of lattice cells of size `dx` in `length`, refusing lengths that are not a

@@ -309,4 +309,6 @@ pub enum Implementation {
     Loop,
     /// The literal matrix formulation.
     Matrix,
+    /// The `sph_scheme!` block of the paper's scheme (`crate::schemes`).
+    Generated,
 }

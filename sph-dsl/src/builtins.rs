@@ -1,0 +1,223 @@
+//! The names the language knows before a scheme declares any: per-particle fields with
+//! runtime storage, pair terms (a registry with dependencies), constants and functions.
+
+use crate::units::Unit;
+
+/// Shape of a value.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Shape {
+    Scalar,
+    Vector,
+}
+
+impl Shape {
+    pub fn name(self) -> &'static str {
+        match self {
+            Shape::Scalar => "a scalar",
+            Shape::Vector => "a vector",
+        }
+    }
+}
+
+/// Which particle a value belongs to.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Locality {
+    /// Literals, parameters, `h`.
+    Const,
+    /// Particle `i` (the row).
+    I,
+    /// Neighbour `j` (the column).
+    J,
+    /// The pair `ij`.
+    Pair,
+}
+
+impl Locality {
+    /// The locality of a value computed from values of localities `self` and `o`.
+    pub fn join(self, o: Locality) -> Locality {
+        use Locality::*;
+        match (self, o) {
+            (Const, l) | (l, Const) => l,
+            (I, I) => I,
+            (J, J) => J,
+            _ => Pair,
+        }
+    }
+    pub fn name(self) -> &'static str {
+        match self {
+            Locality::Const => "const",
+            Locality::I => "i",
+            Locality::J => "j",
+            Locality::Pair => "ij",
+        }
+    }
+}
+
+/// Per-particle storage the runtime provides.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Storage {
+    /// Density `rho` (declared by the scheme).
+    Rho,
+    /// Pressure `p` (declared by the scheme).
+    P,
+    /// Velocity `u` (declared by the scheme).
+    U,
+    /// Position `x` (built in).
+    X,
+    /// Volume `V = m / rho` (built in).
+    V,
+    /// Mass `m` (built in).
+    M,
+    /// Velocity shown to viscous terms: `u` for fluid, the wall model's ghost velocity for walls.
+    Ug,
+    /// 1 for fluid particles, 0 for walls.
+    Fluid,
+}
+
+impl Storage {
+    /// Fields a scheme may declare (the runtime stores them), with their shapes.
+    pub const DECLARABLE: [(&'static str, Storage, Shape); 3] = [
+        ("rho", Storage::Rho, Shape::Scalar),
+        ("p", Storage::P, Shape::Scalar),
+        ("u", Storage::U, Shape::Vector),
+    ];
+
+    /// Built-in fields: name, storage, shape, unit (2D).
+    pub fn builtin() -> [(&'static str, Storage, Shape, Unit); 5] {
+        let (l, m, t) = (Unit::LENGTH, Unit::MASS, Unit::TIME);
+        [
+            ("x", Storage::X, Shape::Vector, l),
+            ("V", Storage::V, Shape::Scalar, l.powi(2)),
+            ("m", Storage::M, Shape::Scalar, m / l),
+            ("ug", Storage::Ug, Shape::Vector, l / t),
+            ("fluid", Storage::Fluid, Shape::Scalar, Unit::ONE),
+        ]
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Storage::Rho => "rho",
+            Storage::P => "p",
+            Storage::U => "u",
+            Storage::X => "x",
+            Storage::V => "V",
+            Storage::M => "m",
+            Storage::Ug => "ug",
+            Storage::Fluid => "fluid",
+        }
+    }
+}
+
+/// Built-in pair terms (`_ij`), each declared once with the terms it is computed from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum PairTerm {
+    /// `dx_ij = x_j - x_i` (minimum image).
+    Dx,
+    /// `r2_ij = |dx_ij|^2`.
+    R2,
+    /// `r_ij = |dx_ij|`.
+    R,
+    /// `W_ij = W(r_ij)`.
+    W,
+    /// `F_ij = -(1/r) dW/dr` (internal: `gradW_ij = F_ij dx_ij`).
+    F,
+    /// `gradW_ij = grad_i W(x_i - x_j)`.
+    GradW,
+}
+
+impl PairTerm {
+    /// The registry: name, term, shape, unit (2D), inputs.
+    pub fn registry() -> [(&'static str, PairTerm, Shape, Unit, &'static [PairTerm]); 5] {
+        let l = Unit::LENGTH;
+        [
+            ("dx_ij", PairTerm::Dx, Shape::Vector, l, &[]),
+            (
+                "r2_ij",
+                PairTerm::R2,
+                Shape::Scalar,
+                l.powi(2),
+                &[PairTerm::Dx],
+            ),
+            ("r_ij", PairTerm::R, Shape::Scalar, l, &[PairTerm::R2]),
+            (
+                "W_ij",
+                PairTerm::W,
+                Shape::Scalar,
+                l.powi(-2),
+                &[PairTerm::R2],
+            ),
+            (
+                "gradW_ij",
+                PairTerm::GradW,
+                Shape::Vector,
+                l.powi(-3),
+                &[PairTerm::Dx, PairTerm::F],
+            ),
+        ]
+    }
+
+    /// The terms this one is computed from (`F` needs `r2`).
+    pub fn inputs(self) -> &'static [PairTerm] {
+        match self {
+            PairTerm::F => &[PairTerm::R2],
+            t => Self::registry()
+                .iter()
+                .find(|e| e.1 == t)
+                .map(|e| e.4)
+                .unwrap_or(&[]),
+        }
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            PairTerm::F => "F_ij",
+            t => Self::registry()
+                .iter()
+                .find(|e| e.1 == t)
+                .map(|e| e.0)
+                .unwrap_or("?"),
+        }
+    }
+}
+
+/// Built-in functions.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Func {
+    Dot,
+    Norm,
+    Sqrt,
+    Exp,
+    Abs,
+    Min,
+    Max,
+    Pow,
+    Select,
+    SumJ,
+}
+
+impl Func {
+    pub const ALL: [(&'static str, Func, usize); 10] = [
+        ("dot", Func::Dot, 2),
+        ("norm", Func::Norm, 1),
+        ("sqrt", Func::Sqrt, 1),
+        ("exp", Func::Exp, 1),
+        ("abs", Func::Abs, 1),
+        ("min", Func::Min, 2),
+        ("max", Func::Max, 2),
+        ("pow", Func::Pow, 2),
+        ("select", Func::Select, 3),
+        ("sum_j", Func::SumJ, 1),
+    ];
+
+    pub fn lookup(name: &str) -> Option<(Func, usize)> {
+        Self::ALL.iter().find(|f| f.0 == name).map(|f| (f.1, f.2))
+    }
+
+    pub fn name(self) -> &'static str {
+        Self::ALL
+            .iter()
+            .find(|f| f.1 == self)
+            .map(|f| f.0)
+            .unwrap_or("?")
+    }
+}

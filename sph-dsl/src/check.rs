@@ -1,0 +1,913 @@
+//! Stage 2, check: every name resolved, every expression given a shape (scalar or vector), a
+//! locality (constant, particle `i`, neighbour `j`, pair `ij`) and, where declared, a physical
+//! unit. Errors are collected with spans; an expression with an error is dropped so that it
+//! causes no follow-up errors.
+//!
+//! Rules a user meets:
+//! - outside `sum_j(...)` only constants and `i` values appear (`rho_i`, or bare `rho`); inside,
+//!   values say whose they are (`rho_i`, `rho_j`, `W_ij`); sums do not nest;
+//! - `+`/`-` need equal shapes and units; two vectors multiply only through `dot`;
+//! - each rate term of `d(F)/dt` has the shape of `F` and the unit of `F` per second;
+//! - every declared field that a term reads is defined by an equation or a rate.
+
+use crate::builtins::{Func, Locality, PairTerm, Shape, Storage};
+use crate::diagnostics::{did_you_mean, Diagnostics};
+use crate::syntax::{BinOp, Decl, Expr, Item, KernelSpec, SchemeDef};
+use crate::units::Unit;
+use proc_macro2::Span;
+use std::collections::BTreeMap;
+use std::fmt;
+use syn::{Attribute, Ident, Visibility};
+
+/// A checked expression node.
+#[derive(Clone, Debug)]
+pub struct Typed {
+    pub kind: TKind,
+    pub shape: Shape,
+    pub loc: Locality,
+    pub unit: Option<Unit>,
+    pub span: Span,
+}
+
+/// What a checked node is.
+#[derive(Clone, Debug)]
+pub enum TKind {
+    Num(f64),
+    Param(usize),
+    H,
+    /// The scene's body force per unit mass (gravity, possibly ramped in).
+    BodyForce,
+    /// A field of particle `i` (`Locality::I`) or `j` (`Locality::J`).
+    Field(Storage, Locality),
+    Pair(PairTerm),
+    /// A user pair definition, by index into [`Checked::pairs`].
+    UserPair(usize),
+    Neg(Box<Typed>),
+    Bin(BinOp, Box<Typed>, Box<Typed>),
+    Call(Func, Vec<Typed>),
+}
+
+/// A declared parameter.
+#[derive(Clone, Debug)]
+pub struct ParamInfo {
+    pub name: Ident,
+    pub shape: Shape,
+    pub unit: Option<Unit>,
+}
+
+/// A declared field.
+#[derive(Clone, Debug)]
+pub struct FieldInfo {
+    pub name: Ident,
+    pub storage: Storage,
+    pub shape: Shape,
+    pub unit: Option<Unit>,
+}
+
+/// `F = expr`, a particle equation.
+#[derive(Clone, Debug)]
+pub struct Equation {
+    pub target: Storage,
+    pub expr: Typed,
+}
+
+/// One term of `d(F)/dt`.
+#[derive(Clone, Debug)]
+pub struct RateTerm {
+    pub effect: Option<String>,
+    pub field: Storage,
+    pub expr: Typed,
+}
+
+/// A scheme whose names, shapes, localities and units are all consistent.
+pub struct Checked {
+    pub attrs: Vec<Attribute>,
+    pub vis: Visibility,
+    pub name: Ident,
+    pub kernel: KernelSpec,
+    pub params: Vec<ParamInfo>,
+    pub fields: Vec<FieldInfo>,
+    pub pairs: Vec<(Ident, Typed)>,
+    pub equations: Vec<Equation>,
+    pub rates: Vec<RateTerm>,
+}
+
+/// Where an expression appears.
+#[derive(Clone, Copy, PartialEq)]
+enum Context {
+    /// A particle equation or rate term: `i` values outside sums.
+    Particle,
+    /// A `pair name_ij = ...` definition: `i`, `j` and `ij` values, no sums.
+    PairDef,
+}
+
+struct Checker<'a> {
+    diag: &'a mut Diagnostics,
+    params: Vec<ParamInfo>,
+    fields: Vec<FieldInfo>,
+    pairs: Vec<(Ident, Typed)>,
+    /// First span at which each declared field is read.
+    reads: BTreeMap<Storage, Span>,
+}
+
+impl Checker<'_> {
+    fn all_names(&self) -> Vec<String> {
+        let mut n: Vec<String> = self.params.iter().map(|p| p.name.to_string()).collect();
+        n.extend(["h".to_string(), "pi".to_string(), "body_force".to_string()]);
+        let field_names = self
+            .fields
+            .iter()
+            .map(|f| f.name.to_string())
+            .chain(Storage::builtin().iter().map(|b| b.0.to_string()))
+            .collect::<Vec<_>>();
+        for f in field_names {
+            n.push(format!("{f}_i"));
+            n.push(format!("{f}_j"));
+            n.push(f);
+        }
+        n.extend(PairTerm::registry().iter().map(|p| p.0.to_string()));
+        n.extend(self.pairs.iter().map(|p| p.0.to_string()));
+        n
+    }
+
+    fn field(&self, base: &str) -> Option<(Storage, Shape, Option<Unit>)> {
+        if let Some(f) = self.fields.iter().find(|f| f.name == base) {
+            return Some((f.storage, f.shape, f.unit));
+        }
+        Storage::builtin()
+            .iter()
+            .find(|b| b.0 == base)
+            .map(|b| (b.1, b.2, Some(b.3)))
+    }
+
+    fn name(&mut self, id: &Ident, ctx: Context, in_sum: bool) -> Option<Typed> {
+        let s = id.to_string();
+        let span = id.span();
+        let t = |kind, shape, loc, unit| {
+            Some(Typed {
+                kind,
+                shape,
+                loc,
+                unit,
+                span,
+            })
+        };
+        if let Some(k) = self.params.iter().position(|p| p.name == s) {
+            let p = &self.params[k];
+            return t(TKind::Param(k), p.shape, Locality::Const, p.unit);
+        }
+        match s.as_str() {
+            "h" => return t(TKind::H, Shape::Scalar, Locality::Const, Some(Unit::LENGTH)),
+            "body_force" => {
+                return t(
+                    TKind::BodyForce,
+                    Shape::Vector,
+                    Locality::Const,
+                    Some(Unit::LENGTH / Unit::TIME.powi(2)),
+                )
+            }
+            "pi" => {
+                return t(
+                    TKind::Num(std::f64::consts::PI),
+                    Shape::Scalar,
+                    Locality::Const,
+                    Some(Unit::ONE),
+                )
+            }
+            _ => {}
+        }
+        let inside = in_sum || ctx == Context::PairDef;
+        if let Some(base) = s.strip_suffix("_ij") {
+            let found = if let Some(k) = self.pairs.iter().position(|p| p.0 == s) {
+                let p = &self.pairs[k].1;
+                Some((TKind::UserPair(k), p.shape, p.unit))
+            } else {
+                PairTerm::registry()
+                    .iter()
+                    .find(|p| p.0 == s)
+                    .map(|p| (TKind::Pair(p.1), p.2, Some(p.3)))
+            };
+            if let Some((kind, shape, unit)) = found {
+                if !inside {
+                    self.diag.error(
+                        span,
+                        format!("`{s}` is a pair value: it can only appear inside `sum_j(...)`"),
+                    );
+                    return None;
+                }
+                return t(kind, shape, Locality::Pair, unit);
+            }
+            let _ = base;
+        }
+        for (suffix, loc) in [("_i", Locality::I), ("_j", Locality::J)] {
+            if let Some(base) = s.strip_suffix(suffix) {
+                if let Some((storage, shape, unit)) = self.field(base) {
+                    if loc == Locality::J && !inside {
+                        self.diag.error(
+                            span,
+                            format!("`{s}` is a neighbour value: it can only appear inside `sum_j(...)`"),
+                        );
+                        return None;
+                    }
+                    self.reads.entry(storage).or_insert(span);
+                    return t(TKind::Field(storage, loc), shape, loc, unit);
+                }
+            }
+        }
+        if let Some((storage, shape, unit)) = self.field(&s) {
+            if inside {
+                self.diag.error(
+                    span,
+                    format!("inside `sum_j(...)` say whose value this is: `{s}_i` or `{s}_j`"),
+                );
+                return None;
+            }
+            self.reads.entry(storage).or_insert(span);
+            return t(TKind::Field(storage, Locality::I), shape, Locality::I, unit);
+        }
+        let names = self.all_names();
+        let hint = did_you_mean(&s, names.iter().map(|n| n.as_str()));
+        self.diag.error(span, format!("unknown name `{s}`{hint}"));
+        None
+    }
+
+    fn expr(&mut self, e: &Expr, ctx: Context, in_sum: bool) -> Option<Typed> {
+        match e {
+            Expr::Num(v, span) => Some(Typed {
+                kind: TKind::Num(*v),
+                shape: Shape::Scalar,
+                loc: Locality::Const,
+                unit: Some(Unit::ONE),
+                span: *span,
+            }),
+            Expr::Name(id) => self.name(id, ctx, in_sum),
+            Expr::Neg(a, span) => {
+                let a = self.expr(a, ctx, in_sum)?;
+                Some(Typed {
+                    shape: a.shape,
+                    loc: a.loc,
+                    unit: a.unit,
+                    span: *span,
+                    kind: TKind::Neg(Box::new(a)),
+                })
+            }
+            Expr::Bin(op, a, b, span) => {
+                let (a, b) = (self.expr(a, ctx, in_sum), self.expr(b, ctx, in_sum));
+                let (a, b) = (a?, b?);
+                self.binary(*op, a, b, *span)
+            }
+            Expr::Call(name, args, span) => self.call(name, args, *span, ctx, in_sum),
+        }
+    }
+
+    fn binary(&mut self, op: BinOp, a: Typed, b: Typed, span: Span) -> Option<Typed> {
+        let loc = a.loc.join(b.loc);
+        let (shape, unit) = match op {
+            BinOp::Add | BinOp::Sub => {
+                if a.shape != b.shape {
+                    let verb = if op == BinOp::Add { "add" } else { "subtract" };
+                    self.diag.error(
+                        span,
+                        format!("cannot {verb} {} and {}", a.shape.name(), b.shape.name()),
+                    );
+                    return None;
+                }
+                if let (Some(ua), Some(ub)) = (a.unit, b.unit) {
+                    if ua != ub {
+                        let verb = if op == BinOp::Add { "add" } else { "subtract" };
+                        self.diag.error(
+                            span,
+                            format!("unit mismatch: cannot {verb} `{ua}` and `{ub}`"),
+                        );
+                        return None;
+                    }
+                }
+                (a.shape, a.unit.or(b.unit))
+            }
+            BinOp::Mul => {
+                if a.shape == Shape::Vector && b.shape == Shape::Vector {
+                    self.diag
+                        .error(span, "cannot multiply two vectors: use `dot(a, b)`");
+                    return None;
+                }
+                let shape = if a.shape == Shape::Vector || b.shape == Shape::Vector {
+                    Shape::Vector
+                } else {
+                    Shape::Scalar
+                };
+                (shape, a.unit.zip(b.unit).map(|(x, y)| x * y))
+            }
+            BinOp::Div => {
+                if b.shape == Shape::Vector {
+                    self.diag
+                        .error(b.span, "expected a scalar divisor, found a vector");
+                    return None;
+                }
+                (a.shape, a.unit.zip(b.unit).map(|(x, y)| x / y))
+            }
+            _ => {
+                self.diag.error(
+                    span,
+                    "a comparison can only be the condition of `select(condition, a, b)`",
+                );
+                return None;
+            }
+        };
+        Some(Typed {
+            kind: TKind::Bin(op, Box::new(a), Box::new(b)),
+            shape,
+            loc,
+            unit,
+            span,
+        })
+    }
+
+    fn scalar(&mut self, t: &Typed) -> bool {
+        if t.shape == Shape::Vector {
+            self.diag.error(t.span, "expected a scalar, found a vector");
+            return false;
+        }
+        true
+    }
+
+    fn call(
+        &mut self,
+        name: &Ident,
+        args: &[Expr],
+        span: Span,
+        ctx: Context,
+        in_sum: bool,
+    ) -> Option<Typed> {
+        let s = name.to_string();
+        let Some((func, arity)) = Func::lookup(&s) else {
+            let hint = did_you_mean(&s, Func::ALL.iter().map(|f| f.0));
+            self.diag
+                .error(name.span(), format!("unknown function `{s}`{hint}"));
+            return None;
+        };
+        if args.len() != arity {
+            self.diag.error(
+                span,
+                format!("`{s}` takes {arity} argument(s), found {}", args.len()),
+            );
+            return None;
+        }
+        if func == Func::SumJ {
+            if in_sum {
+                self.diag.error(
+                    name.span(),
+                    "nested `sum_j`: a sum over neighbours cannot contain another",
+                );
+                return None;
+            }
+            if ctx == Context::PairDef {
+                self.diag.error(
+                    name.span(),
+                    "a pair definition is one pair's value: it cannot contain `sum_j`",
+                );
+                return None;
+            }
+            let a = self.expr(&args[0], ctx, true)?;
+            return Some(Typed {
+                shape: a.shape,
+                loc: Locality::I,
+                unit: a.unit,
+                span,
+                kind: TKind::Call(func, vec![a]),
+            });
+        }
+        if func == Func::Select {
+            let cond = match &args[0] {
+                Expr::Bin(op, a, b, cspan) if op.is_comparison() => {
+                    let (a, b) = (self.expr(a, ctx, in_sum), self.expr(b, ctx, in_sum));
+                    let (a, b) = (a?, b?);
+                    if !self.scalar(&a) || !self.scalar(&b) {
+                        return None;
+                    }
+                    if let (Some(ua), Some(ub)) = (a.unit, b.unit) {
+                        if ua != ub {
+                            self.diag.error(
+                                *cspan,
+                                format!("unit mismatch: cannot compare `{ua}` and `{ub}`"),
+                            );
+                            return None;
+                        }
+                    }
+                    let loc = a.loc.join(b.loc);
+                    Typed {
+                        kind: TKind::Bin(*op, Box::new(a), Box::new(b)),
+                        shape: Shape::Scalar,
+                        loc,
+                        unit: Some(Unit::ONE),
+                        span: *cspan,
+                    }
+                }
+                other => {
+                    self.diag.error(
+                        other.span(),
+                        "the condition of `select` is a comparison such as `a < b`",
+                    );
+                    return None;
+                }
+            };
+            let (a, b) = (
+                self.expr(&args[1], ctx, in_sum),
+                self.expr(&args[2], ctx, in_sum),
+            );
+            let (a, b) = (a?, b?);
+            if a.shape != b.shape {
+                self.diag.error(
+                    span,
+                    format!(
+                        "the two branches of `select` are {} and {}",
+                        a.shape.name(),
+                        b.shape.name()
+                    ),
+                );
+                return None;
+            }
+            if let (Some(ua), Some(ub)) = (a.unit, b.unit) {
+                if ua != ub {
+                    self.diag.error(
+                        span,
+                        format!("unit mismatch: the branches of `select` have `{ua}` and `{ub}`"),
+                    );
+                    return None;
+                }
+            }
+            let loc = cond.loc.join(a.loc).join(b.loc);
+            return Some(Typed {
+                shape: a.shape,
+                loc,
+                unit: a.unit.or(b.unit),
+                span,
+                kind: TKind::Call(func, vec![cond, a, b]),
+            });
+        }
+        let mut typed = Vec::new();
+        for a in args {
+            typed.push(self.expr(a, ctx, in_sum));
+        }
+        let typed: Vec<Typed> = typed.into_iter().collect::<Option<_>>()?;
+        let loc = typed.iter().fold(Locality::Const, |l, t| l.join(t.loc));
+        let (shape, unit) = match func {
+            Func::Dot => {
+                for t in &typed {
+                    if t.shape != Shape::Vector {
+                        self.diag.error(t.span, "expected a vector, found a scalar");
+                        return None;
+                    }
+                }
+                (
+                    Shape::Scalar,
+                    typed[0].unit.zip(typed[1].unit).map(|(a, b)| a * b),
+                )
+            }
+            Func::Norm => {
+                if typed[0].shape != Shape::Vector {
+                    self.diag.error(
+                        typed[0].span,
+                        "expected a vector, found a scalar (use `abs` for scalars)",
+                    );
+                    return None;
+                }
+                (Shape::Scalar, typed[0].unit)
+            }
+            Func::Sqrt => {
+                if !self.scalar(&typed[0]) {
+                    return None;
+                }
+                let unit = match typed[0].unit {
+                    Some(u) => match u.sqrt() {
+                        Some(r) => Some(r),
+                        None => {
+                            self.diag.error(
+                                typed[0].span,
+                                format!("cannot take the square root of `{u}`"),
+                            );
+                            return None;
+                        }
+                    },
+                    None => None,
+                };
+                (Shape::Scalar, unit)
+            }
+            Func::Exp => {
+                if !self.scalar(&typed[0]) {
+                    return None;
+                }
+                if let Some(u) = typed[0].unit.filter(|u| !u.is_one()) {
+                    self.diag.error(
+                        typed[0].span,
+                        format!("the argument of `exp` must be dimensionless, found `{u}`"),
+                    );
+                    return None;
+                }
+                (Shape::Scalar, Some(Unit::ONE))
+            }
+            Func::Abs => {
+                if !self.scalar(&typed[0]) {
+                    return None;
+                }
+                (Shape::Scalar, typed[0].unit)
+            }
+            Func::Min | Func::Max => {
+                if !self.scalar(&typed[0]) || !self.scalar(&typed[1]) {
+                    return None;
+                }
+                if let (Some(a), Some(b)) = (typed[0].unit, typed[1].unit) {
+                    if a != b {
+                        self.diag
+                            .error(span, format!("unit mismatch: `{s}` of `{a}` and `{b}`"));
+                        return None;
+                    }
+                }
+                (Shape::Scalar, typed[0].unit.or(typed[1].unit))
+            }
+            Func::Pow => {
+                if !self.scalar(&typed[0]) {
+                    return None;
+                }
+                let n = match typed[1].kind {
+                    TKind::Num(v) if v.fract() == 0.0 && v.abs() <= 16.0 => v as i32,
+                    _ => {
+                        self.diag.error(
+                            typed[1].span,
+                            "the power of `pow` must be an integer literal between -16 and 16",
+                        );
+                        return None;
+                    }
+                };
+                (Shape::Scalar, typed[0].unit.map(|u| u.powi(n)))
+            }
+            Func::Select | Func::SumJ => unreachable!("handled above"),
+        };
+        Some(Typed {
+            kind: TKind::Call(func, typed),
+            shape,
+            loc,
+            unit,
+            span,
+        })
+    }
+
+    /// Resolves a written unit.
+    fn unit(&mut self, d: &Decl) -> Option<Unit> {
+        let u = d.unit.as_ref()?;
+        let mut unit = Unit::ONE;
+        for (sym, power) in &u.factors {
+            match Unit::symbol(&sym.to_string()) {
+                Some(s) => unit = unit * s.powi(*power),
+                None => {
+                    let hint =
+                        did_you_mean(&sym.to_string(), ["m", "kg", "s", "Pa", "N", "J", "W"]);
+                    self.diag
+                        .error(sym.span(), format!("unknown unit `{sym}`{hint}"));
+                    return None;
+                }
+            }
+        }
+        Some(unit)
+    }
+}
+
+/// Checks a parsed scheme; `None` when any error was recorded in `diag`.
+pub fn check(def: &SchemeDef, diag: &mut Diagnostics) -> Option<Checked> {
+    let mut c = Checker {
+        diag,
+        params: Vec::new(),
+        fields: Vec::new(),
+        pairs: Vec::new(),
+        reads: BTreeMap::new(),
+    };
+    let mut kernel: Option<KernelSpec> = None;
+    let mut declared: BTreeMap<String, Span> = BTreeMap::new();
+    let builtin_names = ["x", "V", "m", "ug", "fluid", "h", "pi", "body_force"];
+
+    // Declarations first, so that terms may use names declared below them.
+    for item in &def.items {
+        match item {
+            Item::Kernel { spec, span } => {
+                if kernel.is_some() {
+                    c.diag.error(*span, "the kernel is given twice");
+                }
+                kernel = Some(spec.clone());
+            }
+            Item::Params(decls) | Item::Fields(decls) => {
+                let is_field = matches!(item, Item::Fields(_));
+                for d in decls {
+                    let s = d.name.to_string();
+                    if builtin_names.contains(&s.as_str()) {
+                        c.diag.error(
+                            d.name.span(),
+                            format!("`{s}` is built in and cannot be declared"),
+                        );
+                        continue;
+                    }
+                    if declared.contains_key(&s) {
+                        c.diag.error(
+                            d.name.span(),
+                            format!("duplicate definition: `{s}` is already declared"),
+                        );
+                        continue;
+                    }
+                    declared.insert(s.clone(), d.name.span());
+                    let unit = c.unit(d);
+                    let shape = if d.vector {
+                        Shape::Vector
+                    } else {
+                        Shape::Scalar
+                    };
+                    if is_field {
+                        match Storage::DECLARABLE.iter().find(|f| f.0 == s) {
+                            Some(&(_, storage, want)) if want == shape => {
+                                c.fields.push(FieldInfo { name: d.name.clone(), storage, shape, unit })
+                            }
+                            Some(&(_, _, want)) => c.diag.error(
+                                d.name.span(),
+                                format!("field `{s}` is {} in the runtime: declare it {}", want.name(), if want == Shape::Vector { "with `vec`" } else { "without `vec`" }),
+                            ),
+                            None => c.diag.error(
+                                d.name.span(),
+                                format!("field `{s}` has no runtime storage: the runtime stores `rho`, `p` and `u` (built in: `x`, `V`, `m`, `ug`, `fluid`)"),
+                            ),
+                        }
+                    } else {
+                        c.params.push(ParamInfo {
+                            name: d.name.clone(),
+                            shape,
+                            unit,
+                        });
+                    }
+                }
+            }
+            _ => {}
+        }
+    }
+    // Pair definitions, in order (a definition may use earlier ones).
+    for item in &def.items {
+        if let Item::Pair { name, expr } = item {
+            let s = name.to_string();
+            if !s.ends_with("_ij") {
+                c.diag.error(
+                    name.span(),
+                    format!("a pair value is named `..._ij`: rename `{s}` to `{s}_ij`"),
+                );
+                continue;
+            }
+            if PairTerm::registry().iter().any(|p| p.0 == s) {
+                c.diag.error(
+                    name.span(),
+                    format!("`{s}` is built in and cannot be redefined"),
+                );
+                continue;
+            }
+            if c.pairs.iter().any(|p| p.0 == s) {
+                c.diag.error(
+                    name.span(),
+                    format!("duplicate definition: `{s}` is already defined"),
+                );
+                continue;
+            }
+            if let Some(t) = c.expr(expr, Context::PairDef, false) {
+                c.pairs.push((name.clone(), t));
+            }
+        }
+    }
+    // Equations and rates.
+    let mut equations = Vec::new();
+    let mut rates = Vec::new();
+    let mut defined: BTreeMap<Storage, Span> = BTreeMap::new();
+    let mut drift = false;
+    for item in &def.items {
+        match item {
+            Item::Equation { target, expr } => {
+                let s = target.to_string();
+                let Some(f) = c.fields.iter().find(|f| f.name == s).cloned() else {
+                    if c.params.iter().any(|p| p.name == s) {
+                        c.diag.error(target.span(), format!("`{s}` is a parameter: it is set when the scheme is built and cannot be assigned"));
+                    } else if builtin_names.contains(&s.as_str()) {
+                        c.diag.error(
+                            target.span(),
+                            format!("`{s}` is built in and cannot be assigned"),
+                        );
+                    } else {
+                        let names: Vec<String> =
+                            c.fields.iter().map(|f| f.name.to_string()).collect();
+                        let hint = did_you_mean(&s, names.iter().map(|n| n.as_str()));
+                        c.diag
+                            .error(target.span(), format!("no field `{s}` is declared{hint}"));
+                    }
+                    continue;
+                };
+                if defined.contains_key(&f.storage) {
+                    c.diag.error(
+                        target.span(),
+                        format!("duplicate definition: `{s}` already has an equation or a rate"),
+                    );
+                    continue;
+                }
+                defined.insert(f.storage, target.span());
+                if let Some(t) = c.expr(expr, Context::Particle, false) {
+                    if expect(&mut c, &t, f.shape, f.unit, &format!("`{s}`")) {
+                        equations.push(Equation {
+                            target: f.storage,
+                            expr: t,
+                        });
+                    }
+                }
+            }
+            Item::Rate {
+                effect,
+                field,
+                expr,
+            } => {
+                let s = field.to_string();
+                if s == "x" {
+                    c.diag.error(
+                        field.span(),
+                        "positions move with the velocity: write `d(x)/dt = u;`",
+                    );
+                    continue;
+                }
+                let Some(f) = c.fields.iter().find(|f| f.name == s).cloned() else {
+                    let names: Vec<String> = c.fields.iter().map(|f| f.name.to_string()).collect();
+                    let hint = did_you_mean(&s, names.iter().map(|n| n.as_str()));
+                    c.diag.error(
+                        field.span(),
+                        format!("rate for an undeclared field: no field `{s}` is declared{hint}"),
+                    );
+                    continue;
+                };
+                if f.storage == Storage::P {
+                    c.diag.error(field.span(), "the runtime evolves `rho` and `u`; `p` is given by an equation of state `p = ...`");
+                    continue;
+                }
+                match defined.get(&f.storage) {
+                    Some(_) if equations.iter().any(|e: &Equation| e.target == f.storage) => {
+                        c.diag.error(
+                            field.span(),
+                            format!("`{s}` already has an equation: it cannot also have a rate"),
+                        );
+                        continue;
+                    }
+                    _ => {
+                        defined.insert(f.storage, field.span());
+                    }
+                }
+                if let Some(t) = c.expr(expr, Context::Particle, false) {
+                    let unit = f.unit.map(|u| u / Unit::TIME);
+                    if expect(&mut c, &t, f.shape, unit, &format!("a term of d({s})/dt")) {
+                        rates.push(RateTerm {
+                            effect: effect.as_ref().map(|e| e.to_string()),
+                            field: f.storage,
+                            expr: t,
+                        });
+                    }
+                }
+            }
+            Item::Drift { expr, .. } => {
+                drift = true;
+                if !matches!(expr, Expr::Name(n) if n == "u" || n == "u_i") {
+                    c.diag.error(
+                        expr.span(),
+                        "positions move with the velocity: only `d(x)/dt = u` is supported",
+                    );
+                }
+            }
+            _ => {}
+        }
+    }
+    if kernel.is_none() {
+        c.diag.error(
+            def.name.span(),
+            "no kernel: add `kernel: wendland_c2;` (or `gaussian(3.0)`, `cubic_spline`)",
+        );
+    }
+    if !drift {
+        c.diag.error(def.name.span(), "missing `d(x)/dt = u;`");
+    }
+    for (storage, span) in &c.reads {
+        let declared_field = c.fields.iter().find(|f| f.storage == *storage);
+        if let Some(f) = declared_field {
+            if !defined.contains_key(storage) {
+                let s = f.name.to_string();
+                c.diag.error(
+                    *span,
+                    format!("field `{s}` is read here but nothing defines it: add an equation `{s} = ...` or a rate `d({s})/dt += ...`"),
+                );
+            }
+        }
+    }
+    if !c.diag.is_empty() {
+        return None;
+    }
+    Some(Checked {
+        attrs: def.attrs.clone(),
+        vis: def.vis.clone(),
+        name: def.name.clone(),
+        kernel: kernel?,
+        params: c.params,
+        fields: c.fields,
+        pairs: c.pairs,
+        equations,
+        rates,
+    })
+}
+
+/// Records an error unless `t` has the given shape and (where both are known) unit.
+fn expect(c: &mut Checker<'_>, t: &Typed, shape: Shape, unit: Option<Unit>, what: &str) -> bool {
+    if t.shape != shape {
+        c.diag.error(
+            t.span,
+            format!("{what} must be {}, found {}", shape.name(), t.shape.name()),
+        );
+        return false;
+    }
+    if let (Some(found), Some(want)) = (t.unit, unit) {
+        if found != want {
+            c.diag.error(
+                t.span,
+                format!("unit mismatch in {what}: found `{found}`, expected `{want}`"),
+            );
+            return false;
+        }
+    }
+    true
+}
+
+impl fmt::Display for Typed {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match &self.kind {
+            TKind::Num(v) => write!(f, "{v}"),
+            TKind::Param(k) => write!(f, "param#{k}"),
+            TKind::H => write!(f, "h"),
+            TKind::BodyForce => write!(f, "body_force"),
+            TKind::Field(s, l) => write!(f, "{}_{}", s.name(), l.name()),
+            TKind::Pair(p) => write!(f, "{}", p.name()),
+            TKind::UserPair(k) => write!(f, "pair#{k}"),
+            TKind::Neg(a) => write!(f, "-({a})"),
+            TKind::Bin(op, a, b) => write!(f, "({a} {} {b})", op.symbol()),
+            TKind::Call(func, args) => {
+                write!(f, "{}(", func.name())?;
+                for (k, a) in args.iter().enumerate() {
+                    write!(f, "{}{a}", if k > 0 { ", " } else { "" })?;
+                }
+                write!(f, ")")
+            }
+        }
+    }
+}
+
+fn describe(t: &Typed) -> String {
+    let unit = t
+        .unit
+        .map(|u| format!("[{u}]"))
+        .unwrap_or_else(|| "[?]".into());
+    format!(
+        "{}, {}, {unit}",
+        if t.shape == Shape::Vector {
+            "vector"
+        } else {
+            "scalar"
+        },
+        t.loc.name()
+    )
+}
+
+impl fmt::Display for Checked {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        writeln!(f, "scheme {} (kernel {:?})", self.name, self.kernel)?;
+        for (k, p) in self.params.iter().enumerate() {
+            let unit = p.unit.map(|u| u.to_string()).unwrap_or_else(|| "?".into());
+            writeln!(f, "  param#{k} {}: {:?} [{unit}]", p.name, p.shape)?;
+        }
+        for fi in &self.fields {
+            let unit = fi.unit.map(|u| u.to_string()).unwrap_or_else(|| "?".into());
+            writeln!(f, "  field {}: {:?} [{unit}]", fi.name, fi.shape)?;
+        }
+        for (k, (name, t)) in self.pairs.iter().enumerate() {
+            writeln!(f, "  pair#{k} {name} = {t}   : {}", describe(t))?;
+        }
+        for e in &self.equations {
+            writeln!(
+                f,
+                "  {} = {}   : {}",
+                e.target.name(),
+                e.expr,
+                describe(&e.expr)
+            )?;
+        }
+        for r in &self.rates {
+            let effect = r.effect.as_deref().unwrap_or("-");
+            writeln!(
+                f,
+                "  [{effect}] d({})/dt += {}   : {}",
+                r.field.name(),
+                r.expr,
+                describe(&r.expr)
+            )?;
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,429 @@
+//! Stage 5, emit: `quote!` tokens for the plan, calling only the runtime API re-exported at
+//! `::sph::__private::runtime` (so a block compiles in any crate that depends on `sph`).
+//!
+//! For `scheme Name` the output is:
+//! - `NameParams<D>`: one public field per parameter (`f64`, or `Vector<D>` for `vec`);
+//! - `Name<D>`: the params and the kernel, with `new(h, params)`, `with_kernel`, and the
+//!   constants `PLAN` (the plan as text) and `KERNEL`;
+//! - `impl Scheme<D> for Name<D>`: `pressure` from the equation of state, `density` by
+//!   Newton's method on it, `rates` dispatching to one fused pass generic over which rates
+//!   are wanted (`<RHO, U>`), so the density-only and momentum-only variants drop the other
+//!   sums at compile time.
+
+use crate::builtins::{Func, Locality, PairTerm, Shape, Storage};
+use crate::check::Checked;
+use crate::graph::{Node, NodeId};
+use crate::plan::{PassKind, Plan};
+use crate::syntax::{BinOp, KernelSpec};
+use proc_macro2::{Literal, TokenStream};
+use quote::{format_ident, quote};
+use std::collections::BTreeSet;
+
+/// Where node values come from.
+#[derive(Clone, Copy, PartialEq)]
+enum Env {
+    /// Inside the pair loop: `i`, `j`, pair terms.
+    Pair,
+    /// Per row after the pass: `i` and the accumulators.
+    Row,
+    /// The equation of state: the argument `rho`.
+    Eos,
+}
+
+fn node_ident(id: NodeId) -> proc_macro2::Ident {
+    format_ident!("n{}", id.0)
+}
+
+struct Emitter<'a> {
+    plan: &'a Plan,
+    checked: &'a Checked,
+}
+
+impl Emitter<'_> {
+    fn field(&self, s: Storage, loc: Locality, env: Env) -> TokenStream {
+        if env == Env::Eos {
+            return quote!(rho);
+        }
+        let idx = if loc == Locality::J {
+            quote!(j)
+        } else {
+            quote!(i)
+        };
+        match s {
+            Storage::Rho => quote!(p.rho[#idx]),
+            Storage::P => quote!(p.p[#idx]),
+            Storage::U => quote!(p.u[#idx]),
+            Storage::X => quote!(p.x[#idx]),
+            Storage::M => quote!(p.m[#idx]),
+            Storage::V => quote!((p.m[#idx] / p.rho[#idx])),
+            Storage::Ug => quote!(p.ug[#idx]),
+            Storage::Fluid => quote!((if #idx < nf { 1.0f64 } else { 0.0f64 })),
+        }
+    }
+
+    /// The expression of one node, its children referred to by their bindings.
+    fn expr(&self, id: NodeId, env: Env) -> TokenStream {
+        let g = &self.plan.graph;
+        let c = |k: &NodeId| node_ident(*k);
+        match g.node(id) {
+            Node::Num(b) => {
+                let lit = Literal::f64_suffixed(f64::from_bits(*b));
+                quote!(#lit)
+            }
+            Node::Param(k) => {
+                let name = &self.checked.params[*k].name;
+                quote!(self.params.#name)
+            }
+            Node::H => quote!(h),
+            Node::BodyForce => quote!(ctx.body_force),
+            Node::Field(s, l) => self.field(*s, *l, env),
+            Node::Pair(t) => match t {
+                PairTerm::Dx => quote!(__dx),
+                PairTerm::R2 => quote!(__r2),
+                PairTerm::W => quote!(__wf.0),
+                PairTerm::F => quote!(__wf.1),
+                PairTerm::R | PairTerm::GradW => unreachable!("lowered to sqrt(r2) and dx * F"),
+            },
+            Node::Neg(a) => {
+                let a = c(a);
+                quote!(-#a)
+            }
+            Node::Bin(op, a, b) => {
+                let (a, b) = (c(a), c(b));
+                match op {
+                    BinOp::Add => quote!(#a + #b),
+                    BinOp::Sub => quote!(#a - #b),
+                    BinOp::Mul => quote!(#a * #b),
+                    BinOp::Div => quote!(#a / #b),
+                    BinOp::Lt => quote!(#a < #b),
+                    BinOp::Le => quote!(#a <= #b),
+                    BinOp::Gt => quote!(#a > #b),
+                    BinOp::Ge => quote!(#a >= #b),
+                }
+            }
+            Node::Call(f, args) => {
+                let a: Vec<_> = args.iter().map(c).collect();
+                match f {
+                    Func::Dot => {
+                        let (x, y) = (&a[0], &a[1]);
+                        quote!(#x.dot(&#y))
+                    }
+                    Func::Norm => {
+                        let x = &a[0];
+                        quote!(#x.norm())
+                    }
+                    Func::Sqrt | Func::Exp | Func::Abs => {
+                        let x = &a[0];
+                        let m = format_ident!("{}", f.name());
+                        quote!(#x.#m())
+                    }
+                    Func::Min | Func::Max => {
+                        let (x, y) = (&a[0], &a[1]);
+                        let m = format_ident!("{}", f.name());
+                        quote!(#x.#m(#y))
+                    }
+                    Func::Select => {
+                        let (cnd, x, y) = (&a[0], &a[1], &a[2]);
+                        quote!(if #cnd { #x } else { #y })
+                    }
+                    Func::Pow | Func::SumJ => unreachable!("lowered to Pow and Sum nodes"),
+                }
+            }
+            Node::Pow(a, n) => {
+                let a = c(a);
+                quote!(#a.powi(#n))
+            }
+            Node::Sum(_) => {
+                let k = self
+                    .plan
+                    .sums
+                    .iter()
+                    .position(|s| s.node == id)
+                    .expect("every sum has a slot");
+                let s = format_ident!("s{}", k);
+                quote!(acc.#s)
+            }
+        }
+    }
+
+    /// `let nK = ...;` for each node of `nodes` in order.
+    fn bindings(&self, nodes: &[NodeId], env: Env) -> TokenStream {
+        nodes
+            .iter()
+            .map(|&n| {
+                let name = node_ident(n);
+                let e = self.expr(n, env);
+                quote!(let #name = #e;)
+            })
+            .collect()
+    }
+
+    fn zero(&self, shape: Shape) -> TokenStream {
+        match shape {
+            Shape::Scalar => quote!(0.0f64),
+            Shape::Vector => quote!(::sph::__private::runtime::Vector::<D>::zeros()),
+        }
+    }
+
+    /// The fused pass, generic over which rates are wanted.
+    fn pass_fn(&self, acc_ty: &proc_macro2::Ident) -> TokenStream {
+        let plan = self.plan;
+        let g = &plan.graph;
+        let rt = quote!(::sph::__private::runtime);
+        // Sum slots of each pass; a slot used by both counts as a density slot.
+        let density: BTreeSet<usize> = plan
+            .pass(PassKind::Density)
+            .map(|p| p.sums.iter().copied().collect())
+            .unwrap_or_default();
+        let momentum: BTreeSet<usize> = plan
+            .pass(PassKind::Momentum)
+            .map(|p| p.sums.iter().copied().collect())
+            .unwrap_or_default();
+        let mut pair_nodes: BTreeSet<NodeId> = BTreeSet::new();
+        let mut terms: BTreeSet<PairTerm> = BTreeSet::new();
+        for pass in &plan.passes {
+            pair_nodes.extend(pass.pair_nodes.iter().copied());
+            terms.extend(pass.pair_terms.iter().copied());
+        }
+        // Close the pair terms over their inputs (gradW needs dx and F, F needs r2, ...).
+        let mut stack: Vec<PairTerm> = terms.iter().copied().collect();
+        while let Some(t) = stack.pop() {
+            for &d in t.inputs() {
+                if terms.insert(d) {
+                    stack.push(d);
+                }
+            }
+        }
+        let mut geometry = TokenStream::new();
+        if terms.contains(&PairTerm::Dx) {
+            geometry.extend(quote!(let __dx = domain.delta(&p.x[i], &p.x[j]);));
+        }
+        if terms.contains(&PairTerm::R2) {
+            geometry.extend(quote!(let __r2 = __dx.norm_squared();));
+        }
+        if terms.contains(&PairTerm::W) || terms.contains(&PairTerm::F) {
+            geometry.extend(quote!(let __wf = #rt::kernel::SmoothingKernel::w_f(kernel, __r2);));
+        }
+        let pair_nodes: Vec<NodeId> = pair_nodes
+            .into_iter()
+            .filter(|n| !matches!(g.node(*n), Node::Sum(_)))
+            .collect();
+        let pair_bindings = self.bindings(&pair_nodes, Env::Pair);
+        let mut accumulate = TokenStream::new();
+        for (k, slot) in plan.sums.iter().enumerate() {
+            let s = format_ident!("s{}", k);
+            let body = node_ident(slot.body);
+            let cond = if density.contains(&k) {
+                quote!(RHO)
+            } else if momentum.contains(&k) {
+                quote!(U && i < nf)
+            } else {
+                continue;
+            };
+            accumulate.extend(quote!(if #cond { a.#s += #body; }));
+        }
+        let rho_rate = plan.rate(Storage::Rho).map(|r| {
+            let nodes = g.reachable(&[r.total], true);
+            let b = self.bindings(&nodes, Env::Row);
+            let total = node_ident(r.total);
+            quote!(if RHO { #b out.drho[i] = #total; })
+        });
+        let u_rate = plan.rate(Storage::U).map(|r| {
+            let nodes = g.reachable(&[r.total], true);
+            let b = self.bindings(&nodes, Env::Row);
+            let total = node_ident(r.total);
+            quote!(if U && i < nf { #b out.du[i] = #total; })
+        });
+        quote! {
+            #[allow(unused_variables, unused_parens, clippy::all)]
+            fn __pass<const RHO: bool, const U: bool>(
+                &self,
+                ctx: &#rt::RateContext<'_, D>,
+                out: &mut #rt::Rates<D>,
+            ) {
+                let p = ctx.particles;
+                let domain = ctx.domain;
+                let kernel = &self.kernel;
+                let h = #rt::kernel::SmoothingKernel::h(kernel);
+                let nf = p.n_fluid();
+                let n_rows = if RHO && ctx.wall_density_rates { p.owned().end } else { nf };
+                let zero = #acc_ty::<D>::zero();
+                let mut accs = ::std::vec![zero; n_rows];
+                #rt::pair_pass::for_each_row(ctx.exec, ctx.pairs, 0..n_rows, &mut accs, |_| zero, |i, j, a| {
+                    #geometry
+                    #pair_bindings
+                    #accumulate
+                });
+                for (i, acc) in accs.iter().enumerate() {
+                    #rho_rate
+                    #u_rate
+                }
+            }
+        }
+    }
+}
+
+/// The tokens for a planned scheme.
+pub fn emit(checked: &Checked, plan: &Plan) -> TokenStream {
+    let e = Emitter { plan, checked };
+    let rt = quote!(::sph::__private::runtime);
+    let name = &checked.name;
+    let vis = &checked.vis;
+    let attrs = &checked.attrs;
+    let params_ty = format_ident!("{}Params", name);
+    let acc_ty = format_ident!("__{}Acc", name);
+    let name_str = name.to_string();
+
+    let param_fields = checked.params.iter().map(|p| {
+        let n = &p.name;
+        let unit = p
+            .unit
+            .map(|u| format!("Unit: `{u}`."))
+            .unwrap_or_else(|| "No unit declared.".into());
+        let ty = match p.shape {
+            Shape::Scalar => quote!(f64),
+            Shape::Vector => quote!(#rt::Vector<D>),
+        };
+        quote!(#[doc = #unit] pub #n: #ty,)
+    });
+    let acc_fields = plan.sums.iter().enumerate().map(|(k, s)| {
+        let f = format_ident!("s{}", k);
+        let ty = match s.shape {
+            Shape::Scalar => quote!(f64),
+            Shape::Vector => quote!(#rt::Vector<D>),
+        };
+        quote!(#f: #ty,)
+    });
+    let acc_zero = plan.sums.iter().enumerate().map(|(k, s)| {
+        let f = format_ident!("s{}", k);
+        let z = e.zero(s.shape);
+        quote!(#f: #z,)
+    });
+    let kernel_kind = match checked.kernel {
+        KernelSpec::Gaussian { cutoff } => {
+            quote!(#rt::kernel::KernelKind::Gaussian { cutoff: #cutoff })
+        }
+        KernelSpec::WendlandC2 => quote!(#rt::kernel::KernelKind::WendlandC2),
+        KernelSpec::CubicSpline => quote!(#rt::kernel::KernelKind::CubicSpline),
+    };
+    let g = &plan.graph;
+    let eos_nodes = g.reachable(&[plan.eos.0], false);
+    let eos_b = e.bindings(&eos_nodes, Env::Eos);
+    let eos_out = node_ident(plan.eos.0);
+    let deos_nodes = g.reachable(&[plan.eos.1], false);
+    let deos_b = e.bindings(&deos_nodes, Env::Eos);
+    let deos_out = node_ident(plan.eos.1);
+    let nu = match checked
+        .params
+        .iter()
+        .find(|p| p.name == "nu" && p.shape == Shape::Scalar)
+    {
+        Some(_) => quote!(self.params.nu),
+        None => quote!(0.0),
+    };
+    let plan_text = plan.to_string();
+    let pass_fn = e.pass_fn(&acc_ty);
+    let doc_plan = format!("The plan `{name_str}` compiled into (also printed by `sph explain`).");
+
+    quote! {
+        #[doc = concat!("Parameters of [`", #name_str, "`].")]
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        #vis struct #params_ty<const D: usize = 2> {
+            #(#param_fields)*
+        }
+
+        #(#attrs)*
+        #[derive(Clone, Debug)]
+        #vis struct #name<const D: usize = 2> {
+            /// The parameters.
+            pub params: #params_ty<D>,
+            /// The smoothing kernel.
+            pub kernel: #rt::kernel::Kernel,
+        }
+
+        #[doc(hidden)]
+        #[derive(Clone, Copy)]
+        struct #acc_ty<const D: usize> {
+            #(#acc_fields)*
+        }
+
+        impl<const D: usize> #acc_ty<D> {
+            #[inline(always)]
+            fn zero() -> Self {
+                Self { #(#acc_zero)* }
+            }
+        }
+
+        impl<const D: usize> #name<D> {
+            #[doc = #doc_plan]
+            pub const PLAN: &'static str = #plan_text;
+            /// The kernel the scheme names.
+            pub const KERNEL: #rt::kernel::KernelKind = #kernel_kind;
+
+            /// The scheme with its kernel at smoothing length `h`.
+            pub fn new(h: f64, params: #params_ty<D>) -> Self {
+                Self { params, kernel: #rt::kernel::Kernel::new(Self::KERNEL, h, D) }
+            }
+
+            /// The scheme with another kernel.
+            pub fn with_kernel(kernel: #rt::kernel::Kernel, params: #params_ty<D>) -> Self {
+                Self { params, kernel }
+            }
+
+            /// `dp/drho` of the equation of state.
+            #[allow(unused_variables, unused_parens, clippy::all)]
+            pub fn dp_drho(&self, rho: f64) -> f64 {
+                #deos_b
+                #deos_out
+            }
+
+            #pass_fn
+        }
+
+        impl<const D: usize> #rt::Scheme<D> for #name<D> {
+            fn name(&self) -> ::std::string::String {
+                ::std::string::String::from(#name_str)
+            }
+            fn kernel(&self) -> #rt::kernel::Kernel {
+                self.kernel
+            }
+            fn rho0(&self) -> f64 {
+                self.density(0.0)
+            }
+            fn sound_speed(&self) -> f64 {
+                self.dp_drho(self.density(0.0)).sqrt()
+            }
+            fn kinematic_viscosity(&self) -> f64 {
+                #nu
+            }
+            #[allow(unused_variables, unused_parens, clippy::all)]
+            fn pressure(&self, rho: f64) -> f64 {
+                #eos_b
+                #eos_out
+            }
+            fn density(&self, p: f64) -> f64 {
+                // Newton on p(rho) = p; exact after one step for a linear equation of state.
+                let mut rho = 1.0f64;
+                for _ in 0..100 {
+                    let d = self.dp_drho(rho);
+                    if d == 0.0 || !d.is_finite() {
+                        break;
+                    }
+                    let step = (self.pressure(rho) - p) / d;
+                    rho -= step;
+                    if step.abs() <= 1e-15 * rho.abs() {
+                        break;
+                    }
+                }
+                rho
+            }
+            fn rates(&self, ctx: &#rt::RateContext<'_, D>, out: &mut #rt::Rates<D>) {
+                match ctx.set {
+                    #rt::RateSet::All => self.__pass::<true, true>(ctx, out),
+                    #rt::RateSet::Density => self.__pass::<true, false>(ctx, out),
+                    #rt::RateSet::Momentum => self.__pass::<false, true>(ctx, out),
+                }
+            }
+        }
+    }
+}

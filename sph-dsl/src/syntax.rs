@@ -1,0 +1,498 @@
+//! Stage 1, syntax: the `sph_scheme!` block parsed into a spanned AST.
+//!
+//! ```text
+//! block     := attr* vis "scheme" Ident "{" item* "}"
+//! item      := "kernel" ":" kernel ";"
+//!            | "param" decl ("," decl)* ";"     | "field" decl ("," decl)* ";"
+//!            | "pair" Ident "=" expr ";"        | Ident "=" expr ";"            (particle equation)
+//!            | ["effect" Ident ":"] "d" "(" Ident ")" "/" "dt" "+=" expr ";"    (rate term)
+//!            | "d" "(" "x" ")" "/" "dt" "=" expr ";"                             (drift)
+//! kernel    := "gaussian" "(" number ")" | "wendland_c2" | "cubic_spline"
+//! decl      := Ident ":" ["vec"] unit
+//! unit      := "1" | factor (("*" | "/") factor)*      factor := Ident ["^" ["-"] Int]
+//! expr      := a Rust expression of numbers, names, + - * /, unary -, calls, comparisons
+//! ```
+
+use proc_macro2::Span;
+use std::fmt;
+use syn::parse::{Parse, ParseStream};
+use syn::spanned::Spanned;
+use syn::{braced, parenthesized, Attribute, Ident, LitFloat, LitInt, Token, Visibility};
+
+/// A whole `sph_scheme!` block.
+pub struct SchemeDef {
+    pub attrs: Vec<Attribute>,
+    pub vis: Visibility,
+    pub name: Ident,
+    pub items: Vec<Item>,
+}
+
+/// The kernel a scheme names.
+#[derive(Clone, Debug, PartialEq)]
+pub enum KernelSpec {
+    Gaussian { cutoff: f64 },
+    WendlandC2,
+    CubicSpline,
+}
+
+/// A parameter or field declaration.
+#[derive(Clone)]
+pub struct Decl {
+    pub name: Ident,
+    pub vector: bool,
+    /// `None` when no unit was written.
+    pub unit: Option<UnitExpr>,
+}
+
+/// A unit as written, with its span.
+#[derive(Clone)]
+pub struct UnitExpr {
+    pub factors: Vec<(Ident, i32)>,
+    pub text: String,
+    pub span: Span,
+}
+
+/// One statement of the block.
+pub enum Item {
+    Kernel {
+        spec: KernelSpec,
+        span: Span,
+    },
+    Params(Vec<Decl>),
+    Fields(Vec<Decl>),
+    Pair {
+        name: Ident,
+        expr: Expr,
+    },
+    Equation {
+        target: Ident,
+        expr: Expr,
+    },
+    Rate {
+        effect: Option<Ident>,
+        field: Ident,
+        expr: Expr,
+    },
+    Drift {
+        field: Ident,
+        expr: Expr,
+    },
+}
+
+/// Binary operators.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum BinOp {
+    Add,
+    Sub,
+    Mul,
+    Div,
+    Lt,
+    Le,
+    Gt,
+    Ge,
+}
+
+impl BinOp {
+    pub fn symbol(self) -> &'static str {
+        match self {
+            BinOp::Add => "+",
+            BinOp::Sub => "-",
+            BinOp::Mul => "*",
+            BinOp::Div => "/",
+            BinOp::Lt => "<",
+            BinOp::Le => "<=",
+            BinOp::Gt => ">",
+            BinOp::Ge => ">=",
+        }
+    }
+    pub fn is_comparison(self) -> bool {
+        matches!(self, BinOp::Lt | BinOp::Le | BinOp::Gt | BinOp::Ge)
+    }
+}
+
+/// An expression; every node keeps the span of its source tokens.
+#[derive(Clone)]
+pub enum Expr {
+    Num(f64, Span),
+    Name(Ident),
+    Neg(Box<Expr>, Span),
+    Bin(BinOp, Box<Expr>, Box<Expr>, Span),
+    Call(Ident, Vec<Expr>, Span),
+}
+
+impl Expr {
+    /// The span of the whole expression.
+    pub fn span(&self) -> Span {
+        match self {
+            Expr::Num(_, s) | Expr::Neg(_, s) | Expr::Bin(_, _, _, s) | Expr::Call(_, _, s) => *s,
+            Expr::Name(i) => i.span(),
+        }
+    }
+
+    /// Converts a `syn` expression, refusing constructs the language does not have.
+    fn from_syn(e: &syn::Expr) -> syn::Result<Expr> {
+        use syn::Expr as E;
+        Ok(match e {
+            E::Lit(l) => match &l.lit {
+                syn::Lit::Int(i) => Expr::Num(i.base10_parse::<f64>()?, i.span()),
+                syn::Lit::Float(f) => Expr::Num(f.base10_parse::<f64>()?, f.span()),
+                other => return Err(syn::Error::new(other.span(), "expected a number")),
+            },
+            E::Path(p) => match p.path.get_ident() {
+                Some(i) if p.qself.is_none() => Expr::Name(i.clone()),
+                _ => {
+                    return Err(syn::Error::new(
+                        p.span(),
+                        "expected a single name such as `rho_i`",
+                    ))
+                }
+            },
+            E::Paren(p) => Expr::from_syn(&p.expr)?,
+            E::Group(g) => Expr::from_syn(&g.expr)?,
+            E::Unary(u) => match u.op {
+                syn::UnOp::Neg(_) => Expr::Neg(Box::new(Expr::from_syn(&u.expr)?), u.span()),
+                _ => {
+                    return Err(syn::Error::new(
+                        u.op.span(),
+                        "only unary minus is supported",
+                    ))
+                }
+            },
+            E::Binary(b) => {
+                let op = match b.op {
+                    syn::BinOp::Add(_) => BinOp::Add,
+                    syn::BinOp::Sub(_) => BinOp::Sub,
+                    syn::BinOp::Mul(_) => BinOp::Mul,
+                    syn::BinOp::Div(_) => BinOp::Div,
+                    syn::BinOp::Lt(_) => BinOp::Lt,
+                    syn::BinOp::Le(_) => BinOp::Le,
+                    syn::BinOp::Gt(_) => BinOp::Gt,
+                    syn::BinOp::Ge(_) => BinOp::Ge,
+                    other => {
+                        return Err(syn::Error::new(
+                            other.span(),
+                            "unsupported operator: use + - * / and comparisons inside `select`",
+                        ))
+                    }
+                };
+                Expr::Bin(
+                    op,
+                    Box::new(Expr::from_syn(&b.left)?),
+                    Box::new(Expr::from_syn(&b.right)?),
+                    b.span(),
+                )
+            }
+            E::Call(c) => {
+                let name = match &*c.func {
+                    E::Path(p) if p.path.get_ident().is_some() => {
+                        p.path.get_ident().unwrap().clone()
+                    }
+                    other => return Err(syn::Error::new(other.span(), "expected a function name")),
+                };
+                let args = c
+                    .args
+                    .iter()
+                    .map(Expr::from_syn)
+                    .collect::<syn::Result<_>>()?;
+                Expr::Call(name, args, c.span())
+            }
+            other => {
+                return Err(syn::Error::new(
+                    other.span(),
+                    "unsupported expression in a scheme",
+                ))
+            }
+        })
+    }
+}
+
+impl Parse for Expr {
+    fn parse(input: ParseStream) -> syn::Result<Self> {
+        let e: syn::Expr = input.parse()?;
+        Expr::from_syn(&e)
+    }
+}
+
+fn parse_unit(input: ParseStream) -> syn::Result<UnitExpr> {
+    let start = input.span();
+    let mut factors = Vec::new();
+    let mut text = String::new();
+    if input.peek(LitInt) {
+        let one: LitInt = input.parse()?;
+        if one.base10_digits() != "1" {
+            return Err(syn::Error::new(
+                one.span(),
+                "a unit is `1` or a product of symbols such as `kg/m^3`",
+            ));
+        }
+        return Ok(UnitExpr {
+            factors,
+            text: "1".into(),
+            span: one.span(),
+        });
+    }
+    let mut sign = 1;
+    loop {
+        let sym: Ident = input.parse()?;
+        let mut power = 1i32;
+        text.push_str(&sym.to_string());
+        if input.peek(Token![^]) {
+            input.parse::<Token![^]>()?;
+            let neg = input.peek(Token![-]);
+            if neg {
+                input.parse::<Token![-]>()?;
+            }
+            let p: LitInt = input.parse()?;
+            power = p.base10_parse::<i32>()? * if neg { -1 } else { 1 };
+            text.push_str(&format!("^{power}"));
+        }
+        factors.push((sym, sign * power));
+        if input.peek(Token![*]) {
+            input.parse::<Token![*]>()?;
+            text.push('*');
+            sign = 1;
+        } else if input.peek(Token![/]) {
+            input.parse::<Token![/]>()?;
+            text.push('/');
+            sign = -1;
+        } else {
+            break;
+        }
+    }
+    let span = start.join(input.span()).unwrap_or(start);
+    Ok(UnitExpr {
+        factors,
+        text,
+        span,
+    })
+}
+
+fn parse_decls(input: ParseStream) -> syn::Result<Vec<Decl>> {
+    let mut decls = Vec::new();
+    loop {
+        let name: Ident = input.parse()?;
+        let mut vector = false;
+        let mut unit = None;
+        if input.peek(Token![:]) {
+            input.parse::<Token![:]>()?;
+            if input.peek(Ident) && input.fork().parse::<Ident>()? == "vec" {
+                input.parse::<Ident>()?;
+                vector = true;
+            }
+            if !input.peek(Token![,]) && !input.peek(Token![;]) {
+                unit = Some(parse_unit(input)?);
+            }
+        }
+        decls.push(Decl { name, vector, unit });
+        if input.peek(Token![,]) {
+            input.parse::<Token![,]>()?;
+        } else {
+            break;
+        }
+    }
+    input.parse::<Token![;]>()?;
+    Ok(decls)
+}
+
+/// `d(F)/dt` followed by `+=` (a rate term) or `=` (the drift of `x`).
+fn parse_derivative(input: ParseStream, effect: Option<Ident>) -> syn::Result<Item> {
+    input.parse::<Ident>()?; // d
+    let inner;
+    parenthesized!(inner in input);
+    let field: Ident = inner.parse()?;
+    input.parse::<Token![/]>()?;
+    let dt: Ident = input.parse()?;
+    if dt != "dt" {
+        return Err(syn::Error::new(dt.span(), "expected `dt` in `d(field)/dt`"));
+    }
+    if input.peek(Token![+=]) {
+        input.parse::<Token![+=]>()?;
+        let expr: Expr = input.parse()?;
+        input.parse::<Token![;]>()?;
+        Ok(Item::Rate {
+            effect,
+            field,
+            expr,
+        })
+    } else {
+        let eq: Token![=] = input.parse()?;
+        if let Some(e) = effect {
+            return Err(syn::Error::new(e.span(), "an effect adds a term with `+=`"));
+        }
+        let expr: Expr = input.parse()?;
+        input.parse::<Token![;]>()?;
+        if field != "x" {
+            return Err(syn::Error::new(
+                eq.span,
+                "rates are added term by term: write `d(field)/dt += ...`",
+            ));
+        }
+        Ok(Item::Drift { field, expr })
+    }
+}
+
+fn parse_kernel(input: ParseStream) -> syn::Result<KernelSpec> {
+    let name: Ident = input.parse()?;
+    Ok(match name.to_string().as_str() {
+        "gaussian" => {
+            let inner;
+            parenthesized!(inner in input);
+            let c = if inner.peek(LitFloat) {
+                inner.parse::<LitFloat>()?.base10_parse()?
+            } else {
+                inner.parse::<LitInt>()?.base10_parse::<f64>()?
+            };
+            KernelSpec::Gaussian { cutoff: c }
+        }
+        "wendland_c2" => KernelSpec::WendlandC2,
+        "cubic_spline" => KernelSpec::CubicSpline,
+        _ => {
+            return Err(syn::Error::new(
+                name.span(),
+                "unknown kernel: expected `gaussian(cutoff)`, `wendland_c2` or `cubic_spline`",
+            ))
+        }
+    })
+}
+
+fn parse_item(input: ParseStream) -> syn::Result<Item> {
+    let head: Ident = input.fork().parse()?;
+    let is_derivative = |s: ParseStream| {
+        let f = s.fork();
+        f.parse::<Ident>().map(|i| i == "d").unwrap_or(false) && f.peek(syn::token::Paren)
+    };
+    if is_derivative(input) {
+        return parse_derivative(input, None);
+    }
+    match head.to_string().as_str() {
+        "kernel" if input.peek2(Token![:]) => {
+            input.parse::<Ident>()?;
+            input.parse::<Token![:]>()?;
+            let span = input.span();
+            let spec = parse_kernel(input)?;
+            input.parse::<Token![;]>()?;
+            Ok(Item::Kernel { spec, span })
+        }
+        "param" if !input.peek2(Token![=]) => {
+            input.parse::<Ident>()?;
+            Ok(Item::Params(parse_decls(input)?))
+        }
+        "field" if !input.peek2(Token![=]) => {
+            input.parse::<Ident>()?;
+            Ok(Item::Fields(parse_decls(input)?))
+        }
+        "pair" if !input.peek2(Token![=]) => {
+            input.parse::<Ident>()?;
+            let name: Ident = input.parse()?;
+            input.parse::<Token![=]>()?;
+            let expr: Expr = input.parse()?;
+            input.parse::<Token![;]>()?;
+            Ok(Item::Pair { name, expr })
+        }
+        "effect" if !input.peek2(Token![=]) => {
+            input.parse::<Ident>()?;
+            let name: Ident = input.parse()?;
+            input.parse::<Token![:]>()?;
+            if !is_derivative(input) {
+                return Err(input
+                    .error("expected a rate term `d(field)/dt += ...` after the effect's name"));
+            }
+            parse_derivative(input, Some(name))
+        }
+        _ => {
+            let target: Ident = input.parse()?;
+            input.parse::<Token![=]>()?;
+            let expr: Expr = input.parse()?;
+            input.parse::<Token![;]>()?;
+            Ok(Item::Equation { target, expr })
+        }
+    }
+}
+
+impl Parse for SchemeDef {
+    fn parse(input: ParseStream) -> syn::Result<Self> {
+        let attrs = input.call(Attribute::parse_outer)?;
+        let vis: Visibility = input.parse()?;
+        let kw: Ident = input.parse()?;
+        if kw != "scheme" {
+            return Err(syn::Error::new(kw.span(), "expected `scheme Name { ... }`"));
+        }
+        let name: Ident = input.parse()?;
+        let body;
+        braced!(body in input);
+        let mut items = Vec::new();
+        while !body.is_empty() {
+            items.push(parse_item(&body)?);
+        }
+        if !input.is_empty() {
+            return Err(input.error("one scheme per `sph_scheme!` block"));
+        }
+        Ok(SchemeDef {
+            attrs,
+            vis,
+            name,
+            items,
+        })
+    }
+}
+
+impl fmt::Display for Expr {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Expr::Num(v, _) => write!(f, "{v}"),
+            Expr::Name(i) => write!(f, "{i}"),
+            Expr::Neg(e, _) => write!(f, "-({e})"),
+            Expr::Bin(op, a, b, _) => write!(f, "({a} {} {b})", op.symbol()),
+            Expr::Call(n, args, _) => {
+                write!(f, "{n}(")?;
+                for (k, a) in args.iter().enumerate() {
+                    if k > 0 {
+                        write!(f, ", ")?;
+                    }
+                    write!(f, "{a}")?;
+                }
+                write!(f, ")")
+            }
+        }
+    }
+}
+
+impl fmt::Display for SchemeDef {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let decl = |d: &Decl| {
+            let v = if d.vector { "vec " } else { "" };
+            match &d.unit {
+                Some(u) => format!("{}: {v}{}", d.name, u.text),
+                None => format!("{}{}", d.name, if d.vector { ": vec" } else { "" }),
+            }
+        };
+        writeln!(f, "scheme {} {{", self.name)?;
+        for item in &self.items {
+            match item {
+                Item::Kernel { spec, .. } => writeln!(f, "    kernel: {spec:?};")?,
+                Item::Params(ds) => writeln!(
+                    f,
+                    "    param {};",
+                    ds.iter().map(decl).collect::<Vec<_>>().join(", ")
+                )?,
+                Item::Fields(ds) => writeln!(
+                    f,
+                    "    field {};",
+                    ds.iter().map(decl).collect::<Vec<_>>().join(", ")
+                )?,
+                Item::Pair { name, expr } => writeln!(f, "    pair {name} = {expr};")?,
+                Item::Equation { target, expr } => writeln!(f, "    {target} = {expr};")?,
+                Item::Rate {
+                    effect,
+                    field,
+                    expr,
+                } => match effect {
+                    Some(e) => writeln!(f, "    effect {e}: d({field})/dt += {expr};")?,
+                    None => writeln!(f, "    d({field})/dt += {expr};")?,
+                },
+                Item::Drift { field, expr } => writeln!(f, "    d({field})/dt = {expr};")?,
+            }
+        }
+        write!(f, "}}")
+    }
+}

@@ -1,0 +1,101 @@
+//! Physical units as exponents of length, mass and time.
+//!
+//! A unit is written `kg/m^3`, `m^2/s`, `Pa`, `1` (dimensionless): factors separated by `*` or
+//! `/`, each `/` dividing by the next factor only, each factor a symbol with an optional
+//! integer power. Symbols: `m`, `kg`, `s`, and the derived `Pa = kg m^-1 s^-2`,
+//! `N = kg m s^-2`, `J = kg m^2 s^-2`, `W = kg m^2 s^-3`. Units are checked for 2D, where a
+//! volume `V` is an area (`m^2`) and a kernel `W` is `m^-2`.
+
+use std::fmt;
+use std::ops::{Div, Mul};
+
+/// Exponents of (metre, kilogram, second).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+pub struct Unit(pub [i8; 3]);
+
+impl Unit {
+    pub const ONE: Unit = Unit([0, 0, 0]);
+    pub const LENGTH: Unit = Unit([1, 0, 0]);
+    pub const MASS: Unit = Unit([0, 1, 0]);
+    pub const TIME: Unit = Unit([0, 0, 1]);
+
+    /// The unit of a base or derived symbol.
+    pub fn symbol(s: &str) -> Option<Unit> {
+        Some(match s {
+            "m" => Unit([1, 0, 0]),
+            "kg" => Unit([0, 1, 0]),
+            "s" => Unit([0, 0, 1]),
+            "Pa" => Unit([-1, 1, -2]),
+            "N" => Unit([1, 1, -2]),
+            "J" => Unit([2, 1, -2]),
+            "W" => Unit([2, 1, -3]),
+            _ => return None,
+        })
+    }
+
+    /// This unit to an integer power.
+    pub fn powi(self, n: i32) -> Unit {
+        Unit(self.0.map(|e| (e as i32 * n) as i8))
+    }
+
+    /// The square root, if every exponent is even.
+    pub fn sqrt(self) -> Option<Unit> {
+        self.0
+            .iter()
+            .all(|e| e % 2 == 0)
+            .then(|| Unit(self.0.map(|e| e / 2)))
+    }
+
+    /// True for a dimensionless unit.
+    pub fn is_one(self) -> bool {
+        self == Unit::ONE
+    }
+}
+
+impl Mul for Unit {
+    type Output = Unit;
+    fn mul(self, o: Unit) -> Unit {
+        Unit([self.0[0] + o.0[0], self.0[1] + o.0[1], self.0[2] + o.0[2]])
+    }
+}
+
+impl Div for Unit {
+    type Output = Unit;
+    fn div(self, o: Unit) -> Unit {
+        Unit([self.0[0] - o.0[0], self.0[1] - o.0[1], self.0[2] - o.0[2]])
+    }
+}
+
+impl fmt::Display for Unit {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if self.is_one() {
+            return write!(f, "1");
+        }
+        let mut parts = Vec::new();
+        for (sym, e) in [("kg", self.0[1]), ("m", self.0[0]), ("s", self.0[2])] {
+            match e {
+                0 => {}
+                1 => parts.push(sym.to_string()),
+                e => parts.push(format!("{sym}^{e}")),
+            }
+        }
+        write!(f, "{}", parts.join(" "))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn derived_units_compose() {
+        let kg = Unit::MASS;
+        let m = Unit::LENGTH;
+        let s = Unit::TIME;
+        assert_eq!(Unit::symbol("Pa").unwrap(), kg / m / s.powi(2));
+        assert_eq!((kg / m.powi(3)).to_string(), "kg m^-3");
+        assert_eq!((m.powi(2) / s).sqrt(), None);
+        assert_eq!((m.powi(2) / s.powi(2)).sqrt(), Some(m / s));
+        assert_eq!(Unit::ONE.to_string(), "1");
+    }
+}

@@ -1,0 +1,200 @@
+//! Comparing a scheme's rates with a reference, on seeded random particle sets.
+//!
+//! Each set is a jittered lattice of fluid particles with random velocities and densities,
+//! either in a periodic box or above two layers of wall particles (whose ghost velocities are
+//! random too, as a wall model would set them). For every set both schemes compute all rates
+//! from the same state; the difference per field is `max_i |a_i - b_i| / max_i |a_i|`.
+
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use sph_runtime::kernel::SmoothingKernel;
+use sph_runtime::neighbours::{CellListRebuild, NeighbourSearch, PairList};
+use sph_runtime::pair_pass::Execution;
+use sph_runtime::{Domain, Particle, Particles, RateContext, RateSet, Rates, Scheme, Vector2};
+use std::fmt;
+
+/// One random particle set.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RandomSet {
+    pub seed: u64,
+    /// Particles per side.
+    pub n: usize,
+    /// Periodic box (no walls) or walls below.
+    pub periodic: bool,
+}
+
+/// The sets `sph check` uses: several sizes, with walls and with periodic axes.
+pub const DEFAULT_SETS: [RandomSet; 4] = [
+    RandomSet {
+        seed: 1,
+        n: 12,
+        periodic: false,
+    },
+    RandomSet {
+        seed: 2,
+        n: 20,
+        periodic: false,
+    },
+    RandomSet {
+        seed: 3,
+        n: 16,
+        periodic: true,
+    },
+    RandomSet {
+        seed: 4,
+        n: 25,
+        periodic: true,
+    },
+];
+
+/// Builds a set at spacing `dx` and reference density `rho0` (pressures left at zero).
+pub fn random_set(set: RandomSet, dx: f64, rho0: f64) -> (Particles<2>, Domain<2>) {
+    let mut rng = ChaCha8Rng::seed_from_u64(set.seed);
+    let n = set.n;
+    let mut fluid = Vec::new();
+    for j in 0..n {
+        for i in 0..n {
+            let jitter = Vector2::new(rng.gen_range(-0.3..0.3), rng.gen_range(-0.3..0.3));
+            let x = (Vector2::new(i as f64 + 0.5, j as f64 + 0.5) + jitter) * dx;
+            let u = Vector2::new(rng.gen_range(-1.0..1.0), rng.gen_range(-1.0..1.0));
+            let rho = rho0 * rng.gen_range(0.98..1.02);
+            fluid.push(Particle {
+                x,
+                u,
+                rho,
+                p: 0.0,
+                m: rho0 * dx * dx,
+            });
+        }
+    }
+    let mut walls = Vec::new();
+    if !set.periodic {
+        for j in 0..3 {
+            for i in 0..n {
+                let x = Vector2::new((i as f64 + 0.5) * dx, -(j as f64 + 0.5) * dx);
+                let rho = rho0 * rng.gen_range(0.99..1.01);
+                walls.push(Particle {
+                    x,
+                    u: Vector2::zeros(),
+                    rho,
+                    p: 0.0,
+                    m: rho0 * dx * dx,
+                });
+            }
+        }
+    }
+    let mut p = Particles::new(&fluid, &walls);
+    for w in p.walls() {
+        p.ug[w] = Vector2::new(rng.gen_range(-0.5..0.5), rng.gen_range(-0.5..0.5));
+    }
+    let l = n as f64 * dx;
+    let domain = if set.periodic {
+        Domain::new(Vector2::zeros(), Vector2::new(l, l)).with_periodic([true, true])
+    } else {
+        Domain::new(Vector2::new(0.0, -3.0 * dx), Vector2::new(l, l))
+    };
+    (p, domain)
+}
+
+/// All rates of `scheme` for a state.
+pub fn rates(
+    scheme: &dyn Scheme<2>,
+    p: &Particles<2>,
+    pairs: &PairList,
+    domain: &Domain<2>,
+    walls_evolve: bool,
+) -> Rates<2> {
+    let mut out = Rates::zeros(p.len());
+    let ctx = RateContext {
+        particles: p,
+        pairs,
+        domain,
+        body_force: Vector2::new(0.0, -9.81),
+        wall_density_rates: walls_evolve,
+        set: RateSet::All,
+        exec: Execution::Parallel,
+    };
+    scheme.rates(&ctx, &mut out);
+    out
+}
+
+/// `max |a - b| / max |a|`.
+fn relative(a: &[f64], b: &[f64]) -> f64 {
+    let scale = a.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    let diff = a
+        .iter()
+        .zip(b)
+        .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()));
+    if scale > 0.0 {
+        diff / scale
+    } else {
+        diff
+    }
+}
+
+/// Largest relative differences found.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct CheckReport {
+    pub sets: usize,
+    pub drho: f64,
+    pub du: f64,
+    pub pressure: f64,
+}
+
+impl CheckReport {
+    /// The largest of the differences.
+    pub fn worst(&self) -> f64 {
+        self.drho.max(self.du).max(self.pressure)
+    }
+}
+
+impl fmt::Display for CheckReport {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        writeln!(
+            f,
+            "{} random sets (walls and periodic), largest relative difference per field:",
+            self.sets
+        )?;
+        writeln!(f, "  d(rho)/dt  {:.3e}", self.drho)?;
+        writeln!(f, "  d(u)/dt    {:.3e}", self.du)?;
+        write!(f, "  p(rho)     {:.3e}", self.pressure)
+    }
+}
+
+/// Compares `scheme` with `reference` on `sets` at spacing `dx` (the kernel is the scheme's),
+/// with walls that evolve their density (so wall rows are compared too).
+pub fn compare(
+    scheme: &dyn Scheme<2>,
+    reference: &dyn Scheme<2>,
+    sets: &[RandomSet],
+    dx: f64,
+) -> CheckReport {
+    let mut report = CheckReport {
+        sets: sets.len(),
+        ..CheckReport::default()
+    };
+    let rho0 = reference.rho0();
+    for &set in sets {
+        let (mut p, domain) = random_set(set, dx, rho0);
+        for i in 0..p.len() {
+            p.p[i] = reference.pressure(p.rho[i]);
+        }
+        let ps: Vec<f64> = p.rho.iter().map(|&r| scheme.pressure(r)).collect();
+        report.pressure = report.pressure.max(relative(&p.p, &ps));
+        let mut pairs = PairList::default();
+        CellListRebuild::new(scheme.kernel().support()).update(&p.x, &domain, &mut pairs);
+        let walls_evolve = !set.periodic;
+        let a = rates(reference, &p, &pairs, &domain, walls_evolve);
+        let b = rates(scheme, &p, &pairs, &domain, walls_evolve);
+        let rows = if walls_evolve { p.owned() } else { p.fluid() };
+        report.drho = report
+            .drho
+            .max(relative(&a.drho[rows.clone()], &b.drho[rows]));
+        for c in 0..2 {
+            let ac: Vec<f64> = p.fluid().map(|i| a.du[i][c]).collect();
+            let bc: Vec<f64> = p.fluid().map(|i| b.du[i][c]).collect();
+            report.du = report.du.max(relative(&ac, &bc));
+        }
+    }
+    report
+}
