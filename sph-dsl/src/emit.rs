@@ -204,10 +204,12 @@ impl Emitter<'_> {
         if terms.contains(&PairTerm::W) || terms.contains(&PairTerm::F) {
             geometry.extend(quote!(let __wf = #rt::kernel::SmoothingKernel::w_f(kernel, __r2);));
         }
-        let pair_nodes: Vec<NodeId> = pair_nodes
+        // Constants are computed once before the loop, everything else per pair.
+        let (constants, pair_nodes): (Vec<NodeId>, Vec<NodeId>) = pair_nodes
             .into_iter()
             .filter(|n| !matches!(g.node(*n), Node::Sum(_)))
-            .collect();
+            .partition(|n| g.info(*n).loc == Locality::Const);
+        let const_bindings = self.bindings(&constants, Env::Pair);
         let pair_bindings = self.bindings(&pair_nodes, Env::Pair);
         let mut accumulate = TokenStream::new();
         for (k, slot) in plan.sums.iter().enumerate() {
@@ -249,6 +251,7 @@ impl Emitter<'_> {
                 let n_rows = if RHO && ctx.wall_density_rates { p.owned().end } else { nf };
                 let zero = #acc_ty::<D>::zero();
                 let mut accs = ::std::vec![zero; n_rows];
+                #const_bindings
                 #rt::pair_pass::for_each_row(ctx.exec, ctx.pairs, 0..n_rows, &mut accs, |_| zero, |i, j, a| {
                     #geometry
                     #pair_bindings
@@ -402,16 +405,36 @@ pub fn emit(checked: &Checked, plan: &Plan) -> TokenStream {
                 #eos_out
             }
             fn density(&self, p: f64) -> f64 {
-                // Newton on p(rho) = p; exact after one step for a linear equation of state.
-                let mut rho = 1.0f64;
-                for _ in 0..100 {
-                    let d = self.dp_drho(rho);
-                    if d == 0.0 || !d.is_finite() {
+                // Safeguarded Newton on p(rho) = p for an increasing equation of state: bracket
+                // the root by doubling or halving from 1, then Newton steps that stay inside the
+                // bracket (bisection otherwise). Exact after one step for a linear one.
+                let f = |rho: f64| self.pressure(rho) - p;
+                let (mut lo, mut hi) = (1.0f64, 1.0f64);
+                if f(1.0) < 0.0 {
+                    while f(hi) < 0.0 && hi < 1e300 {
+                        lo = hi;
+                        hi *= 2.0;
+                    }
+                } else {
+                    while f(lo) > 0.0 && lo > 1e-300 {
+                        hi = lo;
+                        lo *= 0.5;
+                    }
+                }
+                let mut rho = hi;
+                for _ in 0..200 {
+                    let fr = f(rho);
+                    if fr == 0.0 {
                         break;
                     }
-                    let step = (self.pressure(rho) - p) / d;
-                    rho -= step;
-                    if step.abs() <= 1e-15 * rho.abs() {
+                    if fr < 0.0 { lo = rho } else { hi = rho }
+                    let mut next = rho - fr / self.dp_drho(rho);
+                    if !(next >= lo && next <= hi) {
+                        next = 0.5 * (lo + hi);
+                    }
+                    let done = (next - rho).abs() <= 1e-15 * next.abs();
+                    rho = next;
+                    if done {
                         break;
                     }
                 }

@@ -3,7 +3,7 @@
 //! Every node is stored once: building the same subexpression twice returns the same id, so
 //! shared subterms (a pair's `dx_ij`, `r2_ij`, kernel value, a repeated `(rho_j - rho_i)`) are
 //! computed once by construction. While building, constants are folded (`2 * 0.5 -> 1`,
-//! `x * 1 -> x`, `x + 0 -> x`), commutative operands are put in a canonical order (exact in
+//! `x * 1 -> x`, `x + 0 -> x`, `x * 0 -> 0` for scalars), commutative operands are put in a canonical order (exact in
 //! IEEE arithmetic for two operands), and factors that depend only on particle `i` or on
 //! constants are hoisted out of `sum_j`: `sum_j(a_i * b_ij / c_i) -> sum_j(b_ij) * a_i / c_i`.
 //! Ids are created children first, so increasing id order is a topological order.
@@ -147,8 +147,14 @@ impl Graph {
             }
         }
         match (op, self.num(a), self.num(b)) {
+            // x * 0 -> 0 assumes finite operands, which parameters and fields are.
+            (BinOp::Mul, Some(0.0), _) | (BinOp::Mul, _, Some(0.0)) if ia.shape == ib.shape => {
+                return self.lit(0.0)
+            }
             (BinOp::Add, Some(0.0), _) | (BinOp::Mul, Some(1.0), _) => return b,
-            (BinOp::Add | BinOp::Sub, _, Some(0.0)) | (BinOp::Mul | BinOp::Div, _, Some(1.0)) => return a,
+            (BinOp::Add | BinOp::Sub, _, Some(0.0)) | (BinOp::Mul | BinOp::Div, _, Some(1.0)) => {
+                return a
+            }
             _ => {}
         }
         let (a, b) = if matches!(op, BinOp::Add | BinOp::Mul) && b < a {

@@ -2,11 +2,15 @@
 //!
 //! ```text
 //! sph run [SCENE] [--out DIR] [--end-time T] [--png-at T] [--quiet]
+//! sph explain [SCHEME] [--list]
+//! sph check [SCHEME] [--tolerance TOL]
 //! ```
 //!
 //! Exit codes: 0 success; 1 the run failed (the guard stopped it, or output could not be
 //! written); 2 the command line or the scene is invalid (nothing has been written).
 
+pub mod check;
+pub mod explain;
 pub mod run;
 
 use clap::{Parser, Subcommand};
@@ -25,11 +29,17 @@ pub struct Cli {
 pub enum Command {
     /// Runs a scene and writes frames (`.vtu` + `.pvd`), `diagnostics.csv` and `frame.png`.
     Run(run::RunArgs),
+    /// Prints the plan a library scheme compiled into (passes, pair terms, gathers, rates).
+    Explain(explain::ExplainArgs),
+    /// Compares library schemes with their hand-written references on random particle sets.
+    Check(check::CheckArgs),
 }
 
 /// Parses the command line and runs it.
 pub fn main() -> ExitCode {
     match Cli::parse().command {
         Command::Run(args) => run::run(&args),
+        Command::Explain(args) => explain::explain(&args),
+        Command::Check(args) => check::check(&args),
     }
 }

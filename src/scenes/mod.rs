@@ -270,11 +270,29 @@ impl SceneSpec {
         Ok(c)
     }
 
-    /// Checks every value and builds the scene. Nothing is written anywhere.
+    /// Checks every value and builds the scene with the scheme `[scheme]` names. Nothing is
+    /// written anywhere.
     pub fn build(&self) -> Result<Scene, SceneError> {
+        let params = self.scheme_params()?;
+        let scheme: Box<dyn Scheme<2>> = match self.scheme.implementation {
+            Implementation::Loop => Box::new(LoopReference::new(params)),
+            Implementation::Matrix => Box::new(MatrixReference::new(params)),
+            Implementation::Generated => generated_scheme(&params)?,
+        };
+        self.build_with(scheme)
+    }
+
+    /// Builds the scene's particles and settings around a scheme of the caller's (e.g. one
+    /// written with `sph_scheme!`). The scene's `[fluid]` values still set up the initial state
+    /// (`rho0`, gravity) and the wall layers (from the scheme's kernel radius).
+    pub fn build_with(&self, scheme: Box<dyn Scheme<2>>) -> Result<Scene, SceneError> {
         positive("run.end_time", self.run.end_time)?;
         positive("run.output_interval", self.run.output_interval)?;
         let params = self.scheme_params()?;
+        let params = PaperWcsph {
+            kernel: scheme.kernel(),
+            ..params
+        };
         let config = self.config()?;
         let dx = self.dx();
         let (layout, measure): (Layout, Box<dyn SceneMeasure>) = match &self.geometry {
@@ -282,11 +300,6 @@ impl SceneSpec {
             Geometry::HydrostaticTank(g) => hydrostatic_tank::build(self, g, dx, &params, &config)?,
             Geometry::TaylorGreen(g) => taylor_green::build(g, dx, &params)?,
             Geometry::Poiseuille(g) => poiseuille::build(g, dx, &params)?,
-        };
-        let scheme: Box<dyn Scheme<2>> = match self.scheme.implementation {
-            Implementation::Loop => Box::new(LoopReference::new(params)),
-            Implementation::Matrix => Box::new(MatrixReference::new(params)),
-            Implementation::Generated => generated_scheme(&params)?,
         };
         let sim = Simulation::new(layout.particles, layout.domain, scheme, config)
             .map_err(|e| SceneError::new("discretisation.h_over_dx", e.0))?;

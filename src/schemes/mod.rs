@@ -6,6 +6,7 @@
 //! | [`Mueller2024FluidDiffusion`] | [`mueller2024_paper_wcsph`] | the same, diffusion over fluid neighbours only |
 //! | [`Mueller2024Morris`] | [`mueller2024_paper_wcsph`] | the same with the Morris et al. (1997) viscous operator |
 
+pub mod catalog;
 pub mod mueller2024_paper_wcsph;
 
 pub use mueller2024_paper_wcsph::{

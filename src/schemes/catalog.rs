@@ -1,0 +1,78 @@
+//! The library's schemes by name, with their plans and (where one exists) the hand-written
+//! reference they are checked against — what `sph explain` and `sph check` look up.
+
+use super::*;
+use crate::reference::{Diffusion, LoopReference, PaperWcsph, Viscosity};
+use sph_runtime::kernel::{Kernel, KernelKind};
+use sph_runtime::Scheme;
+
+/// Smoothing length and spacing of the check's random sets.
+pub const CHECK_H: f64 = 0.13;
+/// Particle spacing of the check's random sets.
+pub const CHECK_DX: f64 = 0.1;
+
+/// One scheme of the library.
+pub struct Entry {
+    pub name: &'static str,
+    pub summary: &'static str,
+    /// The plan the block compiled into.
+    pub plan: &'static str,
+    /// The scheme with representative parameters at `h = CHECK_H`.
+    pub make: fn() -> Box<dyn Scheme<2>>,
+    /// The hand-written reference with the same parameters, if any.
+    pub reference: Option<fn() -> Box<dyn Scheme<2>>>,
+}
+
+fn paper(kernel: KernelKind, with_walls: bool, viscosity: Viscosity) -> PaperWcsph {
+    PaperWcsph {
+        kernel: Kernel::new(kernel, CHECK_H, 2),
+        rho0: 1000.0,
+        c0: 20.0,
+        diffusion: Diffusion::MolteniColagrossi { delta: 0.1 },
+        diffusion_with_walls: with_walls,
+        viscosity,
+    }
+}
+
+/// Every scheme of the library.
+pub fn catalog() -> Vec<Entry> {
+    vec![
+        Entry {
+            name: "mueller2024",
+            summary: "the paper's scheme, Molteni–Colagrossi diffusion with walls, paper viscosity (Wendland C2)",
+            plan: Mueller2024::<2>::PLAN,
+            make: || Box::new(Mueller2024::new(CHECK_H, Mueller2024Params { c0: 20.0, rho0: 1000.0, nu: 1e-3, delta: 0.1 })),
+            reference: Some(|| {
+                Box::new(LoopReference::new(paper(KernelKind::WendlandC2, true, Viscosity::Paper { nu: 1e-3 })))
+            }),
+        },
+        Entry {
+            name: "mueller2024_fluid_diffusion",
+            summary: "the paper's scheme with diffusion over fluid neighbours only",
+            plan: Mueller2024FluidDiffusion::<2>::PLAN,
+            make: || {
+                Box::new(Mueller2024FluidDiffusion::new(
+                    CHECK_H,
+                    Mueller2024FluidDiffusionParams { c0: 20.0, rho0: 1000.0, nu: 1e-3, delta: 0.1 },
+                ))
+            },
+            reference: Some(|| {
+                Box::new(LoopReference::new(paper(KernelKind::WendlandC2, false, Viscosity::Paper { nu: 1e-3 })))
+            }),
+        },
+        Entry {
+            name: "mueller2024_morris",
+            summary: "the paper's scheme with the Morris et al. (1997) viscous operator (Gaussian, cut-off 3h)",
+            plan: Mueller2024Morris::<2>::PLAN,
+            make: || Box::new(Mueller2024Morris::new(CHECK_H, Mueller2024MorrisParams { c0: 20.0, rho0: 1000.0, nu: 1e-3, delta: 0.1 })),
+            reference: Some(|| {
+                Box::new(LoopReference::new(paper(KernelKind::Gaussian { cutoff: 3.0 }, true, Viscosity::Morris { nu: 1e-3 })))
+            }),
+        },
+    ]
+}
+
+/// The entry called `name`.
+pub fn find(name: &str) -> Option<Entry> {
+    catalog().into_iter().find(|e| e.name == name)
+}
