@@ -12,7 +12,7 @@
 
 use crate::builtins::{Func, Locality, PairTerm, Shape, Storage};
 use crate::diagnostics::{did_you_mean, Diagnostics};
-use crate::syntax::{BinOp, Decl, Expr, Item, KernelSpec, SchemeDef};
+use crate::syntax::{BinOp, Decl, Expr, Item, KernelSpec, SchemeDef, SpanRange};
 use crate::units::Unit;
 use proc_macro2::Span;
 use std::collections::BTreeMap;
@@ -26,8 +26,63 @@ pub struct Typed {
     pub shape: Shape,
     pub loc: Locality,
     pub unit: Option<Unit>,
+    /// The span of the node's first token.
     pub span: Span,
+    /// The span of the node's last token (errors underline `span..=last`).
+    pub last: Span,
 }
+
+impl Typed {
+    /// The value of a node made only of literals, as the graph will fold it.
+    fn constant(&self) -> Option<f64> {
+        match &self.kind {
+            TKind::Num(v) => Some(*v),
+            TKind::Neg(a) => a.constant().map(|v| -v),
+            TKind::Bin(op, a, b) => {
+                let (x, y) = (a.constant()?, b.constant()?);
+                match op {
+                    BinOp::Add => Some(x + y),
+                    BinOp::Sub => Some(x - y),
+                    BinOp::Mul => Some(x * y),
+                    BinOp::Div => Some(x / y),
+                    _ => None,
+                }
+            }
+            TKind::Call(Func::Pow, args) => match args[1].kind {
+                TKind::Num(n) => args[0].constant().map(|v| v.powi(n as i32)),
+                _ => None,
+            },
+            _ => None,
+        }
+    }
+}
+
+/// Exponents of (metre, kilogram, second) as computed, `None` when one leaves the range a
+/// [`Unit`] can hold.
+fn unit_from(e: [i32; 3]) -> Option<Unit> {
+    let mut out = [0i8; 3];
+    for (o, v) in out.iter_mut().zip(e) {
+        *o = i8::try_from(v).ok()?;
+    }
+    Some(Unit(out))
+}
+
+/// `a * b`, `None` on exponent overflow.
+fn unit_mul(a: Unit, b: Unit) -> Option<Unit> {
+    unit_from([0, 1, 2].map(|k| a.0[k] as i32 + b.0[k] as i32))
+}
+
+/// `a / b`, `None` on exponent overflow.
+fn unit_div(a: Unit, b: Unit) -> Option<Unit> {
+    unit_from([0, 1, 2].map(|k| a.0[k] as i32 - b.0[k] as i32))
+}
+
+/// `a^n`, `None` on exponent overflow.
+fn unit_pow(a: Unit, n: i32) -> Option<Unit> {
+    unit_from([0, 1, 2].map(|k| (a.0[k] as i32).saturating_mul(n)))
+}
+
+const UNIT_OVERFLOW: &str = "unit out of range: an exponent of `m`, `kg` or `s` exceeds 127";
 
 /// What a checked node is.
 #[derive(Clone, Debug)]
@@ -37,6 +92,8 @@ pub enum TKind {
     H,
     /// The scene's body force per unit mass (gravity, possibly ramped in).
     BodyForce,
+    /// The kernel at zero distance, `W(0)`.
+    W0,
     /// A field of particle `i` (`Locality::I`) or `j` (`Locality::J`).
     Field(Storage, Locality),
     Pair(PairTerm),
@@ -113,7 +170,7 @@ struct Checker<'a> {
 impl Checker<'_> {
     fn all_names(&self) -> Vec<String> {
         let mut n: Vec<String> = self.params.iter().map(|p| p.name.to_string()).collect();
-        n.extend(["h".to_string(), "pi".to_string(), "body_force".to_string()]);
+        n.extend(["h", "pi", "body_force", "W0"].map(String::from));
         let field_names = self
             .fields
             .iter()
@@ -150,6 +207,7 @@ impl Checker<'_> {
                 loc,
                 unit,
                 span,
+                last: span,
             })
         };
         if let Some(k) = self.params.iter().position(|p| p.name == s) {
@@ -164,6 +222,14 @@ impl Checker<'_> {
                     Shape::Vector,
                     Locality::Const,
                     Some(Unit::LENGTH / Unit::TIME.powi(2)),
+                )
+            }
+            "W0" => {
+                return t(
+                    TKind::W0,
+                    Shape::Scalar,
+                    Locality::Const,
+                    Some(Unit::LENGTH.powi(-2)),
                 )
             }
             "pi" => {
@@ -239,45 +305,57 @@ impl Checker<'_> {
                 loc: Locality::Const,
                 unit: Some(Unit::ONE),
                 span: *span,
+                last: *span,
             }),
             Expr::Name(id) => self.name(id, ctx, in_sum),
-            Expr::Neg(a, span) => {
+            Expr::Neg(a, range) => {
                 let a = self.expr(a, ctx, in_sum)?;
                 Some(Typed {
                     shape: a.shape,
                     loc: a.loc,
                     unit: a.unit,
-                    span: *span,
+                    span: range.first,
+                    last: range.last,
                     kind: TKind::Neg(Box::new(a)),
                 })
             }
-            Expr::Bin(op, a, b, span) => {
+            Expr::Bin(op, a, b, range) => {
                 let (a, b) = (self.expr(a, ctx, in_sum), self.expr(b, ctx, in_sum));
                 let (a, b) = (a?, b?);
-                self.binary(*op, a, b, *span)
+                self.binary(*op, a, b, *range)
             }
-            Expr::Call(name, args, span) => self.call(name, args, *span, ctx, in_sum),
+            Expr::Call(name, args, range) => self.call(name, args, *range, ctx, in_sum),
         }
     }
 
-    fn binary(&mut self, op: BinOp, a: Typed, b: Typed, span: Span) -> Option<Typed> {
+    fn binary(&mut self, op: BinOp, a: Typed, b: Typed, range: SpanRange) -> Option<Typed> {
         let loc = a.loc.join(b.loc);
+        let (first, last) = (range.first, range.last);
         let (shape, unit) = match op {
             BinOp::Add | BinOp::Sub => {
+                let (verb, sym) = if op == BinOp::Add {
+                    ("add", "+")
+                } else {
+                    ("subtract", "-")
+                };
                 if a.shape != b.shape {
-                    let verb = if op == BinOp::Add { "add" } else { "subtract" };
-                    self.diag.error(
-                        span,
-                        format!("cannot {verb} {} and {}", a.shape.name(), b.shape.name()),
+                    self.diag.error_range(
+                        first,
+                        last,
+                        format!(
+                            "cannot {verb} {} and {}: both sides of `{sym}` must be scalars or both vectors",
+                            a.shape.name(),
+                            b.shape.name()
+                        ),
                     );
                     return None;
                 }
                 if let (Some(ua), Some(ub)) = (a.unit, b.unit) {
                     if ua != ub {
-                        let verb = if op == BinOp::Add { "add" } else { "subtract" };
-                        self.diag.error(
-                            span,
-                            format!("unit mismatch: cannot {verb} `{ua}` and `{ub}`"),
+                        self.diag.error_range(
+                            first,
+                            last,
+                            format!("unit mismatch: cannot {verb} `{ua}` and `{ub}`: both sides of `{sym}` must have the same unit"),
                         );
                         return None;
                     }
@@ -286,8 +364,11 @@ impl Checker<'_> {
             }
             BinOp::Mul => {
                 if a.shape == Shape::Vector && b.shape == Shape::Vector {
-                    self.diag
-                        .error(span, "cannot multiply two vectors: use `dot(a, b)`");
+                    self.diag.error_range(
+                        first,
+                        last,
+                        "cannot multiply two vectors: use `dot(a, b)` for the scalar product",
+                    );
                     return None;
                 }
                 let shape = if a.shape == Shape::Vector || b.shape == Shape::Vector {
@@ -295,36 +376,84 @@ impl Checker<'_> {
                 } else {
                     Shape::Scalar
                 };
-                (shape, a.unit.zip(b.unit).map(|(x, y)| x * y))
+                let unit = match a.unit.zip(b.unit) {
+                    Some((x, y)) => match unit_mul(x, y) {
+                        Some(u) => Some(u),
+                        None => {
+                            self.diag.error_range(first, last, UNIT_OVERFLOW);
+                            return None;
+                        }
+                    },
+                    None => None,
+                };
+                (shape, unit)
             }
             BinOp::Div => {
                 if b.shape == Shape::Vector {
-                    self.diag
-                        .error(b.span, "expected a scalar divisor, found a vector");
+                    self.diag.error_range(
+                        b.span,
+                        b.last,
+                        "expected a scalar divisor, found a vector: a vector can only be divided by a scalar",
+                    );
                     return None;
                 }
-                (a.shape, a.unit.zip(b.unit).map(|(x, y)| x / y))
+                let unit = match a.unit.zip(b.unit) {
+                    Some((x, y)) => match unit_div(x, y) {
+                        Some(u) => Some(u),
+                        None => {
+                            self.diag.error_range(first, last, UNIT_OVERFLOW);
+                            return None;
+                        }
+                    },
+                    None => None,
+                };
+                (a.shape, unit)
             }
             _ => {
-                self.diag.error(
-                    span,
+                self.diag.error_range(
+                    first,
+                    last,
                     "a comparison can only be the condition of `select(condition, a, b)`",
                 );
                 return None;
             }
         };
-        Some(Typed {
+        let t = Typed {
             kind: TKind::Bin(op, Box::new(a), Box::new(b)),
             shape,
             loc,
             unit,
-            span,
-        })
+            span: first,
+            last,
+        };
+        self.finite(t)
     }
 
-    fn scalar(&mut self, t: &Typed) -> bool {
+    /// Refuses a node made only of literals whose value is not a finite number (`1 / 0`):
+    /// the graph folds it to a literal, and generated code cannot spell one that is not.
+    fn finite(&mut self, t: Typed) -> Option<Typed> {
+        match t.constant() {
+            Some(v) if !v.is_finite() => {
+                self.diag.error_range(
+                    t.span,
+                    t.last,
+                    format!("this constant evaluates to `{v}`: expected a finite number"),
+                );
+                None
+            }
+            _ => Some(t),
+        }
+    }
+
+    /// Records an error unless `t` is a scalar; `what` names the place (`the argument of
+    /// `sqrt``).
+    fn scalar(&mut self, t: &Typed, what: &str) -> bool {
         if t.shape == Shape::Vector {
-            self.diag.error(t.span, "expected a scalar, found a vector");
+            self.diag.error_range(
+                t.span,
+                t.last,
+                format!("expected a scalar, found a vector: {what} must be a scalar"),
+            );
             return false;
         }
         true
@@ -334,21 +463,33 @@ impl Checker<'_> {
         &mut self,
         name: &Ident,
         args: &[Expr],
-        span: Span,
+        range: SpanRange,
         ctx: Context,
         in_sum: bool,
     ) -> Option<Typed> {
+        let (first, last) = (range.first, range.last);
         let s = name.to_string();
         let Some((func, arity)) = Func::lookup(&s) else {
             let hint = did_you_mean(&s, Func::ALL.iter().map(|f| f.0));
-            self.diag
-                .error(name.span(), format!("unknown function `{s}`{hint}"));
+            let known = Func::ALL
+                .iter()
+                .map(|f| format!("`{}`", f.0))
+                .collect::<Vec<_>>()
+                .join(", ");
+            let msg = if hint.is_empty() {
+                format!("unknown function `{s}`: the functions are {known}")
+            } else {
+                format!("unknown function `{s}`{hint}")
+            };
+            self.diag.error(name.span(), msg);
             return None;
         };
         if args.len() != arity {
-            self.diag.error(
-                span,
-                format!("`{s}` takes {arity} argument(s), found {}", args.len()),
+            let plural = if arity == 1 { "" } else { "s" };
+            self.diag.error_range(
+                first,
+                last,
+                format!("`{s}` takes {arity} argument{plural}, found {}", args.len()),
             );
             return None;
         }
@@ -372,22 +513,25 @@ impl Checker<'_> {
                 shape: a.shape,
                 loc: Locality::I,
                 unit: a.unit,
-                span,
+                span: first,
+                last,
                 kind: TKind::Call(func, vec![a]),
             });
         }
         if func == Func::Select {
             let cond = match &args[0] {
-                Expr::Bin(op, a, b, cspan) if op.is_comparison() => {
+                Expr::Bin(op, a, b, crange) if op.is_comparison() => {
                     let (a, b) = (self.expr(a, ctx, in_sum), self.expr(b, ctx, in_sum));
                     let (a, b) = (a?, b?);
-                    if !self.scalar(&a) || !self.scalar(&b) {
+                    let what = format!("each side of `{}`", op.symbol());
+                    if !self.scalar(&a, &what) || !self.scalar(&b, &what) {
                         return None;
                     }
                     if let (Some(ua), Some(ub)) = (a.unit, b.unit) {
                         if ua != ub {
-                            self.diag.error(
-                                *cspan,
+                            self.diag.error_range(
+                                crange.first,
+                                crange.last,
                                 format!("unit mismatch: cannot compare `{ua}` and `{ub}`"),
                             );
                             return None;
@@ -399,12 +543,15 @@ impl Checker<'_> {
                         shape: Shape::Scalar,
                         loc,
                         unit: Some(Unit::ONE),
-                        span: *cspan,
+                        span: crange.first,
+                        last: crange.last,
                     }
                 }
                 other => {
-                    self.diag.error(
-                        other.span(),
+                    let r = other.range();
+                    self.diag.error_range(
+                        r.first,
+                        r.last,
                         "the condition of `select` is a comparison such as `a < b`",
                     );
                     return None;
@@ -416,10 +563,11 @@ impl Checker<'_> {
             );
             let (a, b) = (a?, b?);
             if a.shape != b.shape {
-                self.diag.error(
-                    span,
+                self.diag.error_range(
+                    first,
+                    last,
                     format!(
-                        "the two branches of `select` are {} and {}",
+                        "the two branches of `select` are {} and {}: they must have the same shape",
                         a.shape.name(),
                         b.shape.name()
                     ),
@@ -428,8 +576,9 @@ impl Checker<'_> {
             }
             if let (Some(ua), Some(ub)) = (a.unit, b.unit) {
                 if ua != ub {
-                    self.diag.error(
-                        span,
+                    self.diag.error_range(
+                        first,
+                        last,
                         format!("unit mismatch: the branches of `select` have `{ua}` and `{ub}`"),
                     );
                     return None;
@@ -440,7 +589,8 @@ impl Checker<'_> {
                 shape: a.shape,
                 loc,
                 unit: a.unit.or(b.unit),
-                span,
+                span: first,
+                last,
                 kind: TKind::Call(func, vec![cond, a, b]),
             });
         }
@@ -448,42 +598,55 @@ impl Checker<'_> {
         for a in args {
             typed.push(self.expr(a, ctx, in_sum));
         }
-        let typed: Vec<Typed> = typed.into_iter().collect::<Option<_>>()?;
+        let mut typed: Vec<Typed> = typed.into_iter().collect::<Option<_>>()?;
         let loc = typed.iter().fold(Locality::Const, |l, t| l.join(t.loc));
         let (shape, unit) = match func {
             Func::Dot => {
                 for t in &typed {
                     if t.shape != Shape::Vector {
-                        self.diag.error(t.span, "expected a vector, found a scalar");
+                        self.diag.error_range(
+                            t.span,
+                            t.last,
+                            "expected a vector, found a scalar: the arguments of `dot` must be vectors",
+                        );
                         return None;
                     }
                 }
-                (
-                    Shape::Scalar,
-                    typed[0].unit.zip(typed[1].unit).map(|(a, b)| a * b),
-                )
+                let unit = match typed[0].unit.zip(typed[1].unit) {
+                    Some((a, b)) => match unit_mul(a, b) {
+                        Some(u) => Some(u),
+                        None => {
+                            self.diag.error_range(first, last, UNIT_OVERFLOW);
+                            return None;
+                        }
+                    },
+                    None => None,
+                };
+                (Shape::Scalar, unit)
             }
             Func::Norm => {
                 if typed[0].shape != Shape::Vector {
-                    self.diag.error(
+                    self.diag.error_range(
                         typed[0].span,
-                        "expected a vector, found a scalar (use `abs` for scalars)",
+                        typed[0].last,
+                        "expected a vector, found a scalar: the argument of `norm` must be a vector (use `abs` for scalars)",
                     );
                     return None;
                 }
                 (Shape::Scalar, typed[0].unit)
             }
             Func::Sqrt => {
-                if !self.scalar(&typed[0]) {
+                if !self.scalar(&typed[0], "the argument of `sqrt`") {
                     return None;
                 }
                 let unit = match typed[0].unit {
                     Some(u) => match u.sqrt() {
                         Some(r) => Some(r),
                         None => {
-                            self.diag.error(
+                            self.diag.error_range(
                                 typed[0].span,
-                                format!("cannot take the square root of `{u}`"),
+                                typed[0].last,
+                                format!("cannot take the square root of `{u}`: every exponent must be even"),
                             );
                             return None;
                         }
@@ -493,12 +656,13 @@ impl Checker<'_> {
                 (Shape::Scalar, unit)
             }
             Func::Exp => {
-                if !self.scalar(&typed[0]) {
+                if !self.scalar(&typed[0], "the argument of `exp`") {
                     return None;
                 }
                 if let Some(u) = typed[0].unit.filter(|u| !u.is_one()) {
-                    self.diag.error(
+                    self.diag.error_range(
                         typed[0].span,
+                        typed[0].last,
                         format!("the argument of `exp` must be dimensionless, found `{u}`"),
                     );
                     return None;
@@ -506,49 +670,69 @@ impl Checker<'_> {
                 (Shape::Scalar, Some(Unit::ONE))
             }
             Func::Abs => {
-                if !self.scalar(&typed[0]) {
+                if !self.scalar(&typed[0], "the argument of `abs`") {
                     return None;
                 }
                 (Shape::Scalar, typed[0].unit)
             }
             Func::Min | Func::Max => {
-                if !self.scalar(&typed[0]) || !self.scalar(&typed[1]) {
+                let what = format!("each argument of `{s}`");
+                if !self.scalar(&typed[0], &what) || !self.scalar(&typed[1], &what) {
                     return None;
                 }
                 if let (Some(a), Some(b)) = (typed[0].unit, typed[1].unit) {
                     if a != b {
-                        self.diag
-                            .error(span, format!("unit mismatch: `{s}` of `{a}` and `{b}`"));
+                        self.diag.error_range(
+                            first,
+                            last,
+                            format!("unit mismatch: `{s}` of `{a}` and `{b}`: both arguments must have the same unit"),
+                        );
                         return None;
                     }
                 }
                 (Shape::Scalar, typed[0].unit.or(typed[1].unit))
             }
             Func::Pow => {
-                if !self.scalar(&typed[0]) {
+                if !self.scalar(&typed[0], "the base of `pow`") {
                     return None;
                 }
-                let n = match typed[1].kind {
-                    TKind::Num(v) if v.fract() == 0.0 && v.abs() <= 16.0 => v as i32,
+                // `-2` arrives as a negation of `2`: any literal-only integer will do, and
+                // the graph is handed it as one literal.
+                let n = match typed[1].constant() {
+                    Some(v) if v.fract() == 0.0 && v.abs() <= 16.0 => v as i32,
                     _ => {
-                        self.diag.error(
+                        self.diag.error_range(
                             typed[1].span,
+                            typed[1].last,
                             "the power of `pow` must be an integer literal between -16 and 16",
                         );
                         return None;
                     }
                 };
-                (Shape::Scalar, typed[0].unit.map(|u| u.powi(n)))
+                typed[1].kind = TKind::Num(n as f64);
+                let unit = match typed[0].unit {
+                    Some(u) => match unit_pow(u, n) {
+                        Some(u) => Some(u),
+                        None => {
+                            self.diag.error_range(first, last, UNIT_OVERFLOW);
+                            return None;
+                        }
+                    },
+                    None => None,
+                };
+                (Shape::Scalar, unit)
             }
             Func::Select | Func::SumJ => unreachable!("handled above"),
         };
-        Some(Typed {
+        let t = Typed {
             kind: TKind::Call(func, typed),
             shape,
             loc,
             unit,
-            span,
-        })
+            span: first,
+            last,
+        };
+        self.finite(t)
     }
 
     /// Resolves a written unit.
@@ -557,7 +741,13 @@ impl Checker<'_> {
         let mut unit = Unit::ONE;
         for (sym, power) in &u.factors {
             match Unit::symbol(&sym.to_string()) {
-                Some(s) => unit = unit * s.powi(*power),
+                Some(s) => match unit_pow(s, *power).and_then(|p| unit_mul(unit, p)) {
+                    Some(u) => unit = u,
+                    None => {
+                        self.diag.error(sym.span(), UNIT_OVERFLOW);
+                        return None;
+                    }
+                },
                 None => {
                     let hint =
                         did_you_mean(&sym.to_string(), ["m", "kg", "s", "Pa", "N", "J", "W"]);
@@ -581,8 +771,9 @@ pub fn check(def: &SchemeDef, diag: &mut Diagnostics) -> Option<Checked> {
         reads: BTreeMap::new(),
     };
     let mut kernel: Option<KernelSpec> = None;
-    let mut declared: BTreeMap<String, Span> = BTreeMap::new();
-    let builtin_names = ["x", "V", "m", "ug", "fluid", "h", "pi", "body_force"];
+    // Each declared name, and whether it is a field.
+    let mut declared: BTreeMap<String, bool> = BTreeMap::new();
+    let builtin_names = ["x", "V", "m", "ug", "fluid", "h", "pi", "body_force", "W0"];
 
     // Declarations first, so that terms may use names declared below them.
     for item in &def.items {
@@ -604,14 +795,15 @@ pub fn check(def: &SchemeDef, diag: &mut Diagnostics) -> Option<Checked> {
                         );
                         continue;
                     }
-                    if declared.contains_key(&s) {
+                    if let Some(&was_field) = declared.get(&s) {
+                        let kind = if was_field { "a field" } else { "a parameter" };
                         c.diag.error(
                             d.name.span(),
-                            format!("duplicate definition: `{s}` is already declared"),
+                            format!("duplicate definition: `{s}` is already declared as {kind}"),
                         );
                         continue;
                     }
-                    declared.insert(s.clone(), d.name.span());
+                    declared.insert(s.clone(), is_field);
                     let unit = c.unit(d);
                     let shape = if d.vector {
                         Shape::Vector
@@ -644,6 +836,12 @@ pub fn check(def: &SchemeDef, diag: &mut Diagnostics) -> Option<Checked> {
             _ => {}
         }
     }
+    let stub_params: Vec<(Ident, bool)> = c
+        .params
+        .iter()
+        .map(|p| (p.name.clone(), p.shape == Shape::Vector))
+        .collect();
+    c.diag.stub_companions(&def.name, &stub_params);
     // Pair definitions, in order (a definition may use earlier ones).
     for item in &def.items {
         if let Item::Pair { name, expr } = item {
@@ -733,10 +931,21 @@ pub fn check(def: &SchemeDef, diag: &mut Diagnostics) -> Option<Checked> {
                 let Some(f) = c.fields.iter().find(|f| f.name == s).cloned() else {
                     let names: Vec<String> = c.fields.iter().map(|f| f.name.to_string()).collect();
                     let hint = did_you_mean(&s, names.iter().map(|n| n.as_str()));
-                    c.diag.error(
-                        field.span(),
-                        format!("rate for an undeclared field: no field `{s}` is declared{hint}"),
-                    );
+                    let msg = if c.params.iter().any(|p| p.name == s) {
+                        format!("rate for a parameter: `{s}` is a parameter, set when the scheme is built; only fields have rates")
+                    } else if builtin_names.contains(&s.as_str()) {
+                        format!("rate for a built-in value: `{s}` is computed by the runtime and has no rate")
+                    } else if !hint.is_empty() || names.is_empty() {
+                        format!("rate for an undeclared field: no field `{s}` is declared{hint}")
+                    } else {
+                        let list = names
+                            .iter()
+                            .map(|n| format!("`{n}`"))
+                            .collect::<Vec<_>>()
+                            .join(", ");
+                        format!("rate for an undeclared field: no field `{s}` is declared (declared fields: {list})")
+                    };
+                    c.diag.error(field.span(), msg);
                     continue;
                 };
                 if f.storage == Storage::P {
@@ -756,7 +965,8 @@ pub fn check(def: &SchemeDef, diag: &mut Diagnostics) -> Option<Checked> {
                     }
                 }
                 if let Some(t) = c.expr(expr, Context::Particle, false) {
-                    let unit = f.unit.map(|u| u / Unit::TIME);
+                    // A declared unit has exponents within +-127, so this only fails at -128.
+                    let unit = f.unit.and_then(|u| unit_div(u, Unit::TIME));
                     if expect(&mut c, &t, f.shape, unit, &format!("a term of d({s})/dt")) {
                         rates.push(RateTerm {
                             effect: effect.as_ref().map(|e| e.to_string()),
@@ -769,8 +979,10 @@ pub fn check(def: &SchemeDef, diag: &mut Diagnostics) -> Option<Checked> {
             Item::Drift { expr, .. } => {
                 drift = true;
                 if !matches!(expr, Expr::Name(n) if n == "u" || n == "u_i") {
-                    c.diag.error(
-                        expr.span(),
+                    let r = expr.range();
+                    c.diag.error_range(
+                        r.first,
+                        r.last,
                         "positions move with the velocity: only `d(x)/dt = u` is supported",
                     );
                 }
@@ -818,16 +1030,18 @@ pub fn check(def: &SchemeDef, diag: &mut Diagnostics) -> Option<Checked> {
 /// Records an error unless `t` has the given shape and (where both are known) unit.
 fn expect(c: &mut Checker<'_>, t: &Typed, shape: Shape, unit: Option<Unit>, what: &str) -> bool {
     if t.shape != shape {
-        c.diag.error(
+        c.diag.error_range(
             t.span,
+            t.last,
             format!("{what} must be {}, found {}", shape.name(), t.shape.name()),
         );
         return false;
     }
     if let (Some(found), Some(want)) = (t.unit, unit) {
         if found != want {
-            c.diag.error(
+            c.diag.error_range(
                 t.span,
+                t.last,
                 format!("unit mismatch in {what}: found `{found}`, expected `{want}`"),
             );
             return false;
@@ -843,6 +1057,7 @@ impl fmt::Display for Typed {
             TKind::Param(k) => write!(f, "param#{k}"),
             TKind::H => write!(f, "h"),
             TKind::BodyForce => write!(f, "body_force"),
+            TKind::W0 => write!(f, "W0"),
             TKind::Field(s, l) => write!(f, "{}_{}", s.name(), l.name()),
             TKind::Pair(p) => write!(f, "{}", p.name()),
             TKind::UserPair(k) => write!(f, "pair#{k}"),

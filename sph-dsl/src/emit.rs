@@ -13,7 +13,7 @@
 use crate::builtins::{Func, Locality, PairTerm, Shape, Storage};
 use crate::check::Checked;
 use crate::graph::{Node, NodeId};
-use crate::plan::{PassKind, Plan};
+use crate::plan::{PairPass, PassKind, Plan};
 use crate::syntax::{BinOp, KernelSpec};
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
@@ -76,6 +76,9 @@ impl Emitter<'_> {
             }
             Node::H => quote!(h),
             Node::BodyForce => quote!(ctx.body_force),
+            Node::W0 => quote!(::sph::__private::runtime::kernel::SmoothingKernel::w(
+                kernel, 0.0
+            )),
             Node::Field(s, l) => self.field(*s, *l, env),
             Node::Pair(t) => match t {
                 PairTerm::Dx => quote!(__dx),
@@ -165,25 +168,22 @@ impl Emitter<'_> {
         }
     }
 
-    /// The fused pass, generic over which rates are wanted.
-    fn pass_fn(&self, acc_ty: &proc_macro2::Ident) -> TokenStream {
-        let plan = self.plan;
-        let g = &plan.graph;
+    /// The pieces of one loop over the pair list computing the sums of `passes`:
+    /// `(before the loop, per pair)`. `cond(k)` guards the accumulation of slot `k`.
+    fn pair_loop(
+        &self,
+        passes: &[&PairPass],
+        cond: impl Fn(usize) -> TokenStream,
+    ) -> (TokenStream, TokenStream) {
+        let g = &self.plan.graph;
         let rt = quote!(::sph::__private::runtime);
-        // Sum slots of each pass; a slot used by both counts as a density slot.
-        let density: BTreeSet<usize> = plan
-            .pass(PassKind::Density)
-            .map(|p| p.sums.iter().copied().collect())
-            .unwrap_or_default();
-        let momentum: BTreeSet<usize> = plan
-            .pass(PassKind::Momentum)
-            .map(|p| p.sums.iter().copied().collect())
-            .unwrap_or_default();
         let mut pair_nodes: BTreeSet<NodeId> = BTreeSet::new();
         let mut terms: BTreeSet<PairTerm> = BTreeSet::new();
-        for pass in &plan.passes {
+        let mut slots: BTreeSet<usize> = BTreeSet::new();
+        for pass in passes {
             pair_nodes.extend(pass.pair_nodes.iter().copied());
             terms.extend(pass.pair_terms.iter().copied());
+            slots.extend(pass.sums.iter().copied());
         }
         // Close the pair terms over their inputs (gradW needs dx and F, F needs r2, ...).
         let mut stack: Vec<PairTerm> = terms.iter().copied().collect();
@@ -194,36 +194,53 @@ impl Emitter<'_> {
                 }
             }
         }
-        let mut geometry = TokenStream::new();
+        let mut per_pair = TokenStream::new();
         if terms.contains(&PairTerm::Dx) {
-            geometry.extend(quote!(let __dx = domain.delta(&p.x[i], &p.x[j]);));
+            per_pair.extend(quote!(let __dx = domain.delta(&p.x[i], &p.x[j]);));
         }
         if terms.contains(&PairTerm::R2) {
-            geometry.extend(quote!(let __r2 = __dx.norm_squared();));
+            per_pair.extend(quote!(let __r2 = __dx.norm_squared();));
         }
         if terms.contains(&PairTerm::W) || terms.contains(&PairTerm::F) {
-            geometry.extend(quote!(let __wf = #rt::kernel::SmoothingKernel::w_f(kernel, __r2);));
+            per_pair.extend(quote!(let __wf = #rt::kernel::SmoothingKernel::w_f(kernel, __r2);));
         }
         // Constants are computed once before the loop, everything else per pair.
         let (constants, pair_nodes): (Vec<NodeId>, Vec<NodeId>) = pair_nodes
             .into_iter()
             .filter(|n| !matches!(g.node(*n), Node::Sum(_)))
             .partition(|n| g.info(*n).loc == Locality::Const);
-        let const_bindings = self.bindings(&constants, Env::Pair);
-        let pair_bindings = self.bindings(&pair_nodes, Env::Pair);
-        let mut accumulate = TokenStream::new();
-        for (k, slot) in plan.sums.iter().enumerate() {
+        per_pair.extend(self.bindings(&pair_nodes, Env::Pair));
+        for k in slots {
             let s = format_ident!("s{}", k);
-            let body = node_ident(slot.body);
-            let cond = if density.contains(&k) {
-                quote!(RHO)
-            } else if momentum.contains(&k) {
-                quote!(U && i < nf)
-            } else {
-                continue;
-            };
-            accumulate.extend(quote!(if #cond { a.#s += #body; }));
+            let body = node_ident(self.plan.sums[k].body);
+            let c = cond(k);
+            per_pair.extend(quote!(if #c { a.#s += #body; }));
         }
+        (self.bindings(&constants, Env::Pair), per_pair)
+    }
+
+    /// The fused rate pass, generic over which rates are wanted.
+    fn pass_fn(&self, acc_ty: &proc_macro2::Ident) -> TokenStream {
+        let plan = self.plan;
+        let g = &plan.graph;
+        let rt = quote!(::sph::__private::runtime);
+        // Sum slots of each pass; a slot used by both counts as a density slot.
+        let density: BTreeSet<usize> = plan
+            .pass(PassKind::Density)
+            .map(|p| p.sums.iter().copied().collect())
+            .unwrap_or_default();
+        let passes: Vec<&PairPass> = plan
+            .passes
+            .iter()
+            .filter(|p| matches!(p.kind, PassKind::Density | PassKind::Momentum))
+            .collect();
+        let (before, per_pair) = self.pair_loop(&passes, |k| {
+            if density.contains(&k) {
+                quote!(RHO)
+            } else {
+                quote!(U && i < nf)
+            }
+        });
         let rho_rate = plan.rate(Storage::Rho).map(|r| {
             let nodes = g.reachable(&[r.total], true);
             let b = self.bindings(&nodes, Env::Row);
@@ -251,11 +268,9 @@ impl Emitter<'_> {
                 let n_rows = if RHO && ctx.wall_density_rates { p.owned().end } else { nf };
                 let zero = #acc_ty::<D>::zero();
                 let mut accs = ::std::vec![zero; n_rows];
-                #const_bindings
+                #before
                 #rt::pair_pass::for_each_row(ctx.exec, ctx.pairs, 0..n_rows, &mut accs, |_| zero, |i, j, a| {
-                    #geometry
-                    #pair_bindings
-                    #accumulate
+                    #per_pair
                 });
                 for (i, acc) in accs.iter().enumerate() {
                     #rho_rate
@@ -263,6 +278,53 @@ impl Emitter<'_> {
                 }
             }
         }
+    }
+
+    /// `update_fields`: one pass per field defined by an equation with sums, in plan order,
+    /// each written to the fluid rows before the next pass reads it.
+    fn fields_fn(&self, acc_ty: &proc_macro2::Ident) -> Option<TokenStream> {
+        let plan = self.plan;
+        if plan.fields.is_empty() {
+            return None;
+        }
+        let g = &plan.graph;
+        let rt = quote!(::sph::__private::runtime);
+        let mut steps = TokenStream::new();
+        for &(field, expr) in &plan.fields {
+            let pass: Vec<&PairPass> = plan
+                .passes
+                .iter()
+                .filter(|p| p.kind == PassKind::Field(field))
+                .collect();
+            let (before, per_pair) = self.pair_loop(&pass, |_| quote!(true));
+            let nodes = g.reachable(&[expr], true);
+            let b = self.bindings(&nodes, Env::Row);
+            let total = node_ident(expr);
+            let target = format_ident!("{}", field.name());
+            steps.extend(quote! {
+                let values: ::std::vec::Vec<f64> = {
+                    let p: &#rt::Particles<D> = &*ctx.particles;
+                    let mut accs = ::std::vec![zero; nf];
+                    #before
+                    #rt::pair_pass::for_each_row(ctx.exec, ctx.pairs, 0..nf, &mut accs, |_| zero, |i, j, a| {
+                        #per_pair
+                    });
+                    accs.iter().enumerate().map(|(i, acc)| { #b #total }).collect()
+                };
+                ctx.particles.#target[..nf].copy_from_slice(&values);
+            });
+        }
+        Some(quote! {
+            #[allow(unused_variables, unused_parens, clippy::all)]
+            fn update_fields(&self, ctx: &mut #rt::FieldContext<'_, D>) {
+                let domain = ctx.domain;
+                let kernel = &self.kernel;
+                let h = #rt::kernel::SmoothingKernel::h(kernel);
+                let nf = ctx.particles.n_fluid();
+                let zero = #acc_ty::<D>::zero();
+                #steps
+            }
+        })
     }
 }
 
@@ -326,6 +388,7 @@ pub fn emit(checked: &Checked, plan: &Plan) -> TokenStream {
     };
     let plan_text = plan.to_string();
     let pass_fn = e.pass_fn(&acc_ty);
+    let fields_fn = e.fields_fn(&acc_ty);
     let doc_plan = format!("The plan `{name_str}` compiled into (also printed by `sph explain`).");
 
     quote! {
@@ -440,6 +503,7 @@ pub fn emit(checked: &Checked, plan: &Plan) -> TokenStream {
                 }
                 rho
             }
+            #fields_fn
             fn rates(&self, ctx: &#rt::RateContext<'_, D>, out: &mut #rt::Rates<D>) {
                 match ctx.set {
                     #rt::RateSet::All => self.__pass::<true, true>(ctx, out),

@@ -27,6 +27,8 @@ pub enum Node {
     H,
     /// The scene's body force per unit mass.
     BodyForce,
+    /// The kernel at zero distance, `W(0)` (the self-contribution of a kernel sum).
+    W0,
     Field(Storage, Locality),
     Pair(PairTerm),
     Neg(NodeId),
@@ -271,7 +273,7 @@ impl Graph {
     pub fn derivative_rho(&mut self, id: NodeId) -> Option<NodeId> {
         let node = self.node(id).clone();
         Some(match node {
-            Node::Num(_) | Node::Param(_) | Node::H | Node::BodyForce => self.lit(0.0),
+            Node::Num(_) | Node::Param(_) | Node::H | Node::BodyForce | Node::W0 => self.lit(0.0),
             Node::Field(Storage::Rho, Locality::I) => self.lit(1.0),
             Node::Field(..) | Node::Pair(_) | Node::Sum(_) => return None,
             Node::Neg(a) => {
@@ -333,6 +335,13 @@ impl Graph {
             }
             TKind::H => self.leaf(
                 Node::H,
+                Info {
+                    shape: Shape::Scalar,
+                    loc: Locality::Const,
+                },
+            ),
+            TKind::W0 => self.leaf(
+                Node::W0,
                 Info {
                     shape: Shape::Scalar,
                     loc: Locality::Const,
@@ -415,6 +424,7 @@ impl Graph {
                 .unwrap_or_else(|| format!("param#{k}")),
             Node::H => "h".into(),
             Node::BodyForce => "body_force".into(),
+            Node::W0 => "W0".into(),
             Node::Field(s, l) => format!("{}_{}", s.name(), l.name()),
             Node::Pair(p) => p.name().into(),
             Node::Neg(a) => format!("-%{}", a.0),

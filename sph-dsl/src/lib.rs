@@ -37,13 +37,13 @@ pub struct Compiled {
 /// Runs the pipeline; `Err` carries every error found.
 pub fn compile(input: TokenStream) -> Result<Compiled, (Diagnostics, Option<syn::Ident>)> {
     let mut diag = Diagnostics::default();
-    let syntax: syntax::SchemeDef = match syn::parse2(input) {
+    let syntax: syntax::SchemeDef = match syn::parse2(input.clone()) {
         Ok(s) => s,
         Err(e) => {
             for err in e {
                 diag.error(err.span(), err.to_string());
             }
-            return Err((diag, None));
+            return Err((diag, scheme_name(input)));
         }
     };
     let name = Some(syntax.name.clone());
@@ -60,6 +60,21 @@ pub fn compile(input: TokenStream) -> Result<Compiled, (Diagnostics, Option<syn:
         plan,
         tokens,
     })
+}
+
+/// The name after `scheme` in a block that did not parse, so a stub can still be emitted.
+fn scheme_name(input: TokenStream) -> Option<syn::Ident> {
+    let mut tokens = input.into_iter();
+    while let Some(t) = tokens.next() {
+        if let proc_macro2::TokenTree::Ident(i) = &t {
+            if i == "scheme" {
+                if let Some(proc_macro2::TokenTree::Ident(name)) = tokens.next() {
+                    return Some(name);
+                }
+            }
+        }
+    }
+    None
 }
 
 /// The macro's body: the generated code, or the errors plus a stub.

@@ -3,6 +3,9 @@
 //! - **equation of state**: the equation `p = f(rho)` becomes the scheme's `pressure(rho)`;
 //!   its derivative (taken symbolically) gives `density(p)` by Newton's method, the sound
 //!   speed `c0 = sqrt(dp/drho)` at the reference density `rho(p = 0)`;
+//! - **field passes**: an equation `rho = ...` containing `sum_j` (density by summation) is a
+//!   pass of its own, run before the equation of state and the momentum pass that reads the
+//!   new values — the case where one sum needs another's result;
 //! - **pair passes**: every `sum_j` of the `d(rho)/dt` terms goes into the *density* pass,
 //!   every `sum_j` of `d(u)/dt` into the *momentum* pass. A pass is one loop over the pair
 //!   list; each pair's geometry and kernel are evaluated once for all of its sums. Asked for
@@ -42,10 +45,14 @@ pub struct SumSlot {
     pub access: Access,
 }
 
-/// Which rate a pass serves.
+/// What a pass computes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum PassKind {
+    /// A field defined by an equation with sums, written before the other passes.
+    Field(Storage),
+    /// The sums of `d(rho)/dt`.
     Density,
+    /// The sums of `d(u)/dt`.
     Momentum,
 }
 
@@ -87,7 +94,10 @@ pub struct Plan {
     /// `p(rho)`, and its derivative.
     pub eos: (NodeId, NodeId),
     pub sums: Vec<SumSlot>,
+    /// Field passes first, then the density and momentum passes.
     pub passes: Vec<PairPass>,
+    /// Fields defined by equations with sums: `(field, expression)`, in pass order.
+    pub fields: Vec<(Storage, NodeId)>,
     pub rates: Vec<PlannedRate>,
 }
 
@@ -116,13 +126,33 @@ pub fn plan(checked: &Checked, diag: &mut Diagnostics) -> Option<Plan> {
         );
         return None;
     };
-    for e in &checked.equations {
-        if e.target != Storage::P {
-            diag.error(
+    let mut fields = Vec::new();
+    for e in checked.equations.iter().filter(|e| e.target != Storage::P) {
+        if e.target != Storage::Rho {
+            diag.error_range(
                 e.expr.span,
-                format!("`{}` evolves by its rate; only the equation of state `p = ...` is an equation today", e.target.name()),
+                e.expr.last,
+                format!(
+                    "`{}` evolves by its rate; only `rho` and `p` may be given by equations",
+                    e.target.name()
+                ),
             );
+            continue;
         }
+        let expr = g.lower(&e.expr, checked);
+        let reads_body_force = g
+            .reachable(&[expr], false)
+            .iter()
+            .any(|&n| matches!(g.node(n), Node::BodyForce));
+        if reads_body_force {
+            diag.error_range(
+                e.expr.span,
+                e.expr.last,
+                "`body_force` belongs in rate terms, not in a field equation",
+            );
+            continue;
+        }
+        fields.push((e.target, expr));
     }
     let eos = g.lower(&eq.expr, checked);
     let only_rho = g.reachable(&[eos], false).iter().all(|&n| match g.node(n) {
@@ -131,15 +161,17 @@ pub fn plan(checked: &Checked, diag: &mut Diagnostics) -> Option<Plan> {
         _ => true,
     });
     if !only_rho {
-        diag.error(
+        diag.error_range(
             eq.expr.span,
+            eq.expr.last,
             "the equation of state may depend only on `rho` and parameters",
         );
         return None;
     }
     let Some(deos) = g.derivative_rho(eos) else {
-        diag.error(
+        diag.error_range(
             eq.expr.span,
+            eq.expr.last,
             "cannot differentiate this equation of state (use + - * /, pow, exp, sqrt)",
         );
         return None;
@@ -179,15 +211,21 @@ pub fn plan(checked: &Checked, diag: &mut Diagnostics) -> Option<Plan> {
     // Sums and passes.
     let mut sums: Vec<SumSlot> = Vec::new();
     let mut passes = Vec::new();
+    let mut roots: Vec<(PassKind, NodeId)> = fields
+        .iter()
+        .map(|&(f, e)| (PassKind::Field(f), e))
+        .collect();
     for (field, kind) in [
         (Storage::Rho, PassKind::Density),
         (Storage::U, PassKind::Momentum),
     ] {
-        let Some(rate) = rates.iter().find(|r| r.field == field) else {
-            continue;
-        };
+        if let Some(rate) = rates.iter().find(|r| r.field == field) {
+            roots.push((kind, rate.total));
+        }
+    }
+    for (kind, root) in roots {
         let mut slots = Vec::new();
-        for n in g.reachable(&[rate.total], true) {
+        for n in g.reachable(&[root], true) {
             if let Node::Sum(body) = *g.node(n) {
                 let k = match sums.iter().position(|s| s.node == n) {
                     Some(k) => k,
@@ -232,6 +270,7 @@ pub fn plan(checked: &Checked, diag: &mut Diagnostics) -> Option<Plan> {
         eos: (eos, deos),
         sums,
         passes,
+        fields,
         rates,
     })
 }
@@ -250,6 +289,7 @@ impl fmt::Display for Plan {
         }
         for pass in &self.passes {
             let rows = match pass.kind {
+                PassKind::Field(_) => "fluid rows, before the equation of state",
                 PassKind::Density => "fluid rows, and wall rows when walls evolve density",
                 PassKind::Momentum => "fluid rows",
             };
@@ -281,6 +321,27 @@ impl fmt::Display for Plan {
                     "  S{k} += %{}   ({:?}, {:?})",
                     s.body.0, s.shape, s.access
                 )?;
+            }
+        }
+        for &(field, expr) in &self.fields {
+            writeln!(
+                f,
+                "field {} = %{} (Write per fluid row, after its pass):",
+                field.name(),
+                expr.0
+            )?;
+            for n in g.reachable(&[expr], true) {
+                let text = match g.node(n) {
+                    Node::Sum(_) => format!(
+                        "S{}",
+                        self.sums
+                            .iter()
+                            .position(|s| s.node == n)
+                            .unwrap_or(usize::MAX)
+                    ),
+                    _ => d(n),
+                };
+                writeln!(f, "    %{} = {text}", n.0)?;
             }
         }
         for r in &self.rates {

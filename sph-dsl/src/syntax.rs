@@ -15,6 +15,7 @@
 
 use proc_macro2::Span;
 use std::fmt;
+use syn::parse::discouraged::Speculative;
 use syn::parse::{Parse, ParseStream};
 use syn::spanned::Spanned;
 use syn::{braced, parenthesized, Attribute, Ident, LitFloat, LitInt, Token, Visibility};
@@ -110,34 +111,71 @@ impl BinOp {
     }
 }
 
-/// An expression; every node keeps the span of its source tokens.
+/// The first and the last token of an expression (stable Rust cannot join two spans into
+/// one, so errors that underline a whole expression carry both).
+#[derive(Clone, Copy, Debug)]
+pub struct SpanRange {
+    pub first: Span,
+    pub last: Span,
+}
+
+impl SpanRange {
+    pub fn new(first: Span, last: Span) -> Self {
+        SpanRange { first, last }
+    }
+    /// A one-token range.
+    pub fn single(span: Span) -> Self {
+        SpanRange::new(span, span)
+    }
+}
+
+/// An expression; every node keeps the span of its source tokens (for compound nodes, from
+/// the first token to the last, parentheses included).
 #[derive(Clone)]
 pub enum Expr {
     Num(f64, Span),
     Name(Ident),
-    Neg(Box<Expr>, Span),
-    Bin(BinOp, Box<Expr>, Box<Expr>, Span),
-    Call(Ident, Vec<Expr>, Span),
+    Neg(Box<Expr>, SpanRange),
+    Bin(BinOp, Box<Expr>, Box<Expr>, SpanRange),
+    Call(Ident, Vec<Expr>, SpanRange),
 }
 
 impl Expr {
-    /// The span of the whole expression.
+    /// The span of the expression's first token.
     pub fn span(&self) -> Span {
+        self.range().first
+    }
+
+    /// The expression's first and last tokens.
+    pub fn range(&self) -> SpanRange {
         match self {
-            Expr::Num(_, s) | Expr::Neg(_, s) | Expr::Bin(_, _, _, s) | Expr::Call(_, _, s) => *s,
-            Expr::Name(i) => i.span(),
+            Expr::Num(_, s) => SpanRange::single(*s),
+            Expr::Name(i) => SpanRange::single(i.span()),
+            Expr::Neg(_, r) | Expr::Bin(_, _, _, r) | Expr::Call(_, _, r) => *r,
         }
+    }
+
+    /// Widens a compound expression's range to the parentheses written around it.
+    fn parenthesized(mut self, open: Span, close: Span) -> Expr {
+        if let Expr::Neg(_, r) | Expr::Bin(_, _, _, r) | Expr::Call(_, _, r) = &mut self {
+            *r = SpanRange::new(open, close);
+        }
+        self
     }
 
     /// Converts a `syn` expression, refusing constructs the language does not have.
     fn from_syn(e: &syn::Expr) -> syn::Result<Expr> {
         use syn::Expr as E;
         Ok(match e {
-            E::Lit(l) => match &l.lit {
-                syn::Lit::Int(i) => Expr::Num(i.base10_parse::<f64>()?, i.span()),
-                syn::Lit::Float(f) => Expr::Num(f.base10_parse::<f64>()?, f.span()),
-                other => return Err(syn::Error::new(other.span(), "expected a number")),
-            },
+            E::Lit(l) => {
+                let (v, span) = match &l.lit {
+                    syn::Lit::Int(i) => (i.base10_parse::<f64>()?, i.span()),
+                    syn::Lit::Float(f) => (f.base10_parse::<f64>()?, f.span()),
+                    other => return Err(syn::Error::new(other.span(), "expected a number")),
+                };
+                finite(v, span)?;
+                Expr::Num(v, span)
+            }
             E::Path(p) => match p.path.get_ident() {
                 Some(i) if p.qself.is_none() => Expr::Name(i.clone()),
                 _ => {
@@ -147,10 +185,17 @@ impl Expr {
                     ))
                 }
             },
-            E::Paren(p) => Expr::from_syn(&p.expr)?,
+            E::Paren(p) => {
+                let span = p.paren_token.span;
+                Expr::from_syn(&p.expr)?.parenthesized(span.open(), span.close())
+            }
             E::Group(g) => Expr::from_syn(&g.expr)?,
             E::Unary(u) => match u.op {
-                syn::UnOp::Neg(_) => Expr::Neg(Box::new(Expr::from_syn(&u.expr)?), u.span()),
+                syn::UnOp::Neg(minus) => {
+                    let inner = Expr::from_syn(&u.expr)?;
+                    let range = SpanRange::new(minus.span, inner.range().last);
+                    Expr::Neg(Box::new(inner), range)
+                }
                 _ => {
                     return Err(syn::Error::new(
                         u.op.span(),
@@ -175,12 +220,9 @@ impl Expr {
                         ))
                     }
                 };
-                Expr::Bin(
-                    op,
-                    Box::new(Expr::from_syn(&b.left)?),
-                    Box::new(Expr::from_syn(&b.right)?),
-                    b.span(),
-                )
+                let (left, right) = (Expr::from_syn(&b.left)?, Expr::from_syn(&b.right)?);
+                let range = SpanRange::new(left.range().first, right.range().last);
+                Expr::Bin(op, Box::new(left), Box::new(right), range)
             }
             E::Call(c) => {
                 let name = match &*c.func {
@@ -194,7 +236,8 @@ impl Expr {
                     .iter()
                     .map(Expr::from_syn)
                     .collect::<syn::Result<_>>()?;
-                Expr::Call(name, args, c.span())
+                let range = SpanRange::new(name.span(), c.paren_token.span.close());
+                Expr::Call(name, args, range)
             }
             other => {
                 return Err(syn::Error::new(
@@ -203,6 +246,18 @@ impl Expr {
                 ))
             }
         })
+    }
+}
+
+/// Refuses a literal that does not fit an `f64` (`1e400`): generated code could not spell it.
+fn finite(v: f64, span: Span) -> syn::Result<()> {
+    if v.is_finite() {
+        Ok(())
+    } else {
+        Err(syn::Error::new(
+            span,
+            "number out of range: a literal must fit an `f64` (at most about 1.8e308)",
+        ))
     }
 }
 
@@ -290,6 +345,11 @@ fn parse_decls(input: ParseStream) -> syn::Result<Vec<Decl>> {
             break;
         }
     }
+    if !input.peek(Token![;]) {
+        return Err(input.error(
+            "expected `,` before the next declaration or `;` after the last (`param c0: m/s, rho0: kg/m^3;`)",
+        ));
+    }
     input.parse::<Token![;]>()?;
     Ok(decls)
 }
@@ -337,19 +397,27 @@ fn parse_kernel(input: ParseStream) -> syn::Result<KernelSpec> {
         "gaussian" => {
             let inner;
             parenthesized!(inner in input);
-            let c = if inner.peek(LitFloat) {
-                inner.parse::<LitFloat>()?.base10_parse()?
+            let (c, span) = if inner.peek(LitFloat) {
+                let l = inner.parse::<LitFloat>()?;
+                (l.base10_parse()?, l.span())
             } else {
-                inner.parse::<LitInt>()?.base10_parse::<f64>()?
+                let l = inner.parse::<LitInt>()?;
+                (l.base10_parse::<f64>()?, l.span())
             };
+            if !(c.is_finite() && c > 0.0) {
+                return Err(syn::Error::new(
+                    span,
+                    format!("the cutoff of `gaussian` is a positive multiple of `h`, such as `gaussian(3.0)`; found `{c}`"),
+                ));
+            }
             KernelSpec::Gaussian { cutoff: c }
         }
         "wendland_c2" => KernelSpec::WendlandC2,
         "cubic_spline" => KernelSpec::CubicSpline,
-        _ => {
+        other => {
             return Err(syn::Error::new(
                 name.span(),
-                "unknown kernel: expected `gaussian(cutoff)`, `wendland_c2` or `cubic_spline`",
+                format!("unknown kernel `{other}`: expected `gaussian(cutoff)`, `wendland_c2` or `cubic_spline`"),
             ))
         }
     })
@@ -421,11 +489,42 @@ impl Parse for SchemeDef {
         let body;
         braced!(body in input);
         let mut items = Vec::new();
+        // A bad item is reported and skipped up to its `;`, so that every item's syntax
+        // error is reported at once.
+        let mut errors: Option<syn::Error> = None;
         while !body.is_empty() {
-            items.push(parse_item(&body)?);
+            // Parsed on a fork, so that a failed item is skipped from its first token (it may
+            // have consumed its `;` before failing).
+            let fork = body.fork();
+            match parse_item(&fork) {
+                Ok(item) => {
+                    body.advance_to(&fork);
+                    items.push(item);
+                }
+                Err(e) => {
+                    match &mut errors {
+                        Some(all) => all.combine(e),
+                        None => errors = Some(e),
+                    }
+                    while !body.is_empty() {
+                        if body.peek(Token![;]) {
+                            body.parse::<Token![;]>()?;
+                            break;
+                        }
+                        body.parse::<proc_macro2::TokenTree>()?;
+                    }
+                }
+            }
         }
         if !input.is_empty() {
-            return Err(input.error("one scheme per `sph_scheme!` block"));
+            let e = input.error("one scheme per `sph_scheme!` block");
+            match &mut errors {
+                Some(all) => all.combine(e),
+                None => errors = Some(e),
+            }
+        }
+        if let Some(e) = errors {
+            return Err(e);
         }
         Ok(SchemeDef {
             attrs,

@@ -32,6 +32,6 @@ pub mod vector;
 
 pub use domain::Domain;
 pub use particles::{Kind, Particle, Particles};
-pub use scheme::{RateContext, RateSet, Rates, Scheme};
+pub use scheme::{FieldContext, RateContext, RateSet, Rates, Scheme};
 pub use simulation::{Simulation, SimulationConfig};
 pub use vector::{Vector, Vector2};

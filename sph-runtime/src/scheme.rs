@@ -82,6 +82,14 @@ pub struct RateContext<'a, const D: usize> {
     pub exec: Execution,
 }
 
+/// What a scheme sees when it updates fields defined by particle equations with pair sums.
+pub struct FieldContext<'a, const D: usize> {
+    pub particles: &'a mut Particles<D>,
+    pub pairs: &'a PairList,
+    pub domain: &'a Domain<D>,
+    pub exec: Execution,
+}
+
 /// A WCSPH scheme: rates from particles and pairs, plus its equation of state.
 pub trait Scheme<const D: usize>: Send + Sync {
     /// A short name for reports.
@@ -102,6 +110,12 @@ pub trait Scheme<const D: usize>: Send + Sync {
     /// `ctx.wall_density_rates`) and `du` (fluid rows) into `out`, which the caller has sized
     /// to the particle count.
     fn rates(&self, ctx: &RateContext<'_, D>, out: &mut Rates<D>);
+
+    /// Fields defined by particle equations that need pair sums (e.g. density by summation,
+    /// `rho_i = m_i W(0) + sum_j m_j W_ij`), for fluid rows. The runtime calls it after each
+    /// pair-list update, before the equation of state, the wall model and the momentum rates.
+    /// Most schemes evolve their fields by rates and keep the default, which does nothing.
+    fn update_fields(&self, _ctx: &mut FieldContext<'_, D>) {}
 
     /// Smoothing length `h`.
     fn smoothing_length(&self) -> f64 {

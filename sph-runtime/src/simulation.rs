@@ -2,8 +2,8 @@
 //!
 //! Each step:
 //! 1. `dt` from the stability limits ([`crate::timestep`]) at the current state;
-//! 2. the integrator's kicks, drifts and evaluations (pair list when particles moved, equation
-//!    of state, wall model, rates);
+//! 2. the integrator's kicks, drifts and evaluations (pair list when particles moved, fields
+//!    defined by pair sums, equation of state, wall model, rates);
 //! 3. optional particle shifting (fluid only) with the current pair list;
 //! 4. the guard. On a violation the step is reported and the state before it is kept in
 //!    [`Simulation::last_good`].
@@ -17,7 +17,7 @@ use crate::kernel::{Kernel, SmoothingKernel};
 use crate::neighbours::{make_search, NeighbourSearch, PairList, SearchKind};
 use crate::pair_pass::Execution;
 use crate::particles::Particles;
-use crate::scheme::{RateContext, RateSet, Rates, Scheme};
+use crate::scheme::{FieldContext, RateContext, RateSet, Rates, Scheme};
 use crate::shifting::Shifting;
 use crate::timestep::{DtLimits, TimestepConfig};
 
@@ -254,8 +254,16 @@ impl<const D: usize> Stepper for Simulation<D> {
         }
         let body_force = self.config.body_force.at(self.time);
         if set.momentum() {
-            // Pressure and wall values only enter the momentum rates; positions have not moved
-            // since they were last computed when only the density rate is asked for.
+            // Fields defined by sums, pressure and wall values only enter the momentum rates;
+            // positions have not moved since they were last computed when only the density
+            // rate is asked for.
+            let mut fctx = FieldContext {
+                particles: &mut self.particles,
+                pairs: &self.pairs,
+                domain: &self.domain,
+                exec: self.config.exec,
+            };
+            self.scheme.update_fields(&mut fctx);
             self.equation_of_state();
             let ctx = BoundaryContext {
                 pairs: &self.pairs,

@@ -1,0 +1,19 @@
+// Every error in a block is reported, not only the first.
+use sph::sph_scheme;
+
+sph_scheme! {
+    pub scheme Bad {
+        kernel: wendland_c2;
+        param c0: m/s, rho0: kg/m^3;
+        field rho: kg/m^3, p: Pa, u: vec m/s;
+        p = c0 * c0 * (rho - rho0);
+        d(rho)/dt += -rhoo_i * sum_j(dot(u_j - u_i, gradW_ij) * V_j);
+        d(rho)/dt += rho_j;
+        d(u)/dt += body_force + c0 / h;
+        c0 = 1.0;
+        d(T)/dt += c0 / h;
+        d(x)/dt = u;
+    }
+}
+
+fn main() {}

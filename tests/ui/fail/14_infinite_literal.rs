@@ -1,0 +1,17 @@
+// A literal too large for an `f64` is refused where it is written (it used to panic the macro).
+use sph::sph_scheme;
+
+sph_scheme! {
+    pub scheme Bad {
+        kernel: wendland_c2;
+        param c0: m/s, rho0: kg/m^3;
+        field rho: kg/m^3, p: Pa, u: vec m/s;
+        p = c0 * c0 * (rho - rho0);
+        d(rho)/dt += -rho_i * sum_j(dot(u_j - u_i, gradW_ij) * V_j);
+        d(rho)/dt += rho_i / h * c0 * 1e400;
+        d(u)/dt += body_force;
+        d(x)/dt = u;
+    }
+}
+
+fn main() {}

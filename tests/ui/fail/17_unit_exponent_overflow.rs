@@ -1,0 +1,17 @@
+// A declared unit whose exponent overflows is refused (it used to panic the macro).
+use sph::sph_scheme;
+
+sph_scheme! {
+    pub scheme Bad {
+        kernel: wendland_c2;
+        param c0: m/s, rho0: kg/m^3;
+        param a: m^100*m^100;
+        field rho: kg/m^3, p: Pa, u: vec m/s;
+        p = c0 * c0 * (rho - rho0);
+        d(rho)/dt += -rho_i * sum_j(dot(u_j - u_i, gradW_ij) * V_j);
+        d(u)/dt += body_force;
+        d(x)/dt = u;
+    }
+}
+
+fn main() {}
