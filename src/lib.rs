@@ -26,3 +26,8 @@ pub use sph_runtime as runtime;
 pub mod __private {
     pub use sph_runtime as runtime;
 }
+
+/// The README's Rust examples, compiled as doc tests.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;
