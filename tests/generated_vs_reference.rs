@@ -5,24 +5,14 @@
 mod common;
 
 use sph::check::{compare, DEFAULT_SETS};
-use sph::reference::{Diffusion, LoopReference, MatrixReference, PaperWcsph, Viscosity};
+use sph::reference::{LoopReference, MatrixReference, PaperWcsph, Viscosity};
+use sph::schemes::catalog::paper;
 use sph::schemes::*;
-use sph_runtime::kernel::{Kernel, KernelKind};
+use sph_runtime::kernel::KernelKind;
 use sph_runtime::Scheme;
 
 const DX: f64 = 0.1;
 const H: f64 = 0.13;
-
-fn reference(kernel: KernelKind, with_walls: bool, viscosity: Viscosity) -> PaperWcsph {
-    PaperWcsph {
-        kernel: Kernel::new(kernel, H, 2),
-        rho0: 1000.0,
-        c0: 20.0,
-        diffusion: Diffusion::MolteniColagrossi { delta: 0.1 },
-        diffusion_with_walls: with_walls,
-        viscosity,
-    }
-}
 
 fn cases() -> Vec<(Box<dyn Scheme<2>>, PaperWcsph)> {
     let visc = Viscosity::Paper { nu: 1e-3 };
@@ -37,7 +27,7 @@ fn cases() -> Vec<(Box<dyn Scheme<2>>, PaperWcsph)> {
                     delta: 0.1,
                 },
             )),
-            reference(KernelKind::WendlandC2, true, visc),
+            paper(KernelKind::WendlandC2, true, visc),
         ),
         (
             Box::new(Mueller2024FluidDiffusion::new(
@@ -49,7 +39,7 @@ fn cases() -> Vec<(Box<dyn Scheme<2>>, PaperWcsph)> {
                     delta: 0.1,
                 },
             )),
-            reference(KernelKind::WendlandC2, false, visc),
+            paper(KernelKind::WendlandC2, false, visc),
         ),
         (
             Box::new(Mueller2024Morris::new(
@@ -61,7 +51,7 @@ fn cases() -> Vec<(Box<dyn Scheme<2>>, PaperWcsph)> {
                     delta: 0.1,
                 },
             )),
-            reference(
+            paper(
                 KernelKind::Gaussian { cutoff: 3.0 },
                 true,
                 Viscosity::Morris { nu: 1e-3 },
@@ -104,7 +94,7 @@ fn a_mismatched_reference_is_detected() {
             delta: 0.1,
         },
     );
-    let wrong = LoopReference::new(reference(
+    let wrong = LoopReference::new(paper(
         KernelKind::WendlandC2,
         false,
         Viscosity::Paper { nu: 1e-3 },

@@ -2,86 +2,12 @@
 //! same rates to 1e-12 relative on seeded random particle sets, with walls and with periodic
 //! axes, for every combination of diffusion and viscosity options.
 
-use rand::{Rng, SeedableRng};
-use rand_chacha::ChaCha8Rng;
+use sph::check::{random_set, rates, RandomSet};
 use sph::reference::{Diffusion, LoopReference, MatrixReference, PaperWcsph, Viscosity};
 use sph_runtime::kernel::{Kernel, KernelKind};
 use sph_runtime::neighbours::{CellListRebuild, NeighbourSearch, PairList};
 use sph_runtime::pair_pass::Execution;
-use sph_runtime::{Domain, Particle, Particles, RateContext, RateSet, Rates, Scheme, Vector2};
-
-/// A jittered lattice of fluid in [0, n dx]^2 plus, unless periodic, two wall layers below.
-fn random_set(seed: u64, n: usize, periodic: bool) -> (Particles<2>, Domain<2>) {
-    let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    let dx = 0.1;
-    let rho0 = 1000.0;
-    let mut fluid = Vec::new();
-    for j in 0..n {
-        for i in 0..n {
-            let x = Vector2::new(
-                (i as f64 + 0.5 + rng.gen_range(-0.3..0.3)) * dx,
-                (j as f64 + 0.5 + rng.gen_range(-0.3..0.3)) * dx,
-            );
-            let u = Vector2::new(rng.gen_range(-1.0..1.0), rng.gen_range(-1.0..1.0));
-            let rho = rho0 * rng.gen_range(0.98..1.02);
-            fluid.push(Particle {
-                x,
-                u,
-                rho,
-                p: 0.0,
-                m: rho0 * dx * dx,
-            });
-        }
-    }
-    let mut walls = Vec::new();
-    if !periodic {
-        for j in 0..2 {
-            for i in 0..n {
-                let x = Vector2::new((i as f64 + 0.5) * dx, -(j as f64 + 0.5) * dx);
-                walls.push(Particle {
-                    x,
-                    u: Vector2::zeros(),
-                    rho: rho0 * rng.gen_range(0.99..1.01),
-                    p: 0.0,
-                    m: rho0 * dx * dx,
-                });
-            }
-        }
-    }
-    let mut p = Particles::new(&fluid, &walls);
-    for w in p.walls() {
-        p.ug[w] = Vector2::new(rng.gen_range(-0.5..0.5), rng.gen_range(-0.5..0.5));
-        // as a wall model would
-    }
-    let l = n as f64 * dx;
-    let domain = if periodic {
-        Domain::new(Vector2::zeros(), Vector2::new(l, l)).with_periodic([true, true])
-    } else {
-        Domain::new(Vector2::new(0.0, -0.2), Vector2::new(l, l))
-    };
-    (p, domain)
-}
-
-fn rates(
-    s: &dyn Scheme<2>,
-    p: &Particles<2>,
-    pairs: &PairList,
-    d: &Domain<2>,
-    walls_evolve: bool,
-) -> Rates<2> {
-    let mut out = Rates::zeros(p.len());
-    let ctx = RateContext {
-        particles: p,
-        pairs,
-        domain: d,
-        body_force: Vector2::new(0.0, -9.81),
-        wall_density_rates: walls_evolve,
-        set: RateSet::All,
-        exec: Execution::Parallel,
-    };
-    s.rates(&ctx, &mut out);
-    out
-}
+use sph_runtime::{RateContext, RateSet, Rates, Scheme, Vector2};
 
 /// `max |a - b| / max |a|`.
 fn rel(a: impl Iterator<Item = f64> + Clone, b: impl Iterator<Item = f64>) -> f64 {
@@ -92,8 +18,9 @@ fn rel(a: impl Iterator<Item = f64> + Clone, b: impl Iterator<Item = f64>) -> f6
 #[test]
 fn loop_and_matrix_references_agree() {
     let mut worst: f64 = 0.0;
-    for (seed, n, periodic) in [(1, 12, false), (2, 20, false), (3, 16, true), (4, 25, true)] {
-        let (mut p, domain) = random_set(seed, n, periodic);
+    for set in sph::check::DEFAULT_SETS {
+        let seed = set.seed;
+        let (mut p, domain) = random_set(set, 0.1, 1000.0);
         for kernel_kind in [KernelKind::Gaussian { cutoff: 3.0 }, KernelKind::WendlandC2] {
             let kernel = Kernel::new(kernel_kind, 0.13, 2);
             let mut pairs = PairList::default();
@@ -161,7 +88,15 @@ fn loop_and_matrix_references_agree() {
 
 #[test]
 fn split_passes_equal_the_fused_pass() {
-    let (mut p, domain) = random_set(7, 15, false);
+    let (mut p, domain) = random_set(
+        RandomSet {
+            seed: 7,
+            n: 15,
+            periodic: false,
+        },
+        0.1,
+        1000.0,
+    );
     let kernel = Kernel::new(KernelKind::WendlandC2, 0.13, 2);
     let params = PaperWcsph {
         kernel,

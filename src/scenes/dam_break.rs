@@ -11,10 +11,9 @@
 //! right scaling for the square column (`n = 1` in Martin & Moyce's `T = n t sqrt(g/a)`).
 
 use super::spec::{DamBreakGeometry, SceneSpec};
-use super::{cells, wall_layers, Layout, SceneError, SceneMeasure};
+use super::{cells, downward_gravity, open_tank, resting_block, Layout, SceneError, SceneMeasure};
 use crate::reference::PaperWcsph;
-use sph_runtime::lattice::{block, walls, Sides};
-use sph_runtime::{Domain, Particle, Particles, Simulation, Vector2};
+use sph_runtime::{Particles, Simulation};
 
 /// Builds the dam-break layout and its measure.
 pub fn build(
@@ -23,18 +22,7 @@ pub fn build(
     dx: f64,
     params: &PaperWcsph,
 ) -> Result<(Layout, Box<dyn SceneMeasure>), SceneError> {
-    let gravity = spec
-        .fluid
-        .gravity
-        .map(|g| Vector2::new(g[0], g[1]))
-        .unwrap_or_default();
-    if gravity.y >= 0.0 || gravity.x != 0.0 {
-        return Err(SceneError::new(
-            "fluid.gravity",
-            "the dam break needs gravity pointing down, e.g. [0.0, -9.81]",
-        ));
-    }
-    let gmag = -gravity.y;
+    let gmag = downward_gravity(spec, "dam break")?;
     let nx = cells("geometry.column_width", g.column_width, dx)?;
     let ny = cells("geometry.column_height", g.column_height, dx)?;
     let ntx = cells("geometry.tank_length", g.tank_length, dx)?;
@@ -45,56 +33,17 @@ pub fn build(
             "the tank must be longer than the column is wide",
         ));
     }
-    let layers = wall_layers(params, dx);
-    let m = params.rho0 * dx * dx;
     let h_col = g.column_height;
-    let fluid: Vec<_> = block(Vector2::zeros(), nx, ny, dx)
-        .into_iter()
-        .map(|x| {
-            let p = params.rho0 * gmag * (h_col - x.y);
-            Particle {
-                x,
-                u: Vector2::zeros(),
-                rho: params.density(p),
-                p,
-                m,
-            }
-        })
-        .collect();
-    let sides = Sides {
-        left: true,
-        right: true,
-        bottom: true,
-        top: false,
-    };
-    let wall: Vec<_> = walls(Vector2::zeros(), ntx, nty, dx, layers, sides)
-        .into_iter()
-        .map(|x| Particle {
-            x,
-            u: Vector2::zeros(),
-            rho: params.rho0,
-            p: 0.0,
-            m,
-        })
-        .collect();
-    let pad = layers as f64 * dx;
-    let domain = Domain::new(
-        Vector2::new(-pad, -pad),
-        Vector2::new(g.tank_length + pad, g.tank_height),
-    );
+    let fluid = resting_block(nx, ny, dx, params, |y| params.rho0 * gmag * (h_col - y));
+    let (wall, domain) = open_tank(ntx, nty, dx, params);
     let measure = SurgeFront {
         a: g.column_width,
         height: h_col,
         dx,
         g: gmag,
     };
-    Ok((
-        Layout {
-            particles: Particles::new(&fluid, &wall),
-            domain,
-        },
-        Box::new(measure),
-    ))
+    let particles = Particles::new(&fluid, &wall);
+    Ok((Layout { particles, domain }, Box::new(measure)))
 }
 
 /// Surge front and residual height.

@@ -11,12 +11,11 @@
 //! `sum_j p_j W_j V_j / sum_j W_j V_j` over fluid particles, and `max |u| / sqrt(g H)`.
 
 use super::spec::{HydrostaticGeometry, SceneSpec};
-use super::{cells, wall_layers, Layout, SceneError, SceneMeasure};
+use super::{cells, downward_gravity, open_tank, resting_block, Layout, SceneError, SceneMeasure};
 use crate::reference::PaperWcsph;
 use sph_runtime::body_force::BodyForce;
 use sph_runtime::kernel::{Kernel, SmoothingKernel};
-use sph_runtime::lattice::{block, walls, Sides};
-use sph_runtime::{Domain, Particle, Particles, Simulation, SimulationConfig, Vector2};
+use sph_runtime::{Particles, Simulation, SimulationConfig, Vector2};
 
 /// Builds the tank layout and its measure.
 pub fn build(
@@ -26,18 +25,7 @@ pub fn build(
     params: &PaperWcsph,
     config: &SimulationConfig<2>,
 ) -> Result<(Layout, Box<dyn SceneMeasure>), SceneError> {
-    let gravity = spec
-        .fluid
-        .gravity
-        .map(|g| Vector2::new(g[0], g[1]))
-        .unwrap_or_default();
-    if gravity.y >= 0.0 || gravity.x != 0.0 {
-        return Err(SceneError::new(
-            "fluid.gravity",
-            "the hydrostatic tank needs gravity pointing down, e.g. [0.0, -9.81]",
-        ));
-    }
-    let gmag = -gravity.y;
+    let gmag = downward_gravity(spec, "hydrostatic tank")?;
     let nx = cells("geometry.width", g.width, dx)?;
     let ny = cells("geometry.depth", g.depth, dx)?;
     let nty = cells("geometry.tank_height", g.tank_height, dx)?;
@@ -47,62 +35,26 @@ pub fn build(
             "the tank must be at least as high as the fluid is deep",
         ));
     }
-    let layers = wall_layers(params, dx);
-    let m = params.rho0 * dx * dx;
     let ramped = config.body_force.ramp_time > 0.0;
-    let fluid: Vec<_> = block(Vector2::zeros(), nx, ny, dx)
-        .into_iter()
-        .map(|x| {
-            let p = if ramped {
-                0.0
-            } else {
-                params.rho0 * gmag * (g.depth - x.y)
-            };
-            Particle {
-                x,
-                u: Vector2::zeros(),
-                rho: params.density(p),
-                p,
-                m,
-            }
-        })
-        .collect();
-    let sides = Sides {
-        left: true,
-        right: true,
-        bottom: true,
-        top: false,
-    };
-    let wall: Vec<_> = walls(Vector2::zeros(), nx, nty, dx, layers, sides)
-        .into_iter()
-        .map(|x| Particle {
-            x,
-            u: Vector2::zeros(),
-            rho: params.rho0,
-            p: 0.0,
-            m,
-        })
-        .collect();
-    let pad = layers as f64 * dx;
-    let domain = Domain::new(
-        Vector2::new(-pad, -pad),
-        Vector2::new(g.width + pad, g.tank_height),
-    );
+    let depth = g.depth;
+    let fluid = resting_block(nx, ny, dx, params, |y| {
+        if ramped {
+            0.0
+        } else {
+            params.rho0 * gmag * (depth - y)
+        }
+    });
+    let (wall, domain) = open_tank(nx, nty, dx, params);
     let measure = CentreLinePressure {
         x: 0.5 * g.width,
-        depth: g.depth,
+        depth,
         rho0: params.rho0,
         g: gmag,
         body_force: config.body_force,
         kernel: params.kernel,
     };
-    Ok((
-        Layout {
-            particles: Particles::new(&fluid, &wall),
-            domain,
-        },
-        Box::new(measure),
-    ))
+    let particles = Particles::new(&fluid, &wall);
+    Ok((Layout { particles, domain }, Box::new(measure)))
 }
 
 /// Pressure along the tank's centre line compared with `rho0 f(t) g (H - y)`.

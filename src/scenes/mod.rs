@@ -27,7 +27,7 @@ use sph_runtime::neighbours::SearchKind;
 use sph_runtime::pair_pass::Execution;
 use sph_runtime::shifting::Shifting;
 use sph_runtime::timestep::TimestepConfig;
-use sph_runtime::{Domain, Particles, Scheme, Simulation, SimulationConfig, Vector2};
+use sph_runtime::{Domain, Particle, Particles, Scheme, Simulation, SimulationConfig, Vector2};
 use std::fmt;
 
 /// A problem with a scene's values, naming the key (dotted path, e.g. `fluid.c0`).
@@ -375,6 +375,77 @@ pub(crate) fn cells(key: &str, length: f64, dx: f64) -> Result<usize, SceneError
         ));
     }
     Ok(n as usize)
+}
+
+/// The magnitude of a gravity pointing straight down, or an error naming `fluid.gravity`.
+pub(crate) fn downward_gravity(spec: &SceneSpec, scene: &str) -> Result<f64, SceneError> {
+    match spec.fluid.gravity {
+        Some([gx, gy]) if gx == 0.0 && gy < 0.0 => Ok(-gy),
+        _ => Err(SceneError::new(
+            "fluid.gravity",
+            format!("the {scene} needs gravity pointing down, e.g. [0.0, -9.81]"),
+        )),
+    }
+}
+
+/// Fluid at rest on the lattice of `nx` x `ny` cells from the origin, with pressure `p(y)`
+/// (density from the inverse equation of state) and mass `rho0 dx^2`.
+pub(crate) fn resting_block(
+    nx: usize,
+    ny: usize,
+    dx: f64,
+    params: &PaperWcsph,
+    pressure: impl Fn(f64) -> f64,
+) -> Vec<Particle<2>> {
+    let m = params.rho0 * dx * dx;
+    sph_runtime::lattice::block(Vector2::zeros(), nx, ny, dx)
+        .into_iter()
+        .map(|x| {
+            let p = pressure(x.y);
+            Particle {
+                x,
+                u: Vector2::zeros(),
+                rho: params.density(p),
+                p,
+                m,
+            }
+        })
+        .collect()
+}
+
+/// Walls around the left, right and bottom of a tank of `nx` x `ny` cells from the origin, and
+/// the box that holds them (open at the top).
+pub(crate) fn open_tank(
+    nx: usize,
+    ny: usize,
+    dx: f64,
+    params: &PaperWcsph,
+) -> (Vec<Particle<2>>, Domain<2>) {
+    use sph_runtime::lattice::{walls, Sides};
+    let layers = wall_layers(params, dx);
+    let sides = Sides {
+        left: true,
+        right: true,
+        bottom: true,
+        top: false,
+    };
+    let m = params.rho0 * dx * dx;
+    let wall = walls(Vector2::zeros(), nx, ny, dx, layers, sides)
+        .into_iter()
+        .map(|x| Particle {
+            x,
+            u: Vector2::zeros(),
+            rho: params.rho0,
+            p: 0.0,
+            m,
+        })
+        .collect();
+    let pad = layers as f64 * dx;
+    let domain = Domain::new(
+        Vector2::new(-pad, -pad),
+        Vector2::new(nx as f64 * dx + pad, ny as f64 * dx),
+    );
+    (wall, domain)
 }
 
 /// Number of wall layers the kernel needs.

@@ -23,7 +23,9 @@ pub struct Entry {
     pub reference: Option<fn() -> Box<dyn Scheme<2>>>,
 }
 
-fn paper(kernel: KernelKind, with_walls: bool, viscosity: Viscosity) -> PaperWcsph {
+/// The hand-written scheme's parameters matching the catalog's (`c0 = 20`, `rho0 = 1000`,
+/// Molteni–Colagrossi `delta = 0.1`, `h = CHECK_H`).
+pub fn paper(kernel: KernelKind, with_walls: bool, viscosity: Viscosity) -> PaperWcsph {
     PaperWcsph {
         kernel: Kernel::new(kernel, CHECK_H, 2),
         rho0: 1000.0,
