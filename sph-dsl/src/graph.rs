@@ -6,6 +6,8 @@
 //! `x * 1 -> x`, `x + 0 -> x`, `x * 0 -> 0` for scalars), commutative operands are put in a canonical order (exact in
 //! IEEE arithmetic for two operands), and factors that depend only on particle `i` or on
 //! constants are hoisted out of `sum_j`: `sum_j(a_i * b_ij / c_i) -> sum_j(b_ij) * a_i / c_i`.
+//! Inside a sum the scalar factors are multiplied (and divided) first and vector factors
+//! applied last, so a vector term costs one vector multiply.
 //! Ids are created children first, so increasing id order is a topological order.
 
 use crate::builtins::{Func, Locality, PairTerm, Shape, Storage};
@@ -207,7 +209,12 @@ impl Graph {
         let (hoisted, kept): (Vec<_>, Vec<_>) = factors
             .into_iter()
             .partition(|(f, _)| self.info(*f).loc <= Locality::I);
-        // keep the pair factors in their original order
+        // Scalar factors (and divisors) first, vector factors last: one vector multiply per
+        // vector factor instead of carrying every scalar operation through both components.
+        let (mut kept, vectors): (Vec<_>, Vec<_>) = kept
+            .into_iter()
+            .partition(|(f, _)| self.info(*f).shape == Shape::Scalar);
+        kept.extend(vectors);
         let mut rest: Option<NodeId> = None;
         for (f, inv) in kept {
             rest = Some(match (rest, inv) {
