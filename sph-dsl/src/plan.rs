@@ -275,6 +275,24 @@ pub fn plan(checked: &Checked, diag: &mut Diagnostics) -> Option<Plan> {
     })
 }
 
+impl Plan {
+    /// Writes the per-row nodes of `root`, sums shown as their accumulator `S<k>`.
+    fn write_assembly(&self, f: &mut fmt::Formatter<'_>, root: NodeId) -> fmt::Result {
+        let g = &self.graph;
+        for n in g.reachable(&[root], true) {
+            let text = match g.node(n) {
+                Node::Sum(_) => match self.sums.iter().position(|s| s.node == n) {
+                    Some(k) => format!("S{k}"),
+                    None => "S?".into(),
+                },
+                _ => g.describe(n, &self.param_names),
+            };
+            writeln!(f, "    %{} = {text}", n.0)?;
+        }
+        Ok(())
+    }
+}
+
 impl fmt::Display for Plan {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let g = &self.graph;
@@ -330,19 +348,7 @@ impl fmt::Display for Plan {
                 field.name(),
                 expr.0
             )?;
-            for n in g.reachable(&[expr], true) {
-                let text = match g.node(n) {
-                    Node::Sum(_) => format!(
-                        "S{}",
-                        self.sums
-                            .iter()
-                            .position(|s| s.node == n)
-                            .unwrap_or(usize::MAX)
-                    ),
-                    _ => d(n),
-                };
-                writeln!(f, "    %{} = {text}", n.0)?;
-            }
+            self.write_assembly(f, expr)?;
         }
         for r in &self.rates {
             writeln!(f, "rate d({})/dt ({:?} per row):", r.field.name(), r.access)?;
@@ -354,19 +360,7 @@ impl fmt::Display for Plan {
                     t.expr.0
                 )?;
             }
-            for n in g.reachable(&[r.total], true) {
-                let text = match g.node(n) {
-                    Node::Sum(_) => format!(
-                        "S{}",
-                        self.sums
-                            .iter()
-                            .position(|s| s.node == n)
-                            .unwrap_or(usize::MAX)
-                    ),
-                    _ => d(n),
-                };
-                writeln!(f, "    %{} = {text}", n.0)?;
-            }
+            self.write_assembly(f, r.total)?;
         }
         Ok(())
     }
