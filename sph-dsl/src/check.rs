@@ -328,6 +328,25 @@ impl Checker<'_> {
         }
     }
 
+    /// True when two units agree (or either is unknown); otherwise records `message(a, b)`
+    /// over `first..last`.
+    fn same_unit(
+        &mut self,
+        a: Option<Unit>,
+        b: Option<Unit>,
+        first: Span,
+        last: Span,
+        message: impl FnOnce(Unit, Unit) -> String,
+    ) -> bool {
+        match (a, b) {
+            (Some(ua), Some(ub)) if ua != ub => {
+                self.diag.error_range(first, last, message(ua, ub));
+                false
+            }
+            _ => true,
+        }
+    }
+
     fn binary(&mut self, op: BinOp, a: Typed, b: Typed, range: SpanRange) -> Option<Typed> {
         let loc = a.loc.join(b.loc);
         let (first, last) = (range.first, range.last);
@@ -350,15 +369,10 @@ impl Checker<'_> {
                     );
                     return None;
                 }
-                if let (Some(ua), Some(ub)) = (a.unit, b.unit) {
-                    if ua != ub {
-                        self.diag.error_range(
-                            first,
-                            last,
-                            format!("unit mismatch: cannot {verb} `{ua}` and `{ub}`: both sides of `{sym}` must have the same unit"),
-                        );
-                        return None;
-                    }
+                if !self.same_unit(a.unit, b.unit, first, last, |ua, ub| {
+                    format!("unit mismatch: cannot {verb} `{ua}` and `{ub}`: both sides of `{sym}` must have the same unit")
+                }) {
+                    return None;
                 }
                 (a.shape, a.unit.or(b.unit))
             }
@@ -527,15 +541,10 @@ impl Checker<'_> {
                     if !self.scalar(&a, &what) || !self.scalar(&b, &what) {
                         return None;
                     }
-                    if let (Some(ua), Some(ub)) = (a.unit, b.unit) {
-                        if ua != ub {
-                            self.diag.error_range(
-                                crange.first,
-                                crange.last,
-                                format!("unit mismatch: cannot compare `{ua}` and `{ub}`"),
-                            );
-                            return None;
-                        }
+                    if !self.same_unit(a.unit, b.unit, crange.first, crange.last, |ua, ub| {
+                        format!("unit mismatch: cannot compare `{ua}` and `{ub}`")
+                    }) {
+                        return None;
                     }
                     let loc = a.loc.join(b.loc);
                     Typed {
@@ -574,15 +583,10 @@ impl Checker<'_> {
                 );
                 return None;
             }
-            if let (Some(ua), Some(ub)) = (a.unit, b.unit) {
-                if ua != ub {
-                    self.diag.error_range(
-                        first,
-                        last,
-                        format!("unit mismatch: the branches of `select` have `{ua}` and `{ub}`"),
-                    );
-                    return None;
-                }
+            if !self.same_unit(a.unit, b.unit, first, last, |ua, ub| {
+                format!("unit mismatch: the branches of `select` have `{ua}` and `{ub}`")
+            }) {
+                return None;
             }
             let loc = cond.loc.join(a.loc).join(b.loc);
             return Some(Typed {
@@ -680,15 +684,10 @@ impl Checker<'_> {
                 if !self.scalar(&typed[0], &what) || !self.scalar(&typed[1], &what) {
                     return None;
                 }
-                if let (Some(a), Some(b)) = (typed[0].unit, typed[1].unit) {
-                    if a != b {
-                        self.diag.error_range(
-                            first,
-                            last,
-                            format!("unit mismatch: `{s}` of `{a}` and `{b}`: both arguments must have the same unit"),
-                        );
-                        return None;
-                    }
+                if !self.same_unit(typed[0].unit, typed[1].unit, first, last, |a, b| {
+                    format!("unit mismatch: `{s}` of `{a}` and `{b}`: both arguments must have the same unit")
+                }) {
+                    return None;
                 }
                 (Shape::Scalar, typed[0].unit.or(typed[1].unit))
             }
