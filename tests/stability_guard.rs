@@ -15,6 +15,8 @@ fn printed_diffusion_in_metres_is_caught_by_the_guard() {
         delta: None,
         with_walls: true,
     };
+    // The compiler refuses this term (a unit error, see tests/ui); the hand-written loop runs it.
+    spec.scheme.implementation = sph::scenes::spec::Implementation::Loop;
     let mut scene = spec.build().unwrap();
     assert!((scene.dx - 0.002).abs() < 1e-12);
     let err = scene

@@ -336,6 +336,17 @@ fn generated_scheme(params: &PaperWcsph) -> Result<Box<dyn Scheme<2>>, SceneErro
                 delta,
             },
         )),
+        (Viscosity::Morris { nu }, false) if delta == 0.0 => {
+            Box::new(Mueller2024Morris::with_kernel(
+                k,
+                Mueller2024MorrisParams {
+                    c0,
+                    rho0,
+                    nu,
+                    delta,
+                },
+            ))
+        }
         (Viscosity::Morris { .. }, false) => {
             return Err(SceneError::new(
                 "fluid.diffusion.with_walls",

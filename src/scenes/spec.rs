@@ -305,10 +305,10 @@ pub struct SchemeSpec {
 #[serde(rename_all = "snake_case")]
 pub enum Implementation {
     /// The hand-written neighbour loop.
-    #[default]
     Loop,
     /// The literal matrix formulation.
     Matrix,
-    /// The `sph_scheme!` block of the paper's scheme (`crate::schemes`).
+    /// The `sph_scheme!` block of the paper's scheme (`crate::schemes`), the default.
+    #[default]
     Generated,
 }
