@@ -328,6 +328,23 @@ impl Checker<'_> {
         }
     }
 
+    /// True when two shapes agree; otherwise records `message(a, b)` (the shapes' names)
+    /// over `first..last`.
+    fn same_shape(
+        &mut self,
+        a: Shape,
+        b: Shape,
+        first: Span,
+        last: Span,
+        message: impl FnOnce(&str, &str) -> String,
+    ) -> bool {
+        if a != b {
+            self.diag
+                .error_range(first, last, message(a.name(), b.name()));
+        }
+        a == b
+    }
+
     /// True when two units agree (or either is unknown); otherwise records `message(a, b)`
     /// over `first..last`.
     fn same_unit(
@@ -357,16 +374,9 @@ impl Checker<'_> {
                 } else {
                     ("subtract", "-")
                 };
-                if a.shape != b.shape {
-                    self.diag.error_range(
-                        first,
-                        last,
-                        format!(
-                            "cannot {verb} {} and {}: both sides of `{sym}` must be scalars or both vectors",
-                            a.shape.name(),
-                            b.shape.name()
-                        ),
-                    );
+                if !self.same_shape(a.shape, b.shape, first, last, |x, y| {
+                    format!("cannot {verb} {x} and {y}: both sides of `{sym}` must be scalars or both vectors")
+                }) {
                     return None;
                 }
                 if !self.same_unit(a.unit, b.unit, first, last, |ua, ub| {
@@ -571,16 +581,11 @@ impl Checker<'_> {
                 self.expr(&args[2], ctx, in_sum),
             );
             let (a, b) = (a?, b?);
-            if a.shape != b.shape {
-                self.diag.error_range(
-                    first,
-                    last,
-                    format!(
-                        "the two branches of `select` are {} and {}: they must have the same shape",
-                        a.shape.name(),
-                        b.shape.name()
-                    ),
-                );
+            if !self.same_shape(a.shape, b.shape, first, last, |x, y| {
+                format!(
+                    "the two branches of `select` are {x} and {y}: they must have the same shape"
+                )
+            }) {
                 return None;
             }
             if !self.same_unit(a.unit, b.unit, first, last, |ua, ub| {

@@ -111,43 +111,11 @@ impl<const D: usize> Particles<D> {
         self.m[i] / self.rho[i]
     }
 
-    /// Applies a permutation within the fluid range (`order[k]` is the old index of the new
-    /// particle `k`), e.g. for spatial re-ordering. Walls and halo keep their places.
-    pub fn permute_fluid(&mut self, order: &[usize]) {
-        assert_eq!(
-            order.len(),
-            self.n_fluid,
-            "permutation must cover the fluid range"
-        );
-        fn apply<T: Copy>(v: &mut [T], order: &[usize]) {
-            let old: Vec<T> = order.iter().map(|&k| v[k]).collect();
-            v[..old.len()].copy_from_slice(&old);
-        }
-        apply(&mut self.x, order);
-        apply(&mut self.u, order);
-        apply(&mut self.ug, order);
-        apply(&mut self.rho, order);
-        apply(&mut self.p, order);
-        apply(&mut self.m, order);
-        apply(&mut self.id, order);
-    }
-
-    /// Total mass of the fluid.
-    pub fn fluid_mass(&self) -> f64 {
-        self.m[self.fluid()].iter().sum()
-    }
-
     /// Kinetic energy of the fluid, `sum_i m_i |u_i|^2 / 2`.
     pub fn kinetic_energy(&self) -> f64 {
         self.fluid()
             .map(|i| 0.5 * self.m[i] * self.u[i].norm_squared())
             .sum()
-    }
-
-    /// Linear momentum of the fluid, `sum_i m_i u_i`.
-    pub fn momentum(&self) -> Vector<D> {
-        self.fluid()
-            .fold(Vector::<D>::zeros(), |acc, i| acc + self.u[i] * self.m[i])
     }
 
     /// Largest fluid speed.

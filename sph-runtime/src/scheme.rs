@@ -7,7 +7,7 @@
 //! constants that bound the time step (sound speed, viscosity, smoothing length).
 
 use crate::domain::Domain;
-use crate::kernel::{Kernel, SmoothingKernel};
+use crate::kernel::Kernel;
 use crate::neighbours::PairList;
 use crate::pair_pass::Execution;
 use crate::particles::Particles;
@@ -116,9 +116,4 @@ pub trait Scheme<const D: usize>: Send + Sync {
     /// pair-list update, before the equation of state, the wall model and the momentum rates.
     /// Most schemes evolve their fields by rates and keep the default, which does nothing.
     fn update_fields(&self, _ctx: &mut FieldContext<'_, D>) {}
-
-    /// Smoothing length `h`.
-    fn smoothing_length(&self) -> f64 {
-        self.kernel().h()
-    }
 }

@@ -65,9 +65,4 @@ impl PairList {
             .zip(&self.cols)
             .map(|(&i, &j)| (i as usize, j as usize))
     }
-
-    /// Bytes held by the three index vectors.
-    pub fn memory_bytes(&self) -> usize {
-        4 * (self.rows.capacity() + self.cols.capacity() + self.offsets.capacity())
-    }
 }
