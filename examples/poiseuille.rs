@@ -8,7 +8,7 @@
 use sph::scenes::builtin::builtin;
 use sph::scenes::load::parse_scene;
 use sph::scenes::poiseuille::PoiseuilleSeries;
-use sph::scenes::spec::{SceneSpec, WallModelName};
+use sph::scenes::spec::{SceneSpec, WallModelName, Walls};
 
 /// `(y, mean u_x)` of each lattice layer.
 type Profile = Vec<(f64, f64)>;
@@ -30,7 +30,9 @@ fn main() -> Result<()> {
     let text = builtin("poiseuille").expect("poiseuille is a built-in scene");
     let adami = parse_scene(text, "builtin:poiseuille")?; // walls.model = "adami"
     let mut dbc = adami.clone();
-    dbc.walls.model = WallModelName::Dbc;
+    dbc.walls = Some(Walls {
+        model: WallModelName::Dbc,
+    });
 
     let (exact, profile_adami, err_adami) = run(&adami)?;
     let (_, profile_dbc, err_dbc) = run(&dbc)?;

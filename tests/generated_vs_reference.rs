@@ -5,57 +5,66 @@
 mod common;
 
 use sph::check::{compare, DEFAULT_SETS};
-use sph::reference::{LoopReference, MatrixReference, PaperWcsph, Viscosity};
-use sph::schemes::catalog::paper;
-use sph::schemes::*;
+use sph::reference::{Diffusion, LoopReference, MatrixReference, PaperWcsph, Viscosity};
+use sph::schemes::catalog::{paper, paper_block};
 use sph_runtime::kernel::KernelKind;
 use sph_runtime::Scheme;
 
 const DX: f64 = 0.1;
-const H: f64 = 0.13;
 
+/// The paper's block with an effect set, and the hand-written scheme with the same terms.
 fn cases() -> Vec<(Box<dyn Scheme<2>>, PaperWcsph)> {
     let visc = Viscosity::Paper { nu: 1e-3 };
+    let morris = Viscosity::Morris { nu: 1e-3 };
+    let wendland = KernelKind::WendlandC2;
+    let gaussian = KernelKind::Gaussian { cutoff: 3.0 };
+    let none = |p: PaperWcsph| PaperWcsph {
+        diffusion: Diffusion::None,
+        ..p
+    };
+    let case = |kernel, effects: &[&str], reference: PaperWcsph| {
+        (
+            Box::new(paper_block(kernel, effects)) as Box<dyn Scheme<2>>,
+            reference,
+        )
+    };
     vec![
-        (
-            Box::new(Mueller2024::new(
-                H,
-                Mueller2024Params {
-                    c0: 20.0,
-                    rho0: 1000.0,
-                    nu: 1e-3,
-                    delta: 0.1,
-                },
-            )),
-            paper(KernelKind::WendlandC2, true, visc),
+        case(
+            wendland,
+            &["diffusion", "viscosity", "gravity"],
+            paper(wendland, true, visc),
         ),
-        (
-            Box::new(Mueller2024FluidDiffusion::new(
-                H,
-                Mueller2024FluidDiffusionParams {
-                    c0: 20.0,
-                    rho0: 1000.0,
-                    nu: 1e-3,
-                    delta: 0.1,
-                },
-            )),
-            paper(KernelKind::WendlandC2, false, visc),
+        case(
+            wendland,
+            &["diffusion_fluid", "viscosity", "gravity"],
+            paper(wendland, false, visc),
         ),
-        (
-            Box::new(Mueller2024Morris::new(
-                H,
-                Mueller2024MorrisParams {
-                    c0: 20.0,
-                    rho0: 1000.0,
-                    nu: 1e-3,
-                    delta: 0.1,
-                },
-            )),
-            paper(
-                KernelKind::Gaussian { cutoff: 3.0 },
-                true,
-                Viscosity::Morris { nu: 1e-3 },
-            ),
+        case(
+            gaussian,
+            &["diffusion", "viscosity_morris", "gravity"],
+            paper(gaussian, true, morris),
+        ),
+        // Effects switched off: the code specialised without them.
+        case(
+            wendland,
+            &["viscosity", "gravity"],
+            none(paper(wendland, true, visc)),
+        ),
+        case(
+            wendland,
+            &["diffusion", "gravity"],
+            paper(wendland, true, Viscosity::None),
+        ),
+        case(
+            gaussian,
+            &["diffusion_fluid", "viscosity_morris", "gravity"],
+            paper(gaussian, false, morris),
+        ),
+        // (The references always add the body force; `gravity` off is tested in tests/effects.rs.)
+        case(
+            wendland,
+            &["gravity"],
+            none(paper(wendland, true, Viscosity::None)),
         ),
     ]
 }
@@ -85,15 +94,7 @@ fn generated_rates_equal_both_references() {
 #[test]
 fn a_mismatched_reference_is_detected() {
     // Negative control: diffusion with walls against a fluid-only reference must differ.
-    let generated = Mueller2024::new(
-        H,
-        Mueller2024Params {
-            c0: 20.0,
-            rho0: 1000.0,
-            nu: 1e-3,
-            delta: 0.1,
-        },
-    );
+    let generated = paper_block(KernelKind::WendlandC2, &["diffusion", "viscosity"]);
     let wrong = LoopReference::new(paper(
         KernelKind::WendlandC2,
         false,

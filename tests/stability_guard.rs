@@ -3,18 +3,14 @@
 
 mod common;
 
-use sph::scenes::spec::{DiffusionModel, DiffusionSpec};
-
 #[test]
 fn printed_diffusion_in_metres_is_caught_by_the_guard() {
     let mut spec = common::scene("dam_break");
     // a = 0.1 m with a/dx = 50 gives dx = 0.002 m, as in the issue.
     spec.discretisation.resolution = 50;
-    spec.fluid.diffusion = DiffusionSpec {
-        model: DiffusionModel::PaperPrinted,
-        delta: None,
-        with_walls: true,
-    };
+    spec.scheme.set_effect("diffusion", false);
+    spec.scheme.set_effect("diffusion_printed", true);
+    spec.scheme.params.remove("delta");
     // The compiler refuses this term (a unit error, see tests/ui); the hand-written loop runs it.
     spec.scheme.implementation = sph::scenes::spec::Implementation::Loop;
     let mut scene = spec.build().unwrap();
@@ -36,10 +32,8 @@ fn printed_diffusion_in_metres_is_caught_by_the_guard() {
 
     // The corrected (Molteni–Colagrossi) form runs the same time span without complaint.
     let mut fixed = spec.clone();
-    fixed.fluid.diffusion = DiffusionSpec {
-        model: DiffusionModel::MolteniColagrossi,
-        delta: Some(0.1),
-        with_walls: true,
-    };
+    fixed.scheme.set_effect("diffusion_printed", false);
+    fixed.scheme.set_effect("diffusion", true);
+    fixed.scheme.params.insert("delta".into(), 0.1);
     fixed.build().unwrap().sim.run_to(0.05).unwrap();
 }

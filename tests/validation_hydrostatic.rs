@@ -15,7 +15,10 @@ use sph::scenes::spec::Geometry;
 fn pressure_stays_hydrostatic_and_the_fluid_at_rest() {
     for with_walls in [true, false] {
         let mut spec = common::scene("hydrostatic_tank");
-        spec.fluid.diffusion.with_walls = with_walls;
+        if !with_walls {
+            spec.scheme.set_effect("diffusion", false);
+            spec.scheme.set_effect("diffusion_fluid", true);
+        }
         let mut scene = spec.build().unwrap();
         let Geometry::HydrostaticTank(g) = &spec.geometry else {
             unreachable!()

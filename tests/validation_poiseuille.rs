@@ -7,7 +7,7 @@
 mod common;
 
 use sph::scenes::poiseuille::PoiseuilleSeries;
-use sph::scenes::spec::{SceneSpec, ViscosityModel, WallModelName};
+use sph::scenes::spec::{SceneSpec, WallModelName, Walls};
 
 /// Runs the channel and returns the profile errors at t = 0.1 L^2/nu and t = L^2/nu.
 fn errors(spec: &SceneSpec) -> (f64, f64) {
@@ -16,7 +16,7 @@ fn errors(spec: &SceneSpec) -> (f64, f64) {
         sph::scenes::spec::Geometry::Poiseuille(g) => PoiseuilleSeries {
             width: g.width,
             force: g.force,
-            nu: spec.fluid.viscosity.nu.unwrap(),
+            nu: spec.scheme.params["nu"],
             dx: scene.dx,
             layers: spec.discretisation.resolution,
         },
@@ -63,11 +63,15 @@ fn adami_walls_and_morris_viscosity_match_the_series() {
     );
 
     let mut dbc = spec.clone();
-    dbc.walls.model = WallModelName::Dbc;
+    dbc.walls = Some(Walls {
+        model: WallModelName::Dbc,
+    });
     let mut paper = spec.clone();
-    paper.fluid.viscosity.model = ViscosityModel::Paper;
+    paper.scheme.set_effect("viscosity_morris", false);
+    paper.scheme.set_effect("viscosity", true);
     let mut both = dbc.clone();
-    both.fluid.viscosity.model = ViscosityModel::Paper;
+    both.scheme.set_effect("viscosity_morris", false);
+    both.scheme.set_effect("viscosity", true);
     let mut others = Vec::new();
     for (name, s) in [
         ("DBC + Morris", &dbc),

@@ -136,6 +136,38 @@ pub struct RateTerm {
     pub expr: Typed,
 }
 
+/// One named effect: the rate terms tagged `effect NAME:`.
+#[derive(Clone, Debug)]
+pub struct EffectDecl {
+    pub name: String,
+    /// Declared with `always:`.
+    pub always: bool,
+}
+
+/// A scheme's effects, in order of first appearance, and the constraints between them.
+#[derive(Clone, Debug, Default)]
+pub struct Effects {
+    pub decls: Vec<EffectDecl>,
+    /// Groups (indices into `decls`) of which at most one effect may be on.
+    pub exclusive: Vec<Vec<usize>>,
+    /// The sets `specialise:` names, if the block has that item.
+    pub specialise: Option<Vec<Vec<usize>>>,
+}
+
+impl Effects {
+    /// The index of effect `name`.
+    pub fn index(&self, name: &str) -> Option<usize> {
+        self.decls.iter().position(|d| d.name == name)
+    }
+
+    /// True when `set` (a bit mask over `decls`) holds two effects of one exclusive group.
+    pub fn contradicts(&self, set: u64) -> bool {
+        self.exclusive
+            .iter()
+            .any(|g| g.iter().filter(|&&k| set & (1 << k) != 0).count() > 1)
+    }
+}
+
 /// A scheme whose names, shapes, localities and units are all consistent.
 pub struct Checked {
     pub attrs: Vec<Attribute>,
@@ -147,6 +179,7 @@ pub struct Checked {
     pub pairs: Vec<(Ident, Typed)>,
     pub equations: Vec<Equation>,
     pub rates: Vec<RateTerm>,
+    pub effects: Effects,
 }
 
 /// Where an expression appears.
@@ -1015,6 +1048,7 @@ pub fn check(def: &SchemeDef, diag: &mut Diagnostics) -> Option<Checked> {
             }
         }
     }
+    let effects = check_effects(&mut c, def, &rates);
     if !c.diag.is_empty() {
         return None;
     }
@@ -1028,7 +1062,95 @@ pub fn check(def: &SchemeDef, diag: &mut Diagnostics) -> Option<Checked> {
         pairs: c.pairs,
         equations,
         rates,
+        effects,
     })
+}
+
+/// Collects the effects of the rate terms and checks `always`, `exclusive` and `specialise`.
+fn check_effects(c: &mut Checker<'_>, def: &SchemeDef, rates: &[RateTerm]) -> Effects {
+    let mut effects = Effects::default();
+    for r in rates {
+        if let Some(e) = &r.effect {
+            if effects.index(e).is_none() {
+                effects.decls.push(EffectDecl {
+                    name: e.clone(),
+                    always: false,
+                });
+            }
+        }
+    }
+    if effects.decls.len() > 64 {
+        c.diag
+            .error(def.name.span(), "more than 64 effects in one scheme");
+        return effects;
+    }
+    let names: Vec<String> = effects.decls.iter().map(|d| d.name.clone()).collect();
+    let lookup = |c: &mut Checker<'_>, id: &Ident| -> Option<usize> {
+        let s = id.to_string();
+        let k = names.iter().position(|n| *n == s);
+        if k.is_none() {
+            let hint = did_you_mean(&s, names.iter().map(|n| n.as_str()));
+            let list = if names.is_empty() {
+                "this scheme has no effects: tag a term with `effect NAME: d(...)/dt += ...`"
+                    .to_string()
+            } else {
+                format!("this scheme's effects: {}", names.join(", "))
+            };
+            c.diag.error(
+                id.span(),
+                format!("no effect `{s}` in this scheme{hint} ({list})"),
+            );
+        }
+        k
+    };
+    let mut always = Vec::new();
+    for item in &def.items {
+        if let Item::Always(ids) = item {
+            for id in ids {
+                if let Some(k) = lookup(c, id) {
+                    effects.decls[k].always = true;
+                    always.push(k);
+                }
+            }
+        }
+    }
+    for item in &def.items {
+        if let Item::Exclusive(ids) = item {
+            let mut group = Vec::new();
+            for id in ids {
+                let Some(k) = lookup(c, id) else { continue };
+                if always.contains(&k) {
+                    c.diag.error(
+                        id.span(),
+                        format!("`{id}` is always on, so it cannot be one of several alternatives"),
+                    );
+                } else if !group.contains(&k) {
+                    group.push(k);
+                }
+            }
+            if group.len() > 1 {
+                effects.exclusive.push(group);
+            }
+        }
+    }
+    for item in &def.items {
+        if let Item::Specialise(sets) = item {
+            let mut all = effects.specialise.take().unwrap_or_default();
+            for (ids, span) in sets {
+                let set: Vec<usize> = ids.iter().filter_map(|id| lookup(c, id)).collect();
+                let mask = set.iter().fold(0u64, |m, &k| m | (1 << k));
+                if effects.contradicts(mask) {
+                    c.diag.error(
+                        *span,
+                        "this set switches on two alternatives of one `exclusive` group",
+                    );
+                }
+                all.push(set);
+            }
+            effects.specialise = Some(all);
+        }
+    }
+    effects
 }
 
 /// Records an error unless `t` has the given shape and (where both are known) unit.

@@ -6,18 +6,27 @@
 //! - `Name<D>`: the params and the kernel, with `new(h, params)`, `with_kernel`, and the
 //!   constants `PLAN` (the plan as text) and `KERNEL`;
 //! - `impl Scheme<D> for Name<D>`: `pressure` from the equation of state, `density` by
-//!   Newton's method on it, `rates` dispatching to one fused pass generic over which rates
-//!   are wanted (`<RHO, U>`), so the density-only and momentum-only variants drop the other
-//!   sums at compile time.
+//!   Newton's method on it, `rates` dispatching on the active effect set and the wanted rates
+//!   to one function per compiled case.
+//!
+//! **Variants.** For each effect set of [`Plan::variants`] and each rate set (both rates,
+//! density only, momentum only) the emitter writes one function from the restricted plan
+//! ([`Plan::restrict`]): inactive effects' sums, pair terms and gathers are not in its code
+//! at all, and a pass with nothing to sum is not run. Functions with identical bodies (the
+//! density pass does not change when only momentum effects differ) are written once.
+//! Row-level effects (a body force) are switched by a branch per row. When the compiled sets
+//! do not cover every valid set, one more *generic* function per rate set computes every
+//! term's pair values and adds only those of active effects.
 
 use crate::builtins::{Func, Locality, PairTerm, Shape, Storage};
 use crate::check::Checked;
+use crate::cost::pass_cost;
 use crate::graph::{Node, NodeId};
 use crate::plan::{PairPass, PassKind, Plan};
 use crate::syntax::{BinOp, KernelSpec};
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
-use std::collections::BTreeSet;
+use std::collections::{BTreeMap, BTreeSet};
 
 /// Where node values come from.
 #[derive(Clone, Copy, PartialEq)]
@@ -37,6 +46,25 @@ fn node_ident(id: NodeId) -> proc_macro2::Ident {
 struct Emitter<'a> {
     plan: &'a Plan,
     checked: &'a Checked,
+    /// Position of each sum slot in the accumulator tuple of the function being written.
+    slot_pos: BTreeMap<usize, usize>,
+}
+
+/// Which rates a generated function computes.
+#[derive(Clone, Copy, PartialEq)]
+enum Wanted {
+    All,
+    Density,
+    Momentum,
+}
+
+impl Wanted {
+    fn rho(self) -> bool {
+        self != Wanted::Momentum
+    }
+    fn u(self) -> bool {
+        self != Wanted::Density
+    }
 }
 
 impl Emitter<'_> {
@@ -143,8 +171,8 @@ impl Emitter<'_> {
                     .iter()
                     .position(|s| s.node == id)
                     .expect("every sum has a slot");
-                let s = format_ident!("s{}", k);
-                quote!(acc.#s)
+                let pos = syn::Index::from(self.slot_pos[&k]);
+                quote!(acc.#pos)
             }
         }
     }
@@ -211,78 +239,195 @@ impl Emitter<'_> {
             .partition(|n| g.info(*n).loc == Locality::Const);
         per_pair.extend(self.bindings(&pair_nodes, Env::Pair));
         for k in slots {
-            let s = format_ident!("s{}", k);
+            let pos = syn::Index::from(self.slot_pos[&k]);
             let body = node_ident(self.plan.sums[k].body);
             let c = cond(k);
-            per_pair.extend(quote!(if #c { a.#s += #body; }));
+            per_pair.extend(quote!(if #c { a.#pos += #body; }));
         }
         (self.bindings(&constants, Env::Pair), per_pair)
     }
 
-    /// The fused rate pass, generic over which rates are wanted.
-    fn pass_fn(&self, acc_ty: &proc_macro2::Ident) -> TokenStream {
-        let plan = self.plan;
-        let g = &plan.graph;
+    /// The accumulator tuple's type and zero for `slots`, numbering them in order.
+    fn accumulator(&mut self, slots: &BTreeSet<usize>) -> (TokenStream, TokenStream) {
         let rt = quote!(::sph::__private::runtime);
-        // Sum slots of each pass; a slot used by both counts as a density slot.
-        let density: BTreeSet<usize> = plan
-            .pass(PassKind::Density)
-            .map(|p| p.sums.iter().copied().collect())
-            .unwrap_or_default();
+        self.slot_pos = slots.iter().enumerate().map(|(n, &k)| (k, n)).collect();
+        let (mut ty, mut zero) = (TokenStream::new(), TokenStream::new());
+        for &k in slots {
+            let shape = self.plan.sums[k].shape;
+            ty.extend(match shape {
+                Shape::Scalar => quote!(f64,),
+                Shape::Vector => quote!(#rt::Vector<D>,),
+            });
+            let z = self.zero(shape);
+            zero.extend(quote!(#z,));
+        }
+        (quote!((#ty)), quote!((#zero)))
+    }
+
+    /// `self.effects.contains(k) || ...` for the effects of `names` (`-`: always true).
+    fn effects_on(&self, names: &[&str]) -> TokenStream {
+        let mut any = Vec::new();
+        for name in names {
+            match self.plan.effects.iter().position(|e| e.name == *name) {
+                Some(k) if !self.plan.effects[k].always => {
+                    any.push(quote!(self.effects.contains(#k)))
+                }
+                _ => return quote!(true),
+            }
+        }
+        if any.is_empty() {
+            quote!(true)
+        } else {
+            quote!((#(#any)||*))
+        }
+    }
+
+    /// Per row: `out.<target>[i] = t0 + t1 + ...` over the rate's terms, a term of a
+    /// switched effect computed only when the effect is on. `guard_all` also switches
+    /// pair-level effects (the generic variant).
+    fn rate_row(&self, field: Storage, guard_all: bool) -> Option<TokenStream> {
+        let r = self.plan.rate(field)?;
+        let g = &self.plan.graph;
+        let switched = |t: &crate::plan::PlannedTerm| -> Option<TokenStream> {
+            let k = self
+                .plan
+                .effects
+                .iter()
+                .position(|e| Some(e.name.as_str()) == t.effect.as_deref())?;
+            let e = &self.plan.effects[k];
+            (!e.always && (guard_all || !e.pair_level)).then(|| quote!(self.effects.contains(#k)))
+        };
+        let plain: Vec<NodeId> = r
+            .terms
+            .iter()
+            .filter(|t| switched(t).is_none())
+            .map(|t| t.expr)
+            .collect();
+        let bound: BTreeSet<NodeId> = g.reachable(&plain, true).into_iter().collect();
+        let mut body = self.bindings(&bound.iter().copied().collect::<Vec<_>>(), Env::Row);
+        let mut names = Vec::new();
+        for (n, t) in r.terms.iter().enumerate() {
+            let name = format_ident!("__t{}", n);
+            match switched(t) {
+                None => {
+                    let e = node_ident(t.expr);
+                    body.extend(quote!(let #name = #e;));
+                }
+                Some(on) => {
+                    let own: Vec<NodeId> = g
+                        .reachable(&[t.expr], true)
+                        .into_iter()
+                        .filter(|n| !bound.contains(n))
+                        .collect();
+                    let b = self.bindings(&own, Env::Row);
+                    let e = node_ident(t.expr);
+                    let z = self.zero(g.info(t.expr).shape);
+                    body.extend(quote!(let #name = if #on { #b #e } else { #z };));
+                }
+            }
+            names.push(name);
+        }
+        let target = match field {
+            Storage::Rho => quote!(out.drho[i]),
+            _ => quote!(out.du[i]),
+        };
+        Some(quote!({ #body #target = #(#names)+*; }))
+    }
+
+    /// The body of one rates function for `wanted`; `generic` switches every effect at run
+    /// time instead of relying on the plan being restricted.
+    fn rates_body(&mut self, wanted: Wanted, generic: bool) -> TokenStream {
+        let plan = self.plan;
+        let rt = quote!(::sph::__private::runtime);
         let passes: Vec<&PairPass> = plan
             .passes
             .iter()
-            .filter(|p| matches!(p.kind, PassKind::Density | PassKind::Momentum))
+            .filter(|p| match p.kind {
+                PassKind::Density => wanted.rho(),
+                PassKind::Momentum => wanted.u(),
+                PassKind::Field(_) => false,
+            })
             .collect();
-        let (before, per_pair) = self.pair_loop(&passes, |k| {
-            if density.contains(&k) {
-                quote!(RHO)
+        let density: BTreeSet<usize> = plan
+            .pass(PassKind::Density)
+            .filter(|_| wanted.rho())
+            .map(|p| p.sums.iter().copied().collect())
+            .unwrap_or_default();
+        let slots: BTreeSet<usize> = passes.iter().flat_map(|p| p.sums.iter().copied()).collect();
+        let (acc_ty, acc_zero) = self.accumulator(&slots);
+        let rho_row = if wanted.rho() {
+            self.rate_row(Storage::Rho, generic)
+        } else {
+            None
+        };
+        let u_row = if wanted.u() {
+            self.rate_row(Storage::U, generic)
+        } else {
+            None
+        };
+        let u_row = u_row.map(|r| {
+            if wanted.rho() {
+                quote!(if i < nf #r)
             } else {
-                quote!(U && i < nf)
+                r
             }
         });
-        let rho_rate = plan.rate(Storage::Rho).map(|r| {
-            let nodes = g.reachable(&[r.total], true);
-            let b = self.bindings(&nodes, Env::Row);
-            let total = node_ident(r.total);
-            quote!(if RHO { #b out.drho[i] = #total; })
-        });
-        let u_rate = plan.rate(Storage::U).map(|r| {
-            let nodes = g.reachable(&[r.total], true);
-            let b = self.bindings(&nodes, Env::Row);
-            let total = node_ident(r.total);
-            quote!(if U && i < nf { #b out.du[i] = #total; })
+        let n_rows = if wanted.rho() {
+            quote!(if ctx.wall_density_rates {
+                p.owned().end
+            } else {
+                nf
+            })
+        } else {
+            quote!(nf)
+        };
+        let head = quote! {
+            let p = ctx.particles;
+            let domain = ctx.domain;
+            let kernel = &self.kernel;
+            let h = #rt::kernel::SmoothingKernel::h(kernel);
+            let nf = p.n_fluid();
+            let n_rows = #n_rows;
+        };
+        if slots.is_empty() {
+            return quote! {
+                #head
+                for i in 0..n_rows {
+                    #rho_row
+                    #u_row
+                }
+            };
+        }
+        let fused = wanted == Wanted::All;
+        let (before, per_pair) = self.pair_loop(&passes, |k| {
+            let mut c = if generic {
+                self.effects_on(&plan.sum_effects(k))
+            } else {
+                quote!(true)
+            };
+            if fused && !density.contains(&k) {
+                c = quote!(#c && i < nf);
+            }
+            c
         });
         quote! {
-            #[allow(unused_variables, unused_parens, clippy::all)]
-            fn __pass<const RHO: bool, const U: bool>(
-                &self,
-                ctx: &#rt::RateContext<'_, D>,
-                out: &mut #rt::Rates<D>,
-            ) {
-                let p = ctx.particles;
-                let domain = ctx.domain;
-                let kernel = &self.kernel;
-                let h = #rt::kernel::SmoothingKernel::h(kernel);
-                let nf = p.n_fluid();
-                let n_rows = if RHO && ctx.wall_density_rates { p.owned().end } else { nf };
-                let zero = #acc_ty::<D>::zero();
-                let mut accs = ::std::vec![zero; n_rows];
-                #before
-                #rt::pair_pass::for_each_row(ctx.exec, ctx.pairs, 0..n_rows, &mut accs, |_| zero, |i, j, a| {
-                    #per_pair
-                });
-                for (i, acc) in accs.iter().enumerate() {
-                    #rho_rate
-                    #u_rate
-                }
+            #head
+            let zero: #acc_ty = #acc_zero;
+            let mut accs = ::std::vec![zero; n_rows];
+            #before
+            #rt::pair_pass::for_each_row(ctx.exec, ctx.pairs, 0..n_rows, &mut accs, |_| zero, |i, j, a| {
+                #per_pair
+            });
+            for (i, acc) in accs.iter().enumerate() {
+                #rho_row
+                #u_row
             }
         }
     }
 
     /// `update_fields`: one pass per field defined by an equation with sums, in plan order,
     /// each written to the fluid rows before the next pass reads it.
-    fn fields_fn(&self, acc_ty: &proc_macro2::Ident) -> Option<TokenStream> {
+    fn fields_fn(&mut self) -> Option<TokenStream> {
         let plan = self.plan;
         if plan.fields.is_empty() {
             return None;
@@ -296,6 +441,8 @@ impl Emitter<'_> {
                 .iter()
                 .filter(|p| p.kind == PassKind::Field(field))
                 .collect();
+            let slots: BTreeSet<usize> = pass.iter().flat_map(|p| p.sums.iter().copied()).collect();
+            let (acc_ty, acc_zero) = self.accumulator(&slots);
             let (before, per_pair) = self.pair_loop(&pass, |_| quote!(true));
             let nodes = g.reachable(&[expr], true);
             let b = self.bindings(&nodes, Env::Row);
@@ -304,6 +451,7 @@ impl Emitter<'_> {
             steps.extend(quote! {
                 let values: ::std::vec::Vec<f64> = {
                     let p: &#rt::Particles<D> = &*ctx.particles;
+                    let zero: #acc_ty = #acc_zero;
                     let mut accs = ::std::vec![zero; nf];
                     #before
                     #rt::pair_pass::for_each_row(ctx.exec, ctx.pairs, 0..nf, &mut accs, |_| zero, |i, j, a| {
@@ -321,22 +469,78 @@ impl Emitter<'_> {
                 let kernel = &self.kernel;
                 let h = #rt::kernel::SmoothingKernel::h(kernel);
                 let nf = ctx.particles.n_fluid();
-                let zero = #acc_ty::<D>::zero();
                 #steps
             }
         })
     }
 }
 
+/// `&["a", "b"]`.
+fn str_slice<S: AsRef<str>>(items: &[S]) -> TokenStream {
+    let items = items.iter().map(|s| s.as_ref());
+    quote!(&[#(#items),*])
+}
+
+/// The static description of a plan's passes (`PassInfo`s) for `sph plan`.
+fn pass_infos(plan: &Plan, checked: &Checked) -> TokenStream {
+    let rt = quote!(::sph::__private::runtime);
+    let infos = plan.passes.iter().map(|pass| {
+        let (kind, rows) = match pass.kind {
+            PassKind::Field(s) => (
+                format!("field {}", s.name()),
+                "fluid rows, before the equation of state",
+            ),
+            PassKind::Density => (
+                "density".to_string(),
+                "fluid rows (and wall rows for DBC walls)",
+            ),
+            PassKind::Momentum => ("momentum".to_string(), "fluid rows"),
+        };
+        let mut effects: Vec<&str> = Vec::new();
+        for &k in &pass.sums {
+            for e in plan.sum_effects(k) {
+                if !effects.contains(&e) {
+                    effects.push(e);
+                }
+            }
+        }
+        let effects = str_slice(&effects);
+        let terms: Vec<&str> = pass.pair_terms.iter().map(|t| t.name()).collect();
+        let terms = str_slice(&terms);
+        let gathers: Vec<String> = pass
+            .gathers
+            .iter()
+            .map(|(s, l)| format!("{}_{}", s.name(), l.name()))
+            .collect();
+        let gathers = str_slice(&gathers);
+        let c2 = pass_cost(plan, pass, &checked.kernel, 2);
+        let c3 = pass_cost(plan, pass, &checked.kernel, 3);
+        let (f2, b2, f3, b3) = (c2.flops, c2.bytes, c3.flops, c3.bytes);
+        quote!(#rt::plan_info::PassInfo {
+            kind: #kind,
+            rows: #rows,
+            effects: #effects,
+            pair_terms: #terms,
+            gathers: #gathers,
+            flops: if D == 3 { #f3 } else { #f2 },
+            bytes: if D == 3 { #b3 } else { #b2 },
+        })
+    });
+    quote!(&[#(#infos),*])
+}
+
 /// The tokens for a planned scheme.
 pub fn emit(checked: &Checked, plan: &Plan) -> TokenStream {
-    let e = Emitter { plan, checked };
+    let mut e = Emitter {
+        plan,
+        checked,
+        slot_pos: BTreeMap::new(),
+    };
     let rt = quote!(::sph::__private::runtime);
     let name = &checked.name;
     let vis = &checked.vis;
     let attrs = &checked.attrs;
     let params_ty = format_ident!("{}Params", name);
-    let acc_ty = format_ident!("__{}Acc", name);
     let name_str = name.to_string();
 
     let param_fields = checked.params.iter().map(|p| {
@@ -351,18 +555,15 @@ pub fn emit(checked: &Checked, plan: &Plan) -> TokenStream {
         };
         quote!(#[doc = #unit] pub #n: #ty,)
     });
-    let acc_fields = plan.sums.iter().enumerate().map(|(k, s)| {
-        let f = format_ident!("s{}", k);
-        let ty = match s.shape {
-            Shape::Scalar => quote!(f64),
-            Shape::Vector => quote!(#rt::Vector<D>),
-        };
-        quote!(#f: #ty,)
-    });
-    let acc_zero = plan.sums.iter().enumerate().map(|(k, s)| {
-        let f = format_ident!("s{}", k);
-        let z = e.zero(s.shape);
-        quote!(#f: #z,)
+    let param_names: Vec<String> = checked.params.iter().map(|p| p.name.to_string()).collect();
+    let param_names_tokens = str_slice(&param_names);
+    let param_from = checked.params.iter().map(|p| {
+        let n = &p.name;
+        let s = n.to_string();
+        match p.shape {
+            Shape::Scalar => quote!(#n: value(#s).ok_or(#s)?,),
+            Shape::Vector => quote!(#n: return ::core::result::Result::Err(#s),),
+        }
     });
     let kernel_kind = match checked.kernel {
         KernelSpec::Gaussian { cutoff } => {
@@ -383,13 +584,115 @@ pub fn emit(checked: &Checked, plan: &Plan) -> TokenStream {
         .iter()
         .find(|p| p.name == "nu" && p.shape == Shape::Scalar)
     {
-        Some(_) => quote!(self.params.nu),
+        Some(_) => quote!(if Self::EFFECTS.param_used(self.effects, "nu") {
+            self.params.nu
+        } else {
+            0.0
+        }),
         None => quote!(0.0),
     };
     let plan_text = plan.to_string();
-    let pass_fn = e.pass_fn(&acc_ty);
-    let fields_fn = e.fields_fn(&acc_ty);
-    let doc_plan = format!("The plan `{name_str}` compiled into (also printed by `sph explain`).");
+    let fields_fn = e.fields_fn();
+    let doc_plan = format!(
+        "The plan `{name_str}` compiled into, every effect on (also printed by `sph explain`)."
+    );
+
+    // The effect table.
+    let effect_infos = plan.effects.iter().map(|ef| {
+        let n = &ef.name;
+        let (always, pair, body_force) = (ef.always, ef.pair_level, ef.body_force);
+        let params: Vec<&str> = ef.params.iter().map(|&k| param_names[k].as_str()).collect();
+        let params = str_slice(&params);
+        let rates: Vec<&str> = ef.rates.iter().map(|r| r.name()).collect();
+        let rates = str_slice(&rates);
+        quote!(#rt::effects::EffectInfo {
+            name: #n, always: #always, pair_level: #pair, params: #params, rates: #rates, body_force: #body_force,
+        })
+    });
+    let exclusive = plan.exclusive.iter().map(|g| {
+        let names: Vec<&str> = g.iter().map(|&k| plan.effects[k].name.as_str()).collect();
+        str_slice(&names)
+    });
+    let fixed: u64 = plan
+        .effects
+        .iter()
+        .enumerate()
+        .filter(|(_, ef)| ef.always || !ef.pair_level)
+        .fold(0, |m, (k, _)| m | (1 << k));
+
+    // One function per (effect set, rate set), identical bodies written once.
+    let mut bodies: Vec<(String, TokenStream)> = Vec::new();
+    let mut table: Vec<[usize; 3]> = Vec::new();
+    let mut infos = Vec::new();
+    let mut texts = Vec::new();
+    let mut ghost = Vec::new();
+    let mut cases: Vec<(&Plan, bool)> = Vec::new();
+    let restricted: Vec<Plan> = plan.variants.iter().map(|&m| plan.restrict(m)).collect();
+    cases.extend(restricted.iter().map(|p| (p, false)));
+    if !plan.complete {
+        cases.push((plan, true));
+    }
+    for &(p, generic) in &cases {
+        let mut v = Emitter {
+            plan: p,
+            checked,
+            slot_pos: BTreeMap::new(),
+        };
+        let mut row = [0; 3];
+        for (n, wanted) in [Wanted::All, Wanted::Density, Wanted::Momentum]
+            .into_iter()
+            .enumerate()
+        {
+            let body = v.rates_body(wanted, generic);
+            let key = body.to_string();
+            row[n] = match bodies.iter().position(|(k, _)| *k == key) {
+                Some(i) => i,
+                None => {
+                    bodies.push((key, body));
+                    bodies.len() - 1
+                }
+            };
+        }
+        table.push(row);
+        infos.push(pass_infos(p, checked));
+        let mut text = p.to_string();
+        if generic {
+            text = format!("generic variant: every pair term of the scheme is computed, the sums of inactive effects are skipped\n{text}");
+        }
+        texts.push(text);
+        ghost.push(
+            p.passes
+                .iter()
+                .any(|pass| pass.gathers.contains(&(Storage::Ug, Locality::J))),
+        );
+    }
+    let n_specialised = plan.variants.len();
+    let variant_masks = &plan.variants;
+    let rate_fns = bodies.iter().enumerate().map(|(n, (_, body))| {
+        let f = format_ident!("__rates{}", n);
+        quote! {
+            #[allow(unused_variables, unused_parens, clippy::all)]
+            fn #f(&self, ctx: &#rt::RateContext<'_, D>, out: &mut #rt::Rates<D>) {
+                #body
+            }
+        }
+    });
+    let dispatch = table.iter().enumerate().flat_map(|(v, row)| {
+        row.iter().enumerate().map(move |(w, &f)| {
+            let f = format_ident!("__rates{}", f);
+            quote!((#v, #w) => self.#f(ctx, out),)
+        })
+    });
+    let generic_index = if plan.complete {
+        quote!(::core::option::Option::None)
+    } else {
+        quote!(::core::option::Option::Some(#n_specialised))
+    };
+    let n_functions = bodies.len();
+    let doc_variants = format!(
+        "Effect sets compiled into specialised code ({n_specialised}, {n_functions} rate functions){}.",
+        if plan.complete { "; they cover every valid set" } else { "; other sets run the generic variant" }
+    );
 
     quote! {
         #[doc = concat!("Parameters of [`", #name_str, "`].")]
@@ -405,18 +708,23 @@ pub fn emit(checked: &Checked, plan: &Plan) -> TokenStream {
             pub params: #params_ty<D>,
             /// The smoothing kernel.
             pub kernel: #rt::kernel::Kernel,
+            /// The effects switched on.
+            effects: #rt::effects::EffectSet,
+            /// Index of the compiled code for `effects`.
+            variant: usize,
         }
 
-        #[doc(hidden)]
-        #[derive(Clone, Copy)]
-        struct #acc_ty<const D: usize> {
-            #(#acc_fields)*
-        }
+        impl<const D: usize> #params_ty<D> {
+            /// The parameters' names, in declaration order.
+            pub const NAMES: &'static [&'static str] = #param_names_tokens;
 
-        impl<const D: usize> #acc_ty<D> {
-            #[inline(always)]
-            fn zero() -> Self {
-                Self { #(#acc_zero)* }
+            /// The parameters from a lookup by name; `Err(name)` for the first one it does
+            /// not give (or a vector parameter, which cannot be given as one number).
+            pub fn from_fn(
+                mut value: impl FnMut(&'static str) -> ::core::option::Option<f64>,
+            ) -> ::core::result::Result<Self, &'static str> {
+                #[allow(unreachable_code)]
+                ::core::result::Result::Ok(Self { #(#param_from)* })
             }
         }
 
@@ -426,14 +734,67 @@ pub fn emit(checked: &Checked, plan: &Plan) -> TokenStream {
             /// The kernel the scheme names.
             pub const KERNEL: #rt::kernel::KernelKind = #kernel_kind;
 
-            /// The scheme with its kernel at smoothing length `h`.
+            /// The scheme's effects and which of them exclude each other.
+            pub const EFFECTS: #rt::effects::EffectTable = #rt::effects::EffectTable {
+                effects: &[#(#effect_infos),*],
+                exclusive: &[#(#exclusive),*],
+            };
+            #[doc = #doc_variants]
+            pub const VARIANTS: &'static [u64] = &[#(#variant_masks),*];
+            const __FIXED: u64 = #fixed;
+            const __GENERIC: ::core::option::Option<usize> = #generic_index;
+            const __PASSES: &'static [&'static [#rt::plan_info::PassInfo]] = &[#(#infos),*];
+            const __TEXTS: &'static [&'static str] = &[#(#texts),*];
+            const __GHOST: &'static [bool] = &[#(#ghost),*];
+
+            /// The scheme with its kernel at smoothing length `h`, the default effects on
+            /// (all but the later alternatives of each `exclusive` group).
             pub fn new(h: f64, params: #params_ty<D>) -> Self {
-                Self { params, kernel: #rt::kernel::Kernel::new(Self::KERNEL, h, D) }
+                Self::with_kernel(#rt::kernel::Kernel::new(Self::KERNEL, h, D), params)
             }
 
-            /// The scheme with another kernel.
+            /// The scheme with another kernel, the default effects on.
             pub fn with_kernel(kernel: #rt::kernel::Kernel, params: #params_ty<D>) -> Self {
-                Self { params, kernel }
+                let effects = Self::EFFECTS.default_set();
+                Self { params, kernel, effects, variant: Self::variant_of(effects) }
+            }
+
+            /// The same scheme with only the named effects (and the always-on ones) switched on.
+            pub fn with_effects<S: ::core::convert::AsRef<str>>(
+                self,
+                names: &[S],
+            ) -> ::core::result::Result<Self, #rt::effects::EffectError> {
+                let set = Self::EFFECTS.select(names)?;
+                ::core::result::Result::Ok(Self { effects: set, variant: Self::variant_of(set), ..self })
+            }
+
+            /// The same scheme with the effect set `set` (the always-on effects added).
+            pub fn with_effect_set(
+                self,
+                set: #rt::effects::EffectSet,
+            ) -> ::core::result::Result<Self, #rt::effects::EffectError> {
+                let set = #rt::effects::EffectSet(set.0 | Self::EFFECTS.always().0);
+                Self::EFFECTS.check(set)?;
+                ::core::result::Result::Ok(Self { effects: set, variant: Self::variant_of(set), ..self })
+            }
+
+            /// The effects switched on.
+            pub fn effects(&self) -> #rt::effects::EffectSet {
+                self.effects
+            }
+
+            /// True when `effects` runs code specialised for it (not the generic variant).
+            pub fn is_specialised(&self) -> bool {
+                self.variant < Self::VARIANTS.len()
+            }
+
+            fn variant_of(set: #rt::effects::EffectSet) -> usize {
+                let key = set.0 | Self::__FIXED;
+                match Self::VARIANTS.iter().position(|&m| m == key) {
+                    ::core::option::Option::Some(v) => v,
+                    // Only valid sets reach here; with every valid set compiled, they all match.
+                    ::core::option::Option::None => Self::__GENERIC.unwrap_or(0),
+                }
             }
 
             /// `dp/drho` of the equation of state.
@@ -443,7 +804,7 @@ pub fn emit(checked: &Checked, plan: &Plan) -> TokenStream {
                 #deos_out
             }
 
-            #pass_fn
+            #(#rate_fns)*
         }
 
         impl<const D: usize> #rt::Scheme<D> for #name<D> {
@@ -505,11 +866,28 @@ pub fn emit(checked: &Checked, plan: &Plan) -> TokenStream {
             }
             #fields_fn
             fn rates(&self, ctx: &#rt::RateContext<'_, D>, out: &mut #rt::Rates<D>) {
-                match ctx.set {
-                    #rt::RateSet::All => self.__pass::<true, true>(ctx, out),
-                    #rt::RateSet::Density => self.__pass::<true, false>(ctx, out),
-                    #rt::RateSet::Momentum => self.__pass::<false, true>(ctx, out),
+                let wanted = match ctx.set {
+                    #rt::RateSet::All => 0,
+                    #rt::RateSet::Density => 1,
+                    #rt::RateSet::Momentum => 2,
+                };
+                match (self.variant, wanted) {
+                    #(#dispatch)*
+                    _ => ::core::unreachable!("no compiled code for variant {}", self.variant),
                 }
+            }
+            fn reads_ghost_velocity(&self) -> bool {
+                Self::__GHOST[self.variant]
+            }
+            fn plan(&self) -> ::core::option::Option<#rt::plan_info::PlanInfo> {
+                ::core::option::Option::Some(#rt::plan_info::PlanInfo {
+                    scheme: #name_str,
+                    effects: self.effects.names(&Self::EFFECTS),
+                    specialised: self.is_specialised(),
+                    variants: Self::VARIANTS.len(),
+                    passes: Self::__PASSES[self.variant],
+                    text: Self::__TEXTS[self.variant],
+                })
             }
         }
     }

@@ -49,7 +49,7 @@ pub struct Info {
 }
 
 /// The DAG.
-#[derive(Default)]
+#[derive(Clone, Default)]
 pub struct Graph {
     nodes: Vec<(Node, Info)>,
     index: HashMap<Node, NodeId>,

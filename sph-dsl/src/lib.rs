@@ -15,6 +15,7 @@
 
 pub mod builtins;
 pub mod check;
+pub mod cost;
 pub mod diagnostics;
 pub mod emit;
 pub mod graph;

@@ -17,12 +17,22 @@
 //!
 //! Rows: density rates for fluid particles and, when walls evolve their density (DBC), for
 //! wall particles; momentum rates for fluid particles.
+//!
+//! **Effects.** Every rate term may belong to a named effect. An effect whose terms contain a
+//! `sum_j` is *pair-level*: switching it changes what the pair passes compute. One that only
+//! adds a per-particle term (a body force) is *row-level*: it is switched by a branch per
+//! row, which costs nothing per pair. [`Plan::restrict`] gives the plan of one set of effects:
+//! the terms of inactive effects are dropped, and with them every sum, pair term, gathered
+//! field and pass that only they needed. [`Plan::variants`] lists the sets the scheme is
+//! compiled for: every valid combination of the switchable pair-level effects (always-on
+//! effects and row-level effects do not multiply the count) when there are at most
+//! [`MAX_VARIANTS`], otherwise the sets the block names with `specialise:`, plus a generic
+//! variant with run-time switches for any other set.
 
 use crate::builtins::{Locality, PairTerm, Shape, Storage};
-use crate::check::Checked;
+use crate::check::{Checked, Effects};
 use crate::diagnostics::Diagnostics;
 use crate::graph::{Graph, Node, NodeId};
-use crate::syntax::BinOp;
 use std::fmt;
 
 /// How a planned value is written.
@@ -77,17 +87,34 @@ pub struct PlannedTerm {
     pub expr: NodeId,
 }
 
-/// A rate written per row.
+/// A rate written per row: the sum of its terms, in order.
 #[derive(Clone, Debug)]
 pub struct PlannedRate {
     pub field: Storage,
     pub terms: Vec<PlannedTerm>,
-    /// The sum of the terms.
-    pub total: NodeId,
     pub access: Access,
 }
 
+/// What the plan knows about one effect.
+#[derive(Clone, Debug)]
+pub struct EffectPlan {
+    pub name: String,
+    pub always: bool,
+    /// Some term of the effect has a `sum_j`.
+    pub pair_level: bool,
+    /// Parameters its terms read (indices into the scheme's parameters).
+    pub params: Vec<usize>,
+    /// Rates it adds to.
+    pub rates: Vec<Storage>,
+    /// Reads `body_force`.
+    pub body_force: bool,
+}
+
+/// Most effect sets compiled without a `specialise:` item.
+pub const MAX_VARIANTS: usize = 16;
+
 /// The compiled plan of a scheme.
+#[derive(Clone)]
 pub struct Plan {
     pub graph: Graph,
     pub param_names: Vec<String>,
@@ -99,6 +126,16 @@ pub struct Plan {
     /// Fields defined by equations with sums: `(field, expression)`, in pass order.
     pub fields: Vec<(Storage, NodeId)>,
     pub rates: Vec<PlannedRate>,
+    /// The scheme's effects, in the order of [`Checked::effects`].
+    pub effects: Vec<EffectPlan>,
+    /// Groups of which at most one effect may be on.
+    pub exclusive: Vec<Vec<usize>>,
+    /// The effects this plan computes (bit `k` for effect `k`); all bits for the whole scheme.
+    pub active: u64,
+    /// The effect sets compiled into specialised code.
+    pub variants: Vec<u64>,
+    /// True when `variants` covers every valid set (no generic variant is needed).
+    pub complete: bool,
 }
 
 impl Plan {
@@ -186,14 +223,10 @@ pub fn plan(checked: &Checked, diag: &mut Diagnostics) -> Option<Plan> {
             expr,
         };
         match rates.iter_mut().find(|p| p.field == r.field) {
-            Some(p) => {
-                p.total = g.bin(BinOp::Add, p.total, expr);
-                p.terms.push(term);
-            }
+            Some(p) => p.terms.push(term),
             None => rates.push(PlannedRate {
                 field: r.field,
                 terms: vec![term],
-                total: expr,
                 access: Access::Write,
             }),
         }
@@ -208,24 +241,146 @@ pub fn plan(checked: &Checked, diag: &mut Diagnostics) -> Option<Plan> {
         return None;
     }
 
-    // Sums and passes.
+    let effects = effect_plans(&g, checked, &rates);
+    let exclusive = checked.effects.exclusive.clone();
+    let (variants, complete) = variants(&effects, &checked.effects, checked, diag)?;
+    let (sums, passes) = schedule(&g, &fields, &rates);
+    Some(Plan {
+        graph: g,
+        param_names,
+        eos: (eos, deos),
+        sums,
+        passes,
+        fields,
+        rates,
+        effects,
+        exclusive,
+        active: u64::MAX,
+        variants,
+        complete,
+    })
+}
+
+/// What each effect's terms need.
+fn effect_plans(g: &Graph, checked: &Checked, rates: &[PlannedRate]) -> Vec<EffectPlan> {
+    checked
+        .effects
+        .decls
+        .iter()
+        .map(|d| {
+            let mut e = EffectPlan {
+                name: d.name.clone(),
+                always: d.always,
+                pair_level: false,
+                params: Vec::new(),
+                rates: Vec::new(),
+                body_force: false,
+            };
+            for r in rates {
+                for t in r
+                    .terms
+                    .iter()
+                    .filter(|t| t.effect.as_deref() == Some(&d.name))
+                {
+                    if !e.rates.contains(&r.field) {
+                        e.rates.push(r.field);
+                    }
+                    for n in g.reachable(&[t.expr], false) {
+                        match *g.node(n) {
+                            Node::Sum(_) => e.pair_level = true,
+                            Node::BodyForce => e.body_force = true,
+                            Node::Param(k) if !e.params.contains(&k) => e.params.push(k),
+                            _ => {}
+                        }
+                    }
+                }
+            }
+            e.params.sort_unstable();
+            e
+        })
+        .collect()
+}
+
+/// The effect sets to compile (see the module docs), and whether they are all the valid ones.
+fn variants(
+    effects: &[EffectPlan],
+    decls: &Effects,
+    checked: &Checked,
+    diag: &mut Diagnostics,
+) -> Option<(Vec<u64>, bool)> {
+    let mut fixed = 0u64; // always-on and row-level effects: in every variant
+    let mut free = Vec::new(); // switchable pair-level effects
+    for (k, e) in effects.iter().enumerate() {
+        if e.always || !e.pair_level {
+            fixed |= 1 << k;
+        } else {
+            free.push(k);
+        }
+    }
+    let valid: Option<Vec<u64>> = (free.len() <= 20).then(|| {
+        (0u64..1 << free.len())
+            .map(|bits| {
+                free.iter()
+                    .enumerate()
+                    .filter(|(b, _)| bits & (1 << b) != 0)
+                    .fold(fixed, |m, (_, &k)| m | (1 << k))
+            })
+            .filter(|&m| !decls.contradicts(m))
+            .collect()
+    });
+    match (&decls.specialise, valid) {
+        (None, Some(all)) if all.len() <= MAX_VARIANTS => Some((all, true)),
+        (None, _) => {
+            let names: Vec<&str> = free.iter().map(|&k| effects[k].name.as_str()).collect();
+            diag.error(
+                checked.name.span(),
+                format!(
+                    "the switchable pair effects ({}) combine in more than {MAX_VARIANTS} ways: name the sets to compile with `specialise: [{}], [];` (other sets run a generic variant)",
+                    names.join(", "),
+                    names.first().copied().unwrap_or("")
+                ),
+            );
+            None
+        }
+        (Some(sets), valid) => {
+            let mut list: Vec<u64> = Vec::new();
+            for set in sets {
+                let m = set.iter().fold(0u64, |m, &k| m | (1 << k));
+                // Only the switchable pair-level part tells variants apart.
+                let m = fixed | free.iter().fold(0, |acc, &k| acc | (m & (1 << k)));
+                if !list.contains(&m) {
+                    list.push(m);
+                }
+            }
+            let complete = valid.is_some_and(|v| v.iter().all(|m| list.contains(m)));
+            Some((list, complete))
+        }
+    }
+}
+
+/// Sums and pair passes for `rates` (and the field equations).
+fn schedule(
+    g: &Graph,
+    fields: &[(Storage, NodeId)],
+    rates: &[PlannedRate],
+) -> (Vec<SumSlot>, Vec<PairPass>) {
     let mut sums: Vec<SumSlot> = Vec::new();
     let mut passes = Vec::new();
-    let mut roots: Vec<(PassKind, NodeId)> = fields
+    let mut roots: Vec<(PassKind, Vec<NodeId>)> = fields
         .iter()
-        .map(|&(f, e)| (PassKind::Field(f), e))
+        .map(|&(f, e)| (PassKind::Field(f), vec![e]))
         .collect();
     for (field, kind) in [
         (Storage::Rho, PassKind::Density),
         (Storage::U, PassKind::Momentum),
     ] {
         if let Some(rate) = rates.iter().find(|r| r.field == field) {
-            roots.push((kind, rate.total));
+            roots.push((kind, rate.terms.iter().map(|t| t.expr).collect()));
         }
     }
-    for (kind, root) in roots {
+    for (kind, roots) in roots {
         let mut slots = Vec::new();
-        for n in g.reachable(&[root], true) {
+        for n in g.reachable(&roots, true) {
             if let Node::Sum(body) = *g.node(n) {
                 let k = match sums.iter().position(|s| s.node == n) {
                     Some(k) => k,
@@ -264,22 +419,72 @@ pub fn plan(checked: &Checked, diag: &mut Diagnostics) -> Option<Plan> {
             gathers,
         });
     }
-    Some(Plan {
-        graph: g,
-        param_names,
-        eos: (eos, deos),
-        sums,
-        passes,
-        fields,
-        rates,
-    })
+    (sums, passes)
+}
+
+impl Plan {
+    /// The plan of the effect set `active` (bit `k` for effect `k`): the terms of the other
+    /// effects dropped, and the sums, pair terms, gathers and passes only they needed.
+    pub fn restrict(&self, active: u64) -> Plan {
+        let mut plan = self.clone();
+        plan.active = active;
+        for r in &mut plan.rates {
+            let keep: Vec<PlannedTerm> = r
+                .terms
+                .iter()
+                .filter(|t| {
+                    t.effect
+                        .as_deref()
+                        .and_then(|e| self.effects.iter().position(|p| p.name == e))
+                        .is_none_or(|k| active & (1 << k) != 0)
+                })
+                .cloned()
+                .collect();
+            r.terms = keep;
+        }
+        plan.rates.retain(|r| !r.terms.is_empty());
+        let (sums, passes) = schedule(&plan.graph, &plan.fields, &plan.rates);
+        plan.sums = sums;
+        plan.passes = passes;
+        plan
+    }
+
+    /// The effects (`-` for untagged terms) whose terms read sum slot `k`.
+    pub fn sum_effects(&self, k: usize) -> Vec<&str> {
+        let node = self.sums[k].node;
+        let mut out: Vec<&str> = Vec::new();
+        for r in &self.rates {
+            for t in &r.terms {
+                let name = t.effect.as_deref().unwrap_or("-");
+                if !out.contains(&name) && self.graph.reachable(&[t.expr], true).contains(&node) {
+                    out.push(name);
+                }
+            }
+        }
+        for &(_, e) in &self.fields {
+            if !out.contains(&"-") && self.graph.reachable(&[e], true).contains(&node) {
+                out.push("-");
+            }
+        }
+        out
+    }
+
+    /// The names of the effects of `set`.
+    pub fn effect_names(&self, set: u64) -> Vec<&str> {
+        self.effects
+            .iter()
+            .enumerate()
+            .filter(|(k, _)| set & (1 << k) != 0)
+            .map(|(_, e)| e.name.as_str())
+            .collect()
+    }
 }
 
 impl Plan {
     /// Writes the per-row nodes of `root`, sums shown as their accumulator `S<k>`.
-    fn write_assembly(&self, f: &mut fmt::Formatter<'_>, root: NodeId) -> fmt::Result {
+    fn write_assembly(&self, f: &mut fmt::Formatter<'_>, roots: &[NodeId]) -> fmt::Result {
         let g = &self.graph;
-        for n in g.reachable(&[root], true) {
+        for n in g.reachable(roots, true) {
             let text = match g.node(n) {
                 Node::Sum(_) => match self.sums.iter().position(|s| s.node == n) {
                     Some(k) => format!("S{k}"),
@@ -297,6 +502,25 @@ impl fmt::Display for Plan {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let g = &self.graph;
         let d = |id: NodeId| g.describe(id, &self.param_names);
+        if !self.effects.is_empty() {
+            let list: Vec<String> = self
+                .effects
+                .iter()
+                .enumerate()
+                .map(|(k, e)| {
+                    let mut tags = Vec::new();
+                    if e.always {
+                        tags.push("always");
+                    }
+                    tags.push(if e.pair_level { "pair" } else { "per row" });
+                    if self.active & (1 << k) == 0 {
+                        tags.push("off");
+                    }
+                    format!("{} ({})", e.name, tags.join(", "))
+                })
+                .collect();
+            writeln!(f, "effects: {}", list.join(", "))?;
+        }
         writeln!(
             f,
             "equation of state: p = %{}   (dp/drho = %{})",
@@ -336,8 +560,11 @@ impl fmt::Display for Plan {
                 let s = &self.sums[k];
                 writeln!(
                     f,
-                    "  S{k} += %{}   ({:?}, {:?})",
-                    s.body.0, s.shape, s.access
+                    "  S{k} += %{}   ({:?}, {:?}; {})",
+                    s.body.0,
+                    s.shape,
+                    s.access,
+                    self.sum_effects(k).join(", ")
                 )?;
             }
         }
@@ -348,19 +575,33 @@ impl fmt::Display for Plan {
                 field.name(),
                 expr.0
             )?;
-            self.write_assembly(f, expr)?;
+            self.write_assembly(f, &[expr])?;
         }
         for r in &self.rates {
             writeln!(f, "rate d({})/dt ({:?} per row):", r.field.name(), r.access)?;
             for t in &r.terms {
+                let level = match t.effect.as_deref() {
+                    Some(e)
+                        if self
+                            .effects
+                            .iter()
+                            .any(|p| p.name == e && !p.pair_level && !p.always) =>
+                    {
+                        "   (per-row term, switched at run time)"
+                    }
+                    _ => "",
+                };
                 writeln!(
                     f,
-                    "  [{}] %{}",
+                    "  [{}] %{}{level}",
                     t.effect.as_deref().unwrap_or("-"),
                     t.expr.0
                 )?;
             }
-            self.write_assembly(f, r.total)?;
+            let roots: Vec<NodeId> = r.terms.iter().map(|t| t.expr).collect();
+            self.write_assembly(f, &roots)?;
+            let sum: Vec<String> = roots.iter().map(|n| format!("%{}", n.0)).collect();
+            writeln!(f, "    d({})/dt = {}", r.field.name(), sum.join(" + "))?;
         }
         Ok(())
     }

@@ -7,6 +7,10 @@
 //!            | "pair" Ident "=" expr ";"        | Ident "=" expr ";"            (particle equation)
 //!            | ["effect" Ident ":"] "d" "(" Ident ")" "/" "dt" "+=" expr ";"    (rate term)
 //!            | "d" "(" "x" ")" "/" "dt" "=" expr ";"                             (drift)
+//!            | "always" ":" Ident ("," Ident)* ";"          (effects that cannot be switched off)
+//!            | "exclusive" ":" Ident ("," Ident)+ ";"       (alternatives: at most one on)
+//!            | "specialise" ":" set ("," set)* ";"          (effect sets to compile, see plan)
+//! set       := "[" [Ident ("," Ident)*] "]"
 //! kernel    := "gaussian" "(" number ")" | "wendland_c2" | "cubic_spline"
 //! decl      := Ident ":" ["vec"] unit
 //! unit      := "1" | factor (("*" | "/") factor)*      factor := Ident ["^" ["-"] Int]
@@ -78,6 +82,12 @@ pub enum Item {
         field: Ident,
         expr: Expr,
     },
+    /// `always: a, b;`
+    Always(Vec<Ident>),
+    /// `exclusive: a, b;`
+    Exclusive(Vec<Ident>),
+    /// `specialise: [a, b], [a];` with the span of each set's brackets.
+    Specialise(Vec<(Vec<Ident>, Span)>),
 }
 
 /// Binary operators.
@@ -423,6 +433,68 @@ fn parse_kernel(input: ParseStream) -> syn::Result<KernelSpec> {
     })
 }
 
+/// `a, b, c` up to (not including) the end of `input`, at least `min` names.
+fn parse_names(input: ParseStream, min: usize, what: &str) -> syn::Result<Vec<Ident>> {
+    let names = syn::punctuated::Punctuated::<Ident, Token![,]>::parse_terminated(input)?;
+    if names.len() < min {
+        return Err(input.error(format!("{what} needs at least {min} effect names")));
+    }
+    Ok(names.into_iter().collect())
+}
+
+/// The rest of an item up to its `;`, as a stream for [`parse_names`].
+fn until_semicolon(input: ParseStream) -> syn::Result<proc_macro2::TokenStream> {
+    let mut tokens = proc_macro2::TokenStream::new();
+    while !input.peek(Token![;]) {
+        if input.is_empty() {
+            return Err(input.error("expected `;`"));
+        }
+        tokens.extend([input.parse::<proc_macro2::TokenTree>()?]);
+    }
+    input.parse::<Token![;]>()?;
+    Ok(tokens)
+}
+
+fn parse_effect_item(input: ParseStream, head: &str) -> syn::Result<Item> {
+    input.parse::<Ident>()?;
+    input.parse::<Token![:]>()?;
+    let rest = until_semicolon(input)?;
+    match head {
+        "always" => Ok(Item::Always(syn::parse::Parser::parse2(
+            |s: ParseStream| parse_names(s, 1, "`always`"),
+            rest,
+        )?)),
+        "exclusive" => Ok(Item::Exclusive(syn::parse::Parser::parse2(
+            |s: ParseStream| parse_names(s, 2, "`exclusive`"),
+            rest,
+        )?)),
+        _ => {
+            let sets = syn::parse::Parser::parse2(
+                |s: ParseStream| {
+                    let mut sets = Vec::new();
+                    while !s.is_empty() {
+                        let inner;
+                        let b = syn::bracketed!(inner in s);
+                        sets.push((parse_names(&inner, 0, "a set")?, b.span.join()));
+                        if s.is_empty() {
+                            break;
+                        }
+                        s.parse::<Token![,]>()?;
+                    }
+                    if sets.is_empty() {
+                        return Err(
+                            s.error("`specialise` needs at least one set, such as `[viscosity]`")
+                        );
+                    }
+                    Ok(sets)
+                },
+                rest,
+            )?;
+            Ok(Item::Specialise(sets))
+        }
+    }
+}
+
 fn parse_item(input: ParseStream) -> syn::Result<Item> {
     let head: Ident = input.fork().parse()?;
     let is_derivative = |s: ParseStream| {
@@ -456,6 +528,9 @@ fn parse_item(input: ParseStream) -> syn::Result<Item> {
             let expr: Expr = input.parse()?;
             input.parse::<Token![;]>()?;
             Ok(Item::Pair { name, expr })
+        }
+        "always" | "exclusive" | "specialise" if input.peek2(Token![:]) => {
+            parse_effect_item(input, head.to_string().as_str())
         }
         "effect" if !input.peek2(Token![=]) => {
             input.parse::<Ident>()?;
@@ -556,6 +631,14 @@ impl fmt::Display for Expr {
     }
 }
 
+fn join(names: &[Ident]) -> String {
+    names
+        .iter()
+        .map(|n| n.to_string())
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
 impl fmt::Display for SchemeDef {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let decl = |d: &Decl| {
@@ -590,6 +673,16 @@ impl fmt::Display for SchemeDef {
                     None => writeln!(f, "    d({field})/dt += {expr};")?,
                 },
                 Item::Drift { field, expr } => writeln!(f, "    d({field})/dt = {expr};")?,
+                Item::Always(names) => writeln!(f, "    always: {};", join(names))?,
+                Item::Exclusive(names) => writeln!(f, "    exclusive: {};", join(names))?,
+                Item::Specialise(sets) => writeln!(
+                    f,
+                    "    specialise: {};",
+                    sets.iter()
+                        .map(|(s, _)| format!("[{}]", join(s)))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                )?,
             }
         }
         write!(f, "}}")

@@ -5,6 +5,8 @@
 //! - [`neighbours`]: pair lists (cell-list rebuild, the paper's incremental update, Verlet);
 //! - [`pair_pass`]: the executor that traverses the pair list;
 //! - [`scheme`]: the trait every scheme implements;
+//! - [`effects`]: the named effects of a scheme and the set a run switches on;
+//! - [`plan_info`]: what a compiled scheme reports about the passes it runs;
 //! - [`boundary`]: DBC and Adami et al. (2012) walls;
 //! - [`integrator`], [`timestep`], [`body_force`]: time stepping;
 //! - [`shifting`]: δ⁺-SPH particle shifting;
@@ -16,6 +18,7 @@
 pub mod body_force;
 pub mod boundary;
 pub mod domain;
+pub mod effects;
 pub mod guard;
 pub mod integrator;
 pub mod kernel;
@@ -24,6 +27,7 @@ pub mod neighbours;
 pub mod output;
 pub mod pair_pass;
 pub mod particles;
+pub mod plan_info;
 pub mod scheme;
 pub mod shifting;
 pub mod simulation;

@@ -116,4 +116,15 @@ pub trait Scheme<const D: usize>: Send + Sync {
     /// pair-list update, before the equation of state, the wall model and the momentum rates.
     /// Most schemes evolve their fields by rates and keep the default, which does nothing.
     fn update_fields(&self, _ctx: &mut FieldContext<'_, D>) {}
+
+    /// True when the rates read the ghost velocity `ug` of neighbours (a viscous term with
+    /// no-slip walls); when false the wall model does not compute it.
+    fn reads_ghost_velocity(&self) -> bool {
+        true
+    }
+
+    /// The compiled plan for the scheme's current effects; `None` for hand-written schemes.
+    fn plan(&self) -> Option<crate::plan_info::PlanInfo> {
+        None
+    }
 }

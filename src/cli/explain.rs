@@ -30,7 +30,7 @@ pub fn explain(args: &ExplainArgs) -> ExitCode {
     match find(name) {
         Some(e) => {
             println!("scheme `{}`: {}\n", e.name, e.summary);
-            print!("{}", e.plan);
+            println!("{}", e.plan());
             ExitCode::SUCCESS
         }
         None => {

@@ -2,6 +2,7 @@
 //!
 //! ```text
 //! sph run [SCENE] [--out DIR] [--end-time T] [--png-at T] [--quiet]
+//! sph plan [SCENE] [--full]
 //! sph explain [SCHEME] [--list]
 //! sph check [SCHEME] [--tolerance TOL]
 //! ```
@@ -11,6 +12,7 @@
 
 pub mod check;
 pub mod explain;
+pub mod plan;
 pub mod run;
 
 use clap::{Parser, Subcommand};
@@ -29,6 +31,8 @@ pub struct Cli {
 pub enum Command {
     /// Runs a scene and writes frames (`.vtu` + `.pvd`), `diagnostics.csv` and `frame.png`.
     Run(run::RunArgs),
+    /// Prints what a scene will compute: active effects, passes, pair terms, gathers, cost.
+    Plan(plan::PlanArgs),
     /// Prints the plan a library scheme compiled into (passes, pair terms, gathers, rates).
     Explain(explain::ExplainArgs),
     /// Compares library schemes with their hand-written references on random particle sets.
@@ -39,6 +43,7 @@ pub enum Command {
 pub fn main() -> ExitCode {
     match Cli::parse().command {
         Command::Run(args) => run::run(&args),
+        Command::Plan(args) => plan::plan(&args),
         Command::Explain(args) => explain::explain(&args),
         Command::Check(args) => check::check(&args),
     }

@@ -12,7 +12,7 @@
 //!   `failed.vtu` (the state it produced).
 
 use crate::scenes::builtin::{builtin, builtin_names};
-use crate::scenes::load::{build_parsed, parse_scene, SceneFileError};
+use crate::scenes::load::{build_parsed, located_warnings, parse_scene, SceneFileError};
 use crate::scenes::{Scene, SceneMeasure};
 use anyhow::{Context, Result};
 use clap::Args;
@@ -95,12 +95,20 @@ fn prepare(args: &RunArgs) -> Result<(Scene, String), String> {
         }
     }
     let scene = build_parsed(&spec, &text, &origin).map_err(show)?;
+    print_warnings(&scene, &text, &origin);
     let name = file_name_safe(&scene.spec.name);
     Ok((scene, name))
 }
 
+/// Prints the scene's warnings to stderr, each with its place in the file.
+pub(crate) fn print_warnings(scene: &Scene, text: &str, origin: &str) {
+    for w in located_warnings(scene, text, origin) {
+        eprintln!("warning: {}", w.with_snippet());
+    }
+}
+
 /// The text of the scene `arg` (a file, or else a built-in scene) and its name for errors.
-fn scene_source(arg: &str) -> Result<(String, String), String> {
+pub(crate) fn scene_source(arg: &str) -> Result<(String, String), String> {
     let path = Path::new(arg);
     if path.is_file() {
         let text = std::fs::read_to_string(path)

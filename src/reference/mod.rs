@@ -32,7 +32,45 @@ pub mod matrix_reference;
 pub use loop_reference::LoopReference;
 pub use matrix_reference::MatrixReference;
 
+use sph_runtime::effects::{EffectInfo, EffectTable};
 use sph_runtime::kernel::{Kernel, SmoothingKernel};
+
+const fn effect(
+    name: &'static str,
+    always: bool,
+    params: &'static [&'static str],
+    rates: &'static [&'static str],
+    body_force: bool,
+) -> EffectInfo {
+    EffectInfo {
+        name,
+        always,
+        pair_level: !body_force,
+        params,
+        rates,
+        body_force,
+    }
+}
+
+/// The effects of the hand-written references: those of the compiled
+/// [`crate::schemes::Mueller2024`] plus `diffusion_printed`, the paper's §1 diffusion as printed
+/// (which the compiler refuses: its units are wrong).
+pub const EFFECTS: EffectTable = EffectTable {
+    effects: &[
+        effect("continuity", true, &[], &["rho"], false),
+        effect("diffusion", false, &["delta"], &["rho"], false),
+        effect("diffusion_fluid", false, &["delta"], &["rho"], false),
+        effect("diffusion_printed", false, &[], &["rho"], false),
+        effect("pressure", true, &["c0", "rho0"], &["u"], false),
+        effect("viscosity", false, &["nu", "rho0"], &["u"], false),
+        effect("viscosity_morris", false, &["nu"], &["u"], false),
+        effect("gravity", false, &[], &["u"], true),
+    ],
+    exclusive: &[
+        &["diffusion", "diffusion_fluid", "diffusion_printed"],
+        &["viscosity", "viscosity_morris"],
+    ],
+};
 
 /// Density diffusion term of the continuity equation.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -79,6 +117,40 @@ pub struct PaperWcsph {
 }
 
 impl PaperWcsph {
+    /// The terms of the effects `on` says are switched on (names of [`EFFECTS`]), with
+    /// `delta` and `nu`.
+    pub fn from_effects(
+        kernel: Kernel,
+        rho0: f64,
+        c0: f64,
+        on: &dyn Fn(&str) -> bool,
+        delta: f64,
+        nu: f64,
+    ) -> Self {
+        let diffusion = if on("diffusion") || on("diffusion_fluid") {
+            Diffusion::MolteniColagrossi { delta }
+        } else if on("diffusion_printed") {
+            Diffusion::PaperPrinted
+        } else {
+            Diffusion::None
+        };
+        let viscosity = if on("viscosity") {
+            Viscosity::Paper { nu }
+        } else if on("viscosity_morris") {
+            Viscosity::Morris { nu }
+        } else {
+            Viscosity::None
+        };
+        Self {
+            kernel,
+            rho0,
+            c0,
+            diffusion,
+            diffusion_with_walls: !on("diffusion_fluid"),
+            viscosity,
+        }
+    }
+
     /// The coefficient `D` of the diffusion sum.
     pub fn diffusion_coefficient(&self) -> f64 {
         match self.diffusion {

@@ -141,6 +141,15 @@ pub fn build_parsed(spec: &SceneSpec, text: &str, origin: &str) -> Result<Scene,
         .map_err(|e| locate_scene_error(text, origin, &e))
 }
 
+/// The scene's warnings, each pointed at its key in `text` (the scene's source).
+pub fn located_warnings(scene: &Scene, text: &str, origin: &str) -> Vec<SceneFileError> {
+    scene
+        .warnings
+        .iter()
+        .map(|w| locate_scene_error(text, origin, w))
+        .collect()
+}
+
 /// Points a [`SceneError`] at its key in `text`.
 pub fn locate_scene_error(text: &str, origin: &str, e: &SceneError) -> SceneFileError {
     let Ok(doc) = ImDocument::parse(text) else {
@@ -428,7 +437,10 @@ kernel = "gaussian"
 [fluid]
 rho0 = 1.0
 c0 = 10.0
-viscosity = { model = "paper", nu = 0.01 }
+
+[scheme]
+effects = ["viscosity"]
+params = { nu = 0.01 }
 
 [run]
 end_time = 0.1
@@ -501,7 +513,7 @@ output_interval = 0.05
         let e = build_scene(&text, "x.toml")
             .err()
             .expect("nu < 0 is refused");
-        assert_eq!(e.key.as_deref(), Some("fluid.viscosity.nu"));
+        assert_eq!(e.key.as_deref(), Some("scheme.params.nu"));
         let line = line_of(&text, "nu = -0.01");
         let col = text.lines().nth(line - 1).unwrap().find("nu =").unwrap() + 1;
         assert_eq!(e.location, Some((line, col)), "{e}");
@@ -573,6 +585,92 @@ output_interval = 0.05
         let text = SCENE.replace("[run]\nend_time = 0.1\noutput_interval = 0.05\n", "");
         let e = parse_scene(&text, "x.toml").unwrap_err();
         assert!(e.to_string().contains("run"), "{e}");
+    }
+
+    #[test]
+    fn an_unknown_effect_lists_the_valid_ones_and_suggests_a_near_miss() {
+        let text = SCENE.replace("effects = [\"viscosity\"]", "effects = [\"viscosty\"]");
+        let e = build_scene(&text, "x.toml").err().expect("refused");
+        assert_eq!(e.key.as_deref(), Some("scheme.effects"));
+        assert_eq!(e.location, Some((line_of(&text, "viscosty"), 1)), "{e}");
+        assert!(
+            e.message
+                .contains("unknown effect `viscosty`; did you mean `viscosity`?"),
+            "{e}"
+        );
+        assert!(
+            e.message.contains("continuity, diffusion, diffusion_fluid, pressure, viscosity, viscosity_morris, gravity"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn alternatives_of_one_term_contradict() {
+        let text = SCENE.replace(
+            "effects = [\"viscosity\"]",
+            "effects = [\"viscosity\", \"viscosity_morris\"]",
+        );
+        let e = build_scene(&text, "x.toml").err().expect("refused");
+        assert_eq!(e.key.as_deref(), Some("scheme.effects"));
+        assert!(
+            e.message
+                .contains("`viscosity` and `viscosity_morris` contradict each other"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn a_missing_parameter_names_it_and_its_effect() {
+        let text = SCENE.replace(
+            "effects = [\"viscosity\"]",
+            "effects = [\"viscosity\", \"diffusion\"]",
+        );
+        let e = build_scene(&text, "x.toml").err().expect("refused");
+        assert_eq!(e.key.as_deref(), Some("scheme.params"));
+        assert_eq!(e.location, Some((line_of(&text, "params ="), 1)), "{e}");
+        assert!(
+            e.message
+                .contains("the effect `diffusion` needs the parameter `delta`"),
+            "{e}"
+        );
+        let text = SCENE.replace("effects = [\"viscosity\"]", "effects = [\"gravity\"]");
+        let e = build_scene(&text, "x.toml").err().expect("refused");
+        assert!(e.message.contains("`gravity` needs a body force"), "{e}");
+    }
+
+    #[test]
+    fn an_unknown_parameter_is_refused_with_a_suggestion() {
+        let text = SCENE.replace("nu = 0.01", "nuu = 0.01");
+        let e = build_scene(&text, "x.toml").err().expect("refused");
+        assert_eq!(e.key.as_deref(), Some("scheme.params.nuu"));
+        assert!(
+            e.message.contains("no parameter `nuu`; did you mean `nu`?"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn a_parameter_of_an_inactive_effect_is_a_warning_at_its_line() {
+        let text = SCENE
+            .replace("effects = [\"viscosity\"]", "effects = []")
+            .replace("c0 = 10.0", "c0 = 10.0\ngravity = [0.0, -1.0]");
+        let scene = build_scene(&text, "x.toml").expect("a warning does not stop the scene");
+        let w = located_warnings(&scene, &text, "x.toml");
+        assert_eq!(w.len(), 2, "{w:?}");
+        assert_eq!(w[0].key.as_deref(), Some("scheme.params.nu"));
+        assert_eq!(
+            w[0].location.map(|l| l.0),
+            Some(line_of(&text, "nu = 0.01"))
+        );
+        assert!(
+            w[0].message.contains("`nu` is read only by `viscosity`, `viscosity_morris`, which this scene does not switch on"),
+            "{}",
+            w[0]
+        );
+        assert_eq!(w[1].key.as_deref(), Some("fluid.gravity"));
+        assert!(w[1].message.contains("switch on `gravity`"), "{}", w[1]);
+        // The body force is not applied.
+        assert_eq!(scene.sim.config.body_force.g.norm(), 0.0);
     }
 
     #[test]

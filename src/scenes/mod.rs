@@ -1,22 +1,27 @@
 //! Scenes: a TOML file (see [`spec`]) turned into a ready-to-run simulation and the scene's
 //! own measure (surge front, pressure error, ...).
 //!
-//! | scene | file | effects | measure |
+//! | scene | file | effects (besides continuity and pressure) | measure |
 //! | --- | --- | --- | --- |
-//! | dam break (square column) | [`dam_break`] | gravity, walls, diffusion, viscosity | surge front vs Martin & Moyce (1952) |
-//! | hydrostatic tank | [`hydrostatic_tank`] | ramped gravity, walls, diffusion | centre-line pressure vs `rho g (H - y)` |
-//! | Taylor–Green vortex | [`taylor_green`] | viscosity, periodic box | velocity vs the analytic decay |
-//! | Poiseuille channel | [`poiseuille`] | body force, viscosity, walls, periodic x | profile vs the series solution |
+//! | dam break (square column) | [`dam_break`] | diffusion, viscosity, gravity; walls | surge front vs Martin & Moyce (1952) |
+//! | hydrostatic tank | [`hydrostatic_tank`] | diffusion, viscosity, gravity (ramped); walls | centre-line pressure vs `rho g (H - y)` |
+//! | Taylor–Green vortex | [`taylor_green`] | diffusion, viscosity; periodic box, shifting | velocity vs the analytic decay |
+//! | Poiseuille channel | [`poiseuille`] | viscosity_morris, gravity (the driving force); walls, periodic x | profile vs the series solution |
+//!
+//! Which effects a scene switches on, and the checks on them, are in [`effects`].
 
 pub mod builtin;
 pub mod dam_break;
+pub mod effects;
 pub mod hydrostatic_tank;
 pub mod load;
 pub mod poiseuille;
 pub mod spec;
 pub mod taylor_green;
 
-use crate::reference::{Diffusion, LoopReference, MatrixReference, PaperWcsph, Viscosity};
+use crate::reference::{LoopReference, MatrixReference, PaperWcsph};
+use crate::schemes::{Mueller2024, Mueller2024Params};
+use effects::Physics;
 use spec::*;
 use sph_runtime::body_force::BodyForce;
 use sph_runtime::boundary::WallModel;
@@ -77,6 +82,8 @@ pub struct Scene {
     pub dx: f64,
     pub sim: Simulation<2>,
     pub measure: Box<dyn SceneMeasure>,
+    /// What the scene's checks found that does not stop it (an unused parameter, ...).
+    pub warnings: Vec<SceneError>,
 }
 
 impl Scene {
@@ -139,68 +146,26 @@ impl SceneSpec {
         Ok(Kernel::new(kind, h, 2))
     }
 
-    /// The paper's scheme with the scene's terms.
+    /// The scene's effects and parameters, checked (see [`effects`]).
+    pub fn physics(&self) -> Result<Physics, SceneError> {
+        let kernel = self.kernel()?;
+        positive("fluid.rho0", self.fluid.rho0)?;
+        positive("fluid.c0", self.fluid.c0)?;
+        effects::resolve(self, kernel.h())
+    }
+
+    /// The paper's scheme with the scene's terms, as the hand-written references take it.
     pub fn scheme_params(&self) -> Result<PaperWcsph, SceneError> {
         let kernel = self.kernel()?;
-        let f = &self.fluid;
-        let rho0 = positive("fluid.rho0", f.rho0)?;
-        let c0 = positive("fluid.c0", f.c0)?;
-        let v = &f.viscosity;
-        let nu = match (v.model, v.nu, v.alpha) {
-            (ViscosityModel::None, None, None) => 0.0,
-            (ViscosityModel::None, _, _) => {
-                return Err(SceneError::new(
-                    "fluid.viscosity.model",
-                    "`nu` or `alpha` is given but the model is `none`",
-                ))
-            }
-            (_, Some(_), Some(_)) => {
-                return Err(SceneError::new(
-                    "fluid.viscosity.alpha",
-                    "give either `nu` or `alpha`, not both",
-                ))
-            }
-            (_, Some(nu), None) => positive("fluid.viscosity.nu", nu)?,
-            (_, None, Some(alpha)) => {
-                positive("fluid.viscosity.alpha", alpha)? * kernel.h() * c0 / 8.0
-            }
-            (_, None, None) => {
-                return Err(SceneError::new("fluid.viscosity", "needs `nu` or `alpha`"))
-            }
-        };
-        let viscosity = match v.model {
-            ViscosityModel::None => Viscosity::None,
-            ViscosityModel::Paper => Viscosity::Paper { nu },
-            ViscosityModel::Morris => Viscosity::Morris { nu },
-        };
-        let d = &f.diffusion;
-        let diffusion = match (d.model, d.delta) {
-            (DiffusionModel::None, None) => Diffusion::None,
-            (DiffusionModel::PaperPrinted, None) => Diffusion::PaperPrinted,
-            (DiffusionModel::MolteniColagrossi, Some(delta)) => Diffusion::MolteniColagrossi {
-                delta: positive("fluid.diffusion.delta", delta)?,
-            },
-            (DiffusionModel::MolteniColagrossi, None) => {
-                return Err(SceneError::new(
-                    "fluid.diffusion.delta",
-                    "Molteni–Colagrossi diffusion needs `delta` (typically 0.1)",
-                ))
-            }
-            (_, Some(_)) => {
-                return Err(SceneError::new(
-                    "fluid.diffusion.delta",
-                    "`delta` belongs to the `molteni_colagrossi` model only",
-                ))
-            }
-        };
-        Ok(PaperWcsph {
+        let physics = self.physics()?;
+        Ok(PaperWcsph::from_effects(
             kernel,
-            rho0,
-            c0,
-            diffusion,
-            diffusion_with_walls: d.with_walls,
-            viscosity,
-        })
+            self.fluid.rho0,
+            self.fluid.c0,
+            &|name| physics.is_on(name),
+            physics.value("delta"),
+            physics.value("nu"),
+        ))
     }
 
     /// The simulation settings.
@@ -222,7 +187,7 @@ impl SceneSpec {
                 .transpose()?,
             max_dt: None,
         };
-        c.walls = match self.walls.model {
+        c.walls = match self.walls.as_ref().map(|w| w.model).unwrap_or_default() {
             WallModelName::Adami => WallModel::Adami2012,
             WallModelName::Dbc => WallModel::Dbc,
         };
@@ -239,6 +204,16 @@ impl SceneSpec {
         };
         if let Geometry::Poiseuille(p) = &self.geometry {
             c.body_force.g += Vector2::new(p.force, 0.0);
+        }
+        let physics = self.physics()?;
+        let applied = physics
+            .table
+            .effects
+            .iter()
+            .enumerate()
+            .any(|(k, e)| e.body_force && physics.set.contains(k));
+        if !applied {
+            c.body_force = BodyForce::none();
         }
         c.shifting = self.shifting.as_ref().map(|s| Shifting {
             beta: s.beta,
@@ -271,13 +246,21 @@ impl SceneSpec {
     }
 
     /// Checks every value and builds the scene with the scheme `[scheme]` names. Nothing is
-    /// written anywhere.
+    /// written anywhere. Warnings (see [`effects`]) are in [`Scene::warnings`].
     pub fn build(&self) -> Result<Scene, SceneError> {
         let params = self.scheme_params()?;
         let scheme: Box<dyn Scheme<2>> = match self.scheme.implementation {
             Implementation::Loop => Box::new(LoopReference::new(params)),
             Implementation::Matrix => Box::new(MatrixReference::new(params)),
-            Implementation::Generated => generated_scheme(&params)?,
+            Implementation::Generated => {
+                let physics = self.physics()?;
+                let values = Mueller2024Params::from_fn(|n| physics.values.get(n).copied())
+                    .map_err(|n| SceneError::new("scheme.params", format!("no value for `{n}`")))?;
+                let scheme = Mueller2024::with_kernel(params.kernel, values)
+                    .with_effect_set(physics.set)
+                    .map_err(|e| SceneError::new("scheme.effects", e.to_string()))?;
+                Box::new(scheme)
+            }
         };
         self.build_with(scheme)
     }
@@ -308,70 +291,9 @@ impl SceneSpec {
             dx,
             sim,
             measure,
+            warnings: self.physics()?.warnings,
         })
     }
-}
-
-/// The compiled `sph_scheme!` variant of the paper's scheme with the scene's terms.
-fn generated_scheme(params: &PaperWcsph) -> Result<Box<dyn Scheme<2>>, SceneError> {
-    use crate::schemes::*;
-    let delta = match params.diffusion {
-        Diffusion::None => 0.0,
-        Diffusion::MolteniColagrossi { delta } => delta,
-        Diffusion::PaperPrinted => {
-            return Err(SceneError::new(
-                "fluid.diffusion.model",
-                "the compiled schemes use the corrected Molteni–Colagrossi form; run `paper_printed` with `implementation = \"loop\"`",
-            ))
-        }
-    };
-    let (c0, rho0, k) = (params.c0, params.rho0, params.kernel);
-    Ok(match (params.viscosity, params.diffusion_with_walls) {
-        (Viscosity::Morris { nu }, true) => Box::new(Mueller2024Morris::with_kernel(
-            k,
-            Mueller2024MorrisParams {
-                c0,
-                rho0,
-                nu,
-                delta,
-            },
-        )),
-        (Viscosity::Morris { nu }, false) if delta == 0.0 => {
-            Box::new(Mueller2024Morris::with_kernel(
-                k,
-                Mueller2024MorrisParams {
-                    c0,
-                    rho0,
-                    nu,
-                    delta,
-                },
-            ))
-        }
-        (Viscosity::Morris { .. }, false) => {
-            return Err(SceneError::new(
-                "fluid.diffusion.with_walls",
-                "the compiled Morris variant includes wall particles in the diffusion",
-            ))
-        }
-        (v, true) => Box::new(Mueller2024::with_kernel(
-            k,
-            Mueller2024Params {
-                c0,
-                rho0,
-                nu: v.nu(),
-                delta,
-            },
-        )),
-        (v, false) => Box::new(Mueller2024FluidDiffusion::with_kernel(
-            k,
-            Mueller2024FluidDiffusionParams {
-                c0,
-                rho0,
-                nu: v.nu(),
-                delta,
-            },
-        )),
-    })
 }
 
 /// Number of lattice cells of size `dx` in `length`, refusing lengths that are not a

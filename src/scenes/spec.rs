@@ -5,6 +5,7 @@
 //! otherwise); see each scene's file for its geometry and measure.
 
 use serde::Deserialize;
+use std::collections::BTreeMap;
 
 /// A whole scene file.
 #[derive(Clone, Debug, Deserialize, PartialEq)]
@@ -18,14 +19,14 @@ pub struct SceneSpec {
     pub geometry: Geometry,
     pub discretisation: Discretisation,
     pub fluid: Fluid,
+    /// The wall model, for geometries with walls (default Adami).
     #[serde(default)]
-    pub walls: Walls,
+    pub walls: Option<Walls>,
     #[serde(default)]
     pub integrator: IntegratorSpec,
     #[serde(default)]
     pub shifting: Option<ShiftingSpec>,
     pub run: Run,
-    #[serde(default)]
     pub scheme: SchemeSpec,
 }
 
@@ -116,68 +117,20 @@ pub enum SearchName {
     Verlet,
 }
 
-/// Fluid properties and the physical terms of the scheme.
+/// Fluid properties and the scene's body force.
 #[derive(Clone, Debug, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct Fluid {
+    /// Reference density (also the scheme's parameter `rho0`).
     pub rho0: f64,
-    /// Artificial sound speed.
+    /// Artificial sound speed (also the scheme's parameter `c0`).
     pub c0: f64,
-    /// Gravity vector (default none).
+    /// Gravity vector (default none); read by the effect `gravity`.
     #[serde(default)]
     pub gravity: Option<[f64; 2]>,
     /// Gravity ramp time (0: applied at once).
     #[serde(default)]
     pub gravity_ramp: f64,
-    #[serde(default)]
-    pub viscosity: ViscositySpec,
-    #[serde(default)]
-    pub diffusion: DiffusionSpec,
-}
-
-/// Viscous term: the paper's `pi_ij` form or Morris et al. (1997), with a kinematic viscosity
-/// `nu`, or an artificial one given as `alpha` (`nu = alpha h c0 / (2 (d + 2))`).
-#[derive(Clone, Debug, Default, Deserialize, PartialEq)]
-#[serde(deny_unknown_fields)]
-pub struct ViscositySpec {
-    #[serde(default)]
-    pub model: ViscosityModel,
-    pub nu: Option<f64>,
-    pub alpha: Option<f64>,
-}
-
-/// Viscosity model names.
-#[derive(Clone, Copy, Debug, Default, Deserialize, PartialEq, Eq)]
-#[serde(rename_all = "snake_case")]
-pub enum ViscosityModel {
-    #[default]
-    None,
-    Paper,
-    Morris,
-}
-
-/// Density diffusion.
-#[derive(Clone, Debug, Default, Deserialize, PartialEq)]
-#[serde(deny_unknown_fields)]
-pub struct DiffusionSpec {
-    #[serde(default)]
-    pub model: DiffusionModel,
-    /// `delta` of Molteni–Colagrossi.
-    pub delta: Option<f64>,
-    /// Include wall particles in the diffusion sum.
-    #[serde(default)]
-    pub with_walls: bool,
-}
-
-/// Diffusion model names.
-#[derive(Clone, Copy, Debug, Default, Deserialize, PartialEq, Eq)]
-#[serde(rename_all = "snake_case")]
-pub enum DiffusionModel {
-    #[default]
-    None,
-    /// The paper's §1 as printed (coefficient `c0`).
-    PaperPrinted,
-    MolteniColagrossi,
 }
 
 /// Wall model.
@@ -292,12 +245,36 @@ pub enum ThreadsSpec {
     Parallel,
 }
 
-/// Which implementation of the scheme to run.
-#[derive(Clone, Debug, Default, Deserialize, PartialEq)]
+/// Which scheme the scene runs, with which effects and parameters.
+#[derive(Clone, Debug, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct SchemeSpec {
+    /// A scheme of the library (default `mueller2024`).
+    #[serde(default = "default_scheme")]
+    pub name: String,
     #[serde(default)]
     pub implementation: Implementation,
+    /// The effects switched on (the scheme's always-on effects are added).
+    pub effects: Vec<String>,
+    /// The scheme's parameters by name, besides `rho0` and `c0` (from `[fluid]`). `alpha`
+    /// gives an artificial viscosity as `nu = alpha h c0 / (2 (d + 2))` for schemes whose
+    /// parameter is `nu`.
+    #[serde(default)]
+    pub params: BTreeMap<String, f64>,
+}
+
+impl SchemeSpec {
+    /// Switches effect `name` on (adds it to `effects`) or off (removes it).
+    pub fn set_effect(&mut self, name: &str, on: bool) {
+        self.effects.retain(|e| e != name);
+        if on {
+            self.effects.push(name.to_owned());
+        }
+    }
+}
+
+fn default_scheme() -> String {
+    "mueller2024".into()
 }
 
 /// Implementations of the paper's scheme.

@@ -1,5 +1,6 @@
-//! The library's schemes by name, with their plans and (where one exists) the hand-written
-//! reference they are checked against — what `sph explain` and `sph check` look up.
+//! The library's schemes by name — one block with a chosen effect set per entry — with their
+//! plans and (where one exists) the hand-written reference they are checked against: what
+//! `sph explain` and `sph check` look up.
 
 use super::*;
 use crate::reference::{Diffusion, LoopReference, PaperWcsph, Viscosity};
@@ -11,16 +12,24 @@ pub const CHECK_H: f64 = 0.13;
 /// Particle spacing of the check's random sets.
 pub const CHECK_DX: f64 = 0.1;
 
-/// One scheme of the library.
+/// One scheme of the library with one effect set.
 pub struct Entry {
     pub name: &'static str,
     pub summary: &'static str,
-    /// The plan the block compiled into.
-    pub plan: &'static str,
     /// The scheme with representative parameters at `h = CHECK_H`.
     pub make: fn() -> Box<dyn Scheme<2>>,
-    /// The hand-written reference with the same parameters, if any.
+    /// The hand-written reference with the same parameters and terms, if any.
     pub reference: Option<fn() -> Box<dyn Scheme<2>>>,
+}
+
+impl Entry {
+    /// The plan the entry's scheme runs, as text.
+    pub fn plan(&self) -> String {
+        match (self.make)().plan() {
+            Some(p) => format!("{p}\n\n{}", p.text),
+            None => "(hand-written scheme: no plan)".into(),
+        }
+    }
 }
 
 /// The hand-written scheme's parameters matching the catalog's (`c0 = 20`, `rho0 = 1000`,
@@ -36,37 +45,46 @@ pub fn paper(kernel: KernelKind, with_walls: bool, viscosity: Viscosity) -> Pape
     }
 }
 
+/// The catalog's parameters of the paper's block.
+pub const PAPER_PARAMS: Mueller2024Params = Mueller2024Params {
+    c0: 20.0,
+    rho0: 1000.0,
+    nu: 1e-3,
+    delta: 0.1,
+};
+
+/// The paper's block with `kernel` at `CHECK_H` and the named effects.
+pub fn paper_block(kernel: KernelKind, effects: &[&str]) -> Mueller2024 {
+    Mueller2024::with_kernel(Kernel::new(kernel, CHECK_H, 2), PAPER_PARAMS)
+        .with_effects(effects)
+        .expect("the catalog's effect sets are valid")
+}
+
 /// Every scheme of the library.
 pub fn catalog() -> Vec<Entry> {
     vec![
         Entry {
             name: "mueller2024",
-            summary: "the paper's scheme, Molteni–Colagrossi diffusion with walls, paper viscosity (Wendland C2)",
-            plan: Mueller2024::<2>::PLAN,
-            make: || Box::new(Mueller2024::new(CHECK_H, Mueller2024Params { c0: 20.0, rho0: 1000.0, nu: 1e-3, delta: 0.1 })),
+            summary: "the paper's scheme: diffusion (walls included), viscosity, gravity (Wendland C2)",
+            make: || Box::new(paper_block(KernelKind::WendlandC2, &["diffusion", "viscosity", "gravity"])),
             reference: Some(|| {
                 Box::new(LoopReference::new(paper(KernelKind::WendlandC2, true, Viscosity::Paper { nu: 1e-3 })))
             }),
         },
         Entry {
             name: "mueller2024_fluid_diffusion",
-            summary: "the paper's scheme with diffusion over fluid neighbours only",
-            plan: Mueller2024FluidDiffusion::<2>::PLAN,
-            make: || {
-                Box::new(Mueller2024FluidDiffusion::new(
-                    CHECK_H,
-                    Mueller2024FluidDiffusionParams { c0: 20.0, rho0: 1000.0, nu: 1e-3, delta: 0.1 },
-                ))
-            },
+            summary: "the paper's scheme with diffusion over fluid neighbours only (effect diffusion_fluid)",
+            make: || Box::new(paper_block(KernelKind::WendlandC2, &["diffusion_fluid", "viscosity", "gravity"])),
             reference: Some(|| {
                 Box::new(LoopReference::new(paper(KernelKind::WendlandC2, false, Viscosity::Paper { nu: 1e-3 })))
             }),
         },
         Entry {
             name: "mueller2024_morris",
-            summary: "the paper's scheme with the Morris et al. (1997) viscous operator (Gaussian, cut-off 3h)",
-            plan: Mueller2024Morris::<2>::PLAN,
-            make: || Box::new(Mueller2024Morris::new(CHECK_H, Mueller2024MorrisParams { c0: 20.0, rho0: 1000.0, nu: 1e-3, delta: 0.1 })),
+            summary: "the paper's scheme with the Morris et al. (1997) viscous operator (effect viscosity_morris; Gaussian, cut-off 3h)",
+            make: || {
+                Box::new(paper_block(KernelKind::Gaussian { cutoff: 3.0 }, &["diffusion", "viscosity_morris", "gravity"]))
+            },
             reference: Some(|| {
                 Box::new(LoopReference::new(paper(KernelKind::Gaussian { cutoff: 3.0 }, true, Viscosity::Morris { nu: 1e-3 })))
             }),

@@ -11,7 +11,8 @@
 //! Walls are fixed here (`u_w = a_w = 0`), so `ug_w` is minus the kernel-averaged fluid
 //! velocity: the no-slip condition seen by the viscous term. The continuity and pressure terms
 //! see the wall's true velocity `u_w = 0`. A wall particle with no fluid neighbour gets
-//! `p_w = 0`, `rho_w = rho(0)`, `ug_w = 0` (no division by an empty sum).
+//! `p_w = 0`, `rho_w = rho(0)`, `ug_w = 0` (no division by an empty sum). When the scheme
+//! does not read `ug` (no viscous term active), its sum is skipped and `ug_w` is left as is.
 
 use super::BoundaryContext;
 use crate::kernel::SmoothingKernel;
@@ -39,6 +40,7 @@ pub fn apply<const D: usize>(particles: &mut Particles<D>, ctx: &BoundaryContext
         u_w: Vector::<D>::zeros(),
     };
     let mut sums = vec![zero; walls.len()];
+    let ghost = ctx.scheme.reads_ghost_velocity();
     {
         let p: &Particles<D> = particles;
         for_each_row(
@@ -56,7 +58,9 @@ pub fn apply<const D: usize>(particles: &mut Particles<D>, ctx: &BoundaryContext
                 s.w += wf;
                 s.pw += p.p[f] * wf;
                 s.rho_r_w -= dx * (p.rho[f] * wf);
-                s.u_w += p.u[f] * wf;
+                if ghost {
+                    s.u_w += p.u[f] * wf;
+                }
             },
         );
     }
@@ -66,11 +70,15 @@ pub fn apply<const D: usize>(particles: &mut Particles<D>, ctx: &BoundaryContext
             let pw = (s.pw + ctx.body_force.dot(&s.rho_r_w)) / s.w;
             particles.p[w] = pw;
             particles.rho[w] = ctx.scheme.density(pw);
-            particles.ug[w] = particles.u[w] * 2.0 - s.u_w / s.w;
+            if ghost {
+                particles.ug[w] = particles.u[w] * 2.0 - s.u_w / s.w;
+            }
         } else {
             particles.p[w] = 0.0;
             particles.rho[w] = ctx.scheme.density(0.0);
-            particles.ug[w] = Vector::<D>::zeros();
+            if ghost {
+                particles.ug[w] = Vector::<D>::zeros();
+            }
         }
     }
 }

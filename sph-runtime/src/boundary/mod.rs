@@ -6,7 +6,8 @@
 //! | Adami, Hu & Adams (2012) | [`adami2012`] | inverse EOS of the extrapolated pressure | extrapolated from fluid | minus the kernel-averaged fluid velocity |
 //!
 //! Wall particles never move (`u = 0`). The field `ug` holds the velocity a neighbour sees in
-//! the viscous term; both models write it for walls and copy `u` into it for fluid particles.
+//! the viscous term; both models write it for walls and copy `u` into it for fluid particles, unless the scheme
+//! does not read it ([`Scheme::reads_ghost_velocity`]).
 
 pub mod adami2012;
 pub mod dbc;
@@ -53,8 +54,10 @@ pub fn apply<const D: usize>(
     ctx: &BoundaryContext<'_, D>,
 ) {
     let nf = particles.n_fluid();
-    let (uf, ug) = (&particles.u[..nf], &mut particles.ug[..nf]);
-    ug.copy_from_slice(uf);
+    if ctx.scheme.reads_ghost_velocity() {
+        let (uf, ug) = (&particles.u[..nf], &mut particles.ug[..nf]);
+        ug.copy_from_slice(uf);
+    }
     match model {
         WallModel::Dbc => dbc::apply(particles, ctx),
         WallModel::Adami2012 => adami2012::apply(particles, ctx),

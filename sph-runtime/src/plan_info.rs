@@ -1,0 +1,83 @@
+//! What a compiled scheme reports about the code it runs for its effect set: the passes over
+//! the pair list, what each evaluates and gathers per pair, and an estimate of its cost.
+//! `sph plan SCENE` prints it.
+
+use std::fmt;
+
+/// One loop over the pair list.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct PassInfo {
+    /// `density`, `momentum` or `field NAME`.
+    pub kind: &'static str,
+    /// Which rows it runs over.
+    pub rows: &'static str,
+    /// Effects whose sums it computes (`-`: terms without an effect).
+    pub effects: &'static [&'static str],
+    /// Built-in pair terms evaluated per pair (`dx_ij`, `r2_ij`, `W_ij`, `F_ij`).
+    pub pair_terms: &'static [&'static str],
+    /// Fields read per pair (`rho_j`, `u_i`, ...).
+    pub gathers: &'static [&'static str],
+    /// Estimated floating-point operations per pair (see `sph_dsl::cost`).
+    pub flops: u32,
+    /// Estimated bytes read per pair from `j`-indexed arrays, the column index included.
+    pub bytes: u32,
+}
+
+/// The plan a scheme runs with its current effects.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct PlanInfo {
+    pub scheme: &'static str,
+    /// The effects switched on.
+    pub effects: Vec<&'static str>,
+    /// False when the set runs the generic variant (every pair term computed).
+    pub specialised: bool,
+    /// Number of effect sets compiled into specialised code.
+    pub variants: usize,
+    /// The passes a step's rate evaluation runs.
+    pub passes: &'static [PassInfo],
+    /// The whole plan as text (the compiler's `Display`).
+    pub text: &'static str,
+}
+
+impl PlanInfo {
+    /// True when some pass evaluates sums of `effect`.
+    pub fn pass_effects_contain(&self, effect: &str) -> bool {
+        self.passes.iter().any(|p| p.effects.contains(&effect))
+    }
+}
+
+impl fmt::Display for PlanInfo {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        writeln!(f, "scheme: {}", self.scheme)?;
+        writeln!(f, "active effects: {}", self.effects.join(", "))?;
+        writeln!(
+            f,
+            "code: {} ({} effect sets compiled)",
+            if self.specialised {
+                "specialised for this effect set"
+            } else {
+                "generic variant (this set is not compiled on its own)"
+            },
+            self.variants
+        )?;
+        for p in self.passes {
+            writeln!(f, "pass `{}` over {}:", p.kind, p.rows)?;
+            writeln!(f, "  sums of: {}", p.effects.join(", "))?;
+            writeln!(f, "  pair terms: {}", p.pair_terms.join(", "))?;
+            writeln!(f, "  gathers: {}", p.gathers.join(", "))?;
+            writeln!(
+                f,
+                "  per pair (estimate): {} flops, {} bytes",
+                p.flops, p.bytes
+            )?;
+        }
+        let (flops, bytes) = self
+            .passes
+            .iter()
+            .fold((0, 0), |(f, b), p| (f + p.flops, b + p.bytes));
+        write!(
+            f,
+            "all passes, per pair (estimate): {flops} flops, {bytes} bytes"
+        )
+    }
+}

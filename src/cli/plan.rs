@@ -1,0 +1,76 @@
+//! `sph plan [SCENE]`: what a scene's run will compute, before running it — the active
+//! effects, the passes over the pair list with the pair terms and gathered fields of each, an
+//! estimate of flops and bytes per pair and per step, and the time-step limits that apply.
+
+use super::run::{print_warnings, scene_source, DEFAULT_SCENE};
+use crate::scenes::load::{build_parsed, parse_scene};
+use clap::Args;
+use std::process::ExitCode;
+
+/// Arguments of `sph plan`.
+#[derive(Debug, Args)]
+pub struct PlanArgs {
+    /// A scene file (`.toml`) or the name of a built-in scene (default: `dam_break`).
+    pub scene: Option<String>,
+    /// Also print the whole compiled plan (every node of every pass).
+    #[arg(long)]
+    pub full: bool,
+}
+
+/// Runs `sph plan`: exit code 0, or 2 when the scene is invalid.
+pub fn plan(args: &PlanArgs) -> ExitCode {
+    let arg = args.scene.as_deref().unwrap_or(DEFAULT_SCENE);
+    let built = scene_source(arg).and_then(|(text, origin)| {
+        let spec = parse_scene(&text, &origin).map_err(|e| e.with_snippet())?;
+        let scene = build_parsed(&spec, &text, &origin).map_err(|e| e.with_snippet())?;
+        print_warnings(&scene, &text, &origin);
+        Ok((scene, origin))
+    });
+    let (scene, origin) = match built {
+        Ok(s) => s,
+        Err(message) => {
+            eprintln!("{message}");
+            return ExitCode::from(2);
+        }
+    };
+    let sim = &scene.sim;
+    let p = &sim.particles;
+    println!("scene: {} ({origin})", scene.spec.name);
+    println!(
+        "particles: {} fluid, {} wall; pairs now: {}",
+        p.n_fluid(),
+        p.walls().len(),
+        sim.pairs().len()
+    );
+    let Some(info) = sim.scheme().plan() else {
+        println!(
+            "scheme: {} (hand-written: no compiled plan to show)",
+            sim.scheme().name()
+        );
+        return ExitCode::SUCCESS;
+    };
+    println!("{info}");
+    let pairs = sim.pairs().len() as f64;
+    let (flops, bytes) = info.passes.iter().fold((0.0, 0.0), |(f, b), pass| {
+        (f + pass.flops as f64, b + pass.bytes as f64)
+    });
+    println!(
+        "per step (kick-drift-kick: every pass once, at today's {pairs} pairs): {:.2} Mflop, {:.2} MB gathered",
+        flops * pairs / 1e6,
+        bytes * pairs / 1e6
+    );
+    let limits = sim.dt_limits();
+    let viscous = if limits.viscous.is_finite() {
+        format!("{:.3e} s", limits.viscous)
+    } else {
+        "not applied (no active effect has a viscosity)".into()
+    };
+    println!(
+        "time-step limits now: acoustic {:.3e} s, force {:.3e} s, viscous {viscous}",
+        limits.acoustic, limits.force
+    );
+    if args.full {
+        println!("\n{}", info.text);
+    }
+    ExitCode::SUCCESS
+}
