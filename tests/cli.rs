@@ -108,3 +108,65 @@ fn a_short_taylor_green_run_writes_its_output() {
     assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n");
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn plan_prints_the_active_effects_passes_and_costs_of_a_scene() {
+    let tgv = sph(&["plan", "taylor_green"]);
+    let text = String::from_utf8_lossy(&tgv.stdout);
+    assert_eq!(
+        tgv.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&tgv.stderr)
+    );
+    assert!(
+        text.contains("active effects: continuity, diffusion, pressure, viscosity\n"),
+        "{text}"
+    );
+    assert!(
+        text.contains("pass `density`") && text.contains("pass `momentum`"),
+        "{text}"
+    );
+    assert!(text.contains("per pair (estimate):"), "{text}");
+    // No walls and no gravity in the periodic box: nothing about them in the plan.
+    assert!(!text.contains("gravity"), "{text}");
+    let poiseuille = String::from_utf8_lossy(&sph(&["plan", "poiseuille"]).stdout).to_string();
+    assert!(
+        poiseuille.contains("sums of: pressure, viscosity_morris"),
+        "{poiseuille}"
+    );
+    assert!(!poiseuille.contains("diffusion"), "{poiseuille}");
+
+    // A scene with an unused parameter plans, and warns with the file and line.
+    let dir = temp_dir("plan");
+    let scene = dir.join("tank.toml");
+    let text = sph::scenes::builtin::builtin("hydrostatic_tank")
+        .unwrap()
+        .replace(
+            "effects = [\"diffusion\", \"viscosity\", \"gravity\"]",
+            "effects = [\"diffusion\", \"gravity\"]",
+        );
+    std::fs::write(&scene, &text).unwrap();
+    let run = sph(&["plan", scene.to_str().unwrap()]);
+    let (out, err) = (
+        String::from_utf8_lossy(&run.stdout),
+        String::from_utf8_lossy(&run.stderr),
+    );
+    assert_eq!(run.status.code(), Some(0), "{err}");
+    let line = text
+        .lines()
+        .position(|l| l.starts_with("params =") && l.contains("alpha = 0.05"))
+        .unwrap()
+        + 1;
+    assert!(
+        err.contains(&format!("warning: {}:{line}:", scene.display())),
+        "{err}"
+    );
+    assert!(
+        err.contains("key `scheme.params.alpha`: unused: `alpha` sets `nu`, which is read only by `viscosity`"),
+        "{err}"
+    );
+    assert!(!out.contains("ug_j"), "{out}");
+    assert!(out.contains("viscous not applied"), "{out}");
+    std::fs::remove_dir_all(&dir).ok();
+}

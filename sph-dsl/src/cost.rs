@@ -4,8 +4,10 @@
 //! `select`; a vector operation counts once per component, `dot` as `2D - 1`, `norm` as
 //! `2D`, `powi(n)` as `|n| - 1` multiplies, the accumulation `+=` once per component. The
 //! geometry costs `D` (the difference `x_j - x_i`, the periodic correction not counted) and
-//! `2D - 1` for `r^2`; one kernel evaluation is counted from the runtime's code (only the
-//! parts the pass reads: `W`, `F` or both). Constants hoisted before the loop cost nothing.
+//! `2D - 1` for `r^2`. The kernel evaluation is not in [`Cost::flops`]: it depends on the
+//! kernel the scheme runs with, which may differ from the one the block names, so the runtime
+//! adds it (`KernelKind::flops`) for the parts the pass reads, [`Cost::reads_w`] and
+//! [`Cost::reads_f`]. Constants hoisted before the loop cost nothing.
 //!
 //! Bytes are what one pair reads from arrays indexed by `j`: the column index (4 bytes) and
 //! each `j` field it gathers (8 bytes a scalar, `8 D` a vector; `V_j = m_j / rho_j` reads two
@@ -14,36 +16,22 @@
 use crate::builtins::{Func, Locality, PairTerm, Shape, Storage};
 use crate::graph::Node;
 use crate::plan::{PairPass, Plan};
-use crate::syntax::{BinOp, KernelSpec};
+use crate::syntax::BinOp;
 use std::collections::BTreeSet;
 
-/// Flops and bytes per pair.
+/// Flops (the kernel evaluation excluded) and bytes per pair.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Cost {
     pub flops: u32,
     pub bytes: u32,
-}
-
-/// Flops of one kernel evaluation reading `W`, `F` or both.
-fn kernel_flops(kernel: &KernelSpec, w: bool, f: bool) -> u32 {
-    match (kernel, w, f) {
-        (_, false, false) => 0,
-        // sqrt, q = r / h, q >= 2, t = 1 - q / 2, t^3; W: sigma t^3 t (2q + 1); F: 5 sigma t^3 / h^2
-        (KernelSpec::WendlandC2, true, false) => 7 + 5,
-        (KernelSpec::WendlandC2, false, true) => 7 + 4,
-        (KernelSpec::WendlandC2, true, true) => 7 + 9,
-        // r^2 >= cut^2, W: sigma exp(-r^2 / h^2); F: 2 W / h^2
-        (KernelSpec::Gaussian { .. }, true, false) => 5,
-        (KernelSpec::Gaussian { .. }, _, true) => 7,
-        // sqrt, q, two comparisons, the inner branch's polynomial
-        (KernelSpec::CubicSpline, true, false) => 4 + 8,
-        (KernelSpec::CubicSpline, false, true) => 4 + 4,
-        (KernelSpec::CubicSpline, true, true) => 4 + 12,
-    }
+    /// The pass reads the kernel value `W`.
+    pub reads_w: bool,
+    /// The pass reads `F` (`gradW = F dx`).
+    pub reads_f: bool,
 }
 
 /// The estimate for `pass` in `D` dimensions.
-pub fn pass_cost(plan: &Plan, pass: &PairPass, kernel: &KernelSpec, d: u32) -> Cost {
+pub fn pass_cost(plan: &Plan, pass: &PairPass, d: u32) -> Cost {
     let g = &plan.graph;
     let size = |shape: Shape| if shape == Shape::Vector { d } else { 1 };
     let mut flops = 0;
@@ -56,7 +44,6 @@ pub fn pass_cost(plan: &Plan, pass: &PairPass, kernel: &KernelSpec, d: u32) -> C
     if reads_w || reads_f || terms.contains(&PairTerm::R2) {
         flops += 2 * d - 1; // r^2
     }
-    flops += kernel_flops(kernel, reads_w, reads_f);
     let mut j_scalars: BTreeSet<&str> = BTreeSet::new();
     let mut j_vectors: BTreeSet<&str> = BTreeSet::new();
     if terms.contains(&PairTerm::Dx) || reads_w || reads_f {
@@ -110,5 +97,10 @@ pub fn pass_cost(plan: &Plan, pass: &PairPass, kernel: &KernelSpec, d: u32) -> C
         flops += size(plan.sums[k].shape);
     }
     let bytes = 4 + 8 * j_scalars.len() as u32 + 8 * d * j_vectors.len() as u32;
-    Cost { flops, bytes }
+    Cost {
+        flops,
+        bytes,
+        reads_w,
+        reads_f,
+    }
 }

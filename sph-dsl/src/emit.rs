@@ -482,7 +482,7 @@ fn str_slice<S: AsRef<str>>(items: &[S]) -> TokenStream {
 }
 
 /// The static description of a plan's passes (`PassInfo`s) for `sph plan`.
-fn pass_infos(plan: &Plan, checked: &Checked) -> TokenStream {
+fn pass_infos(plan: &Plan) -> TokenStream {
     let rt = quote!(::sph::__private::runtime);
     let infos = plan.passes.iter().map(|pass| {
         let (kind, rows) = match pass.kind {
@@ -513,9 +513,10 @@ fn pass_infos(plan: &Plan, checked: &Checked) -> TokenStream {
             .map(|(s, l)| format!("{}_{}", s.name(), l.name()))
             .collect();
         let gathers = str_slice(&gathers);
-        let c2 = pass_cost(plan, pass, &checked.kernel, 2);
-        let c3 = pass_cost(plan, pass, &checked.kernel, 3);
+        let c2 = pass_cost(plan, pass, 2);
+        let c3 = pass_cost(plan, pass, 3);
         let (f2, b2, f3, b3) = (c2.flops, c2.bytes, c3.flops, c3.bytes);
+        let (reads_w, reads_f) = (c2.reads_w, c2.reads_f);
         quote!(#rt::plan_info::PassInfo {
             kind: #kind,
             rows: #rows,
@@ -524,6 +525,8 @@ fn pass_infos(plan: &Plan, checked: &Checked) -> TokenStream {
             gathers: #gathers,
             flops: if D == 3 { #f3 } else { #f2 },
             bytes: if D == 3 { #b3 } else { #b2 },
+            reads_w: #reads_w,
+            reads_f: #reads_f,
         })
     });
     quote!(&[#(#infos),*])
@@ -654,7 +657,7 @@ pub fn emit(checked: &Checked, plan: &Plan) -> TokenStream {
             };
         }
         table.push(row);
-        infos.push(pass_infos(p, checked));
+        infos.push(pass_infos(p));
         let mut text = p.to_string();
         if generic {
             text = format!("generic variant: every pair term of the scheme is computed, the sums of inactive effects are skipped\n{text}");
@@ -882,6 +885,7 @@ pub fn emit(checked: &Checked, plan: &Plan) -> TokenStream {
             fn plan(&self) -> ::core::option::Option<#rt::plan_info::PlanInfo> {
                 ::core::option::Option::Some(#rt::plan_info::PlanInfo {
                     scheme: #name_str,
+                    kernel: self.kernel.kind(),
                     effects: self.effects.names(&Self::EFFECTS),
                     specialised: self.is_specialised(),
                     variants: Self::VARIANTS.len(),

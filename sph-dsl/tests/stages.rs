@@ -113,3 +113,72 @@ fn every_error_in_a_block_is_reported() {
         "{e:?}"
     );
 }
+
+#[test]
+fn restricting_to_an_effect_set_drops_what_only_the_others_need() {
+    let c = compile(paper()).unwrap_or_else(|(d, _)| panic!("{:?}", d.messages()));
+    let plan = &c.plan;
+    let names: Vec<&str> = plan.effects.iter().map(|e| e.name.as_str()).collect();
+    assert_eq!(
+        names,
+        [
+            "continuity",
+            "diffusion",
+            "pressure",
+            "viscosity",
+            "gravity"
+        ]
+    );
+    // continuity and pressure always on, gravity per row: diffusion x viscosity = 4 sets.
+    assert_eq!(plan.variants.len(), 4);
+    assert!(plan.complete);
+    let bit = |name: &str| 1u64 << names.iter().position(|n| *n == name).unwrap();
+    let all = plan.variants.iter().copied().max().unwrap();
+    let no_viscosity = plan.restrict(all & !bit("viscosity"));
+    let ug_j = (
+        sph_dsl::builtins::Storage::Ug,
+        sph_dsl::builtins::Locality::J,
+    );
+    let momentum = |p: &sph_dsl::plan::Plan| {
+        p.pass(sph_dsl::plan::PassKind::Momentum)
+            .map(|m| (m.sums.len(), m.gathers.contains(&ug_j)))
+    };
+    assert_eq!(momentum(plan), Some((2, true)));
+    assert_eq!(momentum(&no_viscosity), Some((1, false)));
+    assert!(!no_viscosity.to_string().contains("[viscosity]"));
+    // The density pass is untouched.
+    let density = |p: &sph_dsl::plan::Plan| {
+        p.pass(sph_dsl::plan::PassKind::Density)
+            .unwrap()
+            .pair_nodes
+            .clone()
+    };
+    assert_eq!(density(plan), density(&no_viscosity));
+}
+
+#[test]
+fn a_pass_only_an_inactive_effect_needs_does_not_run() {
+    // The momentum rate's only sum is viscous; gravity adds a per-row term.
+    let text = include_str!("fixtures/mueller2024.rs.txt")
+        .replace(
+            "    effect pressure: d(u)/dt += -1 / rho_i * sum_j((p_j + p_i) * gradW_ij * V_j);\n",
+            "",
+        )
+        .replace("always: continuity, pressure;", "always: continuity;");
+    let c = compile(TokenStream::from_str(&text).unwrap())
+        .unwrap_or_else(|(d, _)| panic!("{:?}", d.messages()));
+    let names: Vec<&str> = c.plan.effects.iter().map(|e| e.name.as_str()).collect();
+    let bit = |name: &str| 1u64 << names.iter().position(|n| *n == name).unwrap();
+    let set = bit("continuity") | bit("gravity");
+    let p = c.plan.restrict(set);
+    assert!(p.pass(sph_dsl::plan::PassKind::Momentum).is_none());
+    assert!(p.pass(sph_dsl::plan::PassKind::Density).is_some());
+    assert!(c
+        .plan
+        .restrict(set | bit("viscosity"))
+        .pass(sph_dsl::plan::PassKind::Momentum)
+        .is_some());
+    // The generated momentum function for that set loops over rows only, not over pairs.
+    let code = c.tokens.to_string();
+    assert!(code.matches("for_each_row").count() >= 2, "{code}");
+}

@@ -2,6 +2,7 @@
 //! the pair list, what each evaluates and gathers per pair, and an estimate of its cost.
 //! `sph plan SCENE` prints it.
 
+use crate::kernel::KernelKind;
 use std::fmt;
 
 /// One loop over the pair list.
@@ -17,16 +18,23 @@ pub struct PassInfo {
     pub pair_terms: &'static [&'static str],
     /// Fields read per pair (`rho_j`, `u_i`, ...).
     pub gathers: &'static [&'static str],
-    /// Estimated floating-point operations per pair (see `sph_dsl::cost`).
+    /// Estimated floating-point operations per pair, the kernel evaluation excluded (see
+    /// `sph_dsl::cost`; [`PlanInfo::flops`] adds it).
     pub flops: u32,
     /// Estimated bytes read per pair from `j`-indexed arrays, the column index included.
     pub bytes: u32,
+    /// The pass reads the kernel value `W`.
+    pub reads_w: bool,
+    /// The pass reads `F` (`gradW = F dx`).
+    pub reads_f: bool,
 }
 
 /// The plan a scheme runs with its current effects.
-#[derive(Clone, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct PlanInfo {
     pub scheme: &'static str,
+    /// The kernel the scheme runs with.
+    pub kernel: KernelKind,
     /// The effects switched on.
     pub effects: Vec<&'static str>,
     /// False when the set runs the generic variant (every pair term computed).
@@ -40,6 +48,11 @@ pub struct PlanInfo {
 }
 
 impl PlanInfo {
+    /// Estimated flops per pair of `pass`, its kernel evaluation included.
+    pub fn flops(&self, pass: &PassInfo) -> u32 {
+        pass.flops + self.kernel.flops(pass.reads_w, pass.reads_f)
+    }
+
     /// True when some pass evaluates sums of `effect`.
     pub fn pass_effects_contain(&self, effect: &str) -> bool {
         self.passes.iter().any(|p| p.effects.contains(&effect))
@@ -52,7 +65,8 @@ impl fmt::Display for PlanInfo {
         writeln!(f, "active effects: {}", self.effects.join(", "))?;
         writeln!(
             f,
-            "code: {} ({} effect sets compiled)",
+            "kernel: {:?}; code: {} ({} effect sets compiled)",
+            self.kernel,
             if self.specialised {
                 "specialised for this effect set"
             } else {
@@ -68,13 +82,14 @@ impl fmt::Display for PlanInfo {
             writeln!(
                 f,
                 "  per pair (estimate): {} flops, {} bytes",
-                p.flops, p.bytes
+                self.flops(p),
+                p.bytes
             )?;
         }
         let (flops, bytes) = self
             .passes
             .iter()
-            .fold((0, 0), |(f, b), p| (f + p.flops, b + p.bytes));
+            .fold((0, 0), |(f, b), p| (f + self.flops(p), b + p.bytes));
         write!(
             f,
             "all passes, per pair (estimate): {flops} flops, {bytes} bytes"

@@ -130,11 +130,6 @@ impl<const D: usize> Simulation<D> {
         self.scheme.as_ref()
     }
 
-    /// The current pair list.
-    pub fn pairs(&self) -> &PairList {
-        &self.pairs
-    }
-
     /// The kernel.
     pub fn kernel(&self) -> &Kernel {
         &self.kernel

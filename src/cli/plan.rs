@@ -40,7 +40,7 @@ pub fn plan(args: &PlanArgs) -> ExitCode {
         "particles: {} fluid, {} wall; pairs now: {}",
         p.n_fluid(),
         p.walls().len(),
-        sim.pairs().len()
+        sim.pairs.len()
     );
     let Some(info) = sim.scheme().plan() else {
         println!(
@@ -50,9 +50,9 @@ pub fn plan(args: &PlanArgs) -> ExitCode {
         return ExitCode::SUCCESS;
     };
     println!("{info}");
-    let pairs = sim.pairs().len() as f64;
+    let pairs = sim.pairs.len() as f64;
     let (flops, bytes) = info.passes.iter().fold((0.0, 0.0), |(f, b), pass| {
-        (f + pass.flops as f64, b + pass.bytes as f64)
+        (f + info.flops(pass) as f64, b + pass.bytes as f64)
     });
     println!(
         "per step (kick-drift-kick: every pass once, at today's {pairs} pairs): {:.2} Mflop, {:.2} MB gathered",

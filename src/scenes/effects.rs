@@ -86,7 +86,7 @@ pub fn resolve(spec: &SceneSpec, h: f64) -> Result<Physics, SceneError> {
     let mut warnings = Vec::new();
 
     // Parameter values: rho0 and c0 from [fluid], the rest from [scheme.params].
-    let mut given: BTreeMap<&'static str, (f64, String)> = BTreeMap::new();
+    let mut given: BTreeMap<&'static str, (f64, String, &str)> = BTreeMap::new();
     for (name, &value) in &s.params {
         let key = format!("scheme.params.{name}");
         if !value.is_finite() || value < 0.0 {
@@ -139,7 +139,7 @@ pub fn resolve(spec: &SceneSpec, h: f64) -> Result<Physics, SceneError> {
         } else {
             value
         };
-        given.insert(target, (value, key));
+        given.insert(target, (value, key, name.as_str()));
     }
     let mut values = BTreeMap::new();
     for &name in names {
@@ -147,12 +147,17 @@ pub fn resolve(spec: &SceneSpec, h: f64) -> Result<Physics, SceneError> {
             "rho0" => spec.fluid.rho0,
             "c0" => spec.fluid.c0,
             _ => match given.get(name) {
-                Some(&(v, ref key)) => {
+                Some(&(v, ref key, written)) => {
                     if !table.param_used(set, name) {
+                        let what = if written == name {
+                            format!("`{name}` is")
+                        } else {
+                            format!("`{written}` sets `{name}`, which is")
+                        };
                         warnings.push(SceneError::new(
                             key.clone(),
                             format!(
-                                "unused: `{name}` is read only by {}, which this scene does not switch on",
+                                "unused: {what} read only by {}, which this scene does not switch on",
                                 quoted(&table.users_of(name))
                             ),
                         ));

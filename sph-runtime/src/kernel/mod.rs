@@ -51,6 +51,28 @@ pub enum KernelKind {
     CubicSpline,
 }
 
+impl KernelKind {
+    /// Floating-point operations of one evaluation reading `W`, `F` or both, counted from
+    /// this module's code (a comparison, `sqrt` and `exp` count as one each); for the cost
+    /// estimate `sph plan` prints.
+    pub fn flops(self, w: bool, f: bool) -> u32 {
+        match (self, w, f) {
+            (_, false, false) => 0,
+            // sqrt, q = r / h, q >= 2, t = 1 - q / 2, t^3; W: sigma t^3 t (2q + 1); F: 5 sigma t^3 / h^2
+            (KernelKind::WendlandC2, true, false) => 7 + 5,
+            (KernelKind::WendlandC2, false, true) => 7 + 4,
+            (KernelKind::WendlandC2, true, true) => 7 + 9,
+            // r^2 >= cut^2; W: sigma exp(-r^2 / h^2); F: 2 W / h^2
+            (KernelKind::Gaussian { .. }, true, false) => 5,
+            (KernelKind::Gaussian { .. }, _, true) => 7,
+            // sqrt, q, two comparisons, the inner branch's polynomial
+            (KernelKind::CubicSpline, true, false) => 4 + 8,
+            (KernelKind::CubicSpline, false, true) => 4 + 4,
+            (KernelKind::CubicSpline, true, true) => 4 + 12,
+        }
+    }
+}
+
 /// A kernel chosen at run time (enum dispatch over the kernels of this module).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Kernel {

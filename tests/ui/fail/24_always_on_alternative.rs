@@ -1,0 +1,23 @@
+// An always-on effect cannot be one of several alternatives, and a `specialise` set cannot
+// switch on two alternatives.
+use sph::sph_scheme;
+
+sph_scheme! {
+    pub scheme Bad {
+        kernel: wendland_c2;
+        param c0: m/s, rho0: kg/m^3, nu: m^2/s;
+        field rho: kg/m^3, p: Pa, u: vec m/s;
+        p = c0 * c0 * (rho - rho0);
+        effect continuity: d(rho)/dt += -rho_i * sum_j(dot(u_j - u_i, gradW_ij) * V_j);
+        effect pressure: d(u)/dt += -1 / rho_i * sum_j((p_j + p_i) * gradW_ij * V_j);
+        effect viscosity: d(u)/dt += nu / rho_i * sum_j((rho_i + rho_j) * dot(dx_ij, gradW_ij) / (r2_ij + 0.01 * h * h) * (ug_j - u_i) * V_j);
+        effect artificial: d(u)/dt += nu * sum_j(dot(ug_j - u_i, dx_ij) / (r2_ij + 0.01 * h * h) * gradW_ij * V_j);
+        d(x)/dt = u;
+        always: continuity;
+        exclusive: pressure, continuity;
+        exclusive: viscosity, artificial;
+        specialise: [viscosity], [viscosity, artificial];
+    }
+}
+
+fn main() {}
