@@ -156,8 +156,11 @@ impl SceneSpec {
 
     /// The paper's scheme with the scene's terms, as the hand-written references take it.
     pub fn scheme_params(&self) -> Result<PaperWcsph, SceneError> {
+        self.params_for(&self.physics()?)
+    }
+
+    fn params_for(&self, physics: &Physics) -> Result<PaperWcsph, SceneError> {
         let kernel = self.kernel()?;
-        let physics = self.physics()?;
         Ok(PaperWcsph::from_effects(
             kernel,
             self.fluid.rho0,
@@ -170,6 +173,10 @@ impl SceneSpec {
 
     /// The simulation settings.
     pub fn config(&self) -> Result<SimulationConfig<2>, SceneError> {
+        self.config_for(&self.physics()?)
+    }
+
+    fn config_for(&self, physics: &Physics) -> Result<SimulationConfig<2>, SceneError> {
         let dx = self.dx();
         let mut c = SimulationConfig::new(dx);
         let i = &self.integrator;
@@ -205,7 +212,6 @@ impl SceneSpec {
         if let Geometry::Poiseuille(p) = &self.geometry {
             c.body_force.g += Vector2::new(p.force, 0.0);
         }
-        let physics = self.physics()?;
         let applied = physics
             .table
             .effects
@@ -248,12 +254,12 @@ impl SceneSpec {
     /// Checks every value and builds the scene with the scheme `[scheme]` names. Nothing is
     /// written anywhere. Warnings (see [`effects`]) are in [`Scene::warnings`].
     pub fn build(&self) -> Result<Scene, SceneError> {
-        let params = self.scheme_params()?;
+        let physics = self.physics()?;
+        let params = self.params_for(&physics)?;
         let scheme: Box<dyn Scheme<2>> = match self.scheme.implementation {
             Implementation::Loop => Box::new(LoopReference::new(params)),
             Implementation::Matrix => Box::new(MatrixReference::new(params)),
             Implementation::Generated => {
-                let physics = self.physics()?;
                 let values = Mueller2024Params::from_fn(|n| physics.values.get(n).copied())
                     .map_err(|n| SceneError::new("scheme.params", format!("no value for `{n}`")))?;
                 let scheme = Mueller2024::with_kernel(params.kernel, values)
@@ -262,21 +268,24 @@ impl SceneSpec {
                 Box::new(scheme)
             }
         };
-        self.build_with(scheme)
+        self.assemble(scheme, physics)
     }
 
     /// Builds the scene's particles and settings around a scheme of the caller's (e.g. one
     /// written with `sph_scheme!`). The scene's `[fluid]` values still set up the initial state
     /// (`rho0`, gravity) and the wall layers (from the scheme's kernel radius).
     pub fn build_with(&self, scheme: Box<dyn Scheme<2>>) -> Result<Scene, SceneError> {
+        self.assemble(scheme, self.physics()?)
+    }
+
+    fn assemble(&self, scheme: Box<dyn Scheme<2>>, physics: Physics) -> Result<Scene, SceneError> {
         positive("run.end_time", self.run.end_time)?;
         positive("run.output_interval", self.run.output_interval)?;
-        let params = self.scheme_params()?;
         let params = PaperWcsph {
             kernel: scheme.kernel(),
-            ..params
+            ..self.params_for(&physics)?
         };
-        let config = self.config()?;
+        let config = self.config_for(&physics)?;
         let dx = self.dx();
         let (layout, measure): (Layout, Box<dyn SceneMeasure>) = match &self.geometry {
             Geometry::DamBreak(g) => dam_break::build(self, g, dx, &params)?,
@@ -291,7 +300,7 @@ impl SceneSpec {
             dx,
             sim,
             measure,
-            warnings: self.physics()?.warnings,
+            warnings: physics.warnings,
         })
     }
 }
