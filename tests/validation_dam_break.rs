@@ -7,40 +7,11 @@
 
 mod common;
 
-use sph::scenes::dam_break::SurgeFront;
-
 #[test]
 fn surge_front_follows_martin_and_moyce() {
     let spec = common::scene("dam_break");
     let mut scene = spec.build().unwrap();
-    let (a, g) = (0.1, 9.81);
-    let measure = SurgeFront {
-        a,
-        height: a,
-        dx: scene.dx,
-        g,
-    };
-    let mut history: Vec<(f64, f64)> = Vec::new();
-    let t_end = 2.6 / (g / a).sqrt();
-    scene
-        .sim
-        .run_until(t_end, |sim, _| {
-            history.push((
-                measure.dimensionless_time(sim.time()),
-                measure.front(&sim.particles),
-            ))
-        })
-        .unwrap();
-
-    let data: Vec<(f64, f64)> = common::reference_csv("martin_moyce_square_column_surge_front.csv")
-        .iter()
-        .map(|r| (r[0], r[1]))
-        .collect();
-    let mut errors = Vec::new();
-    for &(t, x) in data.iter().filter(|(t, _)| (0.5..=2.5).contains(t)) {
-        let sph = common::interpolate(&history, t);
-        errors.push((t, (sph - x) / x));
-    }
+    let (errors, history) = common::surge_front_errors(&mut scene);
     let mean = errors.iter().map(|e| e.1.abs()).sum::<f64>() / errors.len() as f64;
     let behind = errors.iter().map(|e| e.1).fold(f64::INFINITY, f64::min);
     let ahead = errors.iter().map(|e| e.1).fold(f64::NEG_INFINITY, f64::max);

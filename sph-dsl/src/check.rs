@@ -336,7 +336,8 @@ impl Checker<'_> {
                 kind: TKind::Num(*v),
                 shape: Shape::Scalar,
                 loc: Locality::Const,
-                unit: Some(Unit::ONE),
+                // Zero has every unit: `select(x < 0, x, 0)` compares and picks it as `x`.
+                unit: if *v == 0.0 { None } else { Some(Unit::ONE) },
                 span: *span,
                 last: *span,
             }),

@@ -582,17 +582,28 @@ pub fn emit(checked: &Checked, plan: &Plan) -> TokenStream {
     let deos_nodes = g.reachable(&[plan.eos.1], false);
     let deos_b = e.bindings(&deos_nodes, Env::Eos);
     let deos_out = node_ident(plan.eos.1);
-    let nu = match checked
-        .params
-        .iter()
-        .find(|p| p.name == "nu" && p.shape == Shape::Scalar)
-    {
-        Some(_) => quote!(if Self::EFFECTS.param_used(self.effects, "nu") {
+    // The viscous time-step limit reads the parameter `nu`, or an artificial viscosity
+    // `alpha` as nu = alpha h c0 / (2 (d + 2)) (Monaghan 2005), when an active effect uses it.
+    let scalar_param = |n: &str| {
+        checked
+            .params
+            .iter()
+            .any(|p| p.name == n && p.shape == Shape::Scalar)
+    };
+    let nu = if scalar_param("nu") {
+        quote!(if Self::EFFECTS.param_used(self.effects, "nu") {
             self.params.nu
         } else {
             0.0
-        }),
-        None => quote!(0.0),
+        })
+    } else if scalar_param("alpha") {
+        quote!(if Self::EFFECTS.param_used(self.effects, "alpha") {
+            self.params.alpha * #rt::kernel::SmoothingKernel::h(&self.kernel) * #rt::Scheme::sound_speed(self) / (2.0 * (D as f64 + 2.0))
+        } else {
+            0.0
+        })
+    } else {
+        quote!(0.0)
     };
     let plan_text = plan.to_string();
     let fields_fn = e.fields_fn();

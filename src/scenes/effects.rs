@@ -14,12 +14,12 @@
 use super::spec::{Geometry, Implementation, SceneSpec};
 use super::SceneError;
 use crate::reference;
-use crate::schemes::{Mueller2024, Mueller2024Params};
+use crate::schemes::registry::{find_scheme, scheme_names};
 use sph_runtime::effects::{suggest, EffectError, EffectSet, EffectTable};
 use std::collections::BTreeMap;
 
-/// The library schemes a scene can name.
-pub const SCENE_SCHEMES: [&str; 1] = ["mueller2024"];
+/// The scheme the hand-written references implement.
+const REFERENCE_SCHEME: &str = "mueller2024";
 
 /// A scene's effects and parameter values, checked.
 #[derive(Clone, Debug, PartialEq)]
@@ -49,6 +49,13 @@ fn effect_error(e: EffectError) -> SceneError {
     SceneError::new("scheme.effects", e.to_string())
 }
 
+/// True for an effect that applies the body force itself (a per-particle `body_force` term,
+/// like `gravity`): the scene's body force is given to the scheme only when one is on. Pair
+/// terms that read it (Fourtakas' hydrostatic correction) then see it, and see zero otherwise.
+pub fn applies_body_force(e: &sph_runtime::effects::EffectInfo) -> bool {
+    e.body_force && !e.pair_level
+}
+
 /// True when the geometry has wall particles.
 pub fn has_walls(geometry: &Geometry) -> bool {
     !matches!(geometry, Geometry::TaylorGreen(_))
@@ -63,23 +70,34 @@ fn geometry_force(geometry: &Geometry) -> bool {
 /// `h` is the smoothing length (for `alpha`).
 pub fn resolve(spec: &SceneSpec, h: f64) -> Result<Physics, SceneError> {
     let s = &spec.scheme;
-    if !SCENE_SCHEMES.contains(&s.name.as_str()) {
-        let hint = suggest(&s.name, SCENE_SCHEMES)
+    let Some(scheme) = find_scheme(&s.name) else {
+        let names = scheme_names();
+        let hint = suggest(&s.name, names.iter().copied())
             .map(|n| format!("; did you mean `{n}`?"))
             .unwrap_or_default();
         return Err(SceneError::new(
             "scheme.name",
             format!(
-                "unknown scheme `{}`{hint} (scenes can run: {})",
+                "unknown scheme `{}`{hint} (the library has: {})",
                 s.name,
-                SCENE_SCHEMES.join(", ")
+                names.join(", ")
             ),
         ));
-    }
-    let (table, names): (&'static EffectTable, &'static [&'static str]) = match s.implementation {
-        Implementation::Generated => (&Mueller2024::<2>::EFFECTS, Mueller2024Params::<2>::NAMES),
+    };
+    let (table, names): (&'static EffectTable, &'static [&'static str]) = match s.implementation
+    {
+        Implementation::Generated => (scheme.effects, scheme.params),
+        Implementation::Loop | Implementation::Matrix if s.name == REFERENCE_SCHEME => {
+            (&reference::EFFECTS, scheme.params)
+        }
         Implementation::Loop | Implementation::Matrix => {
-            (&reference::EFFECTS, Mueller2024Params::<2>::NAMES)
+            return Err(SceneError::new(
+                "scheme.implementation",
+                format!(
+                    "the hand-written references implement `{REFERENCE_SCHEME}` only; `{}` runs compiled (`implementation = \"generated\"`)",
+                    s.name
+                ),
+            ))
         }
     };
     let set = table.select(&s.effects).map_err(effect_error)?;
@@ -192,13 +210,13 @@ pub fn resolve(spec: &SceneSpec, h: f64) -> Result<Physics, SceneError> {
         .effects
         .iter()
         .enumerate()
-        .any(|(k, e)| set.contains(k) && e.body_force);
+        .any(|(k, e)| set.contains(k) && applies_body_force(e));
     let has_force = spec.fluid.gravity.is_some() || geometry_force(&spec.geometry);
     if reads_force && !has_force {
         let effect = table
             .effects
             .iter()
-            .find(|e| e.body_force)
+            .find(|e| applies_body_force(e))
             .map_or("gravity", |e| e.name);
         return Err(SceneError::new(
             "scheme.effects",

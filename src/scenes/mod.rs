@@ -20,7 +20,7 @@ pub mod spec;
 pub mod taylor_green;
 
 use crate::reference::{LoopReference, MatrixReference, PaperWcsph};
-use crate::schemes::{Mueller2024, Mueller2024Params};
+use crate::schemes::registry::find_scheme;
 use effects::Physics;
 use spec::*;
 use sph_runtime::body_force::BodyForce;
@@ -167,7 +167,12 @@ impl SceneSpec {
             self.fluid.c0,
             &|name| physics.is_on(name),
             physics.value("delta"),
-            physics.value("nu"),
+            // A scheme with an artificial viscosity `alpha` (and no `nu`) has the kinematic
+            // viscosity alpha h c0 / (2 (d + 2)) (Monaghan 2005), which the scenes' measures use.
+            match (physics.values.get("nu"), physics.values.get("alpha")) {
+                (None, Some(alpha)) => alpha * kernel.h() * self.fluid.c0 / 8.0,
+                _ => physics.value("nu"),
+            },
         ))
     }
 
@@ -217,7 +222,7 @@ impl SceneSpec {
             .effects
             .iter()
             .enumerate()
-            .any(|(k, e)| e.body_force && physics.set.contains(k));
+            .any(|(k, e)| effects::applies_body_force(e) && physics.set.contains(k));
         if !applied {
             c.body_force = BodyForce::none();
         }
@@ -260,12 +265,14 @@ impl SceneSpec {
             Implementation::Loop => Box::new(LoopReference::new(params)),
             Implementation::Matrix => Box::new(MatrixReference::new(params)),
             Implementation::Generated => {
-                let values = Mueller2024Params::from_fn(|n| physics.values.get(n).copied())
-                    .map_err(|n| SceneError::new("scheme.params", format!("no value for `{n}`")))?;
-                let scheme = Mueller2024::with_kernel(params.kernel, values)
-                    .with_effect_set(physics.set)
-                    .map_err(|e| SceneError::new("scheme.effects", e.to_string()))?;
-                Box::new(scheme)
+                let entry = find_scheme(&self.scheme.name)
+                    .ok_or_else(|| SceneError::new("scheme.name", "not a library scheme"))?;
+                (entry.build)(
+                    params.kernel,
+                    &|n| physics.values.get(n).copied(),
+                    physics.set,
+                )
+                .map_err(|e| SceneError::new("scheme", e))?
             }
         };
         self.assemble(scheme, physics)
@@ -293,7 +300,13 @@ impl SceneSpec {
             Geometry::TaylorGreen(g) => taylor_green::build(g, dx, &params)?,
             Geometry::Poiseuille(g) => poiseuille::build(g, dx, &params)?,
         };
-        let sim = Simulation::new(layout.particles, layout.domain, scheme, config)
+        let mut particles = layout.particles;
+        // The geometry set pressures; the densities follow from the scheme's own equation of
+        // state (Tait, linear, ...), so the initial state is at the pressure it was built for.
+        for i in particles.fluid() {
+            particles.rho[i] = scheme.density(particles.p[i]);
+        }
+        let sim = Simulation::new(particles, layout.domain, scheme, config)
             .map_err(|e| SceneError::new("discretisation.h_over_dx", e.0))?;
         Ok(Scene {
             spec: self.clone(),

@@ -89,6 +89,24 @@ pub fn catalog() -> Vec<Entry> {
                 Box::new(LoopReference::new(paper(KernelKind::Gaussian { cutoff: 3.0 }, true, Viscosity::Morris { nu: 1e-3 })))
             }),
         },
+        Entry {
+            name: "crespo2015",
+            summary: "DualSPHysics (Crespo et al. 2015): Tait EOS, Monaghan artificial viscosity on approaching pairs, Molteni–Colagrossi diffusion",
+            make: || {
+                let p = Crespo2015Params { c0: 20.0, rho0: 1000.0, alpha: 0.02, delta: 0.1 };
+                Box::new(Crespo2015::new(CHECK_H, p))
+            },
+            reference: None,
+        },
+        Entry {
+            name: "fourtakas2019",
+            summary: "the paper's scheme with Fourtakas et al. (2019) diffusion, hydrostatic density subtracted",
+            make: || {
+                let p = Fourtakas2019Params { c0: 20.0, rho0: 1000.0, nu: 1e-3, delta: 0.1 };
+                Box::new(Fourtakas2019::new(CHECK_H, p))
+            },
+            reference: None,
+        },
     ]
 }
 

@@ -3,8 +3,18 @@
 //! | scheme | file | what it is |
 //! | --- | --- | --- |
 //! | [`Mueller2024`] | [`mueller2024_paper_wcsph`] | the source paper's scheme: continuity, Molteni–Colagrossi diffusion (with or without walls), pressure, the paper's or Morris's viscous term, body force — each an effect a scene switches on |
+//! | [`Crespo2015`] | [`crespo2015_dualsphysics`] | DualSPHysics' default: Tait EOS, Monaghan artificial viscosity on approaching pairs, Molteni–Colagrossi diffusion |
+//! | [`Fourtakas2019`] | [`fourtakas2019_hydrostatic_diffusion`] | the paper's scheme with the hydrostatic density subtracted in the diffusion term |
+//!
+//! [`registry`] names them for scenes; [`catalog`] lists effect sets with their hand-written
+//! references for `sph explain` and `sph check`.
 
 pub mod catalog;
+pub mod crespo2015_dualsphysics;
+pub mod fourtakas2019_hydrostatic_diffusion;
 pub mod mueller2024_paper_wcsph;
+pub mod registry;
 
+pub use crespo2015_dualsphysics::{Crespo2015, Crespo2015Params};
+pub use fourtakas2019_hydrostatic_diffusion::{Fourtakas2019, Fourtakas2019Params};
 pub use mueller2024_paper_wcsph::{Mueller2024, Mueller2024Params};

@@ -1,0 +1,84 @@
+//! The library's schemes by the name a scene gives in `[scheme] name`: each with its effects,
+//! its parameters and a constructor from values by name — what [`crate::scenes::effects`]
+//! checks a scene against and builds.
+
+use super::*;
+use sph_runtime::effects::{EffectSet, EffectTable};
+use sph_runtime::kernel::Kernel;
+use sph_runtime::Scheme;
+
+/// Builds a scheme from a kernel, parameter values by name and an effect set.
+pub type Constructor =
+    fn(Kernel, &dyn Fn(&str) -> Option<f64>, EffectSet) -> Result<Box<dyn Scheme<2>>, String>;
+
+/// One scheme of the library.
+pub struct LibraryScheme {
+    pub name: &'static str,
+    /// The paper it implements, in a few words.
+    pub summary: &'static str,
+    pub effects: &'static EffectTable,
+    /// Its parameters, in declaration order.
+    pub params: &'static [&'static str],
+    /// True when its momentum equation conserves linear momentum pairwise (without the body
+    /// force): the property tests check `sum_i m_i du_i/dt = 0` for these.
+    pub conserves_momentum: bool,
+    /// The scheme with `kernel`, the parameter values `value` gives, and the effects `set`.
+    pub build: Constructor,
+}
+
+macro_rules! library_scheme {
+    ($ty:ident, $params:ident, $name:literal, $summary:literal, $conserves:expr) => {
+        LibraryScheme {
+            name: $name,
+            summary: $summary,
+            effects: &$ty::<2>::EFFECTS,
+            params: $params::<2>::NAMES,
+            conserves_momentum: $conserves,
+            build: |kernel, value, set| {
+                let params = $params::from_fn(|n| value(n))
+                    .map_err(|n| format!("no value for the parameter `{n}`"))?;
+                let scheme = $ty::with_kernel(kernel, params)
+                    .with_effect_set(set)
+                    .map_err(|e| e.to_string())?;
+                Ok(Box::new(scheme))
+            },
+        }
+    };
+}
+
+/// Every scheme of the library.
+pub fn library() -> Vec<LibraryScheme> {
+    vec![
+        library_scheme!(
+            Mueller2024,
+            Mueller2024Params,
+            "mueller2024",
+            "Müller (2024) §1 with the errata fixed: Molteni–Colagrossi diffusion, the paper's or Morris's viscosity",
+            true
+        ),
+        library_scheme!(
+            Crespo2015,
+            Crespo2015Params,
+            "crespo2015",
+            "DualSPHysics (Crespo et al. 2015): Tait EOS, Monaghan artificial viscosity, Molteni–Colagrossi diffusion",
+            true
+        ),
+        library_scheme!(
+            Fourtakas2019,
+            Fourtakas2019Params,
+            "fourtakas2019",
+            "the paper's scheme with Fourtakas et al. (2019) diffusion (hydrostatic density subtracted)",
+            true
+        ),
+    ]
+}
+
+/// The scheme called `name`.
+pub fn find_scheme(name: &str) -> Option<LibraryScheme> {
+    library().into_iter().find(|s| s.name == name)
+}
+
+/// The names of the library's schemes.
+pub fn scheme_names() -> Vec<&'static str> {
+    library().iter().map(|s| s.name).collect()
+}

@@ -1,0 +1,330 @@
+//! The scheme library's variants: conservation and symmetry properties on seeded random
+//! periodic sets (fast), and every variant on the four built-in scenes (`--ignored`: the
+//! figures of the README's variant table).
+
+mod common;
+
+use rand::seq::SliceRandom;
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use sph::check::{random_set, RandomSet};
+use sph::scenes::spec::SceneSpec;
+use sph::schemes::registry::{library, LibraryScheme};
+use sph_runtime::effects::EffectSet;
+use sph_runtime::kernel::{Kernel, KernelKind, SmoothingKernel};
+use sph_runtime::neighbours::{CellListRebuild, NeighbourSearch, PairList};
+use sph_runtime::pair_pass::Execution;
+use sph_runtime::{Domain, FieldContext, Particles, RateContext, RateSet, Rates, Scheme, Vector2};
+
+const DX: f64 = 0.1;
+const H: f64 = 0.13;
+const RHO0: f64 = 1000.0;
+
+/// Representative parameter values (viscosities large enough to matter).
+fn value(name: &str) -> Option<f64> {
+    Some(match name {
+        "c0" => 20.0,
+        "rho0" => RHO0,
+        "nu" => 0.05,
+        "alpha" => 0.1,
+        "delta" => 0.1,
+        _ => return None,
+    })
+}
+
+/// The scheme with every effect of its default set but the body force.
+fn build(s: &LibraryScheme) -> Box<dyn Scheme<2>> {
+    let table = s.effects;
+    let mut set = table.default_set();
+    for (k, e) in table.effects.iter().enumerate() {
+        if e.body_force {
+            set = EffectSet(set.0 & !(1 << k));
+        }
+    }
+    (s.build)(Kernel::new(KernelKind::WendlandC2, H, 2), &value, set).unwrap()
+}
+
+/// Fields by summation, the equation of state, then all rates, as a step would.
+fn rates(scheme: &dyn Scheme<2>, p: &mut Particles<2>, domain: &Domain<2>) -> Rates<2> {
+    let mut pairs = PairList::default();
+    CellListRebuild::new(scheme.kernel().support()).update(&p.x, domain, &mut pairs);
+    scheme.update_fields(&mut FieldContext {
+        particles: p,
+        pairs: &pairs,
+        domain,
+        exec: Execution::Serial,
+    });
+    for i in 0..p.len() {
+        p.p[i] = scheme.pressure(p.rho[i]);
+        p.ug[i] = p.u[i];
+    }
+    let mut out = Rates::zeros(p.len());
+    scheme.rates(
+        &RateContext {
+            particles: p,
+            pairs: &pairs,
+            domain,
+            body_force: Vector2::new(0.0, -9.81),
+            wall_density_rates: false,
+            set: RateSet::All,
+            exec: Execution::Serial,
+        },
+        &mut out,
+    );
+    out
+}
+
+const SETS: [RandomSet; 3] = [
+    RandomSet {
+        seed: 21,
+        n: 12,
+        periodic: true,
+    },
+    RandomSet {
+        seed: 22,
+        n: 17,
+        periodic: true,
+    },
+    RandomSet {
+        seed: 23,
+        n: 20,
+        periodic: true,
+    },
+];
+
+#[test]
+fn momentum_is_conserved_where_the_scheme_says_so() {
+    for s in library() {
+        let scheme = build(&s);
+        for set in SETS {
+            let (mut p, domain) = random_set(set, DX, RHO0);
+            let r = rates(scheme.as_ref(), &mut p, &domain);
+            let total: Vector2 = (0..p.n_fluid()).map(|i| r.du[i] * p.m[i]).sum();
+            let scale: f64 = (0..p.n_fluid()).map(|i| (r.du[i] * p.m[i]).norm()).sum();
+            let rel = total.norm() / scale;
+            println!(
+                "{}: |sum m du/dt| / sum |m du/dt| = {rel:.2e} (seed {})",
+                s.name, set.seed
+            );
+            assert!(scale > 0.0);
+            if s.conserves_momentum {
+                assert!(rel < 1e-12, "{}: momentum rate {rel:e}", s.name);
+            }
+        }
+    }
+}
+
+#[test]
+fn pair_forces_are_antisymmetric() {
+    // Two particles alone in a large periodic box: whatever one gains the other loses.
+    let mut rng = ChaCha8Rng::seed_from_u64(5);
+    for s in library() {
+        let scheme = build(&s);
+        let mut interacting = 0;
+        for _ in 0..20 {
+            use rand::Rng;
+            let x0 = Vector2::new(1.0, 1.0);
+            let d = Vector2::new(rng.gen_range(-0.2..0.2), rng.gen_range(-0.2..0.2));
+            let particle = |x, u, rho| sph_runtime::Particle {
+                x,
+                u,
+                rho,
+                p: 0.0,
+                m: RHO0 * DX * DX,
+            };
+            let a = particle(
+                x0,
+                Vector2::new(rng.gen_range(-1.0..1.0), rng.gen_range(-1.0..1.0)),
+                RHO0 * rng.gen_range(0.98..1.02),
+            );
+            let b = particle(
+                x0 + d,
+                Vector2::new(rng.gen_range(-1.0..1.0), rng.gen_range(-1.0..1.0)),
+                RHO0 * rng.gen_range(0.98..1.02),
+            );
+            let mut p = Particles::new(&[a, b], &[]);
+            let domain =
+                Domain::new(Vector2::zeros(), Vector2::new(2.0, 2.0)).with_periodic([true, true]);
+            let r = rates(scheme.as_ref(), &mut p, &domain);
+            let (fa, fb) = (r.du[0] * p.m[0], r.du[1] * p.m[1]);
+            let scale = fa.norm().max(fb.norm());
+            if scale > 0.0 {
+                interacting += 1;
+            }
+            assert!(
+                (fa + fb).norm() <= 1e-12 * scale.max(1e-300),
+                "{}: {fa} vs {fb}",
+                s.name
+            );
+        }
+        assert!(
+            interacting >= 10,
+            "{}: only {interacting} pairs interacted",
+            s.name
+        );
+    }
+}
+
+#[test]
+fn renumbering_particles_does_not_change_the_rates() {
+    for s in library() {
+        let scheme = build(&s);
+        let (p0, domain) = random_set(SETS[1], DX, RHO0);
+        let mut p = p0.clone();
+        let r = rates(scheme.as_ref(), &mut p, &domain);
+        let mut order: Vec<usize> = (0..p0.len()).collect();
+        order.shuffle(&mut ChaCha8Rng::seed_from_u64(9));
+        let shuffled: Vec<sph_runtime::Particle<2>> = order
+            .iter()
+            .map(|&i| sph_runtime::Particle {
+                x: p0.x[i],
+                u: p0.u[i],
+                rho: p0.rho[i],
+                p: p0.p[i],
+                m: p0.m[i],
+            })
+            .collect();
+        let mut q = Particles::new(&shuffled, &[]);
+        let rq = rates(scheme.as_ref(), &mut q, &domain);
+        let (su, sr) = (
+            r.du.iter().map(|v| v.norm()).fold(0.0, f64::max),
+            r.drho.iter().map(|v| v.abs()).fold(0.0, f64::max),
+        );
+        for (k, &i) in order.iter().enumerate() {
+            assert!(
+                (r.du[i] - rq.du[k]).norm() <= 1e-12 * su,
+                "{}: du of particle {i}",
+                s.name
+            );
+            assert!(
+                (r.drho[i] - rq.drho[k]).abs() <= 1e-12 * sr.max(1e-300),
+                "{}: drho of {i}",
+                s.name
+            );
+            assert!(
+                (p.rho[i] - q.rho[k]).abs() <= 1e-12 * RHO0,
+                "{}: rho of {i}",
+                s.name
+            );
+        }
+    }
+}
+
+/// The built-in scene `scene` run with the library scheme `scheme`: its effects are the
+/// scene's that the scheme has, and an artificial viscosity `alpha` replaces `nu` where the
+/// scheme takes one (`nu = alpha h c0 / 8`).
+fn variant_scene(scene: &str, scheme: &LibraryScheme, resolution: Option<usize>) -> SceneSpec {
+    let mut spec = common::scene(scene);
+    if let Some(n) = resolution {
+        spec.discretisation.resolution = n;
+    }
+    spec.scheme.name = scheme.name.to_string();
+    let has = |e: &str| scheme.effects.index(e).is_some();
+    let mut effects: Vec<String> = Vec::new();
+    for e in &spec.scheme.effects {
+        let e = match e.as_str() {
+            "viscosity_morris" if !has(e) => "viscosity",
+            other => other,
+        };
+        if has(e) {
+            effects.push(e.to_string());
+        }
+    }
+    spec.scheme.effects = effects;
+    let h = spec.discretisation.h_over_dx * spec.dx();
+    let params = &mut spec.scheme.params;
+    if scheme.params.contains(&"alpha") {
+        if let Some(nu) = params.remove("nu") {
+            params.insert("alpha".into(), 8.0 * nu / (h * spec.fluid.c0));
+        }
+    }
+    params.retain(|k, _| {
+        scheme.params.contains(&k.as_str()) || (k == "alpha" && scheme.params.contains(&"nu"))
+    });
+    spec
+}
+
+/// Runs `spec` to its end time; the scene's measures at the end and the wall time per step,
+/// or the guard's report.
+fn run_scene(spec: &SceneSpec) -> Result<(Vec<f64>, f64, u64), String> {
+    let mut scene = spec
+        .build()
+        .unwrap_or_else(|e| panic!("{}: {e}", spec.name));
+    let start = std::time::Instant::now();
+    scene
+        .sim
+        .run_to(spec.run.end_time)
+        .map_err(|e| format!("{} blew up: {e}", spec.name))?;
+    let steps = scene.sim.steps();
+    let per_step = start.elapsed().as_secs_f64() / steps as f64;
+    Ok((scene.measure.values(&scene.sim), per_step, steps))
+}
+
+#[test]
+#[ignore = "long: every variant on the four scenes (the README's variant table), about 10 minutes"]
+fn every_variant_runs_the_built_in_scenes() {
+    // `SPH_VARIANTS=a,b` runs only those schemes.
+    let only = std::env::var("SPH_VARIANTS").ok();
+    let mut failures = Vec::new();
+    for s in library() {
+        if only
+            .as_deref()
+            .is_some_and(|o| !o.split(',').any(|n| n == s.name))
+        {
+            continue;
+        }
+        let mut line = format!("{:<18}", s.name);
+        let mut record = |line: &mut String, r: Result<String, String>| match r {
+            Ok(text) => *line += &text,
+            Err(e) => {
+                *line += &format!(" | {e}");
+                failures.push(format!("{}: {e}", s.name));
+            }
+        };
+        for n in [50, 100] {
+            let r = run_scene(&variant_scene("taylor_green", &s, Some(n))).map(
+                |(m, per_step, steps)| {
+                    format!(
+                        " | TGV {n}²: max|u| {:+.1}%, L2 {:.1}% ({steps} steps, {:.2} ms/step)",
+                        100.0 * (m[0] - 1.0),
+                        100.0 * m[1],
+                        1e3 * per_step
+                    )
+                },
+            );
+            record(&mut line, r);
+        }
+        let spec = variant_scene("dam_break", &s, None);
+        let mut scene = spec.build().unwrap();
+        let start = std::time::Instant::now();
+        let (errors, _) = common::surge_front_errors(&mut scene);
+        let per_step = start.elapsed().as_secs_f64() / scene.sim.steps() as f64;
+        let mean = errors.iter().map(|e| e.1.abs()).sum::<f64>() / errors.len() as f64;
+        let ahead = errors.iter().map(|e| e.1).fold(f64::NEG_INFINITY, f64::max);
+        line += &format!(
+            " | dam break front: mean {:.1}%, max {:+.1}% ({:.2} ms/step)",
+            100.0 * mean,
+            100.0 * ahead,
+            1e3 * per_step
+        );
+        let r = run_scene(&variant_scene("hydrostatic_tank", &s, None)).map(|(m, per_step, _)| {
+            format!(
+                " | tank T=20: p RMS {:.2}%, max|u| {:.2}% ({:.2} ms/step)",
+                100.0 * m[1],
+                100.0 * m[2],
+                1e3 * per_step
+            )
+        });
+        record(&mut line, r);
+        let r = run_scene(&variant_scene("poiseuille", &s, None)).map(|(m, per_step, _)| {
+            format!(
+                " | poiseuille steady L2 {:.2}% ({:.2} ms/step)",
+                100.0 * m[0],
+                1e3 * per_step
+            )
+        });
+        record(&mut line, r);
+        println!("{line}");
+    }
+    assert!(failures.is_empty(), "{failures:#?}");
+}
