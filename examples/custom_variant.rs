@@ -1,18 +1,11 @@
-//! A variant of your own: the paper's scheme with Tait's equation of state
-//! `p = c0^2 rho0 / 7 ((rho / rho0)^7 - 1)` (Monaghan 1994) instead of the linear one.
-//!
-//! Copy this file, change a term, and `cargo run --release --example custom_variant`: a term
-//! of the wrong unit or shape is a compile error underlining it; a scheme that compiles is
-//! checked against the hand-written reference and run on a short dam break.
-
+//! A variant of your own: the paper's scheme with Tait's EOS (Monaghan 1994), checked against
+//! the nearest library variant, run on a coarse dam break. A wrong unit is a compile error.
 use sph::check::{compare, DEFAULT_SETS};
-use sph::reference::{Diffusion, LoopReference, PaperWcsph, Viscosity};
-use sph::runtime::kernel::{Kernel, KernelKind};
-use sph::runtime::Scheme;
+use sph::runtime::kernel::KernelKind;
 use sph::scenes::{builtin::builtin, dam_break::SurgeFront, load::parse_scene};
-use sph::sph_scheme;
+use sph::schemes::catalog::{paper_block, CHECK_DX, CHECK_H};
 
-sph_scheme! {
+sph::sph_scheme! {
     /// The paper's scheme with Tait's equation of state.
     pub scheme TaitWcsph {
         kernel: wendland_c2;
@@ -30,50 +23,36 @@ sph_scheme! {
 }
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let (h, dx) = (0.13, 0.1);
     let params = TaitWcsphParams {
         c0: 20.0,
         rho0: 1000.0,
         nu: 1e-3,
         delta: 0.1,
     };
-    let mine = TaitWcsph::new(h, params);
-    // The nearest hand-written scheme: the paper's, linear equation of state.
-    let kernel = Kernel::new(KernelKind::WendlandC2, h, 2);
-    let diffusion = Diffusion::MolteniColagrossi { delta: 0.1 };
-    let viscosity = Viscosity::Paper { nu: 1e-3 };
-    let nearest = LoopReference::new(PaperWcsph {
-        kernel,
-        rho0: 1000.0,
-        c0: 20.0,
-        diffusion,
-        diffusion_with_walls: true,
-        viscosity,
-    });
-    // Same state, same rates (the equation of state only sets p); p(rho) itself differs.
-    println!(
-        "{} vs the hand-written reference:\n{}\n",
-        mine.name(),
-        compare(&mine, &nearest, &DEFAULT_SETS, dx)
+    // Rates from one state agree with `mueller2024` (pressures are state); only p(rho) differs.
+    let nearest = paper_block(
+        KernelKind::WendlandC2,
+        &["diffusion", "viscosity", "gravity"],
     );
-    println!(
-        "{}",
-        TaitWcsph::<2>::PLAN
-            .lines()
-            .take(12)
-            .collect::<Vec<_>>()
-            .join("\n")
+    let report = compare(
+        &TaitWcsph::new(CHECK_H, params),
+        &nearest,
+        &DEFAULT_SETS,
+        CHECK_DX,
     );
-
+    println!("TaitWcsph vs mueller2024:\n{report}");
+    assert!(
+        report.drho < 1e-12 && report.du < 1e-12,
+        "the rates must agree"
+    );
     let mut spec = parse_scene(builtin("dam_break").unwrap(), "builtin:dam_break")?;
     spec.discretisation.resolution = 20;
-    let dx = spec.dx();
-    let mut scene = spec.build_with(Box::new(TaitWcsph::new(1.3 * dx, params)))?;
-    let front = *scene.measure_as::<SurgeFront>().unwrap();
+    let mut scene = spec.build_with(Box::new(TaitWcsph::new(1.3 * spec.dx(), params)))?;
     scene.sim.run_to(1.0 / (9.81f64 / 0.1).sqrt())?;
-    println!(
-        "\nTait dam break, a/dx = 20: front x/a = {:.3} at T = 1",
-        front.front(&scene.sim.particles)
-    );
+    let x = scene
+        .measure_as::<SurgeFront>()
+        .unwrap()
+        .front(&scene.sim.particles);
+    println!("Tait dam break, a/dx = 20: front x/a = {x:.3} at T = 1");
     Ok(())
 }
