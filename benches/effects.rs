@@ -74,6 +74,12 @@ sph_scheme! {
     }
 }
 
+/// Sorts `values` and returns their quantile function (nearest rank).
+fn quantiles(values: &mut [f64]) -> impl Fn(f64) -> f64 + '_ {
+    values.sort_by(f64::total_cmp);
+    |f: f64| values[((values.len() - 1) as f64 * f).round() as usize]
+}
+
 /// A scheme behind the runtime's trait.
 type Boxed = Box<dyn Scheme<2>>;
 
@@ -210,14 +216,14 @@ fn off_vs_absent(c: &mut Criterion) {
         if ratios.is_empty() {
             continue; // filtered out
         }
-        ratios.sort_by(f64::total_cmp);
-        let q = |f: f64| ratios[((ratios.len() - 1) as f64 * f).round() as usize];
+        let samples = ratios.len();
+        let q = quantiles(&mut ratios);
         summary.push(format!(
             "off_vs_absent/{effect}: time(off) / time(absent) per sample, median {:.4}, quartiles {:.4} .. {:.4} ({} samples)",
             q(0.5),
             q(0.25),
             q(0.75),
-            ratios.len()
+            samples
         ));
     }
     group.finish();
@@ -308,15 +314,15 @@ fn step_costs(c: &mut Criterion) {
         if ratios.is_empty() {
             continue; // filtered out
         }
-        ratios.sort_by(f64::total_cmp);
-        let q = |f: f64| ratios[((ratios.len() - 1) as f64 * f).round() as usize];
+        let samples = ratios.len();
+        let q = quantiles(&mut ratios);
         summary.push(format!(
             "step/{name}: time / time(all) per sample, median {:.4} (saving {:.1}%), quartiles {:.4} .. {:.4} ({} samples)",
             q(0.5),
             100.0 * (1.0 - q(0.5)),
             q(0.25),
             q(0.75),
-            ratios.len()
+            samples
         ));
     }
     group.finish();
