@@ -36,6 +36,6 @@ pub mod vector;
 
 pub use domain::Domain;
 pub use particles::{Kind, Particle, Particles};
-pub use scheme::{FieldContext, RateContext, RateSet, Rates, Scheme};
+pub use scheme::{Contribution, FieldContext, RateContext, RateSet, Rates, Scheme};
 pub use simulation::{Simulation, SimulationConfig};
 pub use vector::{Vector, Vector2};

@@ -82,6 +82,26 @@ pub struct RateContext<'a, const D: usize> {
     pub exec: Execution,
 }
 
+/// One rate term's contribution to one particle's rate: what a run-time report shows to say
+/// which physics drove a particle out of bounds.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Contribution {
+    /// The effect the term belongs to (or the term's position in its equation when the
+    /// scheme has no effects).
+    pub effect: String,
+    /// The evolved field whose rate it adds to (`"rho"`, `"p"` or `"u"`).
+    pub field: &'static str,
+    /// Its value: one component for a scalar rate, `D` for a vector rate.
+    pub value: Vec<f64>,
+}
+
+impl Contribution {
+    /// Its magnitude (absolute value, or Euclidean norm for a vector).
+    pub fn magnitude(&self) -> f64 {
+        self.value.iter().map(|v| v * v).sum::<f64>().sqrt()
+    }
+}
+
 /// What a scheme sees when it updates fields defined by particle equations with pair sums.
 pub struct FieldContext<'a, const D: usize> {
     pub particles: &'a mut Particles<D>,
@@ -121,6 +141,14 @@ pub trait Scheme<const D: usize>: Send + Sync {
     /// no-slip walls); when false the wall model does not compute it.
     fn reads_ghost_velocity(&self) -> bool {
         true
+    }
+
+    /// Each active rate term's contribution to particle `i`'s rates at the state `ctx` shows
+    /// (fields, pressure and wall values already updated), in declaration order. Compiled
+    /// schemes list every term of every active effect; the default, for hand-written schemes,
+    /// lists none.
+    fn contributions(&self, _ctx: &RateContext<'_, D>, _i: usize) -> Vec<Contribution> {
+        Vec::new()
     }
 
     /// The compiled plan for the scheme's current effects; `None` for hand-written schemes.
