@@ -6,8 +6,9 @@ mod common;
 
 use sph::check::{compare, DEFAULT_SETS};
 use sph::reference::{Diffusion, LoopReference, MatrixReference, PaperWcsph, Viscosity};
-use sph::schemes::catalog::{paper, paper_block};
-use sph_runtime::kernel::KernelKind;
+use sph::schemes::catalog::{paper, paper_block, CHECK_H};
+use sph::schemes::{Mueller2024AsPrinted, Mueller2024AsPrintedParams};
+use sph_runtime::kernel::{Kernel, KernelKind};
 use sph_runtime::Scheme;
 
 const DX: f64 = 0.1;
@@ -18,6 +19,7 @@ fn cases() -> Vec<(Box<dyn Scheme<2>>, PaperWcsph)> {
     let morris = Viscosity::Morris { nu: 1e-3 };
     let wendland = KernelKind::WendlandC2;
     let gaussian = KernelKind::Gaussian { cutoff: 3.0 };
+    let gaussian2 = KernelKind::Gaussian { cutoff: 2.0 };
     let none = |p: PaperWcsph| PaperWcsph {
         diffusion: Diffusion::None,
         ..p
@@ -59,6 +61,22 @@ fn cases() -> Vec<(Box<dyn Scheme<2>>, PaperWcsph)> {
             gaussian,
             &["diffusion_fluid", "viscosity_morris", "gravity"],
             paper(gaussian, false, morris),
+        ),
+        // The paper's §1 as printed (its own block, ell = 1 in the sets' unit of length).
+        (
+            Box::new(Mueller2024AsPrinted::with_kernel(
+                Kernel::new(gaussian2, CHECK_H, 2),
+                Mueller2024AsPrintedParams {
+                    c0: 20.0,
+                    rho0: 1000.0,
+                    nu: 1e-3,
+                    ell: 1.0,
+                },
+            )),
+            PaperWcsph {
+                diffusion: Diffusion::PaperPrinted,
+                ..paper(gaussian2, true, visc)
+            },
         ),
         // (The references always add the body force; `gravity` off is tested in tests/effects.rs.)
         case(

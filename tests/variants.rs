@@ -28,12 +28,16 @@ fn value(name: &str) -> Option<f64> {
         "nu" => 0.05,
         "alpha" => 0.1,
         "delta" => 0.1,
+        "ell" => DX,
+        "edac_alpha" => 0.5,
+        // No clamp on these sets: the summed density is used as it is.
+        "rho_floor" => 0.0,
         _ => return None,
     })
 }
 
-/// The scheme with every effect of its default set but the body force.
-fn build(s: &LibraryScheme) -> Box<dyn Scheme<2>> {
+/// Every effect of the scheme's default set but the body force.
+fn build_set(s: &LibraryScheme) -> EffectSet {
     let table = s.effects;
     let mut set = table.default_set();
     for (k, e) in table.effects.iter().enumerate() {
@@ -41,7 +45,17 @@ fn build(s: &LibraryScheme) -> Box<dyn Scheme<2>> {
             set = EffectSet(set.0 & !(1 << k));
         }
     }
-    (s.build)(Kernel::new(KernelKind::WendlandC2, H, 2), &value, set).unwrap()
+    EffectSet(set.0 | table.always().0)
+}
+
+/// The scheme with [`build_set`].
+fn build(s: &LibraryScheme) -> Box<dyn Scheme<2>> {
+    (s.build)(
+        Kernel::new(KernelKind::WendlandC2, H, 2),
+        &value,
+        build_set(s),
+    )
+    .unwrap()
 }
 
 /// Fields by summation, the equation of state, then all rates, as a step would.
@@ -201,6 +215,12 @@ fn renumbering_particles_does_not_change_the_rates() {
                 "{}: drho of {i}",
                 s.name
             );
+            let sp = r.dp.iter().map(|v| v.abs()).fold(1e-300, f64::max);
+            assert!(
+                (r.dp[i] - rq.dp[k]).abs() <= 1e-12 * sp,
+                "{}: dp of {i}",
+                s.name
+            );
             assert!(
                 (p.rho[i] - q.rho[k]).abs() <= 1e-12 * RHO0,
                 "{}: rho of {i}",
@@ -224,6 +244,8 @@ fn variant_scene(scene: &str, scheme: &LibraryScheme, resolution: Option<usize>)
     for e in &spec.scheme.effects {
         let e = match e.as_str() {
             "viscosity_morris" if !has(e) => "viscosity",
+            // EDAC's pressure damping takes the place of density diffusion.
+            "diffusion" | "diffusion_fluid" if has("damping") => "damping",
             other => other,
         };
         if has(e) {
@@ -231,12 +253,27 @@ fn variant_scene(scene: &str, scheme: &LibraryScheme, resolution: Option<usize>)
         }
     }
     spec.scheme.effects = effects;
-    let h = spec.discretisation.h_over_dx * spec.dx();
+    let (dx, rho0) = (spec.dx(), spec.fluid.rho0);
+    let h = spec.discretisation.h_over_dx * dx;
     let params = &mut spec.scheme.params;
     if scheme.params.contains(&"alpha") {
         if let Some(nu) = params.remove("nu") {
             params.insert("alpha".into(), 8.0 * nu / (h * spec.fluid.c0));
         }
+    }
+    // The printed diffusion with lengths in particle spacings (in metres it blows up by
+    // design, tests/stability_guard.rs).
+    if scheme.params.contains(&"ell") {
+        params.insert("ell".into(), dx);
+    }
+    if scheme.params.contains(&"edac_alpha") {
+        params.insert("edac_alpha".into(), 0.5);
+    }
+    // The summation's free-surface clamp where there is a free surface.
+    if scheme.params.contains(&"rho_floor") {
+        let free_surface = matches!(scene, "dam_break" | "hydrostatic_tank");
+        let floor = if free_surface { rho0 } else { 0.0 };
+        params.insert("rho_floor".into(), floor);
     }
     params.retain(|k, _| {
         scheme.params.contains(&k.as_str()) || (k == "alpha" && scheme.params.contains(&"nu"))
@@ -327,4 +364,77 @@ fn every_variant_runs_the_built_in_scenes() {
         println!("{line}");
     }
     assert!(failures.is_empty(), "{failures:#?}");
+}
+
+#[test]
+fn term_contributions_add_up_to_the_rates() {
+    // What a run-time report names as "the largest term" must be a true part of the rate:
+    // per particle and field, the active terms sum to the rate, and only active effects appear.
+    let set = SETS[1];
+    for s in library() {
+        let scheme = build(&s);
+        let (mut p, domain) = random_set(set, DX, RHO0);
+        let r = rates(scheme.as_ref(), &mut p, &domain);
+        let mut pairs = PairList::default();
+        CellListRebuild::new(scheme.kernel().support()).update(&p.x, &domain, &mut pairs);
+        let ctx = RateContext {
+            particles: &p,
+            pairs: &pairs,
+            domain: &domain,
+            body_force: Vector2::new(0.0, -9.81),
+            wall_density_rates: false,
+            set: RateSet::All,
+            exec: Execution::Serial,
+        };
+        let on = build_set(&s).names(s.effects);
+        let n = p.len();
+        for i in [0, 7, n / 2, n - 1] {
+            let terms = scheme.contributions(&ctx, i);
+            assert!(!terms.is_empty(), "{}: no terms", s.name);
+            for t in &terms {
+                assert!(
+                    on.contains(&t.effect.as_str()),
+                    "{}: {} is off",
+                    s.name,
+                    t.effect
+                );
+            }
+            let sum = |field: &str, n: usize| -> Vec<f64> {
+                let mut v = vec![0.0; n];
+                for t in terms.iter().filter(|t| t.field == field) {
+                    for (a, b) in v.iter_mut().zip(&t.value) {
+                        *a += b;
+                    }
+                }
+                v
+            };
+            let close = |a: f64, b: f64, scale: f64| (a - b).abs() <= 1e-12 * scale.max(1e-300);
+            let scale_u: f64 = terms
+                .iter()
+                .filter(|t| t.field == "u")
+                .map(|t| t.magnitude())
+                .sum();
+            assert!(scale_u > 0.0, "{}: no momentum terms", s.name);
+            let du = sum("u", 2);
+            assert!(
+                close(du[0], r.du[i][0], scale_u) && close(du[1], r.du[i][1], scale_u),
+                "{}: du of {i}: {du:?} vs {}",
+                s.name,
+                r.du[i]
+            );
+            for (field, rate) in [("rho", r.drho[i]), ("p", r.dp[i])] {
+                let scale: f64 = terms
+                    .iter()
+                    .filter(|t| t.field == field)
+                    .map(|t| t.magnitude())
+                    .sum();
+                let v = sum(field, 1)[0];
+                assert!(
+                    close(v, rate, scale),
+                    "{}: d{field} of {i}: {v} vs {rate}",
+                    s.name
+                );
+            }
+        }
+    }
 }

@@ -986,10 +986,6 @@ pub fn check(def: &SchemeDef, diag: &mut Diagnostics) -> Option<Checked> {
                     c.diag.error(field.span(), msg);
                     continue;
                 };
-                if f.storage == Storage::P {
-                    c.diag.error(field.span(), "the runtime evolves `rho` and `u`; `p` is given by an equation of state `p = ...`");
-                    continue;
-                }
                 match defined.get(&f.storage) {
                     Some(_) if equations.iter().any(|e: &Equation| e.target == f.storage) => {
                         c.diag.error(

@@ -329,6 +329,7 @@ impl Emitter<'_> {
         }
         let target = match field {
             Storage::Rho => quote!(out.drho[i]),
+            Storage::P => quote!(out.dp[i]),
             _ => quote!(out.du[i]),
         };
         Some(quote!({ #body #target = #(#names)+*; }))
@@ -356,7 +357,9 @@ impl Emitter<'_> {
         let slots: BTreeSet<usize> = passes.iter().flat_map(|p| p.sums.iter().copied()).collect();
         let (acc_ty, acc_zero) = self.accumulator(&slots);
         let rho_row = if wanted.rho() {
-            self.rate_row(Storage::Rho, generic)
+            let rho = self.rate_row(Storage::Rho, generic);
+            let p = self.rate_row(Storage::P, generic);
+            Some(quote!(#rho #p))
         } else {
             None
         };
@@ -421,6 +424,80 @@ impl Emitter<'_> {
             for (i, acc) in accs.iter().enumerate() {
                 #rho_row
                 #u_row
+            }
+        }
+    }
+
+    /// `contributions`: every sum of the density and momentum passes for the one row `i`,
+    /// then each rate term of an active effect evaluated on its own (the whole plan, so any
+    /// effect set is covered; speed does not matter for one row).
+    fn contributions_fn(&mut self) -> TokenStream {
+        let plan = self.plan;
+        let g = &plan.graph;
+        let rt = quote!(::sph::__private::runtime);
+        let passes: Vec<&PairPass> = plan
+            .passes
+            .iter()
+            .filter(|p| !matches!(p.kind, PassKind::Field(_)))
+            .collect();
+        let slots: BTreeSet<usize> = passes.iter().flat_map(|p| p.sums.iter().copied()).collect();
+        let (acc_ty, acc_zero) = self.accumulator(&slots);
+        let (before, per_pair) = self.pair_loop(&passes, |_| quote!(true));
+        let mut terms = TokenStream::new();
+        for r in &plan.rates {
+            let field = r.field.name();
+            for (n, t) in r.terms.iter().enumerate() {
+                let nodes = g.reachable(&[t.expr], true);
+                let b = self.bindings(&nodes, Env::Row);
+                let e = node_ident(t.expr);
+                let value = match g.info(t.expr).shape {
+                    Shape::Scalar => quote!(::std::vec![#e]),
+                    Shape::Vector => quote!(#e.iter().copied().collect()),
+                };
+                let (label, on) = match &t.effect {
+                    Some(name) => {
+                        let k = plan
+                            .effects
+                            .iter()
+                            .position(|ef| &ef.name == name)
+                            .expect("every effect of a term is declared");
+                        (name.clone(), quote!(self.effects.contains(#k)))
+                    }
+                    None => (format!("term {} of d({field})/dt", n + 1), quote!(true)),
+                };
+                terms.extend(quote! {
+                    if #on {
+                        #b
+                        out.push(#rt::Contribution {
+                            effect: ::std::string::String::from(#label),
+                            field: #field,
+                            value: #value,
+                        });
+                    }
+                });
+            }
+        }
+        quote! {
+            #[allow(unused_variables, unused_parens, clippy::all)]
+            fn contributions(&self, ctx: &#rt::RateContext<'_, D>, i: usize) -> ::std::vec::Vec<#rt::Contribution> {
+                let p = ctx.particles;
+                let domain = ctx.domain;
+                let kernel = &self.kernel;
+                let h = #rt::kernel::SmoothingKernel::h(kernel);
+                let nf = p.n_fluid();
+                let mut out = ::std::vec::Vec::new();
+                if i >= p.len() {
+                    return out;
+                }
+                let zero: #acc_ty = #acc_zero;
+                let mut accs = ::std::vec![zero; 1];
+                #before
+                #rt::pair_pass::for_each_row(#rt::pair_pass::Execution::Serial, ctx.pairs, i..i + 1, &mut accs, |_| zero, |i, j, a| {
+                    #per_pair
+                });
+                let acc = &accs[0];
+                #terms
+                out
             }
         }
     }
@@ -606,7 +683,9 @@ pub fn emit(checked: &Checked, plan: &Plan) -> TokenStream {
         quote!(0.0)
     };
     let plan_text = plan.to_string();
+    let evolves_p = plan.evolves_p;
     let fields_fn = e.fields_fn();
+    let contributions_fn = e.contributions_fn();
     let doc_plan = format!(
         "The plan `{name_str}` compiled into, every effect on (also printed by `sph explain`)."
     );
@@ -879,6 +958,7 @@ pub fn emit(checked: &Checked, plan: &Plan) -> TokenStream {
                 rho
             }
             #fields_fn
+            #contributions_fn
             fn rates(&self, ctx: &#rt::RateContext<'_, D>, out: &mut #rt::Rates<D>) {
                 let wanted = match ctx.set {
                     #rt::RateSet::All => 0,
@@ -892,6 +972,9 @@ pub fn emit(checked: &Checked, plan: &Plan) -> TokenStream {
             }
             fn reads_ghost_velocity(&self) -> bool {
                 Self::__GHOST[self.variant]
+            }
+            fn evolves_pressure(&self) -> bool {
+                #evolves_p
             }
             fn plan(&self) -> ::core::option::Option<#rt::plan_info::PlanInfo> {
                 ::core::option::Option::Some(#rt::plan_info::PlanInfo {

@@ -32,7 +32,8 @@
 use crate::builtins::{Locality, PairTerm, Shape, Storage};
 use crate::check::{Checked, Effects};
 use crate::diagnostics::Diagnostics;
-use crate::graph::{Graph, Node, NodeId};
+use crate::graph::{Graph, Info, Node, NodeId};
+use crate::syntax::BinOp;
 use std::fmt;
 
 /// How a planned value is written.
@@ -118,8 +119,12 @@ pub const MAX_VARIANTS: usize = 16;
 pub struct Plan {
     pub graph: Graph,
     pub param_names: Vec<String>,
-    /// `p(rho)`, and its derivative.
+    /// `p(rho)`, and its derivative: the equation of state, or, when the pressure is evolved
+    /// by its own rate, the acoustic relation `c0^2 (rho - rho0)` (initial states, wall
+    /// densities and energies use it; the runtime does not apply it during the run).
     pub eos: (NodeId, NodeId),
+    /// True when `p` has a rate `d(p)/dt` instead of an equation of state.
+    pub evolves_p: bool,
     pub sums: Vec<SumSlot>,
     /// Field passes first, then the density and momentum passes.
     pub passes: Vec<PairPass>,
@@ -155,14 +160,16 @@ pub fn plan(checked: &Checked, diag: &mut Diagnostics) -> Option<Plan> {
     let mut g = Graph::default();
     let param_names: Vec<String> = checked.params.iter().map(|p| p.name.to_string()).collect();
 
-    // Equation of state.
-    let Some(eq) = checked.equations.iter().find(|e| e.target == Storage::P) else {
+    // Equation of state, or a pressure evolved by its own rate (EDAC).
+    let evolves_p = checked.rates.iter().any(|r| r.field == Storage::P);
+    let eq = checked.equations.iter().find(|e| e.target == Storage::P);
+    if eq.is_none() && !evolves_p {
         diag.error(
             checked.name.span(),
-            "no equation of state: add `p = ...` as a function of `rho` and parameters",
+            "no equation of state: add `p = ...` as a function of `rho` and parameters (or evolve the pressure with `d(p)/dt += ...`)",
         );
         return None;
-    };
+    }
     let mut fields = Vec::new();
     for e in checked.equations.iter().filter(|e| e.target != Storage::P) {
         if e.target != Storage::Rho {
@@ -191,27 +198,9 @@ pub fn plan(checked: &Checked, diag: &mut Diagnostics) -> Option<Plan> {
         }
         fields.push((e.target, expr));
     }
-    let eos = g.lower(&eq.expr, checked);
-    let only_rho = g.reachable(&[eos], false).iter().all(|&n| match g.node(n) {
-        Node::Field(s, _) => *s == Storage::Rho,
-        Node::Sum(_) | Node::Pair(_) | Node::BodyForce => false,
-        _ => true,
-    });
-    if !only_rho {
-        diag.error_range(
-            eq.expr.span,
-            eq.expr.last,
-            "the equation of state may depend only on `rho` and parameters",
-        );
-        return None;
-    }
-    let Some(deos) = g.derivative_rho(eos) else {
-        diag.error_range(
-            eq.expr.span,
-            eq.expr.last,
-            "cannot differentiate this equation of state (use + - * /, pow, exp, sqrt)",
-        );
-        return None;
+    let eos = match eq {
+        Some(eq) => equation_of_state(&mut g, checked, eq, diag)?,
+        None => acoustic_relation(&mut g, checked, diag)?,
     };
 
     // Rates, term by term.
@@ -248,7 +237,8 @@ pub fn plan(checked: &Checked, diag: &mut Diagnostics) -> Option<Plan> {
     Some(Plan {
         graph: g,
         param_names,
-        eos: (eos, deos),
+        eos,
+        evolves_p,
         sums,
         passes,
         fields,
@@ -259,6 +249,76 @@ pub fn plan(checked: &Checked, diag: &mut Diagnostics) -> Option<Plan> {
         variants,
         complete,
     })
+}
+
+/// The lowered equation of state `p = f(rho)` and its derivative.
+fn equation_of_state(
+    g: &mut Graph,
+    checked: &Checked,
+    eq: &crate::check::Equation,
+    diag: &mut Diagnostics,
+) -> Option<(NodeId, NodeId)> {
+    let eos = g.lower(&eq.expr, checked);
+    let only_rho = g.reachable(&[eos], false).iter().all(|&n| match g.node(n) {
+        Node::Field(s, _) => *s == Storage::Rho,
+        Node::Sum(_) | Node::Pair(_) | Node::BodyForce => false,
+        _ => true,
+    });
+    if !only_rho {
+        diag.error_range(
+            eq.expr.span,
+            eq.expr.last,
+            "the equation of state may depend only on `rho` and parameters",
+        );
+        return None;
+    }
+    let Some(deos) = g.derivative_rho(eos) else {
+        diag.error_range(
+            eq.expr.span,
+            eq.expr.last,
+            "cannot differentiate this equation of state (use + - * /, pow, exp, sqrt)",
+        );
+        return None;
+    };
+    Some((eos, deos))
+}
+
+/// `c0^2 (rho - rho0)` and its derivative `c0^2`, for a scheme that evolves `p`: the
+/// parameters `c0` and `rho0` must exist (the time step and the initial state need them).
+fn acoustic_relation(
+    g: &mut Graph,
+    checked: &Checked,
+    diag: &mut Diagnostics,
+) -> Option<(NodeId, NodeId)> {
+    let param = |name: &str| {
+        checked
+            .params
+            .iter()
+            .position(|p| p.name == name && p.shape == Shape::Scalar)
+    };
+    let (Some(c0), Some(rho0)) = (param("c0"), param("rho0")) else {
+        diag.error(
+            checked.name.span(),
+            "a scheme that evolves `p` by `d(p)/dt` needs scalar parameters `c0` (sound speed, for the time step) and `rho0` (reference density, for the initial state)",
+        );
+        return None;
+    };
+    let constant = Info {
+        shape: Shape::Scalar,
+        loc: Locality::Const,
+    };
+    let c0 = g.leaf(Node::Param(c0), constant);
+    let rho0 = g.leaf(Node::Param(rho0), constant);
+    let rho = g.leaf(
+        Node::Field(Storage::Rho, Locality::I),
+        Info {
+            shape: Shape::Scalar,
+            loc: Locality::I,
+        },
+    );
+    let c2 = g.bin(BinOp::Mul, c0, c0);
+    let excess = g.bin(BinOp::Sub, rho, rho0);
+    Some((g.bin(BinOp::Mul, c2, excess), c2))
 }
 
 /// What each effect's terms need.
@@ -370,12 +430,18 @@ fn schedule(
         .iter()
         .map(|&(f, e)| (PassKind::Field(f), vec![e]))
         .collect();
-    for (field, kind) in [
-        (Storage::Rho, PassKind::Density),
-        (Storage::U, PassKind::Momentum),
+    // The scalar rates (density, and an evolved pressure) share the density pass.
+    for (kind, fields) in [
+        (PassKind::Density, &[Storage::Rho, Storage::P][..]),
+        (PassKind::Momentum, &[Storage::U][..]),
     ] {
-        if let Some(rate) = rates.iter().find(|r| r.field == field) {
-            roots.push((kind, rate.terms.iter().map(|t| t.expr).collect()));
+        let terms: Vec<NodeId> = rates
+            .iter()
+            .filter(|r| fields.contains(&r.field))
+            .flat_map(|r| r.terms.iter().map(|t| t.expr))
+            .collect();
+        if !terms.is_empty() {
+            roots.push((kind, terms));
         }
     }
     for (kind, roots) in roots {
@@ -521,9 +587,14 @@ impl fmt::Display for Plan {
                 .collect();
             writeln!(f, "effects: {}", list.join(", "))?;
         }
+        let eos = if self.evolves_p {
+            "pressure evolved by d(p)/dt; acoustic relation for initial and wall states"
+        } else {
+            "equation of state"
+        };
         writeln!(
             f,
-            "equation of state: p = %{}   (dp/drho = %{})",
+            "{eos}: p = %{}   (dp/drho = %{})",
             self.eos.0 .0, self.eos.1 .0
         )?;
         for n in g.reachable(&[self.eos.0, self.eos.1], false) {

@@ -182,3 +182,49 @@ fn a_pass_only_an_inactive_effect_needs_does_not_run() {
     let code = c.tokens.to_string();
     assert!(code.matches("for_each_row").count() >= 2, "{code}");
 }
+
+/// A block that evolves the pressure by its own rate (EDAC-like) instead of an equation of
+/// state, its sound speed called `c`, with `extra` items added.
+fn evolved_pressure(extra: &str, c: &str) -> TokenStream {
+    TokenStream::from_str(&format!(
+        "pub scheme Edac {{
+            kernel: wendland_c2;
+            param {c}: m/s, rho0: kg/m^3;
+            field rho: kg/m^3, p: Pa, u: vec m/s;
+            effect continuity: d(rho)/dt += -rho_i * sum_j(dot(u_j - u_i, gradW_ij) * V_j);
+            effect compressibility: d(p)/dt += rho_i * {c} * {c} * sum_j(dot(u_i - u_j, gradW_ij) * V_j);
+            effect pressure: d(u)/dt += -1 / rho_i * sum_j((p_j + p_i) * gradW_ij * V_j);
+            d(x)/dt = u;
+            {extra}
+        }}"
+    ))
+    .unwrap()
+}
+
+#[test]
+fn an_evolved_pressure_shares_the_density_pass_and_needs_no_equation_of_state() {
+    let c =
+        compile(evolved_pressure("", "c0")).unwrap_or_else(|(d, _)| panic!("{:?}", d.messages()));
+    let plan = &c.plan;
+    assert!(plan.evolves_p);
+    let density = plan
+        .pass(sph_dsl::plan::PassKind::Density)
+        .expect("a density pass");
+    assert_eq!(
+        density.sums.len(),
+        2,
+        "the continuity and the pressure sums share one pass:\n{plan}"
+    );
+    assert_eq!(plan.passes.len(), 2, "{plan}");
+    assert!(plan.to_string().contains("pressure evolved by d(p)/dt"));
+}
+
+#[test]
+fn an_evolved_pressure_needs_c0_and_rho0_and_no_equation_of_state() {
+    let e = errors(evolved_pressure("", "c"));
+    assert_eq!(e.len(), 1, "{e:?}");
+    assert!(e[0].contains("`c0`") && e[0].contains("`rho0`"), "{e:?}");
+    let e = errors(evolved_pressure("p = c0 * c0 * (rho - rho0);", "c0"));
+    assert_eq!(e.len(), 1, "{e:?}");
+    assert!(e[0].contains("already has an equation"), "{e:?}");
+}

@@ -20,6 +20,8 @@ pub struct Rates<const D: usize> {
     pub drho: Vec<f64>,
     /// `d(u)/dt`.
     pub du: Vec<Vector<D>>,
+    /// `d(p)/dt`, for schemes that evolve the pressure (empty for the others).
+    pub dp: Vec<f64>,
 }
 
 impl<const D: usize> Rates<D> {
@@ -28,14 +30,17 @@ impl<const D: usize> Rates<D> {
         Self {
             drho: vec![0.0; n],
             du: vec![Vector::<D>::zeros(); n],
+            dp: vec![0.0; n],
         }
     }
 
-    /// Resizes to `n` particles and zeroes the entries of `set`.
+    /// Resizes to `n` particles and zeroes the entries of `set` (`dp` with the density).
     pub fn reset(&mut self, n: usize, set: RateSet) {
         if set.density() || self.drho.len() != n {
             self.drho.clear();
             self.drho.resize(n, 0.0);
+            self.dp.clear();
+            self.dp.resize(n, 0.0);
         }
         if set.momentum() || self.du.len() != n {
             self.du.clear();
@@ -47,7 +52,8 @@ impl<const D: usize> Rates<D> {
 /// Which rates a call must compute.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum RateSet {
-    /// `d(rho)/dt` only (continuity and diffusion terms).
+    /// `d(rho)/dt` only (continuity and diffusion terms), and `d(p)/dt` for a scheme that
+    /// evolves the pressure.
     Density,
     /// `d(u)/dt` only (pressure, viscous and body-force terms).
     Momentum,
@@ -136,6 +142,14 @@ pub trait Scheme<const D: usize>: Send + Sync {
     /// pair-list update, before the equation of state, the wall model and the momentum rates.
     /// Most schemes evolve their fields by rates and keep the default, which does nothing.
     fn update_fields(&self, _ctx: &mut FieldContext<'_, D>) {}
+
+    /// True when the scheme evolves the pressure by its own rate `d(p)/dt` (EDAC) instead of
+    /// an equation of state: the runtime integrates `p` like `rho` and does not apply
+    /// `pressure(rho)` to fluid particles during the run (it still gives initial and wall
+    /// states).
+    fn evolves_pressure(&self) -> bool {
+        false
+    }
 
     /// True when the rates read the ghost velocity `ug` of neighbours (a viscous term with
     /// no-slip walls); when false the wall model does not compute it.

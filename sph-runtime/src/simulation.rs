@@ -206,9 +206,12 @@ impl<const D: usize> Simulation<D> {
         self.run_until(t_end, |_, _| {})
     }
 
-    /// `p = p(rho)` for fluid particles.
+    /// `p = p(rho)` for fluid particles (nothing for a scheme that evolves `p`).
     fn equation_of_state(&mut self) {
         let scheme = self.scheme.as_ref();
+        if scheme.evolves_pressure() {
+            return;
+        }
         let p = &mut self.particles;
         for i in p.fluid() {
             p.p[i] = scheme.pressure(p.rho[i]);
@@ -228,6 +231,11 @@ impl<const D: usize> Stepper for Simulation<D> {
         let p = &mut self.particles;
         for i in p.fluid() {
             p.rho[i] += self.rates.drho[i] * dt;
+        }
+        if self.scheme.evolves_pressure() {
+            for i in p.fluid() {
+                p.p[i] += self.rates.dp[i] * dt;
+            }
         }
         if self.config.walls.walls_evolve_density() {
             for w in p.walls() {

@@ -90,6 +90,28 @@ pub fn catalog() -> Vec<Entry> {
             }),
         },
         Entry {
+            name: "mueller2024_printed",
+            summary: "the paper's §1 scheme as printed: Gaussian (cut-off 2h), printed diffusion with lengths in the check's unit (ell = 1)",
+            make: || {
+                let p = Mueller2024AsPrintedParams { c0: 20.0, rho0: 1000.0, nu: 1e-3, ell: 1.0 };
+                Box::new(Mueller2024AsPrinted::new(CHECK_H, p))
+            },
+            reference: Some(|| {
+                let mut p = paper(KernelKind::Gaussian { cutoff: 2.0 }, true, Viscosity::Paper { nu: 1e-3 });
+                p.diffusion = Diffusion::PaperPrinted;
+                Box::new(LoopReference::new(p))
+            }),
+        },
+        Entry {
+            name: "becker2007",
+            summary: "the paper's scheme with the density by summation, clamped at rho_floor (Becker & Teschner 2007)",
+            make: || {
+                let p = Becker2007Params { c0: 20.0, rho0: 1000.0, nu: 1e-3, rho_floor: 1000.0 };
+                Box::new(Becker2007::new(CHECK_H, p))
+            },
+            reference: None,
+        },
+        Entry {
             name: "crespo2015",
             summary: "DualSPHysics (Crespo et al. 2015): Tait EOS, Monaghan artificial viscosity on approaching pairs, Molteni–Colagrossi diffusion",
             make: || {
@@ -104,6 +126,15 @@ pub fn catalog() -> Vec<Entry> {
             make: || {
                 let p = Fourtakas2019Params { c0: 20.0, rho0: 1000.0, nu: 1e-3, delta: 0.1 };
                 Box::new(Fourtakas2019::new(CHECK_H, p))
+            },
+            reference: None,
+        },
+        Entry {
+            name: "edac",
+            summary: "EDAC (Ramachandran & Puri 2019): pressure evolved with entropic damping, no equation of state",
+            make: || {
+                let p = Ramachandran2019Params { c0: 20.0, rho0: 1000.0, nu: 1e-3, edac_alpha: 0.5 };
+                Box::new(Ramachandran2019::new(CHECK_H, p))
             },
             reference: None,
         },

@@ -57,6 +57,20 @@ pub fn library() -> Vec<LibraryScheme> {
             true
         ),
         library_scheme!(
+            Mueller2024AsPrinted,
+            Mueller2024AsPrintedParams,
+            "mueller2024_printed",
+            "Müller (2024) §1 as printed: Gaussian kernel, the printed diffusion term in a unit of length `ell`",
+            true
+        ),
+        library_scheme!(
+            Becker2007,
+            Becker2007Params,
+            "becker2007",
+            "the paper's scheme with the density by summation, clamped below at `rho_floor` (Becker & Teschner 2007)",
+            true
+        ),
+        library_scheme!(
             Crespo2015,
             Crespo2015Params,
             "crespo2015",
@@ -68,6 +82,13 @@ pub fn library() -> Vec<LibraryScheme> {
             Fourtakas2019Params,
             "fourtakas2019",
             "the paper's scheme with Fourtakas et al. (2019) diffusion (hydrostatic density subtracted)",
+            true
+        ),
+        library_scheme!(
+            Ramachandran2019,
+            Ramachandran2019Params,
+            "edac",
+            "EDAC (Ramachandran & Puri 2019): pressure evolved with entropic damping, no equation of state",
             true
         ),
     ]
