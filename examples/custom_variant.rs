@@ -1,9 +1,6 @@
 //! A variant of your own: the paper's scheme with Tait's EOS (Monaghan 1994), checked against
 //! the nearest library variant, run on a coarse dam break. A wrong unit is a compile error.
-use sph::check::{compare, DEFAULT_SETS};
-use sph::runtime::kernel::KernelKind;
-use sph::scenes::{builtin::builtin, dam_break::SurgeFront, load::parse_scene};
-use sph::schemes::catalog::{paper_block, CHECK_DX, CHECK_H};
+use sph::{check::against_library, scenes::spec::SceneSpec, schemes::catalog};
 
 sph::sph_scheme! {
     /// The paper's scheme with Tait's equation of state.
@@ -23,36 +20,20 @@ sph::sph_scheme! {
 }
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let params = TaitWcsphParams {
-        c0: 20.0,
-        rho0: 1000.0,
-        nu: 1e-3,
-        delta: 0.1,
-    };
     // Rates from one state agree with `mueller2024` (pressures are state); only p(rho) differs.
-    let nearest = paper_block(
-        KernelKind::WendlandC2,
-        &["diffusion", "viscosity", "gravity"],
-    );
-    let report = compare(
-        &TaitWcsph::new(CHECK_H, params),
-        &nearest,
-        &DEFAULT_SETS,
-        CHECK_DX,
-    );
+    let mine = TaitWcsph::new(catalog::CHECK_H, TaitWcsphParams::from_fn(catalog::value)?);
+    let report = against_library(&mine, "mueller2024")?;
     println!("TaitWcsph vs mueller2024:\n{report}");
     assert!(
         report.drho < 1e-12 && report.du < 1e-12,
         "the rates must agree"
     );
-    let mut spec = parse_scene(builtin("dam_break").unwrap(), "builtin:dam_break")?;
+    let mut spec = SceneSpec::builtin("dam_break")?;
     spec.discretisation.resolution = 20;
-    let mut scene = spec.build_with(Box::new(TaitWcsph::new(1.3 * spec.dx(), params)))?;
+    let scheme = TaitWcsph::with_kernel(spec.kernel()?, mine.params);
+    let mut scene = spec.build_with(Box::new(scheme))?;
     scene.sim.run_to(1.0 / (9.81f64 / 0.1).sqrt())?;
-    let x = scene
-        .measure_as::<SurgeFront>()
-        .unwrap()
-        .front(&scene.sim.particles);
-    println!("Tait dam break, a/dx = 20: front x/a = {x:.3} at T = 1");
+    let (names, values) = (scene.measure.names(), scene.measure.values(&scene.sim));
+    println!("Tait dam break, a/dx = 20: {names:?} = {values:.3?}");
     Ok(())
 }

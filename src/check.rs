@@ -198,3 +198,21 @@ pub fn compare(
     }
     report
 }
+
+/// Compares `scheme` with the catalog entry `name` ([`crate::schemes::catalog`]) on
+/// [`DEFAULT_SETS`] at the catalog's spacing: build `scheme` at
+/// [`crate::schemes::catalog::CHECK_H`] with [`crate::schemes::catalog::value`] for the
+/// comparison to mean anything. Errors name an unknown entry.
+pub fn against_library(scheme: &dyn Scheme<2>, name: &str) -> Result<CheckReport, String> {
+    use crate::schemes::catalog;
+    let entry = catalog::find(name).ok_or_else(|| {
+        let names: Vec<&str> = catalog::catalog().iter().map(|e| e.name).collect();
+        format!("no catalog entry `{name}` (entries: {})", names.join(", "))
+    })?;
+    Ok(compare(
+        scheme,
+        (entry.make)().as_ref(),
+        &DEFAULT_SETS,
+        catalog::CHECK_DX,
+    ))
+}

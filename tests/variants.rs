@@ -8,8 +8,9 @@ use rand::seq::SliceRandom;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use sph::check::{random_set, RandomSet};
+use sph::scenes::spec::KernelName;
 use sph::scenes::spec::SceneSpec;
-use sph::schemes::registry::{library, LibraryScheme};
+use sph::schemes::registry::{find_scheme, library, LibraryScheme};
 use sph_runtime::effects::EffectSet;
 use sph_runtime::kernel::{Kernel, KernelKind, SmoothingKernel};
 use sph_runtime::neighbours::{CellListRebuild, NeighbourSearch, PairList};
@@ -233,10 +234,15 @@ fn renumbering_particles_does_not_change_the_rates() {
 /// The built-in scene `scene` run with the library scheme `scheme`: its effects are the
 /// scene's that the scheme has, and an artificial viscosity `alpha` replaces `nu` where the
 /// scheme takes one (`nu = alpha h c0 / 8`).
-fn variant_scene(scene: &str, scheme: &LibraryScheme, resolution: Option<usize>) -> SceneSpec {
+fn variant_scene(scene: &str, row: &Row, resolution: Option<usize>) -> SceneSpec {
+    let scheme = &row.scheme;
     let mut spec = common::scene(scene);
     if let Some(n) = resolution {
         spec.discretisation.resolution = n;
+    }
+    if let Some(cutoff) = row.gaussian {
+        spec.discretisation.kernel = KernelName::Gaussian;
+        spec.discretisation.cutoff = Some(cutoff);
     }
     spec.scheme.name = scheme.name.to_string();
     let has = |e: &str| scheme.effects.index(e).is_some();
@@ -281,6 +287,43 @@ fn variant_scene(scene: &str, scheme: &LibraryScheme, resolution: Option<usize>)
     spec
 }
 
+/// One row of the README's variant table: a library scheme, on the scenes' kernels or on a
+/// Gaussian with the given cut-off (in units of h).
+struct Row {
+    label: String,
+    scheme: LibraryScheme,
+    gaussian: Option<f64>,
+}
+
+/// Every library scheme on the scenes' kernels, except the paper's scheme as printed, which
+/// runs on its own Gaussian (cut-off 2h) beside the corrected scheme on the same kernel.
+fn rows() -> Vec<Row> {
+    let mut rows = Vec::new();
+    for scheme in library() {
+        let name = scheme.name;
+        if name == "mueller2024_printed" {
+            let corrected = find_scheme("mueller2024").expect("the paper's scheme");
+            rows.push(Row {
+                label: "mueller2024_gaussian2h".into(),
+                scheme: corrected,
+                gaussian: Some(2.0),
+            });
+            rows.push(Row {
+                label: name.into(),
+                scheme,
+                gaussian: Some(2.0),
+            });
+        } else {
+            rows.push(Row {
+                label: name.into(),
+                scheme,
+                gaussian: None,
+            });
+        }
+    }
+    rows
+}
+
 /// Runs `spec` to its end time; the scene's measures at the end and the wall time per step,
 /// or the guard's report.
 fn run_scene(spec: &SceneSpec) -> Result<(Vec<f64>, f64, u64), String> {
@@ -303,23 +346,24 @@ fn every_variant_runs_the_built_in_scenes() {
     // `SPH_VARIANTS=a,b` runs only those schemes.
     let only = std::env::var("SPH_VARIANTS").ok();
     let mut failures = Vec::new();
-    for s in library() {
+    for row in rows() {
+        let s = &row.scheme;
         if only
             .as_deref()
-            .is_some_and(|o| !o.split(',').any(|n| n == s.name))
+            .is_some_and(|o| !o.split(',').any(|n| n == row.label))
         {
             continue;
         }
-        let mut line = format!("{:<18}", s.name);
+        let mut line = format!("{:<26}", row.label);
         let mut record = |line: &mut String, r: Result<String, String>| match r {
             Ok(text) => *line += &text,
             Err(e) => {
                 *line += &format!(" | {e}");
-                failures.push(format!("{}: {e}", s.name));
+                failures.push(format!("{}: {e}", row.label));
             }
         };
         for n in [50, 100] {
-            let r = run_scene(&variant_scene("taylor_green", &s, Some(n))).map(
+            let r = run_scene(&variant_scene("taylor_green", &row, Some(n))).map(
                 |(m, per_step, steps)| {
                     format!(
                         " | TGV {n}²: max|u| {:+.1}%, L2 {:.1}% ({steps} steps, {:.2} ms/step)",
@@ -331,7 +375,7 @@ fn every_variant_runs_the_built_in_scenes() {
             );
             record(&mut line, r);
         }
-        let spec = variant_scene("dam_break", &s, None);
+        let spec = variant_scene("dam_break", &row, None);
         let mut scene = spec.build().unwrap();
         let start = std::time::Instant::now();
         let (errors, _) = common::surge_front_errors(&mut scene);
@@ -344,16 +388,17 @@ fn every_variant_runs_the_built_in_scenes() {
             100.0 * ahead,
             1e3 * per_step
         );
-        let r = run_scene(&variant_scene("hydrostatic_tank", &s, None)).map(|(m, per_step, _)| {
-            format!(
-                " | tank T=20: p RMS {:.2}%, max|u| {:.2}% ({:.2} ms/step)",
-                100.0 * m[1],
-                100.0 * m[2],
-                1e3 * per_step
-            )
-        });
+        let r =
+            run_scene(&variant_scene("hydrostatic_tank", &row, None)).map(|(m, per_step, _)| {
+                format!(
+                    " | tank T=20: p RMS {:.2}%, max|u| {:.2}% ({:.2} ms/step)",
+                    100.0 * m[1],
+                    100.0 * m[2],
+                    1e3 * per_step
+                )
+            });
         record(&mut line, r);
-        let r = run_scene(&variant_scene("poiseuille", &s, None)).map(|(m, per_step, _)| {
+        let r = run_scene(&variant_scene("poiseuille", &row, None)).map(|(m, per_step, _)| {
             format!(
                 " | poiseuille steady L2 {:.2}% ({:.2} ms/step)",
                 100.0 * m[0],

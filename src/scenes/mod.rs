@@ -105,6 +105,21 @@ fn positive(key: &str, v: f64) -> Result<f64, SceneError> {
 }
 
 impl SceneSpec {
+    /// The built-in scene `name` (see [`builtin::builtin_names`]), parsed.
+    pub fn builtin(name: &str) -> Result<SceneSpec, SceneError> {
+        let text = builtin::builtin(name).ok_or_else(|| {
+            SceneError::new(
+                "scene",
+                format!(
+                    "no built-in scene `{name}` (built-in: {})",
+                    builtin::builtin_names().join(", ")
+                ),
+            )
+        })?;
+        load::parse_scene(text, &format!("builtin:{name}"))
+            .map_err(|e| SceneError::new("scene", e.to_string()))
+    }
+
     /// The scene's reference length: what `discretisation.resolution` particles span.
     pub fn reference_length(&self) -> f64 {
         match &self.geometry {

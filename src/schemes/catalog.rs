@@ -45,6 +45,22 @@ pub fn paper(kernel: KernelKind, with_walls: bool, viscosity: Viscosity) -> Pape
     }
 }
 
+/// The catalog's value of the parameter `name`, for any scheme: what its entries are built
+/// with, e.g. `MyParams::from_fn(value)` for a block of your own compared with an entry.
+pub fn value(name: &str) -> Option<f64> {
+    Some(match name {
+        "c0" => 20.0,
+        "rho0" => 1000.0,
+        "nu" => 1e-3,
+        "delta" => 0.1,
+        "alpha" => 0.02,
+        "ell" => 1.0,
+        "rho_floor" => 1000.0,
+        "edac_alpha" => 0.5,
+        _ => return None,
+    })
+}
+
 /// The catalog's parameters of the paper's block.
 pub const PAPER_PARAMS: Mueller2024Params = Mueller2024Params {
     c0: 20.0,
@@ -93,8 +109,7 @@ pub fn catalog() -> Vec<Entry> {
             name: "mueller2024_printed",
             summary: "the paper's §1 scheme as printed: Gaussian (cut-off 2h), printed diffusion with lengths in the check's unit (ell = 1)",
             make: || {
-                let p = Mueller2024AsPrintedParams { c0: 20.0, rho0: 1000.0, nu: 1e-3, ell: 1.0 };
-                Box::new(Mueller2024AsPrinted::new(CHECK_H, p))
+                Box::new(Mueller2024AsPrinted::new(CHECK_H, Mueller2024AsPrintedParams::from_fn(value).unwrap()))
             },
             reference: Some(|| {
                 let mut p = paper(KernelKind::Gaussian { cutoff: 2.0 }, true, Viscosity::Paper { nu: 1e-3 });
@@ -106,8 +121,7 @@ pub fn catalog() -> Vec<Entry> {
             name: "becker2007",
             summary: "the paper's scheme with the density by summation, clamped at rho_floor (Becker & Teschner 2007)",
             make: || {
-                let p = Becker2007Params { c0: 20.0, rho0: 1000.0, nu: 1e-3, rho_floor: 1000.0 };
-                Box::new(Becker2007::new(CHECK_H, p))
+                Box::new(Becker2007::new(CHECK_H, Becker2007Params::from_fn(value).unwrap()))
             },
             reference: None,
         },
@@ -115,8 +129,7 @@ pub fn catalog() -> Vec<Entry> {
             name: "crespo2015",
             summary: "DualSPHysics (Crespo et al. 2015): Tait EOS, Monaghan artificial viscosity on approaching pairs, Molteni–Colagrossi diffusion",
             make: || {
-                let p = Crespo2015Params { c0: 20.0, rho0: 1000.0, alpha: 0.02, delta: 0.1 };
-                Box::new(Crespo2015::new(CHECK_H, p))
+                Box::new(Crespo2015::new(CHECK_H, Crespo2015Params::from_fn(value).unwrap()))
             },
             reference: None,
         },
@@ -124,8 +137,7 @@ pub fn catalog() -> Vec<Entry> {
             name: "fourtakas2019",
             summary: "the paper's scheme with Fourtakas et al. (2019) diffusion, hydrostatic density subtracted",
             make: || {
-                let p = Fourtakas2019Params { c0: 20.0, rho0: 1000.0, nu: 1e-3, delta: 0.1 };
-                Box::new(Fourtakas2019::new(CHECK_H, p))
+                Box::new(Fourtakas2019::new(CHECK_H, Fourtakas2019Params::from_fn(value).unwrap()))
             },
             reference: None,
         },
@@ -133,8 +145,7 @@ pub fn catalog() -> Vec<Entry> {
             name: "edac",
             summary: "EDAC (Ramachandran & Puri 2019): pressure evolved with entropic damping, no equation of state",
             make: || {
-                let p = Ramachandran2019Params { c0: 20.0, rho0: 1000.0, nu: 1e-3, edac_alpha: 0.5 };
-                Box::new(Ramachandran2019::new(CHECK_H, p))
+                Box::new(Ramachandran2019::new(CHECK_H, Ramachandran2019Params::from_fn(value).unwrap()))
             },
             reference: None,
         },
