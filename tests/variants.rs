@@ -347,7 +347,6 @@ fn every_variant_runs_the_built_in_scenes() {
     let only = std::env::var("SPH_VARIANTS").ok();
     let mut failures = Vec::new();
     for row in rows() {
-        let s = &row.scheme;
         if only
             .as_deref()
             .is_some_and(|o| !o.split(',').any(|n| n == row.label))
