@@ -258,6 +258,10 @@ fn variant_scene(scene: &str, row: &Row, resolution: Option<usize>) -> SceneSpec
             effects.push(e.to_string());
         }
     }
+    // Shifting written in the block replaces the runtime's `[shifting]` where a scene has one.
+    if has("shifting") && spec.shifting.take().is_some() {
+        effects.push("shifting".into());
+    }
     spec.scheme.effects = effects;
     let (dx, rho0) = (spec.dx(), spec.fluid.rho0);
     let h = spec.discretisation.h_over_dx * dx;

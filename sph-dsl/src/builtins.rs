@@ -108,6 +108,40 @@ impl Storage {
     }
 }
 
+/// Values of the whole step, known only after it: what an `after_step` update may read.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Global {
+    /// The step just taken, `dt`.
+    Dt,
+    /// The largest fluid speed after the step, `u_max`.
+    UMax,
+    /// The initial particle spacing, `dp`.
+    Dp,
+    /// The kernel at the particle spacing, `W_dp = W(dp)`.
+    WDp,
+}
+
+impl Global {
+    /// Name, value, unit (2D).
+    pub fn registry() -> [(&'static str, Global, Unit); 4] {
+        let (l, t) = (Unit::LENGTH, Unit::TIME);
+        [
+            ("dt", Global::Dt, t),
+            ("u_max", Global::UMax, l / t),
+            ("dp", Global::Dp, l),
+            ("W_dp", Global::WDp, l.powi(-2)),
+        ]
+    }
+
+    pub fn name(self) -> &'static str {
+        Self::registry()
+            .iter()
+            .find(|g| g.1 == self)
+            .map(|g| g.0)
+            .unwrap_or("?")
+    }
+}
+
 /// Built-in pair terms (`_ij`), each declared once with the terms it is computed from.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum PairTerm {

@@ -10,7 +10,7 @@
 //! - each rate term of `d(F)/dt` has the shape of `F` and the unit of `F` per second;
 //! - every declared field that a term reads is defined by an equation or a rate.
 
-use crate::builtins::{Func, Locality, PairTerm, Shape, Storage};
+use crate::builtins::{Func, Global, Locality, PairTerm, Shape, Storage};
 use crate::diagnostics::{did_you_mean, Diagnostics};
 use crate::syntax::{BinOp, Decl, Expr, Item, KernelSpec, SchemeDef, SpanRange};
 use crate::units::Unit;
@@ -94,6 +94,8 @@ pub enum TKind {
     BodyForce,
     /// The kernel at zero distance, `W(0)`.
     W0,
+    /// A value of the whole step (only in `after_step` updates).
+    Global(Global),
     /// A field of particle `i` (`Locality::I`) or `j` (`Locality::J`).
     Field(Storage, Locality),
     Pair(PairTerm),
@@ -179,6 +181,8 @@ pub struct Checked {
     pub pairs: Vec<(Ident, Typed)>,
     pub equations: Vec<Equation>,
     pub rates: Vec<RateTerm>,
+    /// `after_step x += ...` terms (field `X`), in order.
+    pub after_step: Vec<RateTerm>,
     pub effects: Effects,
 }
 
@@ -189,6 +193,9 @@ enum Context {
     Particle,
     /// A `pair name_ij = ...` definition: `i`, `j` and `ij` values, no sums.
     PairDef,
+    /// An `after_step` update: as `Particle`, plus the step's values `dt`, `u_max`, `dp`,
+    /// `W_dp`.
+    AfterStep,
 }
 
 struct Checker<'a> {
@@ -274,6 +281,21 @@ impl Checker<'_> {
                 )
             }
             _ => {}
+        }
+        if let Some(g) = Global::registry().iter().find(|g| g.0 == s) {
+            if ctx != Context::AfterStep {
+                self.diag.error(
+                    span,
+                    format!("`{s}` is known only once a step is taken: it may appear only in `after_step` updates"),
+                );
+                return None;
+            }
+            return t(
+                TKind::Global(g.1),
+                Shape::Scalar,
+                Locality::Const,
+                Some(g.2),
+            );
         }
         let inside = in_sum || ctx == Context::PairDef;
         if let Some(base) = s.strip_suffix("_ij") {
@@ -913,6 +935,7 @@ pub fn check(def: &SchemeDef, diag: &mut Diagnostics) -> Option<Checked> {
     // Equations and rates.
     let mut equations = Vec::new();
     let mut rates = Vec::new();
+    let mut after_step = Vec::new();
     let mut defined: BTreeMap<Storage, Span> = BTreeMap::new();
     let mut drift = false;
     for item in &def.items {
@@ -1010,6 +1033,34 @@ pub fn check(def: &SchemeDef, diag: &mut Diagnostics) -> Option<Checked> {
                     }
                 }
             }
+            Item::AfterStep {
+                effect,
+                field,
+                expr,
+            } => {
+                if field != "x" {
+                    c.diag.error(
+                        field.span(),
+                        "only positions are updated after a step: write `after_step x += ...;`",
+                    );
+                    continue;
+                }
+                if let Some(t) = c.expr(expr, Context::AfterStep, false) {
+                    if expect(
+                        &mut c,
+                        &t,
+                        Shape::Vector,
+                        Some(Unit::LENGTH),
+                        "a position update",
+                    ) {
+                        after_step.push(RateTerm {
+                            effect: effect.as_ref().map(|e| e.to_string()),
+                            field: Storage::X,
+                            expr: t,
+                        });
+                    }
+                }
+            }
             Item::Drift { expr, .. } => {
                 drift = true;
                 if !matches!(expr, Expr::Name(n) if n == "u" || n == "u_i") {
@@ -1045,7 +1096,8 @@ pub fn check(def: &SchemeDef, diag: &mut Diagnostics) -> Option<Checked> {
             }
         }
     }
-    let effects = check_effects(&mut c, def, &rates);
+    let tagged: Vec<RateTerm> = rates.iter().chain(&after_step).cloned().collect();
+    let effects = check_effects(&mut c, def, &tagged);
     if !c.diag.is_empty() {
         return None;
     }
@@ -1059,6 +1111,7 @@ pub fn check(def: &SchemeDef, diag: &mut Diagnostics) -> Option<Checked> {
         pairs: c.pairs,
         equations,
         rates,
+        after_step,
         effects,
     })
 }
@@ -1181,6 +1234,7 @@ impl fmt::Display for Typed {
             TKind::H => write!(f, "h"),
             TKind::BodyForce => write!(f, "body_force"),
             TKind::W0 => write!(f, "W0"),
+            TKind::Global(g) => write!(f, "{}", g.name()),
             TKind::Field(s, l) => write!(f, "{}_{}", s.name(), l.name()),
             TKind::Pair(p) => write!(f, "{}", p.name()),
             TKind::UserPair(k) => write!(f, "pair#{k}"),

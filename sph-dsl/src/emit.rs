@@ -18,7 +18,7 @@
 //! do not cover every valid set, one more *generic* function per rate set computes every
 //! term's pair values and adds only those of active effects.
 
-use crate::builtins::{Func, Locality, PairTerm, Shape, Storage};
+use crate::builtins::{Func, Global, Locality, PairTerm, Shape, Storage};
 use crate::check::Checked;
 use crate::cost::pass_cost;
 use crate::graph::{Node, NodeId};
@@ -104,6 +104,15 @@ impl Emitter<'_> {
             }
             Node::H => quote!(h),
             Node::BodyForce => quote!(ctx.body_force),
+            Node::Global(k) => match k {
+                Global::Dt => quote!(ctx.dt),
+                Global::UMax => quote!(ctx.u_max),
+                Global::Dp => quote!(ctx.spacing),
+                Global::WDp => quote!(::sph::__private::runtime::kernel::SmoothingKernel::w(
+                    kernel,
+                    ctx.spacing * ctx.spacing
+                )),
+            },
             Node::W0 => quote!(::sph::__private::runtime::kernel::SmoothingKernel::w(
                 kernel, 0.0
             )),
@@ -330,6 +339,7 @@ impl Emitter<'_> {
         let target = match field {
             Storage::Rho => quote!(out.drho[i]),
             Storage::P => quote!(out.dp[i]),
+            Storage::X => quote!(__dr[i]),
             _ => quote!(out.du[i]),
         };
         Some(quote!({ #body #target = #(#names)+*; }))
@@ -346,7 +356,7 @@ impl Emitter<'_> {
             .filter(|p| match p.kind {
                 PassKind::Density => wanted.rho(),
                 PassKind::Momentum => wanted.u(),
-                PassKind::Field(_) => false,
+                PassKind::Field(_) | PassKind::AfterStep => false,
             })
             .collect();
         let density: BTreeSet<usize> = plan
@@ -438,13 +448,13 @@ impl Emitter<'_> {
         let passes: Vec<&PairPass> = plan
             .passes
             .iter()
-            .filter(|p| !matches!(p.kind, PassKind::Field(_)))
+            .filter(|p| !matches!(p.kind, PassKind::Field(_) | PassKind::AfterStep))
             .collect();
         let slots: BTreeSet<usize> = passes.iter().flat_map(|p| p.sums.iter().copied()).collect();
         let (acc_ty, acc_zero) = self.accumulator(&slots);
         let (before, per_pair) = self.pair_loop(&passes, |_| quote!(true));
         let mut terms = TokenStream::new();
-        for r in &plan.rates {
+        for r in plan.rates.iter().filter(|r| r.field != Storage::X) {
             let field = r.field.name();
             for (n, t) in r.terms.iter().enumerate() {
                 let nodes = g.reachable(&[t.expr], true);
@@ -500,6 +510,52 @@ impl Emitter<'_> {
                 out
             }
         }
+    }
+
+    /// `after_step`: the sums of the after-step pass over the fluid rows, then each row's
+    /// update (terms of switched effects guarded at run time) added to its position, wrapped
+    /// into a periodic box. `None` when the block has no `after_step` item.
+    fn after_step_fn(&mut self) -> Option<TokenStream> {
+        let plan = self.plan;
+        plan.rate(Storage::X)?;
+        let rt = quote!(::sph::__private::runtime);
+        let pass: Vec<&PairPass> = plan
+            .passes
+            .iter()
+            .filter(|p| p.kind == PassKind::AfterStep)
+            .collect();
+        let slots: BTreeSet<usize> = pass.iter().flat_map(|p| p.sums.iter().copied()).collect();
+        let (acc_ty, acc_zero) = self.accumulator(&slots);
+        let (before, per_pair) = self.pair_loop(&pass, |k| self.effects_on(&plan.sum_effects(k)));
+        let row = self.rate_row(Storage::X, true);
+        Some(quote! {
+            #[allow(unused_variables, unused_parens, clippy::all)]
+            fn after_step(&self, ctx: &mut #rt::AfterStepContext<'_, D>) {
+                let domain = ctx.domain;
+                let kernel = &self.kernel;
+                let h = #rt::kernel::SmoothingKernel::h(kernel);
+                let nf = ctx.particles.n_fluid();
+                let __dr: ::std::vec::Vec<#rt::Vector<D>> = {
+                    let p: &#rt::Particles<D> = &*ctx.particles;
+                    let zero: #acc_ty = #acc_zero;
+                    let mut accs = ::std::vec![zero; nf];
+                    #before
+                    #rt::pair_pass::for_each_row(ctx.exec, ctx.pairs, 0..nf, &mut accs, |_| zero, |i, j, a| {
+                        #per_pair
+                    });
+                    let mut __dr = ::std::vec![#rt::Vector::<D>::zeros(); nf];
+                    for (i, acc) in accs.iter().enumerate() {
+                        #row
+                    }
+                    __dr
+                };
+                let p = &mut *ctx.particles;
+                for (i, dr) in __dr.iter().enumerate() {
+                    p.x[i] += *dr;
+                    domain.wrap(&mut p.x[i]);
+                }
+            }
+        })
     }
 
     /// `update_fields`: one pass per field defined by an equation with sums, in plan order,
@@ -572,6 +628,7 @@ fn pass_infos(plan: &Plan) -> TokenStream {
                 "fluid rows (and wall rows for DBC walls)",
             ),
             PassKind::Momentum => ("momentum".to_string(), "fluid rows"),
+            PassKind::AfterStep => ("after step".to_string(), "fluid rows, once after each step"),
         };
         let mut effects: Vec<&str> = Vec::new();
         for &k in &pass.sums {
@@ -686,6 +743,7 @@ pub fn emit(checked: &Checked, plan: &Plan) -> TokenStream {
     let evolves_p = plan.evolves_p;
     let fields_fn = e.fields_fn();
     let contributions_fn = e.contributions_fn();
+    let after_step_fn = e.after_step_fn();
     let doc_plan = format!(
         "The plan `{name_str}` compiled into, every effect on (also printed by `sph explain`)."
     );
@@ -959,6 +1017,7 @@ pub fn emit(checked: &Checked, plan: &Plan) -> TokenStream {
             }
             #fields_fn
             #contributions_fn
+            #after_step_fn
             fn rates(&self, ctx: &#rt::RateContext<'_, D>, out: &mut #rt::Rates<D>) {
                 let wanted = match ctx.set {
                     #rt::RateSet::All => 0,

@@ -10,7 +10,7 @@
 //! applied last, so a vector term costs one vector multiply.
 //! Ids are created children first, so increasing id order is a topological order.
 
-use crate::builtins::{Func, Locality, PairTerm, Shape, Storage};
+use crate::builtins::{Func, Global, Locality, PairTerm, Shape, Storage};
 use crate::check::{Checked, TKind, Typed};
 use crate::syntax::BinOp;
 use std::collections::HashMap;
@@ -31,6 +31,8 @@ pub enum Node {
     BodyForce,
     /// The kernel at zero distance, `W(0)` (the self-contribution of a kernel sum).
     W0,
+    /// A value of the whole step (`after_step` updates only).
+    Global(Global),
     Field(Storage, Locality),
     Pair(PairTerm),
     Neg(NodeId),
@@ -280,7 +282,12 @@ impl Graph {
     pub fn derivative_rho(&mut self, id: NodeId) -> Option<NodeId> {
         let node = self.node(id).clone();
         Some(match node {
-            Node::Num(_) | Node::Param(_) | Node::H | Node::BodyForce | Node::W0 => self.lit(0.0),
+            Node::Num(_)
+            | Node::Param(_)
+            | Node::H
+            | Node::BodyForce
+            | Node::W0
+            | Node::Global(_) => self.lit(0.0),
             Node::Field(Storage::Rho, Locality::I) => self.lit(1.0),
             Node::Field(..) | Node::Pair(_) | Node::Sum(_) => return None,
             Node::Neg(a) => {
@@ -349,6 +356,13 @@ impl Graph {
             ),
             TKind::W0 => self.leaf(
                 Node::W0,
+                Info {
+                    shape: Shape::Scalar,
+                    loc: Locality::Const,
+                },
+            ),
+            TKind::Global(k) => self.leaf(
+                Node::Global(*k),
                 Info {
                     shape: Shape::Scalar,
                     loc: Locality::Const,
@@ -432,6 +446,7 @@ impl Graph {
             Node::H => "h".into(),
             Node::BodyForce => "body_force".into(),
             Node::W0 => "W0".into(),
+            Node::Global(k) => k.name().into(),
             Node::Field(s, l) => format!("{}_{}", s.name(), l.name()),
             Node::Pair(p) => p.name().into(),
             Node::Neg(a) => format!("-%{}", a.0),

@@ -65,6 +65,8 @@ pub enum PassKind {
     Density,
     /// The sums of `d(u)/dt`.
     Momentum,
+    /// The sums of the `after_step` position updates, run once after each step.
+    AfterStep,
 }
 
 /// One loop over the pair list.
@@ -88,7 +90,9 @@ pub struct PlannedTerm {
     pub expr: NodeId,
 }
 
-/// A rate written per row: the sum of its terms, in order.
+/// A rate written per row: the sum of its terms, in order. The `after_step` updates are
+/// planned as the "rate" of `x` (field [`Storage::X`]): added to the positions once after the
+/// step instead of integrated.
 #[derive(Clone, Debug)]
 pub struct PlannedRate {
     pub field: Storage,
@@ -109,6 +113,14 @@ pub struct EffectPlan {
     pub rates: Vec<Storage>,
     /// Reads `body_force`.
     pub body_force: bool,
+}
+
+impl EffectPlan {
+    /// True when the effect only updates positions after the step (shifting): it is
+    /// switched at run time in the after-step pass and does not multiply the rate variants.
+    pub fn only_after_step(&self) -> bool {
+        !self.rates.is_empty() && self.rates.iter().all(|&r| r == Storage::X)
+    }
 }
 
 /// Most effect sets compiled without a `specialise:` item.
@@ -203,9 +215,9 @@ pub fn plan(checked: &Checked, diag: &mut Diagnostics) -> Option<Plan> {
         None => acoustic_relation(&mut g, checked, diag)?,
     };
 
-    // Rates, term by term.
+    // Rates, term by term (the after-step updates as the rate of `x`).
     let mut rates: Vec<PlannedRate> = Vec::new();
-    for r in &checked.rates {
+    for r in checked.rates.iter().chain(&checked.after_step) {
         let expr = g.lower(&r.expr, checked);
         let term = PlannedTerm {
             effect: r.effect.clone(),
@@ -368,10 +380,10 @@ fn variants(
     checked: &Checked,
     diag: &mut Diagnostics,
 ) -> Option<(Vec<u64>, bool)> {
-    let mut fixed = 0u64; // always-on and row-level effects: in every variant
+    let mut fixed = 0u64; // always-on, row-level and after-step effects: in every variant
     let mut free = Vec::new(); // switchable pair-level effects
     for (k, e) in effects.iter().enumerate() {
-        if e.always || !e.pair_level {
+        if e.always || !e.pair_level || e.only_after_step() {
             fixed |= 1 << k;
         } else {
             free.push(k);
@@ -434,6 +446,7 @@ fn schedule(
     for (kind, fields) in [
         (PassKind::Density, &[Storage::Rho, Storage::P][..]),
         (PassKind::Momentum, &[Storage::U][..]),
+        (PassKind::AfterStep, &[Storage::X][..]),
     ] {
         let terms: Vec<NodeId> = rates
             .iter()
@@ -605,6 +618,7 @@ impl fmt::Display for Plan {
                 PassKind::Field(_) => "fluid rows, before the equation of state",
                 PassKind::Density => "fluid rows, and wall rows when walls evolve density",
                 PassKind::Momentum => "fluid rows",
+                PassKind::AfterStep => "fluid rows, once after each step",
             };
             writeln!(f, "pair pass `{:?}` over {rows}:", pass.kind)?;
             let terms: Vec<&str> = pass.pair_terms.iter().map(|t| t.name()).collect();
@@ -649,7 +663,14 @@ impl fmt::Display for Plan {
             self.write_assembly(f, &[expr])?;
         }
         for r in &self.rates {
-            writeln!(f, "rate d({})/dt ({:?} per row):", r.field.name(), r.access)?;
+            if r.field == Storage::X {
+                writeln!(
+                    f,
+                    "after the step, x += (per fluid row, effects switched at run time):"
+                )?;
+            } else {
+                writeln!(f, "rate d({})/dt ({:?} per row):", r.field.name(), r.access)?;
+            }
             for t in &r.terms {
                 let level = match t.effect.as_deref() {
                     Some(e)
@@ -672,7 +693,11 @@ impl fmt::Display for Plan {
             let roots: Vec<NodeId> = r.terms.iter().map(|t| t.expr).collect();
             self.write_assembly(f, &roots)?;
             let sum: Vec<String> = roots.iter().map(|n| format!("%{}", n.0)).collect();
-            writeln!(f, "    d({})/dt = {}", r.field.name(), sum.join(" + "))?;
+            if r.field == Storage::X {
+                writeln!(f, "    x += {}", sum.join(" + "))?;
+            } else {
+                writeln!(f, "    d({})/dt = {}", r.field.name(), sum.join(" + "))?;
+            }
         }
         Ok(())
     }

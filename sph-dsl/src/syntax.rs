@@ -7,6 +7,7 @@
 //!            | "pair" Ident "=" expr ";"        | Ident "=" expr ";"            (particle equation)
 //!            | ["effect" Ident ":"] "d" "(" Ident ")" "/" "dt" "+=" expr ";"    (rate term)
 //!            | "d" "(" "x" ")" "/" "dt" "=" expr ";"                             (drift)
+//!            | ["effect" Ident ":"] "after_step" "x" "+=" expr ";"  (position update after a step)
 //!            | "always" ":" Ident ("," Ident)* ";"          (effects that cannot be switched off)
 //!            | "exclusive" ":" Ident ("," Ident)+ ";"       (alternatives: at most one on)
 //!            | "specialise" ":" set ("," set)* ";"          (effect sets to compile, see plan)
@@ -79,6 +80,13 @@ pub enum Item {
         expr: Expr,
     },
     Drift {
+        field: Ident,
+        expr: Expr,
+    },
+    /// `after_step x += expr;`: a correction applied to the fluid positions after each step
+    /// (particle shifting).
+    AfterStep {
+        effect: Option<Ident>,
         field: Ident,
         expr: Expr,
     },
@@ -401,6 +409,23 @@ fn parse_derivative(input: ParseStream, effect: Option<Ident>) -> syn::Result<It
     }
 }
 
+/// `after_step x += expr;`
+fn parse_after_step(input: ParseStream, effect: Option<Ident>) -> syn::Result<Item> {
+    input.parse::<Ident>()?; // after_step
+    let field: Ident = input.parse()?;
+    if !input.peek(Token![+=]) {
+        return Err(input.error("an update after the step adds to a field: `after_step x += ...;`"));
+    }
+    input.parse::<Token![+=]>()?;
+    let expr: Expr = input.parse()?;
+    input.parse::<Token![;]>()?;
+    Ok(Item::AfterStep {
+        effect,
+        field,
+        expr,
+    })
+}
+
 fn parse_kernel(input: ParseStream) -> syn::Result<KernelSpec> {
     let name: Ident = input.parse()?;
     Ok(match name.to_string().as_str() {
@@ -505,6 +530,7 @@ fn parse_item(input: ParseStream) -> syn::Result<Item> {
         return parse_derivative(input, None);
     }
     match head.to_string().as_str() {
+        "after_step" if !input.peek2(Token![=]) => parse_after_step(input, None),
         "kernel" if input.peek2(Token![:]) => {
             input.parse::<Ident>()?;
             input.parse::<Token![:]>()?;
@@ -536,9 +562,17 @@ fn parse_item(input: ParseStream) -> syn::Result<Item> {
             input.parse::<Ident>()?;
             let name: Ident = input.parse()?;
             input.parse::<Token![:]>()?;
+            let after_step = input
+                .fork()
+                .parse::<Ident>()
+                .is_ok_and(|i| i == "after_step");
+            if after_step {
+                return parse_after_step(input, Some(name));
+            }
             if !is_derivative(input) {
-                return Err(input
-                    .error("expected a rate term `d(field)/dt += ...` after the effect's name"));
+                return Err(input.error(
+                    "expected a rate term `d(field)/dt += ...` or `after_step x += ...` after the effect's name",
+                ));
             }
             parse_derivative(input, Some(name))
         }
@@ -673,6 +707,14 @@ impl fmt::Display for SchemeDef {
                     None => writeln!(f, "    d({field})/dt += {expr};")?,
                 },
                 Item::Drift { field, expr } => writeln!(f, "    d({field})/dt = {expr};")?,
+                Item::AfterStep {
+                    effect,
+                    field,
+                    expr,
+                } => match effect {
+                    Some(e) => writeln!(f, "    effect {e}: after_step {field} += {expr};")?,
+                    None => writeln!(f, "    after_step {field} += {expr};")?,
+                },
                 Item::Always(names) => writeln!(f, "    always: {};", join(names))?,
                 Item::Exclusive(names) => writeln!(f, "    exclusive: {};", join(names))?,
                 Item::Specialise(sets) => writeln!(

@@ -36,6 +36,8 @@ pub mod vector;
 
 pub use domain::Domain;
 pub use particles::{Kind, Particle, Particles};
-pub use scheme::{Contribution, FieldContext, RateContext, RateSet, Rates, Scheme};
+pub use scheme::{
+    AfterStepContext, Contribution, FieldContext, RateContext, RateSet, Rates, Scheme,
+};
 pub use simulation::{Simulation, SimulationConfig};
 pub use vector::{Vector, Vector2};

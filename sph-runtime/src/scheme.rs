@@ -116,6 +116,22 @@ pub struct FieldContext<'a, const D: usize> {
     pub exec: Execution,
 }
 
+/// What a scheme sees when it corrects positions after a step (particle shifting written as
+/// `after_step x += ...`).
+pub struct AfterStepContext<'a, const D: usize> {
+    pub particles: &'a mut Particles<D>,
+    /// The pair list of the step's last evaluation.
+    pub pairs: &'a PairList,
+    pub domain: &'a Domain<D>,
+    pub exec: Execution,
+    /// The step just taken.
+    pub dt: f64,
+    /// The initial particle spacing.
+    pub spacing: f64,
+    /// The largest fluid speed after the step.
+    pub u_max: f64,
+}
+
 /// A WCSPH scheme: rates from particles and pairs, plus its equation of state.
 pub trait Scheme<const D: usize>: Send + Sync {
     /// A short name for reports.
@@ -142,6 +158,10 @@ pub trait Scheme<const D: usize>: Send + Sync {
     /// pair-list update, before the equation of state, the wall model and the momentum rates.
     /// Most schemes evolve their fields by rates and keep the default, which does nothing.
     fn update_fields(&self, _ctx: &mut FieldContext<'_, D>) {}
+
+    /// Position corrections applied to the fluid after each step (the block's `after_step`
+    /// items, e.g. δ⁺ shifting); the default does nothing.
+    fn after_step(&self, _ctx: &mut AfterStepContext<'_, D>) {}
 
     /// True when the scheme evolves the pressure by its own rate `d(p)/dt` (EDAC) instead of
     /// an equation of state: the runtime integrates `p` like `rho` and does not apply

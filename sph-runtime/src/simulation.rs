@@ -4,7 +4,8 @@
 //! 1. `dt` from the stability limits ([`crate::timestep`]) at the current state;
 //! 2. the integrator's kicks, drifts and evaluations (pair list when particles moved, fields
 //!    defined by pair sums, equation of state, wall model, rates);
-//! 3. optional particle shifting (fluid only) with the current pair list;
+//! 3. optional particle shifting (fluid only) with the current pair list, then the scheme's
+//!    own position updates (`after_step` items);
 //! 4. the guard. On a violation the step is reported and the state before it is kept in
 //!    [`Simulation::last_good`].
 
@@ -17,7 +18,7 @@ use crate::kernel::{Kernel, SmoothingKernel};
 use crate::neighbours::{make_search, NeighbourSearch, PairList, SearchKind};
 use crate::pair_pass::Execution;
 use crate::particles::Particles;
-use crate::scheme::{FieldContext, RateContext, RateSet, Rates, Scheme};
+use crate::scheme::{AfterStepContext, FieldContext, RateContext, RateSet, Rates, Scheme};
 use crate::shifting::Shifting;
 use crate::timestep::{DtLimits, TimestepConfig};
 
@@ -173,6 +174,16 @@ impl<const D: usize> Simulation<D> {
                 self.config.exec,
             );
         }
+        let u_max = self.particles.max_speed();
+        self.scheme.after_step(&mut AfterStepContext {
+            particles: &mut self.particles,
+            pairs: &self.pairs,
+            domain: &self.domain,
+            exec: self.config.exec,
+            dt,
+            spacing: self.config.spacing,
+            u_max,
+        });
         self.time += dt;
         self.step += 1;
         self.config

@@ -149,6 +149,12 @@ pub fn catalog() -> Vec<Entry> {
             },
             reference: None,
         },
+        Entry {
+            name: "sun2017",
+            summary: "the paper's scheme with δ⁺-SPH shifting (Sun et al. 2017) as an after-step effect",
+            make: || Box::new(Sun2017::new(CHECK_H, Sun2017Params::from_fn(value).unwrap())),
+            reference: None,
+        },
     ]
 }
 

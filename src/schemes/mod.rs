@@ -8,6 +8,7 @@
 //! | [`Crespo2015`] | [`crespo2015_dualsphysics`] | DualSPHysics' default: Tait EOS, Monaghan artificial viscosity on approaching pairs, Molteni–Colagrossi diffusion |
 //! | [`Fourtakas2019`] | [`fourtakas2019_hydrostatic_diffusion`] | the paper's scheme with the hydrostatic density subtracted in the diffusion term |
 //! | [`Ramachandran2019`] | [`ramachandran2019_edac`] | EDAC: the pressure evolved by its own equation with entropic damping, no equation of state |
+//! | [`Sun2017`] | [`sun2017_delta_plus_shifting`] | the paper's scheme with δ⁺ particle shifting as an `after_step` effect |
 //!
 //! [`registry`] names them for scenes; [`catalog`] lists effect sets with their hand-written
 //! references for `sph explain` and `sph check`.
@@ -20,6 +21,7 @@ pub mod mueller2024_as_printed;
 pub mod mueller2024_paper_wcsph;
 pub mod ramachandran2019_edac;
 pub mod registry;
+pub mod sun2017_delta_plus_shifting;
 
 pub use becker2007_summation_density::{Becker2007, Becker2007Params};
 pub use crespo2015_dualsphysics::{Crespo2015, Crespo2015Params};
@@ -27,3 +29,4 @@ pub use fourtakas2019_hydrostatic_diffusion::{Fourtakas2019, Fourtakas2019Params
 pub use mueller2024_as_printed::{Mueller2024AsPrinted, Mueller2024AsPrintedParams};
 pub use mueller2024_paper_wcsph::{Mueller2024, Mueller2024Params};
 pub use ramachandran2019_edac::{Ramachandran2019, Ramachandran2019Params};
+pub use sun2017_delta_plus_shifting::{Sun2017, Sun2017Params};

@@ -91,6 +91,13 @@ pub fn library() -> Vec<LibraryScheme> {
             "EDAC (Ramachandran & Puri 2019): pressure evolved with entropic damping, no equation of state",
             true
         ),
+        library_scheme!(
+            Sun2017,
+            Sun2017Params,
+            "sun2017",
+            "the paper's scheme with δ⁺-SPH shifting (Sun et al. 2017) written as an `after_step` effect",
+            true
+        ),
     ]
 }
 
