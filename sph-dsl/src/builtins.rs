@@ -8,6 +8,8 @@ use crate::units::Unit;
 pub enum Shape {
     Scalar,
     Vector,
+    /// A `D x D` matrix (`outer(a, b)`, sums of them, `inverse(M)`).
+    Matrix,
 }
 
 impl Shape {
@@ -15,6 +17,7 @@ impl Shape {
         match self {
             Shape::Scalar => "a scalar",
             Shape::Vector => "a vector",
+            Shape::Matrix => "a matrix",
         }
     }
 }
@@ -72,6 +75,10 @@ pub enum Storage {
     Ug,
     /// 1 for fluid particles, 0 for walls.
     Fluid,
+    /// A field the scheme declares beyond `rho`, `p`, `u`, defined by an equation with sums
+    /// (a renormalised gradient) and stored per particle in the runtime's auxiliary columns.
+    /// The name is interned for the compiler's lifetime (a few bytes per block).
+    Aux(&'static str),
 }
 
 impl Storage {
@@ -104,6 +111,7 @@ impl Storage {
             Storage::M => "m",
             Storage::Ug => "ug",
             Storage::Fluid => "fluid",
+            Storage::Aux(name) => name,
         }
     }
 }
@@ -227,10 +235,12 @@ pub enum Func {
     Pow,
     Select,
     SumJ,
+    Outer,
+    Inverse,
 }
 
 impl Func {
-    pub const ALL: [(&'static str, Func, usize); 10] = [
+    pub const ALL: [(&'static str, Func, usize); 12] = [
         ("dot", Func::Dot, 2),
         ("norm", Func::Norm, 1),
         ("sqrt", Func::Sqrt, 1),
@@ -241,6 +251,8 @@ impl Func {
         ("pow", Func::Pow, 2),
         ("select", Func::Select, 3),
         ("sum_j", Func::SumJ, 1),
+        ("outer", Func::Outer, 2),
+        ("inverse", Func::Inverse, 1),
     ];
 
     pub fn lookup(name: &str) -> Option<(Func, usize)> {

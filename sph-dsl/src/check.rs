@@ -431,7 +431,7 @@ impl Checker<'_> {
                     ("subtract", "-")
                 };
                 if !self.same_shape(a.shape, b.shape, first, last, |x, y| {
-                    format!("cannot {verb} {x} and {y}: both sides of `{sym}` must be scalars or both vectors")
+                    format!("cannot {verb} {x} and {y}: both sides of `{sym}` must have the same shape (scalars, vectors or matrices)")
                 }) {
                     return None;
                 }
@@ -443,18 +443,25 @@ impl Checker<'_> {
                 (a.shape, a.unit.or(b.unit))
             }
             BinOp::Mul => {
-                if a.shape == Shape::Vector && b.shape == Shape::Vector {
-                    self.diag.error_range(
-                        first,
-                        last,
-                        "cannot multiply two vectors: use `dot(a, b)` for the scalar product",
-                    );
-                    return None;
-                }
-                let shape = if a.shape == Shape::Vector || b.shape == Shape::Vector {
-                    Shape::Vector
-                } else {
-                    Shape::Scalar
+                let shape = match (a.shape, b.shape) {
+                    (Shape::Vector, Shape::Vector) => {
+                        self.diag.error_range(
+                            first,
+                            last,
+                            "cannot multiply two vectors: use `dot(a, b)` for the scalar product or `outer(a, b)` for the matrix",
+                        );
+                        return None;
+                    }
+                    (Shape::Vector, Shape::Matrix) => {
+                        self.diag.error_range(
+                            first,
+                            last,
+                            "a vector times a matrix: write the matrix first, `M * v`",
+                        );
+                        return None;
+                    }
+                    (Shape::Scalar, other) | (other, Shape::Scalar) => other,
+                    (Shape::Matrix, other) => other,
                 };
                 let unit = match a.unit.zip(b.unit) {
                     Some((x, y)) => match unit_mul(x, y) {
@@ -469,11 +476,11 @@ impl Checker<'_> {
                 (shape, unit)
             }
             BinOp::Div => {
-                if b.shape == Shape::Vector {
+                if b.shape != Shape::Scalar {
                     self.diag.error_range(
                         b.span,
                         b.last,
-                        "expected a scalar divisor, found a vector: a vector can only be divided by a scalar",
+                        format!("expected a scalar divisor, found {}: only a scalar can divide (use `inverse(M)` for a matrix)", b.shape.name()),
                     );
                     return None;
                 }
@@ -528,11 +535,14 @@ impl Checker<'_> {
     /// Records an error unless `t` is a scalar; `what` names the place (`the argument of
     /// `sqrt``).
     fn scalar(&mut self, t: &Typed, what: &str) -> bool {
-        if t.shape == Shape::Vector {
+        if t.shape != Shape::Scalar {
             self.diag.error_range(
                 t.span,
                 t.last,
-                format!("expected a scalar, found a vector: {what} must be a scalar"),
+                format!(
+                    "expected a scalar, found {}: {what} must be a scalar",
+                    t.shape.name()
+                ),
             );
             return false;
         }
@@ -782,6 +792,50 @@ impl Checker<'_> {
                 };
                 (Shape::Scalar, unit)
             }
+            Func::Outer => {
+                for t in &typed {
+                    if t.shape != Shape::Vector {
+                        self.diag.error_range(
+                            t.span,
+                            t.last,
+                            format!("expected a vector, found {}: the arguments of `outer` must be vectors", t.shape.name()),
+                        );
+                        return None;
+                    }
+                }
+                let unit = match typed[0].unit.zip(typed[1].unit) {
+                    Some((a, b)) => match unit_mul(a, b) {
+                        Some(u) => Some(u),
+                        None => {
+                            self.diag.error_range(first, last, UNIT_OVERFLOW);
+                            return None;
+                        }
+                    },
+                    None => None,
+                };
+                (Shape::Matrix, unit)
+            }
+            Func::Inverse => {
+                if typed[0].shape != Shape::Matrix {
+                    self.diag.error_range(
+                        typed[0].span,
+                        typed[0].last,
+                        format!("expected a matrix, found {}: the argument of `inverse` must be a matrix (use `1 / x` for a scalar)", typed[0].shape.name()),
+                    );
+                    return None;
+                }
+                let unit = match typed[0].unit {
+                    Some(u) => match unit_pow(u, -1) {
+                        Some(u) => Some(u),
+                        None => {
+                            self.diag.error_range(first, last, UNIT_OVERFLOW);
+                            return None;
+                        }
+                    },
+                    None => None,
+                };
+                (Shape::Matrix, unit)
+            }
             Func::Select | Func::SumJ => unreachable!("handled above"),
         };
         let t = Typed {
@@ -879,10 +933,14 @@ pub fn check(def: &SchemeDef, diag: &mut Diagnostics) -> Option<Checked> {
                                 d.name.span(),
                                 format!("field `{s}` is {} in the runtime: declare it {}", want.name(), if want == Shape::Vector { "with `vec`" } else { "without `vec`" }),
                             ),
-                            None => c.diag.error(
-                                d.name.span(),
-                                format!("field `{s}` has no runtime storage: the runtime stores `rho`, `p` and `u` (built in: `x`, `V`, `m`, `ug`, `fluid`)"),
-                            ),
+                            // Any other field is auxiliary: defined by an equation, stored
+                            // per particle in the runtime's auxiliary columns.
+                            None => c.fields.push(FieldInfo {
+                                name: d.name.clone(),
+                                storage: Storage::Aux(Box::leak(s.clone().into_boxed_str())),
+                                shape,
+                                unit,
+                            }),
                         }
                     } else {
                         c.params.push(ParamInfo {
@@ -1009,6 +1067,13 @@ pub fn check(def: &SchemeDef, diag: &mut Diagnostics) -> Option<Checked> {
                     c.diag.error(field.span(), msg);
                     continue;
                 };
+                if let Storage::Aux(name) = f.storage {
+                    c.diag.error(
+                        field.span(),
+                        format!("`{name}` is an auxiliary field: give it an equation `{name} = ...` (only `rho`, `p` and `u` are evolved by rates)"),
+                    );
+                    continue;
+                }
                 match defined.get(&f.storage) {
                     Some(_) if equations.iter().any(|e: &Equation| e.target == f.storage) => {
                         c.diag.error(
@@ -1258,10 +1323,10 @@ fn describe(t: &Typed) -> String {
         .unwrap_or_else(|| "[?]".into());
     format!(
         "{}, {}, {unit}",
-        if t.shape == Shape::Vector {
-            "vector"
-        } else {
-            "scalar"
+        match t.shape {
+            Shape::Scalar => "scalar",
+            Shape::Vector => "vector",
+            Shape::Matrix => "matrix",
         },
         t.loc.name()
     )

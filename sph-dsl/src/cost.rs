@@ -33,7 +33,11 @@ pub struct Cost {
 /// The estimate for `pass` in `D` dimensions.
 pub fn pass_cost(plan: &Plan, pass: &PairPass, d: u32) -> Cost {
     let g = &plan.graph;
-    let size = |shape: Shape| if shape == Shape::Vector { d } else { 1 };
+    let size = |shape: Shape| match shape {
+        Shape::Scalar => 1,
+        Shape::Vector => d,
+        Shape::Matrix => d * d,
+    };
     let mut flops = 0;
     let terms: BTreeSet<PairTerm> = pass.pair_terms.iter().copied().collect();
     let reads_w = terms.contains(&PairTerm::W);
@@ -90,6 +94,13 @@ pub fn pass_cost(plan: &Plan, pass: &PairPass, d: u32) -> Cost {
                     j_vectors.insert(s.name());
                 }
                 Storage::Fluid => {}
+                Storage::Aux(name) => {
+                    if info.shape == Shape::Vector {
+                        j_vectors.insert(name);
+                    } else {
+                        j_scalars.insert(name);
+                    }
+                }
             }
         }
     }

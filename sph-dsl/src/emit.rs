@@ -86,7 +86,54 @@ impl Emitter<'_> {
             Storage::V => quote!((p.m[#idx] / p.rho[#idx])),
             Storage::Ug => quote!(p.ug[#idx]),
             Storage::Fluid => quote!((if #idx < nf { 1.0f64 } else { 0.0f64 })),
+            Storage::Aux(name) => {
+                let col = self.aux_column(name);
+                match self.aux_shape(name) {
+                    Shape::Vector => quote!(::sph::__private::runtime::Vector::<D>::from_fn(
+                        |__d, _| p.aux[#col + __d][#idx]
+                    )),
+                    _ => quote!(p.aux[#col][#idx]),
+                }
+            }
         }
+    }
+
+    /// Shape of the auxiliary field `name`.
+    fn aux_shape(&self, name: &str) -> Shape {
+        self.checked
+            .fields
+            .iter()
+            .find(|f| matches!(f.storage, Storage::Aux(n) if n == name))
+            .map(|f| f.shape)
+            .unwrap_or(Shape::Scalar)
+    }
+
+    /// The first auxiliary column of field `name`: scalars take one column, vectors `D`, in
+    /// declaration order.
+    fn aux_column(&self, name: &str) -> TokenStream {
+        let (mut scalars, mut vectors) = (0usize, 0usize);
+        for f in &self.checked.fields {
+            match f.storage {
+                Storage::Aux(n) if n == name => break,
+                Storage::Aux(_) if f.shape == Shape::Vector => vectors += 1,
+                Storage::Aux(_) => scalars += 1,
+                _ => {}
+            }
+        }
+        quote!((#scalars + #vectors * D))
+    }
+
+    /// Number of auxiliary columns the scheme stores.
+    fn aux_columns(&self) -> TokenStream {
+        let (mut scalars, mut vectors) = (0usize, 0usize);
+        for f in &self.checked.fields {
+            match f.storage {
+                Storage::Aux(_) if f.shape == Shape::Vector => vectors += 1,
+                Storage::Aux(_) => scalars += 1,
+                _ => {}
+            }
+        }
+        quote!((#scalars + #vectors * D))
     }
 
     /// The expression of one node, its children referred to by their bindings.
@@ -166,6 +213,14 @@ impl Emitter<'_> {
                         let (cnd, x, y) = (&a[0], &a[1], &a[2]);
                         quote!(if #cnd { #x } else { #y })
                     }
+                    Func::Outer => {
+                        let (x, y) = (&a[0], &a[1]);
+                        quote!((#x * #y.transpose()))
+                    }
+                    Func::Inverse => {
+                        let x = &a[0];
+                        quote!(::sph::__private::runtime::linalg::inverse_or_identity(&#x))
+                    }
                     Func::Pow | Func::SumJ => unreachable!("lowered to Pow and Sum nodes"),
                 }
             }
@@ -202,6 +257,7 @@ impl Emitter<'_> {
         match shape {
             Shape::Scalar => quote!(0.0f64),
             Shape::Vector => quote!(::sph::__private::runtime::Vector::<D>::zeros()),
+            Shape::Matrix => quote!(::sph::__private::runtime::linalg::Matrix::<D>::zeros()),
         }
     }
 
@@ -266,6 +322,7 @@ impl Emitter<'_> {
             ty.extend(match shape {
                 Shape::Scalar => quote!(f64,),
                 Shape::Vector => quote!(#rt::Vector<D>,),
+                Shape::Matrix => quote!(#rt::linalg::Matrix<D>,),
             });
             let z = self.zero(shape);
             zero.extend(quote!(#z,));
@@ -462,7 +519,7 @@ impl Emitter<'_> {
                 let e = node_ident(t.expr);
                 let value = match g.info(t.expr).shape {
                     Shape::Scalar => quote!(::std::vec![#e]),
-                    Shape::Vector => quote!(#e.iter().copied().collect()),
+                    _ => quote!(#e.iter().copied().collect()),
                 };
                 let (label, on) = match &t.effect {
                     Some(name) => {
@@ -567,6 +624,7 @@ impl Emitter<'_> {
         }
         let g = &plan.graph;
         let rt = quote!(::sph::__private::runtime);
+        let aux_columns = self.aux_columns();
         let mut steps = TokenStream::new();
         for &(field, expr) in &plan.fields {
             let pass: Vec<&PairPass> = plan
@@ -580,19 +638,47 @@ impl Emitter<'_> {
             let nodes = g.reachable(&[expr], true);
             let b = self.bindings(&nodes, Env::Row);
             let total = node_ident(expr);
-            let target = format_ident!("{}", field.name());
+            let shape = g.info(expr).shape;
+            let value_ty = match shape {
+                Shape::Vector => quote!(#rt::Vector<D>),
+                _ => quote!(f64),
+            };
+            // `rho` for the fluid rows; auxiliary fields for fluid and wall rows.
+            let (rows, store) = match field {
+                Storage::Aux(name) => {
+                    let col = self.aux_column(name);
+                    let store = if shape == Shape::Vector {
+                        quote!(for (i, v) in values.iter().enumerate() {
+                            for d in 0..D {
+                                ctx.particles.aux[#col + d][i] = v[d];
+                            }
+                        })
+                    } else {
+                        quote!(ctx.particles.aux[#col][..rows].copy_from_slice(&values);)
+                    };
+                    (quote!(ctx.particles.owned().end), store)
+                }
+                _ => {
+                    let target = format_ident!("{}", field.name());
+                    (
+                        quote!(nf),
+                        quote!(ctx.particles.#target[..rows].copy_from_slice(&values);),
+                    )
+                }
+            };
             steps.extend(quote! {
-                let values: ::std::vec::Vec<f64> = {
+                let rows = #rows;
+                let values: ::std::vec::Vec<#value_ty> = {
                     let p: &#rt::Particles<D> = &*ctx.particles;
                     let zero: #acc_ty = #acc_zero;
-                    let mut accs = ::std::vec![zero; nf];
+                    let mut accs = ::std::vec![zero; rows];
                     #before
-                    #rt::pair_pass::for_each_row(ctx.exec, ctx.pairs, 0..nf, &mut accs, |_| zero, |i, j, a| {
+                    #rt::pair_pass::for_each_row(ctx.exec, ctx.pairs, 0..rows, &mut accs, |_| zero, |i, j, a| {
                         #per_pair
                     });
                     accs.iter().enumerate().map(|(i, acc)| { #b #total }).collect()
                 };
-                ctx.particles.#target[..nf].copy_from_slice(&values);
+                #store
             });
         }
         Some(quote! {
@@ -602,6 +688,7 @@ impl Emitter<'_> {
                 let kernel = &self.kernel;
                 let h = #rt::kernel::SmoothingKernel::h(kernel);
                 let nf = ctx.particles.n_fluid();
+                ctx.particles.ensure_aux(#aux_columns);
                 #steps
             }
         })
@@ -688,7 +775,7 @@ pub fn emit(checked: &Checked, plan: &Plan) -> TokenStream {
             .unwrap_or_else(|| "No unit declared.".into());
         let ty = match p.shape {
             Shape::Scalar => quote!(f64),
-            Shape::Vector => quote!(#rt::Vector<D>),
+            _ => quote!(#rt::Vector<D>),
         };
         quote!(#[doc = #unit] pub #n: #ty,)
     });
@@ -699,7 +786,7 @@ pub fn emit(checked: &Checked, plan: &Plan) -> TokenStream {
         let s = n.to_string();
         match p.shape {
             Shape::Scalar => quote!(#n: value(#s).ok_or(#s)?,),
-            Shape::Vector => quote!(#n: return ::core::result::Result::Err(#s),),
+            _ => quote!(#n: return ::core::result::Result::Err(#s),),
         }
     });
     let kernel_kind = match checked.kernel {

@@ -3,9 +3,12 @@
 //! - **equation of state**: the equation `p = f(rho)` becomes the scheme's `pressure(rho)`;
 //!   its derivative (taken symbolically) gives `density(p)` by Newton's method, the sound
 //!   speed `c0 = sqrt(dp/drho)` at the reference density `rho(p = 0)`;
-//! - **field passes**: an equation `rho = ...` containing `sum_j` (density by summation) is a
-//!   pass of its own, run before the equation of state and the momentum pass that reads the
-//!   new values — the case where one sum needs another's result;
+//! - **field passes**: an equation `rho = ...` containing `sum_j` (density by summation), or
+//!   the equation of an auxiliary field (`grad_rho = inverse(sum_j(outer(..))) * sum_j(..)`,
+//!   Antuono's renormalised gradient), is a pass of its own, run before the equation of state
+//!   and the passes that read the new values (`grad_rho_j` in the density pass) — the case
+//!   where one sum needs another's result. Auxiliary fields are written for fluid and wall
+//!   rows; `rho` for fluid rows;
 //! - **pair passes**: every `sum_j` of the `d(rho)/dt` terms goes into the *density* pass,
 //!   every `sum_j` of `d(u)/dt` into the *momentum* pass. A pass is one loop over the pair
 //!   list; each pair's geometry and kernel are evaluated once for all of its sums. Asked for
@@ -184,12 +187,12 @@ pub fn plan(checked: &Checked, diag: &mut Diagnostics) -> Option<Plan> {
     }
     let mut fields = Vec::new();
     for e in checked.equations.iter().filter(|e| e.target != Storage::P) {
-        if e.target != Storage::Rho {
+        if !matches!(e.target, Storage::Rho | Storage::Aux(_)) {
             diag.error_range(
                 e.expr.span,
                 e.expr.last,
                 format!(
-                    "`{}` evolves by its rate; only `rho` and `p` may be given by equations",
+                    "`{}` evolves by its rate; only `rho`, `p` and auxiliary fields may be given by equations",
                     e.target.name()
                 ),
             );

@@ -23,6 +23,7 @@ pub mod guard;
 pub mod integrator;
 pub mod kernel;
 pub mod lattice;
+pub mod linalg;
 pub mod neighbours;
 pub mod output;
 pub mod pair_pass;

@@ -8,7 +8,8 @@
 //! Built-in fields: position `x`, velocity `u`, ghost velocity `ug` (the velocity a wall
 //! particle shows to the viscous term; equal to `u` for fluid particles, see
 //! [`crate::boundary`]), density `rho`, pressure `p`, mass `m` and a global `id` that survives
-//! re-ordering. The volume is derived: `V_i = m_i / rho_i`.
+//! re-ordering. The volume is derived: `V_i = m_i / rho_i`. Schemes may keep auxiliary
+//! per-particle columns (`aux`) that one pass writes and a later pass reads.
 
 use crate::vector::Vector;
 use std::ops::Range;
@@ -42,6 +43,9 @@ pub struct Particles<const D: usize> {
     pub p: Vec<f64>,
     pub m: Vec<f64>,
     pub id: Vec<u64>,
+    /// Auxiliary per-particle columns a scheme keeps between passes (a renormalised density
+    /// gradient: `D` columns), one `Vec` per component; empty until a scheme asks for them.
+    pub aux: Vec<Vec<f64>>,
     n_fluid: usize,
     n_owned: usize,
 }
@@ -64,6 +68,18 @@ impl<const D: usize> Particles<D> {
             s.id.push(s.id.len() as u64);
         }
         s
+    }
+
+    /// Makes sure there are `columns` auxiliary columns, each as long as the particle set
+    /// (new entries are 0).
+    pub fn ensure_aux(&mut self, columns: usize) {
+        let n = self.len();
+        if self.aux.len() < columns {
+            self.aux.resize(columns, Vec::new());
+        }
+        for c in &mut self.aux {
+            c.resize(n, 0.0);
+        }
     }
 
     /// Number of particles stored (fluid, wall and halo).

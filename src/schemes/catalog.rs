@@ -118,6 +118,12 @@ pub fn catalog() -> Vec<Entry> {
             }),
         },
         Entry {
+            name: "antuono2010",
+            summary: "δ-SPH (Antuono et al. 2010): diffusion with the renormalised density gradient",
+            make: || Box::new(Antuono2010::new(CHECK_H, Antuono2010Params::from_fn(value).unwrap())),
+            reference: None,
+        },
+        Entry {
             name: "becker2007",
             summary: "the paper's scheme with the density by summation, clamped at rho_floor (Becker & Teschner 2007)",
             make: || {

@@ -64,6 +64,13 @@ pub fn library() -> Vec<LibraryScheme> {
             true
         ),
         library_scheme!(
+            Antuono2010,
+            Antuono2010Params,
+            "antuono2010",
+            "δ-SPH (Antuono et al. 2010): diffusion with the renormalised density gradient",
+            true
+        ),
+        library_scheme!(
             Becker2007,
             Becker2007Params,
             "becker2007",

@@ -1,0 +1,46 @@
+//! δ-SPH: density diffusion with the renormalised density gradient, Antuono, Colagrossi,
+//! Marrone & Molteni (2010), "Free-surface flows solved by means of SPH schemes with numerical
+//! diffusive terms", Comput. Phys. Commun. 181:532–549 (and Antuono et al. 2012, CPC
+//! 183:2570, §2, for the renormalised gradient).
+//!
+//! Molteni–Colagrossi's diffusion `2 (rho_j - rho_i) dx.gradW / r^2` is a Laplacian only where
+//! the density is uniform: under gravity it also diffuses the hydrostatic gradient, and near
+//! a free surface the truncated kernel makes it one-sided. Antuono et al. subtract the linear
+//! part of the density field, estimated with the renormalised gradient:
+//!
+//! ```text
+//! L_i = [ sum_j gradW_ij (x_j - x_i)^T V_j ]^-1                 (D x D, inverted per particle)
+//! <grad rho>_i = L_i sum_j (rho_j - rho_i) gradW_ij V_j          (first pass, stored per particle)
+//! drho_i/dt += delta h c0 sum_j psi_ij . gradW_ij V_j,
+//! psi_ij = 2 [(rho_j - rho_i) - (<grad rho>_i + <grad rho>_j) . dx_ij / 2] dx_ij / (r^2 + eta^2)
+//! ```
+//!
+//! `L_i` falls back to the identity where the matrix is singular (too few neighbours, see
+//! [`sph_runtime::linalg::inverse_or_identity`]). The gradient is an auxiliary field computed
+//! for fluid and wall particles in a field pass after each pair-list update; the diffusion in
+//! the density pass reads it at both ends of a pair. Everything else is
+//! [`super::Mueller2024`]'s paper scheme.
+
+use sph_macros::sph_scheme;
+
+sph_scheme! {
+    /// The paper's scheme with Antuono et al.'s δ-SPH diffusion (renormalised gradient).
+    pub scheme Antuono2010 {
+        kernel: wendland_c2;
+        param c0: m/s, rho0: kg/m^3, nu: m^2/s, delta: 1;
+        field rho: kg/m^3, p: Pa, u: vec m/s;
+        field grad_rho: vec kg/m^4;
+        pair pi_ij = 8 * dot(ug_j - u_i, dx_ij) / (r2_ij + 0.01 * h * h);
+        grad_rho = inverse(sum_j(outer(gradW_ij, dx_ij) * V_j)) * sum_j((rho_j - rho_i) * gradW_ij * V_j);
+        p = c0 * c0 * (rho - rho0);
+        effect continuity: d(rho)/dt += -rho_i * sum_j(dot(u_j - u_i, gradW_ij) * V_j);
+        effect diffusion: d(rho)/dt += delta * h * c0 * sum_j(2 * (rho_j - rho_i - 0.5 * dot(grad_rho_i + grad_rho_j, dx_ij)) * dot(dx_ij, gradW_ij) / (r2_ij + 0.01 * h * h) * V_j);
+        effect pressure: d(u)/dt += -1 / rho_i * sum_j((p_j + p_i) * gradW_ij * V_j);
+        effect viscosity: d(u)/dt += nu * rho0 / rho_i * sum_j(pi_ij * gradW_ij * V_j);
+        effect viscosity_morris: d(u)/dt += nu / rho_i * sum_j((rho_i + rho_j) * dot(dx_ij, gradW_ij) / (r2_ij + 0.01 * h * h) * (ug_j - u_i) * V_j);
+        effect gravity: d(u)/dt += body_force;
+        d(x)/dt = u;
+        always: continuity, pressure;
+        exclusive: viscosity, viscosity_morris;
+    }
+}
