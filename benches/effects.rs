@@ -16,6 +16,9 @@
 //!
 //! Run: `cargo bench --bench effects` (filter with e.g. `-- off_vs_absent`).
 
+mod common;
+
+use common::{quantiles, step_from, Snapshot};
 use criterion::{criterion_group, criterion_main, Criterion};
 use sph::scenes::spec::ThreadsSpec;
 use sph::schemes::{Mueller2024, Mueller2024Params};
@@ -72,12 +75,6 @@ sph_scheme! {
         d(x)/dt = u;
         always: continuity, pressure, gravity;
     }
-}
-
-/// Sorts `values` and returns their quantile function (nearest rank).
-fn quantiles(values: &mut [f64]) -> impl Fn(f64) -> f64 + '_ {
-    values.sort_by(f64::total_cmp);
-    |f: f64| values[((values.len() - 1) as f64 * f).round() as usize]
 }
 
 /// A scheme behind the runtime's trait.
@@ -249,23 +246,6 @@ fn tank(effects: &[&str]) -> sph::scenes::Scene {
     spec.build().expect("builds")
 }
 
-/// A particle state to step from again and again.
-struct Snapshot {
-    particles: sph_runtime::Particles<2>,
-    pairs: sph_runtime::neighbours::PairList,
-    rates: Rates<2>,
-}
-
-/// Puts `sim` back into `snap` (untimed) and times one step from there.
-fn step_from(sim: &mut Simulation<2>, snap: &Snapshot) -> Duration {
-    sim.particles.clone_from(&snap.particles);
-    sim.pairs.clone_from(&snap.pairs);
-    sim.rates.clone_from(&snap.rates);
-    let t = Instant::now();
-    black_box(sim.step().expect("step"));
-    t.elapsed()
-}
-
 fn step_costs(c: &mut Criterion) {
     let all: &[&str] = &["diffusion", "viscosity", "gravity"];
     let sets: [(&str, &[&str]); 4] = [
@@ -279,11 +259,7 @@ fn step_costs(c: &mut Criterion) {
     for _ in 0..300 {
         reference.step().expect("step");
     }
-    let snap = Snapshot {
-        particles: reference.particles.clone(),
-        pairs: reference.pairs.clone(),
-        rates: reference.rates.clone(),
-    };
+    let snap = Snapshot::of(&reference);
     let mut group = c.benchmark_group("step");
     group
         .measurement_time(Duration::from_secs(8))

@@ -78,7 +78,10 @@ fn the_renormalised_gradient_of_a_linear_field_is_exact_and_its_diffusion_vanish
         p.owned().len()
     );
     assert!(worst < 1e-10, "renormalised gradient off by {worst:e}");
-    assert!(scale > 1.0, "MC diffusion of a linear field should not vanish");
+    assert!(
+        scale > 1.0,
+        "MC diffusion of a linear field should not vanish"
+    );
     assert!(left < 1e-9 * scale, "δ-SPH diffusion {left:e} vs {scale:e}");
 }
 

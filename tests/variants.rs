@@ -10,6 +10,7 @@ use rand_chacha::ChaCha8Rng;
 use sph::check::{random_set, RandomSet};
 use sph::scenes::spec::KernelName;
 use sph::scenes::spec::SceneSpec;
+use sph::scenes::variant::with_scheme;
 use sph::schemes::registry::{find_scheme, library, LibraryScheme};
 use sph_runtime::effects::EffectSet;
 use sph_runtime::kernel::{Kernel, KernelKind, SmoothingKernel};
@@ -231,12 +232,10 @@ fn renumbering_particles_does_not_change_the_rates() {
     }
 }
 
-/// The built-in scene `scene` run with the library scheme `scheme`: its effects are the
-/// scene's that the scheme has, and an artificial viscosity `alpha` replaces `nu` where the
-/// scheme takes one (`nu = alpha h c0 / 8`).
+/// The built-in scene `scene` at `resolution` with the row's scheme and kernel
+/// ([`with_scheme`] maps the scene's effects and parameters).
 fn variant_scene(scene: &str, row: &Row, resolution: Option<usize>) -> SceneSpec {
-    let scheme = &row.scheme;
-    let mut spec = common::scene(scene);
+    let mut spec = with_scheme(&common::scene(scene), &row.scheme);
     if let Some(n) = resolution {
         spec.discretisation.resolution = n;
     }
@@ -244,50 +243,6 @@ fn variant_scene(scene: &str, row: &Row, resolution: Option<usize>) -> SceneSpec
         spec.discretisation.kernel = KernelName::Gaussian;
         spec.discretisation.cutoff = Some(cutoff);
     }
-    spec.scheme.name = scheme.name.to_string();
-    let has = |e: &str| scheme.effects.index(e).is_some();
-    let mut effects: Vec<String> = Vec::new();
-    for e in &spec.scheme.effects {
-        let e = match e.as_str() {
-            "viscosity_morris" if !has(e) => "viscosity",
-            // EDAC's pressure damping takes the place of density diffusion.
-            "diffusion" | "diffusion_fluid" if has("damping") => "damping",
-            other => other,
-        };
-        if has(e) {
-            effects.push(e.to_string());
-        }
-    }
-    // Shifting written in the block replaces the runtime's `[shifting]` where a scene has one.
-    if has("shifting") && spec.shifting.take().is_some() {
-        effects.push("shifting".into());
-    }
-    spec.scheme.effects = effects;
-    let (dx, rho0) = (spec.dx(), spec.fluid.rho0);
-    let h = spec.discretisation.h_over_dx * dx;
-    let params = &mut spec.scheme.params;
-    if scheme.params.contains(&"alpha") {
-        if let Some(nu) = params.remove("nu") {
-            params.insert("alpha".into(), 8.0 * nu / (h * spec.fluid.c0));
-        }
-    }
-    // The printed diffusion with lengths in particle spacings (in metres it blows up by
-    // design, tests/stability_guard.rs).
-    if scheme.params.contains(&"ell") {
-        params.insert("ell".into(), dx);
-    }
-    if scheme.params.contains(&"edac_alpha") {
-        params.insert("edac_alpha".into(), 0.5);
-    }
-    // The summation's free-surface clamp where there is a free surface.
-    if scheme.params.contains(&"rho_floor") {
-        let free_surface = matches!(scene, "dam_break" | "hydrostatic_tank");
-        let floor = if free_surface { rho0 } else { 0.0 };
-        params.insert("rho_floor".into(), floor);
-    }
-    params.retain(|k, _| {
-        scheme.params.contains(&k.as_str()) || (k == "alpha" && scheme.params.contains(&"nu"))
-    });
     spec
 }
 

@@ -927,11 +927,24 @@ pub fn check(def: &SchemeDef, diag: &mut Diagnostics) -> Option<Checked> {
                     if is_field {
                         match Storage::DECLARABLE.iter().find(|f| f.0 == s) {
                             Some(&(_, storage, want)) if want == shape => {
-                                c.fields.push(FieldInfo { name: d.name.clone(), storage, shape, unit })
+                                c.fields.push(FieldInfo {
+                                    name: d.name.clone(),
+                                    storage,
+                                    shape,
+                                    unit,
+                                })
                             }
                             Some(&(_, _, want)) => c.diag.error(
                                 d.name.span(),
-                                format!("field `{s}` is {} in the runtime: declare it {}", want.name(), if want == Shape::Vector { "with `vec`" } else { "without `vec`" }),
+                                format!(
+                                    "field `{s}` is {} in the runtime: declare it {}",
+                                    want.name(),
+                                    if want == Shape::Vector {
+                                        "with `vec`"
+                                    } else {
+                                        "without `vec`"
+                                    }
+                                ),
                             ),
                             // Any other field is auxiliary: defined by an equation, stored
                             // per particle in the runtime's auxiliary columns.

@@ -65,7 +65,9 @@ mod tests {
     #[test]
     fn inverts_a_full_matrix_and_refuses_a_rank_deficient_one() {
         let m = Matrix::<3>::new(4.0, 1.0, 0.5, 1.0, 3.0, 0.2, 0.5, 0.2, 2.0);
-        let err = (inverse_or_identity(&m) * m - Matrix::<3>::identity()).abs().max();
+        let err = (inverse_or_identity(&m) * m - Matrix::<3>::identity())
+            .abs()
+            .max();
         assert!(err < 1e-14, "{err}");
         // A line of particles: the matrix has rank one.
         let line = Matrix::<2>::new(2.0, 0.0, 0.0, 1e-12);

@@ -18,6 +18,7 @@ pub mod load;
 pub mod poiseuille;
 pub mod spec;
 pub mod taylor_green;
+pub mod variant;
 
 use crate::reference::{LoopReference, MatrixReference, PaperWcsph};
 use crate::schemes::registry::find_scheme;
