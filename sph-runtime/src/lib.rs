@@ -10,6 +10,7 @@
 //! - [`boundary`]: DBC and Adami et al. (2012) walls;
 //! - [`integrator`], [`timestep`], [`body_force`]: time stepping;
 //! - [`shifting`]: δ⁺-SPH particle shifting;
+//! - [`energy`]: kinetic, potential and elastic (equation-of-state) energy of the fluid;
 //! - [`guard`]: stops a run at the first NaN or out-of-band density;
 //! - [`simulation`]: all of the above, one step at a time;
 //! - [`output`]: ParaView (`.vtu`/`.pvd`) files;
@@ -19,6 +20,7 @@ pub mod body_force;
 pub mod boundary;
 pub mod domain;
 pub mod effects;
+pub mod energy;
 pub mod guard;
 pub mod integrator;
 pub mod kernel;
