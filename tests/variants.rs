@@ -11,10 +11,8 @@ use sph::check::{random_set, RandomSet};
 use sph::scenes::spec::SceneSpec;
 use sph::schemes::registry::{library, LibraryScheme};
 use sph_runtime::effects::EffectSet;
-use sph_runtime::kernel::{Kernel, KernelKind, SmoothingKernel};
-use sph_runtime::neighbours::{CellListRebuild, NeighbourSearch, PairList};
-use sph_runtime::pair_pass::Execution;
-use sph_runtime::{Domain, FieldContext, Particles, RateContext, RateSet, Rates, Scheme, Vector2};
+use sph_runtime::kernel::{Kernel, KernelKind};
+use sph_runtime::{Domain, Particles, Rates, Scheme, Vector2};
 
 const DX: f64 = 0.1;
 const H: f64 = 0.13;
@@ -46,32 +44,7 @@ fn build(s: &LibraryScheme) -> Box<dyn Scheme<2>> {
 
 /// Fields by summation, the equation of state, then all rates, as a step would.
 fn rates(scheme: &dyn Scheme<2>, p: &mut Particles<2>, domain: &Domain<2>) -> Rates<2> {
-    let mut pairs = PairList::default();
-    CellListRebuild::new(scheme.kernel().support()).update(&p.x, domain, &mut pairs);
-    scheme.update_fields(&mut FieldContext {
-        particles: p,
-        pairs: &pairs,
-        domain,
-        exec: Execution::Serial,
-    });
-    for i in 0..p.len() {
-        p.p[i] = scheme.pressure(p.rho[i]);
-        p.ug[i] = p.u[i];
-    }
-    let mut out = Rates::zeros(p.len());
-    scheme.rates(
-        &RateContext {
-            particles: p,
-            pairs: &pairs,
-            domain,
-            body_force: Vector2::new(0.0, -9.81),
-            wall_density_rates: false,
-            set: RateSet::All,
-            exec: Execution::Serial,
-        },
-        &mut out,
-    );
-    out
+    common::step_rates(scheme, p, domain, Vector2::new(0.0, -9.81))
 }
 
 const SETS: [RandomSet; 3] = [
@@ -210,38 +183,13 @@ fn renumbering_particles_does_not_change_the_rates() {
     }
 }
 
-/// The built-in scene `scene` run with the library scheme `scheme`: its effects are the
-/// scene's that the scheme has, and an artificial viscosity `alpha` replaces `nu` where the
-/// scheme takes one (`nu = alpha h c0 / 8`).
+/// The built-in scene `scene` with the library scheme `scheme` (see [`common::variant_spec`]).
 fn variant_scene(scene: &str, scheme: &LibraryScheme, resolution: Option<usize>) -> SceneSpec {
     let mut spec = common::scene(scene);
     if let Some(n) = resolution {
         spec.discretisation.resolution = n;
     }
-    spec.scheme.name = scheme.name.to_string();
-    let has = |e: &str| scheme.effects.index(e).is_some();
-    let mut effects: Vec<String> = Vec::new();
-    for e in &spec.scheme.effects {
-        let e = match e.as_str() {
-            "viscosity_morris" if !has(e) => "viscosity",
-            other => other,
-        };
-        if has(e) {
-            effects.push(e.to_string());
-        }
-    }
-    spec.scheme.effects = effects;
-    let h = spec.discretisation.h_over_dx * spec.dx();
-    let params = &mut spec.scheme.params;
-    if scheme.params.contains(&"alpha") {
-        if let Some(nu) = params.remove("nu") {
-            params.insert("alpha".into(), 8.0 * nu / (h * spec.fluid.c0));
-        }
-    }
-    params.retain(|k, _| {
-        scheme.params.contains(&k.as_str()) || (k == "alpha" && scheme.params.contains(&"nu"))
-    });
-    spec
+    common::variant_spec(spec, scheme)
 }
 
 /// Runs `spec` to its end time; the scene's measures at the end and the wall time per step,

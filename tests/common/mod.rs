@@ -1,6 +1,8 @@
 //! Helpers shared by the integration tests.
 #![allow(dead_code)]
 
+pub mod stability;
+
 use sph::scenes::builtin::builtin;
 use sph::scenes::dam_break::SurgeFront;
 use sph::scenes::spec::SceneSpec;
@@ -68,4 +70,176 @@ pub fn surge_front_errors(scene: &mut Scene) -> (Series, Series) {
         .map(|&(t, x)| (t, (interpolate(&history, t) - x) / x))
         .collect();
     (errors, history)
+}
+
+/// Largest `|rho_i / rho0 - 1|` over fluid particles.
+pub fn density_deviation(p: &sph_runtime::Particles<2>, rho0: f64) -> f64 {
+    p.fluid()
+        .map(|i| (p.rho[i] / rho0 - 1.0).abs())
+        .fold(0.0, f64::max)
+}
+
+/// Smallest distance between two fluid particles, over the simulation's pair list (every
+/// pair closer than the kernel support is in it), at the current positions.
+pub fn min_fluid_pair_distance(sim: &sph_runtime::Simulation<2>) -> f64 {
+    let p = &sim.particles;
+    let n = p.n_fluid();
+    let mut min2 = f64::INFINITY;
+    for i in 0..n.min(sim.pairs.n_rows()) {
+        for &j in sim.pairs.row(i) {
+            let j = j as usize;
+            if j < n && j != i {
+                min2 = min2.min(sim.domain.delta(&p.x[i], &p.x[j]).norm_squared());
+            }
+        }
+    }
+    min2.sqrt()
+}
+
+/// Every valid effect set of `table`: the always-on effects plus any combination of the others
+/// with at most one effect of each exclusive group; body-force effects only when
+/// `body_force` is set.
+pub fn effect_sets(
+    table: &sph_runtime::effects::EffectTable,
+    body_force: bool,
+) -> Vec<sph_runtime::effects::EffectSet> {
+    use sph_runtime::effects::EffectSet;
+    let n = table.effects.len();
+    let always = table.always();
+    (0..1u64 << n)
+        .map(EffectSet)
+        .filter(|s| s.0 & always.0 == always.0)
+        .filter(|s| table.check(*s).is_ok())
+        .filter(|s| {
+            body_force
+                || !table
+                    .effects
+                    .iter()
+                    .enumerate()
+                    .any(|(k, e)| e.body_force && s.contains(k))
+        })
+        .collect()
+}
+
+/// The built-in scene `scene` (or `spec`) run with the library scheme `scheme`: its effects are
+/// the scene's that the scheme has, and an artificial viscosity `alpha` replaces `nu` where the
+/// scheme takes one (`nu = alpha h c0 / 8`).
+pub fn variant_spec(
+    mut spec: SceneSpec,
+    scheme: &sph::schemes::registry::LibraryScheme,
+) -> SceneSpec {
+    spec.scheme.name = scheme.name.to_string();
+    let has = |e: &str| scheme.effects.index(e).is_some();
+    let mut effects: Vec<String> = Vec::new();
+    for e in &spec.scheme.effects {
+        let e = match e.as_str() {
+            "viscosity_morris" if !has(e) => "viscosity",
+            other => other,
+        };
+        if has(e) {
+            effects.push(e.to_string());
+        }
+    }
+    spec.scheme.effects = effects;
+    let h = spec.discretisation.h_over_dx * spec.dx();
+    let params = &mut spec.scheme.params;
+    if scheme.params.contains(&"alpha") {
+        if let Some(nu) = params.remove("nu") {
+            params.insert("alpha".into(), 8.0 * nu / (h * spec.fluid.c0));
+        }
+    }
+    params.retain(|k, _| {
+        scheme.params.contains(&k.as_str()) || (k == "alpha" && scheme.params.contains(&"nu"))
+    });
+    spec
+}
+
+/// Fields by summation, the equation of state (`ug = u`, no wall model), then all rates of
+/// `scheme` with body force `g`, as a step would compute them.
+pub fn step_rates(
+    scheme: &dyn sph_runtime::Scheme<2>,
+    p: &mut sph_runtime::Particles<2>,
+    domain: &sph_runtime::Domain<2>,
+    g: sph_runtime::Vector2,
+) -> sph_runtime::Rates<2> {
+    use sph_runtime::kernel::SmoothingKernel;
+    use sph_runtime::neighbours::{CellListRebuild, NeighbourSearch, PairList};
+    use sph_runtime::pair_pass::Execution;
+    use sph_runtime::{FieldContext, RateContext, RateSet, Rates};
+    let mut pairs = PairList::default();
+    CellListRebuild::new(scheme.kernel().support()).update(&p.x, domain, &mut pairs);
+    scheme.update_fields(&mut FieldContext {
+        particles: p,
+        pairs: &pairs,
+        domain,
+        exec: Execution::Serial,
+    });
+    for i in 0..p.len() {
+        p.p[i] = scheme.pressure(p.rho[i]);
+        p.ug[i] = p.u[i];
+    }
+    let mut out = Rates::zeros(p.len());
+    scheme.rates(
+        &RateContext {
+            particles: p,
+            pairs: &pairs,
+            domain,
+            body_force: g,
+            wall_density_rates: false,
+            set: RateSet::All,
+            exec: Execution::Serial,
+        },
+        &mut out,
+    );
+    out
+}
+
+/// Parameter values for the edge-case and perturbed-lattice tests (viscosities large enough to
+/// matter).
+pub fn test_param(name: &str) -> Option<f64> {
+    Some(match name {
+        "c0" => 20.0,
+        "rho0" => 1000.0,
+        "nu" => 0.05,
+        "alpha" => 0.1,
+        "delta" => 0.1,
+        _ => return None,
+    })
+}
+
+/// Every variant: each library scheme with each valid effect set (see [`effect_sets`]), and the
+/// hand-written loop and matrix references with each of theirs, on `kernel`, named for reports.
+pub fn all_variants(
+    kernel: sph_runtime::kernel::Kernel,
+    body_force: bool,
+) -> Vec<(String, Box<dyn sph_runtime::Scheme<2>>)> {
+    use sph::reference::{LoopReference, MatrixReference, PaperWcsph, EFFECTS};
+    let mut out: Vec<(String, Box<dyn sph_runtime::Scheme<2>>)> = Vec::new();
+    for s in sph::schemes::registry::library() {
+        for set in effect_sets(s.effects, body_force) {
+            let name = format!("{} [{}]", s.name, set.names(s.effects).join(", "));
+            out.push((name, (s.build)(kernel, &test_param, set).unwrap()));
+        }
+    }
+    for set in effect_sets(&EFFECTS, body_force) {
+        let on = |n: &str| EFFECTS.index(n).is_some_and(|k| set.contains(k));
+        let params = PaperWcsph::from_effects(
+            kernel,
+            1000.0,
+            20.0,
+            &on,
+            test_param("delta").unwrap(),
+            test_param("nu").unwrap(),
+        );
+        let names = set.names(&EFFECTS).join(", ");
+        out.push((
+            format!("loop [{names}]"),
+            Box::new(LoopReference::new(params)),
+        ));
+        out.push((
+            format!("matrix [{names}]"),
+            Box::new(MatrixReference::new(params)),
+        ));
+    }
+    out
 }
