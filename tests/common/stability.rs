@@ -153,8 +153,9 @@ pub fn hydrostatic_column(p: impl Fn(f64) -> f64, rho0: f64, g: f64, depth: f64)
     panic!("the column did not reach its mass within 1.2 times its depth")
 }
 
-/// Height of the free surface of a tank `width` wide: the mean, over lattice-column bins of
-/// width `dx` at least `3 dx` from the side walls, of the highest fluid particle in the bin.
+/// Height of the free surface of a tank `width` wide: the median, over lattice-column bins of
+/// width `dx` at least `3 dx` from the side walls, of the highest fluid particle in the bin (the
+/// median, so that a particle thrown off the surface does not move it).
 pub fn free_surface(sim: &Simulation<2>, width: f64, dx: f64) -> f64 {
     let n = (width / dx).round() as usize;
     let mut top = vec![f64::NEG_INFINITY; n];
@@ -163,8 +164,9 @@ pub fn free_surface(sim: &Simulation<2>, width: f64, dx: f64) -> f64 {
         let k = ((p.x[i].x / dx).floor().max(0.0) as usize).min(n - 1);
         top[k] = top[k].max(p.x[i].y);
     }
-    let inner = &top[3..n - 3];
-    inner.iter().sum::<f64>() / inner.len() as f64
+    let mut inner = top[3..n - 3].to_vec();
+    inner.sort_by(f64::total_cmp);
+    inner[inner.len() / 2]
 }
 
 /// Height of the fluid's centre of mass.
@@ -180,8 +182,11 @@ pub fn centre_of_mass_height(sim: &Simulation<2>) -> f64 {
 pub struct TankFigures {
     pub steps: u64,
     pub end: f64,
-    /// Largest max|u| / sqrt(gH) at any step with `T >= settled`.
+    /// Largest max|u| / sqrt(gH) at any step with `T >= settled`, and when.
     pub max_speed_settled: f64,
+    pub max_speed_time: f64,
+    /// Largest max|u| / sqrt(gH) over the last quarter of the run.
+    pub max_speed_last_quarter: f64,
     /// Largest centre-line pressure RMS error, sampled every `T = 1` from `settled` on.
     pub pressure_rms_max: f64,
     /// The same error at the end.
@@ -241,8 +246,13 @@ pub fn run_tank(spec: &SceneSpec, t_end: f64, settled: f64) -> TankFigures {
         let p = &sim.particles;
         f.density_deviation = f.density_deviation.max(super::density_deviation(p, rho0));
         f.outside = f.outside.max(outside_tank(sim, width).1);
-        if t >= settled {
-            f.max_speed_settled = f.max_speed_settled.max(probe.speed_ratio(p));
+        let speed = probe.speed_ratio(p);
+        if t >= settled && speed > f.max_speed_settled {
+            f.max_speed_settled = speed;
+            f.max_speed_time = t;
+        }
+        if t >= 0.75 * t_end {
+            f.max_speed_last_quarter = f.max_speed_last_quarter.max(speed);
         }
         if t >= next_sample {
             next_sample += 1.0;
@@ -286,6 +296,8 @@ pub struct BoxFigures {
     pub min_pair_distance: f64,
     /// When it was reached.
     pub min_pair_time: f64,
+    /// Smallest fluid pair distance after the first fifth of the run, over `dx`.
+    pub min_pair_distance_late: f64,
     /// Largest `|rho / rho0 - 1|`.
     pub density_deviation: f64,
     /// Largest speed over the initial largest speed.
@@ -322,6 +334,7 @@ pub fn run_box_scene(scene: &mut sph::scenes::Scene, t_end: f64, sample: f64) ->
     let e0 = energy(&scene.sim);
     let mut f = BoxFigures {
         min_pair_distance: super::min_fluid_pair_distance(&scene.sim) / dx,
+        min_pair_distance_late: f64::INFINITY,
         kinetic_end: 1.0,
         energy_end: 1.0,
         ..Default::default()
@@ -333,6 +346,9 @@ pub fn run_box_scene(scene: &mut sph::scenes::Scene, t_end: f64, sample: f64) ->
         if d < f.min_pair_distance {
             f.min_pair_distance = d;
             f.min_pair_time = sim.time();
+        }
+        if sim.time() > 0.2 * t_end {
+            f.min_pair_distance_late = f.min_pair_distance_late.min(d);
         }
         f.density_deviation = f.density_deviation.max(super::density_deviation(p, rho0));
         f.max_speed = f.max_speed.max(p.max_speed() / u0);
@@ -358,4 +374,31 @@ pub fn run_box_scene(scene: &mut sph::scenes::Scene, t_end: f64, sample: f64) ->
     f.steps = scene.sim.steps();
     f.end = scene.sim.time();
     f
+}
+
+/// `spec`'s particles with every fluid position moved by a seeded uniform random offset of up
+/// to `amplitude dx` per axis, run with `scheme` (densities and pressures as the scene set them).
+pub fn perturbed(
+    spec: &SceneSpec,
+    scheme: impl Fn() -> Box<dyn sph_runtime::Scheme<2>>,
+    amplitude: f64,
+    seed: u64,
+) -> sph::scenes::Scene {
+    use rand::{Rng, SeedableRng};
+    let mut scene = spec.build_with(scheme()).unwrap();
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+    let mut particles = scene.sim.particles.clone();
+    let a = amplitude * scene.dx;
+    for i in particles.fluid() {
+        particles.x[i] += sph_runtime::Vector2::new(rng.gen_range(-a..a), rng.gen_range(-a..a));
+        scene.sim.domain.wrap(&mut particles.x[i]);
+    }
+    scene.sim = Simulation::new(
+        particles,
+        scene.sim.domain.clone(),
+        scheme(),
+        scene.sim.config.clone(),
+    )
+    .unwrap();
+    scene
 }

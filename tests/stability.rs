@@ -1,0 +1,342 @@
+//! The stability suite's fast tier (see the README's "Stability" section): the hard cases
+//! of issue 6 at coarse resolution, each asserting measured figures it prints
+//! (`cargo test --release --test stability -- --nocapture`). The long tier, finer and longer,
+//! is `tests/stability_long.rs` (`--ignored`).
+
+mod common;
+
+use common::stability::*;
+use sph::scenes::spec::KernelName;
+
+fn timed<T>(f: impl FnOnce() -> T) -> (T, f64) {
+    let start = std::time::Instant::now();
+    let r = f();
+    (r, start.elapsed().as_secs_f64())
+}
+
+#[test]
+fn dam_break_past_the_far_wall_impact() {
+    let (f, secs) = timed(|| run_dam_break(&long_tank_dam_break(20), 8.0));
+    println!("dam break a/dx = 20, tank 4a, to T = 8 ({secs:.1} s): {f:#?}");
+}
+
+#[test]
+fn taylor_green_at_re_1e4() {
+    for kernel in [KernelName::WendlandC2, KernelName::Gaussian] {
+        let mut spec = taylor_green(32, 1e4);
+        spec.discretisation.kernel = kernel;
+        if kernel != KernelName::Gaussian {
+            spec.discretisation.cutoff = None;
+        }
+        let (f, secs) = timed(|| run_box(&spec, 5.0, 0.05));
+        println!("Taylor-Green Re 1e4, 32², {kernel:?}, to t = 5 ({secs:.1} s): {f:#?}");
+    }
+}
+
+#[test]
+fn tensile_instability_trigger() {
+    for s in sph::schemes::registry::library() {
+        for shifting in [false, true] {
+            let mut spec = taylor_green(32, 100.0);
+            if !shifting {
+                spec.shifting = None;
+            }
+            spec.discretisation.kernel = KernelName::CubicSpline;
+            spec.discretisation.cutoff = None;
+            let spec = common::variant_spec(spec, &s);
+            let (f, secs) = timed(|| run_box(&spec, 2.0, 0.05));
+            println!("tensile {} cubic spline shifting {shifting} ({secs:.1} s): min pair {:.3} dx at t = {:.3}, density {:.4}, max speed {:.3}, K end {:.4}, stopped {:?}", s.name, f.min_pair_distance, f.min_pair_time, f.density_deviation, f.max_speed, f.kinetic_end, f.stopped);
+        }
+    }
+}
+
+#[test]
+fn low_mach_at_the_cfl_limit() {
+    use sph_runtime::kernel::SmoothingKernel;
+    // Taylor–Green at Mach 0.3 (c0 = U / 0.3) with the fixed step at the acoustic limit
+    // 0.25 h / (c0 + u_bound) for a speed bound u_bound = 1.1 U the run must respect.
+    let mut spec = taylor_green(32, 100.0);
+    spec.fluid.c0 = 1.0 / 0.3;
+    let h = spec.kernel().unwrap().h();
+    let u_bound = 1.1;
+    spec.integrator.fixed_dt = Some(0.25 * h / (spec.fluid.c0 + u_bound));
+    let (f, secs) = timed(|| run_box(&spec, 2.0, 0.05));
+    println!("low Mach TGV ({secs:.1} s): {f:#?}");
+    // A dam break at Mach 0.3 for Ritter's front speed 2 sqrt(g a), adaptive step (always at
+    // its limit).
+    let mut spec = long_tank_dam_break(20);
+    spec.fluid.c0 = 2.0 * (9.81_f64 * 0.1).sqrt() / 0.3;
+    let (f, secs) = timed(|| run_dam_break(&spec, 8.0));
+    println!("low Mach dam break ({secs:.1} s): {f:#?}");
+}
+
+#[test]
+fn perturbed_lattices_for_every_variant() {
+    use sph_runtime::kernel::Kernel;
+    for (scene, n_steps) in [("taylor_green", 300), ("dam_break", 300)] {
+        let mut base = common::scene(scene);
+        base.discretisation.resolution = 20;
+        let kernel = base.kernel().unwrap();
+        let (rho0, c0) = (base.fluid.rho0, base.fluid.c0);
+        for s in sph::schemes::registry::library() {
+            for set in common::effect_sets(s.effects, true) {
+                let value = |n: &str| match n {
+                    "rho0" => Some(rho0),
+                    "c0" => Some(c0),
+                    "nu" => Some(if scene == "taylor_green" {
+                        0.01
+                    } else {
+                        0.02 * kernel.h() * c0 / 8.0
+                    }),
+                    "alpha" => Some(0.02),
+                    "delta" => Some(0.1),
+                    _ => None,
+                };
+                let build = || {
+                    (s.build)(
+                        Kernel::new(
+                            kernel.kind(),
+                            sph_runtime::kernel::SmoothingKernel::h(&kernel),
+                            2,
+                        ),
+                        &value,
+                        set,
+                    )
+                    .unwrap()
+                };
+                let mut sc = perturbed(&base, build, 0.2, 7);
+                let u0 = sc.sim.particles.max_speed().max(1e-300);
+                let mut dev: f64 = 0.0;
+                let mut umax: f64 = 0.0;
+                let mut result = Ok(());
+                for _ in 0..n_steps {
+                    if let Err(e) = sc.sim.step() {
+                        result = Err(e);
+                        break;
+                    }
+                    dev = dev.max(common::density_deviation(&sc.sim.particles, rho0));
+                    umax = umax.max(sc.sim.particles.max_speed());
+                }
+                println!("perturbed {scene} {} [{}]: density {dev:.4}, max speed {umax:.3} (initial {u0:.3}), {:?}", s.name, set.names(s.effects).join(", "), result.err().map(|e| e.to_string()));
+            }
+        }
+    }
+}
+
+mod edge_cases {
+    use super::common;
+    use rand::{Rng, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+    use sph_runtime::kernel::{Kernel, KernelKind, SmoothingKernel};
+    use sph_runtime::{Domain, Particle, Particles, Rates, Vector2};
+
+    /// Dyadic lengths, so that a distance of exactly the kernel support is representable:
+    /// h = 1/8, supports 1/4 (Wendland C2, cubic spline) and 3/8 (Gaussian cut at 3h).
+    const H: f64 = 0.125;
+    const DX: f64 = 0.125;
+    const RHO0: f64 = 1000.0;
+    const G: Vector2 = Vector2::new(0.0, -9.81);
+
+    fn kernels() -> [Kernel; 3] {
+        [
+            Kernel::new(KernelKind::WendlandC2, H, 2),
+            Kernel::new(KernelKind::CubicSpline, H, 2),
+            Kernel::new(KernelKind::Gaussian { cutoff: 3.0 }, H, 2),
+        ]
+    }
+
+    fn particle(x: Vector2, u: Vector2, rho: f64) -> Particle<2> {
+        Particle {
+            x,
+            u,
+            rho,
+            p: 0.0,
+            m: RHO0 * DX * DX,
+        }
+    }
+
+    /// A jittered `n` x `n` lattice from `origin` with random velocities and densities.
+    fn lattice(rng: &mut ChaCha8Rng, origin: Vector2, n: usize) -> Vec<Particle<2>> {
+        let mut out = Vec::new();
+        for j in 0..n {
+            for i in 0..n {
+                let jitter = Vector2::new(rng.gen_range(-0.2..0.2), rng.gen_range(-0.2..0.2));
+                let x = origin + (Vector2::new(i as f64 + 0.5, j as f64 + 0.5) + jitter) * DX;
+                let u = Vector2::new(rng.gen_range(-1.0..1.0), rng.gen_range(-1.0..1.0));
+                out.push(particle(x, u, RHO0 * rng.gen_range(0.99..1.01)));
+            }
+        }
+        out
+    }
+
+    fn assert_finite(name: &str, case: &str, r: &Rates<2>, n: usize) {
+        for i in 0..n {
+            assert!(
+                r.drho[i].is_finite() && r.du[i].iter().all(|c| c.is_finite()),
+                "{name}, {case}: particle {i}: drho {} du {:?}",
+                r.drho[i],
+                r.du[i]
+            );
+        }
+    }
+
+    /// The rates of a particle that no other particle reaches: no density change, and the
+    /// body force when the variant applies it.
+    fn assert_alone(name: &str, case: &str, r: &Rates<2>, i: usize, g: Vector2) {
+        assert_eq!(r.drho[i], 0.0, "{name}, {case}: drho of the lone particle");
+        // The hand-written references add the context's body force whatever their effects
+        // (a scene without gravity passes none); compiled schemes only with `gravity`.
+        let reference = name.starts_with("loop") || name.starts_with("matrix");
+        let expect = if name.contains("gravity") || reference {
+            g
+        } else {
+            Vector2::zeros()
+        };
+        assert_eq!(r.du[i], expect, "{name}, {case}: du of the lone particle");
+    }
+
+    #[test]
+    fn degenerate_configurations_give_finite_rates_for_every_variant() {
+        let mut count = 0;
+        for kernel in kernels() {
+            let support = kernel.support();
+            for (name, scheme) in common::all_variants(kernel, true) {
+                let mut rng = ChaCha8Rng::seed_from_u64(61);
+                // Coincident: a periodic lattice with particle 0 doubled (same position,
+                // another velocity and density).
+                let mut fluid = lattice(&mut rng, Vector2::zeros(), 8);
+                let twin = particle(fluid[0].x, Vector2::new(0.3, -0.7), 1.005 * RHO0);
+                fluid.push(twin);
+                let mut p = Particles::new(&fluid, &[]);
+                let domain = Domain::new(Vector2::zeros(), Vector2::new(1.0, 1.0))
+                    .with_periodic([true, true]);
+                let r = common::step_rates(scheme.as_ref(), &mut p, &domain, G);
+                assert_finite(&name, "coincident", &r, p.len());
+
+                // Isolated: a lone particle far from a block, in a closed box.
+                let mut fluid = lattice(&mut rng, Vector2::zeros(), 4);
+                fluid.push(particle(
+                    Vector2::new(1.5, 1.5),
+                    Vector2::new(0.2, 0.1),
+                    1.01 * RHO0,
+                ));
+                let mut p = Particles::new(&fluid, &[]);
+                let domain = Domain::new(Vector2::zeros(), Vector2::new(2.0, 2.0));
+                let r = common::step_rates(scheme.as_ref(), &mut p, &domain, G);
+                assert_finite(&name, "isolated", &r, p.len());
+                assert_alone(&name, "isolated", &r, p.len() - 1, G);
+
+                // On the cut-off: two particles exactly one support apart (the kernel is zero
+                // there: each is alone), and a pair a relative 1e-12 inside it.
+                for (case, d) in [
+                    ("on the cut-off", support),
+                    ("just inside", support * (1.0 - 1e-12)),
+                ] {
+                    let a = particle(Vector2::new(0.5, 0.5), Vector2::new(1.0, 0.0), 1.01 * RHO0);
+                    let b = particle(
+                        Vector2::new(0.5 + d, 0.5),
+                        Vector2::new(-1.0, 0.0),
+                        0.99 * RHO0,
+                    );
+                    let mut p = Particles::new(&[a, b], &[]);
+                    let domain = Domain::new(Vector2::zeros(), Vector2::new(2.0, 2.0));
+                    let r = common::step_rates(scheme.as_ref(), &mut p, &domain, G);
+                    assert_finite(&name, case, &r, 2);
+                    if d == support {
+                        assert_alone(&name, case, &r, 0, G);
+                        assert_alone(&name, case, &r, 1, G);
+                    }
+                }
+
+                // Periodic edges: a lattice translated so that it straddles both periodic
+                // edges (and has a particle exactly on x = 0) has the rates of the original.
+                let fluid = lattice(&mut rng, Vector2::new(0.25, 0.25), 6);
+                let l = 1.0;
+                let shift = Vector2::new(l - fluid[7].x.x, 0.625);
+                let moved: Vec<Particle<2>> = fluid
+                    .iter()
+                    .map(|q| {
+                        let mut x = q.x + shift;
+                        x.x = x.x.rem_euclid(l);
+                        x.y = x.y.rem_euclid(l);
+                        Particle { x, ..*q }
+                    })
+                    .collect();
+                assert_eq!(moved[7].x.x, 0.0);
+                let domain =
+                    Domain::new(Vector2::zeros(), Vector2::new(l, l)).with_periodic([true, true]);
+                let mut p = Particles::new(&fluid, &[]);
+                let mut q = Particles::new(&moved, &[]);
+                let r = common::step_rates(scheme.as_ref(), &mut p, &domain, G);
+                let rq = common::step_rates(scheme.as_ref(), &mut q, &domain, G);
+                assert_finite(&name, "periodic edges", &rq, q.len());
+                let su = r.du.iter().map(|v| v.norm()).fold(0.0, f64::max);
+                let sr = r.drho.iter().map(|v| v.abs()).fold(0.0, f64::max);
+                for i in 0..p.len() {
+                    assert!(
+                        (r.du[i] - rq.du[i]).norm() <= 1e-9 * su
+                            && (r.drho[i] - rq.drho[i]).abs() <= 1e-9 * sr,
+                        "{name}, periodic edges: particle {i}: {:?} vs {:?}, {} vs {}",
+                        r.du[i],
+                        rq.du[i],
+                        r.drho[i],
+                        rq.drho[i]
+                    );
+                }
+                count += 1;
+            }
+        }
+        println!("degenerate configurations: {count} variant-kernel combinations, all finite");
+        assert!(count >= 3 * 20, "only {count} variants");
+    }
+
+    /// A jittered lattice in uniform motion through a periodic box: every particle crosses an
+    /// edge (the lattice moves one box length in x and half in y); a uniform translation is an
+    /// exact solution, so velocities and densities must not change and the positions must be
+    /// the translated ones.
+    #[test]
+    fn uniform_flow_crosses_periodic_edges_unchanged() {
+        use sph_runtime::{Simulation, SimulationConfig};
+        let u = Vector2::new(2.0, 1.0);
+        let t_end = 0.5;
+        for s in sph::schemes::registry::library() {
+            let set = common::effect_sets(s.effects, true)
+                .into_iter()
+                .max_by_key(|s| s.0.count_ones())
+                .unwrap();
+            let kernel = Kernel::new(KernelKind::WendlandC2, 1.3 * DX, 2);
+            let scheme = (s.build)(kernel, &common::test_param, set).unwrap();
+            let mut rng = ChaCha8Rng::seed_from_u64(62);
+            let fluid: Vec<Particle<2>> = lattice(&mut rng, Vector2::zeros(), 8)
+                .into_iter()
+                .map(|q| Particle { u, rho: RHO0, ..q })
+                .collect();
+            let domain =
+                Domain::new(Vector2::zeros(), Vector2::new(1.0, 1.0)).with_periodic([true, true]);
+            let mut sim = Simulation::new(
+                Particles::new(&fluid, &[]),
+                domain.clone(),
+                scheme,
+                SimulationConfig::new(DX),
+            )
+            .unwrap();
+            sim.run_to(t_end).unwrap();
+            let t = sim.time();
+            let p = &sim.particles;
+            let mut worst: f64 = 0.0;
+            for (i, q) in fluid.iter().enumerate() {
+                assert_eq!(p.u[i], u, "{}: velocity of {i}", s.name);
+                assert_eq!(p.rho[i], RHO0, "{}: density of {i}", s.name);
+                assert!(p.x[i].x >= 0.0 && p.x[i].x < 1.0 && p.x[i].y >= 0.0 && p.x[i].y < 1.0);
+                worst = worst.max(domain.delta(&p.x[i], &(q.x + u * t)).norm());
+            }
+            println!(
+                "{} [{}]: {} steps across the periodic edges, position error {worst:.1e}",
+                s.name,
+                set.names(s.effects).join(", "),
+                sim.steps()
+            );
+            assert!(worst < 1e-9, "{}: positions off by {worst}", s.name);
+        }
+    }
+}
