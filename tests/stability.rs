@@ -14,113 +14,148 @@ fn timed<T>(f: impl FnOnce() -> T) -> (T, f64) {
     (r, start.elapsed().as_secs_f64())
 }
 
+/// Dam break in a tank 4a long (a/dx = 20) to T = t sqrt(g/a) = 8: the surge hits the far
+/// wall at T ≈ 2.8, climbs it and falls back as an overturning wave.
+/// Measured: |rho/rho0 - 1| ≤ 1.50%; E - E(0) ≤ 1.2e-7 E(0) (E falls to 0.29 E(0)); two fluid
+/// particles' centres get up to 0.25 dx past the geometric wall surface (none reaches the first
+/// wall layer at 0.5 dx).
 #[test]
 fn dam_break_past_the_far_wall_impact() {
     let (f, secs) = timed(|| run_dam_break(&long_tank_dam_break(20), 8.0));
     println!("dam break a/dx = 20, tank 4a, to T = 8 ({secs:.1} s): {f:#?}");
+    assert_dam_break(&f, 0.02);
 }
 
 #[test]
 fn taylor_green_at_re_1e4() {
-    for kernel in [KernelName::WendlandC2, KernelName::Gaussian] {
-        let mut spec = taylor_green(32, 1e4);
-        spec.discretisation.kernel = kernel;
-        if kernel != KernelName::Gaussian {
-            spec.discretisation.cutoff = None;
-        }
-        let (f, secs) = timed(|| run_box(&spec, 5.0, 0.05));
-        println!("Taylor-Green Re 1e4, 32², {kernel:?}, to t = 5 ({secs:.1} s): {f:#?}");
+    // Wendland C2, 32²: every bound met. Gaussian (the scene's kernel), 24²: every bound but
+    // the pair distance in the first strain phase (see the ignored test below).
+    for (kernel, n) in [(KernelName::WendlandC2, 32), (KernelName::Gaussian, 24)] {
+        let f = run_taylor_green_re_1e4(kernel, n);
+        assert_taylor_green(&f, kernel == KernelName::WendlandC2);
     }
 }
 
+#[test]
+#[ignore = "fails: with the Gaussian kernel the minimum pair distance is 0.49 dx at t ≈ 0.13-0.14 (24² and 32²), below the 0.5 dx bound; it is above 0.5 dx after t = 1"]
+fn taylor_green_at_re_1e4_gaussian_pair_distance() {
+    let f = run_taylor_green_re_1e4(KernelName::Gaussian, 24);
+    assert!(
+        f.min_pair_distance > 0.5,
+        "min pair distance {}",
+        f.min_pair_distance
+    );
+}
+
+/// Taylor–Green without background pressure (negative pressures) and without shifting, with the
+/// cubic spline (prone to pairing), 32², Re = 100, to t = 2, for every library scheme; and with
+/// δ⁺ shifting. Measured: every scheme runs to the end (no NaN, no guard stop); without shifting
+/// particles pair (min distance 0.36 dx for mueller2024 and fourtakas2019, 0.21 dx for
+/// crespo2015), with shifting they do not (0.58 dx).
 #[test]
 fn tensile_instability_trigger() {
     for s in sph::schemes::registry::library() {
         for shifting in [false, true] {
-            let mut spec = taylor_green(32, 100.0);
-            if !shifting {
-                spec.shifting = None;
+            let f = run_tensile(&s, KernelName::CubicSpline, 1.3, 32, shifting);
+            assert!(f.stopped.is_none(), "{}: {:?}", s.name, f.stopped);
+            if shifting {
+                assert!(
+                    f.min_pair_distance > 0.55,
+                    "{}: {}",
+                    s.name,
+                    f.min_pair_distance
+                );
+            } else {
+                assert!(
+                    (0.15..0.4).contains(&f.min_pair_distance),
+                    "{}: min pair distance {}",
+                    s.name,
+                    f.min_pair_distance
+                );
             }
-            spec.discretisation.kernel = KernelName::CubicSpline;
-            spec.discretisation.cutoff = None;
-            let spec = common::variant_spec(spec, &s);
-            let (f, secs) = timed(|| run_box(&spec, 2.0, 0.05));
-            println!("tensile {} cubic spline shifting {shifting} ({secs:.1} s): min pair {:.3} dx at t = {:.3}, density {:.4}, max speed {:.3}, K end {:.4}, stopped {:?}", s.name, f.min_pair_distance, f.min_pair_time, f.density_deviation, f.max_speed, f.kinetic_end, f.stopped);
+            assert!(
+                f.density_deviation < 0.1,
+                "{}: {}",
+                s.name,
+                f.density_deviation
+            );
         }
     }
 }
 
+/// Mach 0.3 at the CFL limit. Taylor–Green (32², Re = 100, c0 = U / 0.3) with the fixed step
+/// 0.25 h / (c0 + 1.1 U): measured |rho/rho0 - 1| ≤ 6.2% (the initial pressure field alone is
+/// ±Ma²/2 = 4.5%), max speed 0.9994 U < 1.1 U (so the step stays within 2.3% of the limit),
+/// mechanical energy never rising from one step to the next. Dam break (as above, c0 = 2
+/// sqrt(g a) / 0.3 = 6.6 m/s, adaptive step at the limit): the impact on the far wall
+/// compresses the fluid by more than the default guard band of 20% (the water-hammer estimate
+/// is Ma = 0.3), so the band is opened to 50% and the run must stay finite, inside the tank,
+/// and never gain energy.
 #[test]
 fn low_mach_at_the_cfl_limit() {
     use sph_runtime::kernel::SmoothingKernel;
-    // Taylor–Green at Mach 0.3 (c0 = U / 0.3) with the fixed step at the acoustic limit
-    // 0.25 h / (c0 + u_bound) for a speed bound u_bound = 1.1 U the run must respect.
     let mut spec = taylor_green(32, 100.0);
     spec.fluid.c0 = 1.0 / 0.3;
     let h = spec.kernel().unwrap().h();
     let u_bound = 1.1;
-    spec.integrator.fixed_dt = Some(0.25 * h / (spec.fluid.c0 + u_bound));
+    let dt = 0.25 * h / (spec.fluid.c0 + u_bound);
+    spec.integrator.fixed_dt = Some(dt);
     let (f, secs) = timed(|| run_box(&spec, 2.0, 0.05));
-    println!("low Mach TGV ({secs:.1} s): {f:#?}");
-    // A dam break at Mach 0.3 for Ritter's front speed 2 sqrt(g a), adaptive step (always at
-    // its limit).
+    println!("low Mach TGV, dt = {dt:.4e} ({secs:.1} s): {f:#?}");
+    assert!(f.stopped.is_none(), "{:?}", f.stopped);
+    assert!(
+        f.max_speed < u_bound,
+        "max speed {} above the bound the step was set for",
+        f.max_speed
+    );
+    assert!(
+        f.density_deviation < 0.07,
+        "density {}",
+        f.density_deviation
+    );
+    assert!(
+        f.energy_rise_per_step <= 1e-12,
+        "energy rose by {}",
+        f.energy_rise_per_step
+    );
+    assert_eq!(f.kinetic_rises, 0);
+
     let mut spec = long_tank_dam_break(20);
     spec.fluid.c0 = 2.0 * (9.81_f64 * 0.1).sqrt() / 0.3;
+    spec.run.density_band = 0.5;
     let (f, secs) = timed(|| run_dam_break(&spec, 8.0));
     println!("low Mach dam break ({secs:.1} s): {f:#?}");
+    assert!(f.stopped.is_none(), "{:?}", f.stopped);
+    assert!(f.energy_rise < 1e-3, "energy rose by {}", f.energy_rise);
+    assert!(f.outside_depth < 0.5, "{} dx outside", f.outside_depth);
 }
 
+/// Every library scheme with every valid effect set, on a lattice perturbed by up to ±20% dx
+/// (seed 7): the Taylor–Green box (20², Gaussian 3h, no shifting) and the dam-break column
+/// (a/dx = 20, Wendland C2, walls), 300 steps each. Measured: no NaN or guard stop in any of
+/// the 2 x 34 runs; box |rho/rho0 - 1| ≤ 9.5%, max speed ≤ 1.48 U (both for mueller2024
+/// without diffusion and viscosity); column ≤ 0.71%, max speed ≤ 0.52 sqrt(g a).
 #[test]
 fn perturbed_lattices_for_every_variant() {
-    use sph_runtime::kernel::Kernel;
-    for (scene, n_steps) in [("taylor_green", 300), ("dam_break", 300)] {
-        let mut base = common::scene(scene);
-        base.discretisation.resolution = 20;
-        let kernel = base.kernel().unwrap();
-        let (rho0, c0) = (base.fluid.rho0, base.fluid.c0);
-        for s in sph::schemes::registry::library() {
-            for set in common::effect_sets(s.effects, true) {
-                let value = |n: &str| match n {
-                    "rho0" => Some(rho0),
-                    "c0" => Some(c0),
-                    "nu" => Some(if scene == "taylor_green" {
-                        0.01
-                    } else {
-                        0.02 * kernel.h() * c0 / 8.0
-                    }),
-                    "alpha" => Some(0.02),
-                    "delta" => Some(0.1),
-                    _ => None,
-                };
-                let build = || {
-                    (s.build)(
-                        Kernel::new(
-                            kernel.kind(),
-                            sph_runtime::kernel::SmoothingKernel::h(&kernel),
-                            2,
-                        ),
-                        &value,
-                        set,
-                    )
-                    .unwrap()
-                };
-                let mut sc = perturbed(&base, build, 0.2, 7);
-                let u0 = sc.sim.particles.max_speed().max(1e-300);
-                let mut dev: f64 = 0.0;
-                let mut umax: f64 = 0.0;
-                let mut result = Ok(());
-                for _ in 0..n_steps {
-                    if let Err(e) = sc.sim.step() {
-                        result = Err(e);
-                        break;
-                    }
-                    dev = dev.max(common::density_deviation(&sc.sim.particles, rho0));
-                    umax = umax.max(sc.sim.particles.max_speed());
-                }
-                println!("perturbed {scene} {} [{}]: density {dev:.4}, max speed {umax:.3} (initial {u0:.3}), {:?}", s.name, set.names(s.effects).join(", "), result.err().map(|e| e.to_string()));
+    let mut failures = Vec::new();
+    for (scene, band, speed) in [("taylor_green", 0.1, 1.5), ("dam_break", 0.02, 0.99)] {
+        let runs = run_perturbed(scene, 20, 300);
+        let worst = |key: fn(&PerturbedFigures) -> f64| {
+            runs.iter()
+                .map(|(n, f)| (key(f), n.clone()))
+                .fold((0.0, String::new()), |a, b| if b.0 > a.0 { b } else { a })
+        };
+        let (d, dn) = worst(|f| f.density_deviation);
+        let (u, un) = worst(|f| f.max_speed);
+        println!("perturbed {scene}: {} variants; largest |rho/rho0 - 1| {d:.4} ({dn}), largest speed {u:.3} ({un})", runs.len());
+        assert!(runs.len() >= 30, "{} runs", runs.len());
+        for (name, f) in &runs {
+            if f.stopped.is_some() || f.density_deviation >= band || f.max_speed >= speed {
+                failures.push(format!("{scene} {name}: {f:?}"));
             }
         }
     }
+    assert!(failures.is_empty(), "{failures:#?}");
 }
 
 mod edge_cases {

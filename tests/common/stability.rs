@@ -2,7 +2,7 @@
 //! tier (`tests/stability.rs`) and the long tier (`tests/stability_long.rs`) run them at
 //! different resolutions and durations and assert bounds on the figures.
 
-use sph::scenes::spec::{DamBreakGeometry, Geometry, SceneSpec};
+use sph::scenes::spec::{DamBreakGeometry, Geometry, KernelName, SceneSpec};
 use sph_runtime::energy::mechanical_energy;
 use sph_runtime::Simulation;
 
@@ -401,4 +401,181 @@ pub fn perturbed(
     )
     .unwrap();
     scene
+}
+
+/// The dam-break bounds both tiers assert: run to the end, `|rho/rho0 - 1| < band`, the
+/// mechanical energy never above `E(0)` by more than `1e-4 E(0)` (the issue asks for 1%), no
+/// fluid particle centre half a spacing or more past the wall surface (where the first wall
+/// layer is), the far wall reached, and at least half of the energy dissipated by the end.
+pub fn assert_dam_break(f: &DamBreakFigures, band: f64) {
+    assert!(f.stopped.is_none(), "guard stop: {:?}", f.stopped);
+    assert!(f.end >= 8.0);
+    assert!(
+        f.density_deviation < band,
+        "density {}",
+        f.density_deviation
+    );
+    assert!(
+        f.energy_rise < 1e-4,
+        "energy rose by {} E(0)",
+        f.energy_rise
+    );
+    assert!(
+        f.outside_depth < 0.5,
+        "a particle {} dx outside the tank",
+        f.outside_depth
+    );
+    assert!(
+        f.impact.is_some_and(|t| t < 3.5),
+        "far wall reached at {:?}",
+        f.impact
+    );
+    assert!(f.energy_end < 0.5, "E(end) = {} E(0)", f.energy_end);
+}
+
+/// Taylor–Green at Re = 10⁴ with `kernel` at `n`² to t = 5, kinetic energy sampled every 0.05.
+pub fn run_taylor_green_re_1e4(kernel: KernelName, n: usize) -> BoxFigures {
+    let mut spec = taylor_green(n, 1e4);
+    spec.discretisation.kernel = kernel;
+    if kernel != KernelName::Gaussian {
+        spec.discretisation.cutoff = None;
+    }
+    let start = std::time::Instant::now();
+    let f = run_box(&spec, 5.0, 0.05);
+    println!(
+        "Taylor-Green Re 1e4, {n}², {kernel:?}, to t = 5 ({:.1} s): {f:#?}",
+        start.elapsed().as_secs_f64()
+    );
+    f
+}
+
+/// The Taylor–Green bounds: no NaN or guard stop, no pairing after the first fifth of the run
+/// (and from the start when `whole_run`), kinetic energy never rising between samples, the
+/// mechanical energy never rising from one step to the next, the speed bounded by its initial
+/// value (+10%).
+pub fn assert_taylor_green(f: &BoxFigures, whole_run: bool) {
+    assert!(f.stopped.is_none(), "guard stop: {:?}", f.stopped);
+    assert!(
+        f.min_pair_distance_late > 0.5,
+        "pairs at {} dx",
+        f.min_pair_distance_late
+    );
+    if whole_run {
+        assert!(
+            f.min_pair_distance > 0.5,
+            "pairs at {} dx",
+            f.min_pair_distance
+        );
+    }
+    assert_eq!(
+        f.kinetic_rises, 0,
+        "kinetic energy rose by {}",
+        f.kinetic_rise
+    );
+    assert!(
+        f.energy_rise_per_step <= 1e-12,
+        "energy rose by {}",
+        f.energy_rise_per_step
+    );
+    assert!(f.max_speed < 1.1, "max speed {}", f.max_speed);
+}
+
+/// The tensile-instability trigger: Taylor–Green (no background pressure, Re = 100, `n`², to
+/// t = 2) with `kernel` at `h_over_dx`, with or without δ⁺ shifting, for library scheme `s`.
+pub fn run_tensile(
+    s: &sph::schemes::registry::LibraryScheme,
+    kernel: KernelName,
+    h_over_dx: f64,
+    n: usize,
+    shifting: bool,
+) -> BoxFigures {
+    let mut spec = taylor_green(n, 100.0);
+    if !shifting {
+        spec.shifting = None;
+    }
+    spec.discretisation.kernel = kernel;
+    spec.discretisation.h_over_dx = h_over_dx;
+    if kernel != KernelName::Gaussian {
+        spec.discretisation.cutoff = None;
+    }
+    let spec = super::variant_spec(spec, s);
+    let start = std::time::Instant::now();
+    let f = run_box(&spec, 2.0, 0.05);
+    println!(
+        "tensile trigger {} {kernel:?} h/dx {h_over_dx} {n}² shifting {shifting} ({:.1} s): min pair {:.3} dx at t = {:.3}, |rho/rho0 - 1| {:.4}, max speed {:.3} U, K(end)/K(0) {:.4}, stopped {:?}",
+        s.name,
+        start.elapsed().as_secs_f64(),
+        f.min_pair_distance,
+        f.min_pair_time,
+        f.density_deviation,
+        f.max_speed,
+        f.kinetic_end,
+        f.stopped
+    );
+    f
+}
+
+/// What a perturbed-lattice run measured: speeds over `U` (box) or `sqrt(g a)` (column).
+#[derive(Clone, Debug, Default)]
+pub struct PerturbedFigures {
+    pub density_deviation: f64,
+    pub max_speed: f64,
+    pub stopped: Option<String>,
+}
+
+/// The built-in scene `scene` (`taylor_green` without shifting, or `dam_break`) at
+/// `resolution`, fluid positions perturbed by ±20% dx (seed 7), `steps` steps, for every
+/// library scheme and valid effect set.
+pub fn run_perturbed(
+    scene: &str,
+    resolution: usize,
+    steps: usize,
+) -> Vec<(String, PerturbedFigures)> {
+    use sph_runtime::kernel::{Kernel, SmoothingKernel};
+    let mut base = super::scene(scene);
+    base.discretisation.resolution = resolution;
+    base.shifting = None;
+    let kernel = base.kernel().unwrap();
+    let (rho0, c0) = (base.fluid.rho0, base.fluid.c0);
+    let speed_scale = if scene == "dam_break" {
+        (9.81_f64 * 0.1).sqrt()
+    } else {
+        1.0
+    };
+    let mut out = Vec::new();
+    for s in sph::schemes::registry::library() {
+        for set in super::effect_sets(s.effects, true) {
+            // The scene's values: rho0 and c0 from [fluid], its viscosity (Taylor–Green's
+            // nu = 0.01, the dam break's alpha = 0.02), delta = 0.1.
+            let value = |n: &str| match n {
+                "rho0" => Some(rho0),
+                "c0" => Some(c0),
+                "nu" if scene == "taylor_green" => Some(0.01),
+                "nu" => Some(0.02 * kernel.h() * c0 / 8.0),
+                "alpha" => Some(0.02),
+                "delta" => Some(0.1),
+                _ => None,
+            };
+            let build =
+                || (s.build)(Kernel::new(kernel.kind(), kernel.h(), 2), &value, set).unwrap();
+            let mut sc = perturbed(&base, build, 0.2, 7);
+            let mut f = PerturbedFigures::default();
+            for _ in 0..steps {
+                if let Err(e) = sc.sim.step() {
+                    f.stopped = Some(e.to_string());
+                    break;
+                }
+                let p = &sc.sim.particles;
+                f.density_deviation = f.density_deviation.max(super::density_deviation(p, rho0));
+                f.max_speed = f.max_speed.max(p.max_speed() / speed_scale);
+            }
+            let name = format!("{} [{}]", s.name, set.names(s.effects).join(", "));
+            println!(
+                "perturbed {scene} {name}: |rho/rho0 - 1| {:.4}, max speed {:.3}, stopped {:?}",
+                f.density_deviation, f.max_speed, f.stopped
+            );
+            out.push((name, f));
+        }
+    }
+    out
 }

@@ -1,0 +1,85 @@
+//! The stability suite's long tier (`cargo test --release --test stability_long -- --ignored
+//! --nocapture`, see the README's "Stability" section): the hard cases of issue 6 at finer
+//! resolution and full duration. Each test prints its figures and asserts the bounds it meets
+//! (stated in its comment, with what it measured).
+
+mod common;
+
+use common::stability::*;
+use sph::scenes::spec::KernelName;
+
+/// Dam break as in the fast tier at a/dx = 40. Measured: |rho/rho0 - 1| ≤ 3.6%, E never above
+/// E(0) (0.32 E(0) at the end), far wall reached at T = 2.59, eight particles' centres up to
+/// 0.32 dx past the wall surface (none at the first wall layer).
+#[test]
+#[ignore = "long: dam break a/dx = 40 to T = 8, about 1-2 minutes"]
+fn dam_break_past_the_far_wall_impact_a40() {
+    let start = std::time::Instant::now();
+    let f = run_dam_break(&long_tank_dam_break(40), 8.0);
+    println!(
+        "dam break a/dx = 40, tank 4a, to T = 8 ({:.1} s): {f:#?}",
+        start.elapsed().as_secs_f64()
+    );
+    assert_dam_break(&f, 0.05);
+}
+
+/// The built-in hydrostatic tank (H/dx = 40, α = 0.05) to T = t sqrt(g/H) = 100, at rest
+/// from T = 15.
+#[test]
+#[ignore = "long: the hydrostatic tank H/dx = 40 to T = 100, about 10 minutes"]
+fn hydrostatic_tank_stays_at_rest_to_t100() {
+    let start = std::time::Instant::now();
+    let f = run_tank(&tank(40), 100.0, 15.0);
+    println!(
+        "tank H/dx = 40 to T = 100 ({:.1} s): {f:#?}",
+        start.elapsed().as_secs_f64()
+    );
+    assert!(f.stopped.is_none(), "{:?}", f.stopped);
+    assert_eq!(f.outside, 0);
+    assert!(
+        f.pressure_rms_max < 0.03,
+        "pressure RMS {}",
+        f.pressure_rms_max
+    );
+    assert!(f.com_drift < 0.5, "centre of mass drift {} dx", f.com_drift);
+    assert!(
+        f.surface_drift < 0.5,
+        "surface drift {} dx",
+        f.surface_drift
+    );
+    assert!(
+        f.max_speed_settled < 0.015,
+        "max|u| {} sqrt(gH)",
+        f.max_speed_settled
+    );
+}
+
+/// Taylor–Green at Re = 10⁴, 50², the scene's Gaussian kernel, to t = 5.
+#[test]
+#[ignore = "long: Taylor-Green Re 1e4 50² to t = 5, about 1-2 minutes"]
+fn taylor_green_at_re_1e4_50() {
+    let f = run_taylor_green_re_1e4(KernelName::Gaussian, 50);
+    assert_taylor_green(&f, true);
+}
+
+/// The tensile trigger with the Gaussian at h/dx = 2 (cut at 3h), 32², and the cubic spline at
+/// 50², every library scheme, without shifting.
+#[test]
+#[ignore = "long: tensile trigger, Gaussian h/dx = 2 and cubic spline 50², about 2 minutes"]
+fn tensile_instability_trigger_long() {
+    for s in sph::schemes::registry::library() {
+        for (kernel, hdx, n) in [
+            (KernelName::Gaussian, 2.0, 32),
+            (KernelName::CubicSpline, 1.3, 50),
+        ] {
+            let f = run_tensile(&s, kernel, hdx, n, false);
+            assert!(f.stopped.is_none(), "{}: {:?}", s.name, f.stopped);
+            assert!(
+                f.min_pair_distance > 0.1,
+                "{}: {}",
+                s.name,
+                f.min_pair_distance
+            );
+        }
+    }
+}
