@@ -25,8 +25,8 @@ fn dam_break_past_the_far_wall_impact_a40() {
 
 /// The built-in hydrostatic tank (H/dx = 40, α = 0.05) to T = t sqrt(g/H) = 100, at rest
 /// from T = 15. Measured: pressure RMS ≤ 1.57% (met), centre of mass within 0.058 dx of the
-/// compression the equation of state predicts (met), no particle outside the tank, |rho/rho0
-/// - 1| ≤ 1.04%; FAILS: the free surface (median over columns of the highest particle) is
+/// compression the equation of state predicts (met), no particle outside the tank,
+/// |rho/rho0 - 1| ≤ 1.04%; FAILS: the free surface (median over columns of the highest particle) is
 /// 2.03 dx above the predicted one at T = 100 (bound 0.5 dx), and max|u| reaches 1.64% of
 /// sqrt(gH) at T = 73.9 (bound 1.5%; 0.87% over the last quarter).
 #[test]
