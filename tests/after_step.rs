@@ -57,4 +57,13 @@ fn shifting_in_the_language_equals_the_runtime_shifting() {
         moved > 1e-4,
         "shifting moved particles by only {moved:e} dx"
     );
+    // With the effect off the block is the paper's scheme without shifting.
+    let mut plain = taylor_green(true, false);
+    plain.shifting = None;
+    let off = largest_gap(&positions(&plain, steps), &unshifted) / dx;
+    println!("shifting off vs the paper's scheme unshifted: {off:.2e} dx");
+    assert!(
+        off < 1e-10,
+        "an after-step effect switched off still moves particles: {off:e} dx"
+    );
 }

@@ -16,27 +16,11 @@ use sph_runtime::effects::EffectSet;
 use sph_runtime::kernel::{Kernel, KernelKind, SmoothingKernel};
 use sph_runtime::neighbours::{CellListRebuild, NeighbourSearch, PairList};
 use sph_runtime::pair_pass::Execution;
-use sph_runtime::{Domain, FieldContext, Particles, RateContext, RateSet, Rates, Scheme, Vector2};
+use sph_runtime::{Domain, Particles, RateContext, RateSet, Rates, Scheme, Vector2};
 
 const DX: f64 = 0.1;
 const H: f64 = 0.13;
 const RHO0: f64 = 1000.0;
-
-/// Representative parameter values (viscosities large enough to matter).
-fn value(name: &str) -> Option<f64> {
-    Some(match name {
-        "c0" => 20.0,
-        "rho0" => RHO0,
-        "nu" => 0.05,
-        "alpha" => 0.1,
-        "delta" => 0.1,
-        "ell" => DX,
-        "edac_alpha" => 0.5,
-        // No clamp on these sets: the summed density is used as it is.
-        "rho_floor" => 0.0,
-        _ => return None,
-    })
-}
 
 /// Every effect of the scheme's default set but the body force.
 fn build_set(s: &LibraryScheme) -> EffectSet {
@@ -54,7 +38,7 @@ fn build_set(s: &LibraryScheme) -> EffectSet {
 fn build(s: &LibraryScheme) -> Box<dyn Scheme<2>> {
     (s.build)(
         Kernel::new(KernelKind::WendlandC2, H, 2),
-        &value,
+        &common::test_param,
         build_set(s),
     )
     .unwrap()
@@ -62,32 +46,7 @@ fn build(s: &LibraryScheme) -> Box<dyn Scheme<2>> {
 
 /// Fields by summation, the equation of state, then all rates, as a step would.
 fn rates(scheme: &dyn Scheme<2>, p: &mut Particles<2>, domain: &Domain<2>) -> Rates<2> {
-    let mut pairs = PairList::default();
-    CellListRebuild::new(scheme.kernel().support()).update(&p.x, domain, &mut pairs);
-    scheme.update_fields(&mut FieldContext {
-        particles: p,
-        pairs: &pairs,
-        domain,
-        exec: Execution::Serial,
-    });
-    for i in 0..p.len() {
-        p.p[i] = scheme.pressure(p.rho[i]);
-        p.ug[i] = p.u[i];
-    }
-    let mut out = Rates::zeros(p.len());
-    scheme.rates(
-        &RateContext {
-            particles: p,
-            pairs: &pairs,
-            domain,
-            body_force: Vector2::new(0.0, -9.81),
-            wall_density_rates: false,
-            set: RateSet::All,
-            exec: Execution::Serial,
-        },
-        &mut out,
-    );
-    out
+    common::step_rates(scheme, p, domain, Vector2::new(0.0, -9.81))
 }
 
 const SETS: [RandomSet; 3] = [
@@ -436,6 +395,38 @@ fn term_contributions_add_up_to_the_rates() {
                     close(v, rate, scale),
                     "{}: d{field} of {i}: {v} vs {rate}",
                     s.name
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn every_effect_set_runs_code_for_exactly_its_effects() {
+    // The compiled variant a set dispatches to computes the sums of its active pair-level
+    // effects and of no inactive one (a wrong dispatch silently drops terms).
+    for s in library() {
+        for set in common::effect_sets(s.effects, true) {
+            let scheme = (s.build)(
+                Kernel::new(KernelKind::WendlandC2, H, 2),
+                &common::test_param,
+                set,
+            )
+            .unwrap();
+            let plan = scheme.plan().expect("a compiled scheme");
+            for (k, e) in s.effects.effects.iter().enumerate() {
+                // Row-level and after-step effects are switched at run time by design.
+                if !e.pair_level || e.rates.iter().all(|&r| r == "x") {
+                    continue;
+                }
+                let computed = plan.passes.iter().any(|p| p.effects.contains(&e.name));
+                assert_eq!(
+                    computed,
+                    set.contains(k),
+                    "{} [{}]: effect {} computed {computed}",
+                    s.name,
+                    set.names(s.effects).join(", "),
+                    e.name
                 );
             }
         }

@@ -855,7 +855,7 @@ pub fn emit(checked: &Checked, plan: &Plan) -> TokenStream {
         .effects
         .iter()
         .enumerate()
-        .filter(|(_, ef)| ef.always || !ef.pair_level)
+        .filter(|(_, ef)| ef.always || !ef.pair_level || ef.only_after_step())
         .fold(0, |m, (k, _)| m | (1 << k));
 
     // One function per (effect set, rate set), identical bodies written once.
