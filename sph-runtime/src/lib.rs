@@ -10,7 +10,9 @@
 //! - [`boundary`]: DBC and Adami et al. (2012) walls;
 //! - [`integrator`], [`timestep`], [`body_force`]: time stepping;
 //! - [`shifting`]: δ⁺-SPH particle shifting;
-//! - [`guard`]: stops a run at the first NaN or out-of-band density;
+//! - [`monitor`]: run-time checks (NaN, density, domain, pair distance, energy, CFL) with
+//!   reports naming step, particles and the rate term that drove them; [`energy`]: the
+//!   fluid's mechanical energy;
 //! - [`simulation`]: all of the above, one step at a time;
 //! - [`output`]: ParaView (`.vtu`/`.pvd`) files;
 //! - [`lattice`]: particle blocks and wall layers for building scenes.
@@ -19,10 +21,11 @@ pub mod body_force;
 pub mod boundary;
 pub mod domain;
 pub mod effects;
-pub mod guard;
+pub mod energy;
 pub mod integrator;
 pub mod kernel;
 pub mod lattice;
+pub mod monitor;
 pub mod neighbours;
 pub mod output;
 pub mod pair_pass;

@@ -1,19 +1,23 @@
-//! A running simulation: particles, pair list, scheme, wall model, integrator and guard.
+//! A running simulation: particles, pair list, scheme, wall model, integrator and monitor.
 //!
 //! Each step:
-//! 1. `dt` from the stability limits ([`crate::timestep`]) at the current state;
+//! 1. `dt` from the stability limits ([`crate::timestep`]) at the current state (a fixed `dt`
+//!    above them is noted for the monitor's CFL check);
 //! 2. the integrator's kicks, drifts and evaluations (pair list when particles moved, fields
 //!    defined by pair sums, equation of state, wall model, rates);
 //! 3. optional particle shifting (fluid only) with the current pair list;
-//! 4. the guard. On a violation the step is reported and the state before it is kept in
+//! 4. every `monitor.every` steps, the run-time monitor ([`crate::monitor`]). A breach that
+//!    stops the run is the step's error; the last state that passed is kept in
 //!    [`Simulation::last_good`].
 
 use crate::body_force::BodyForce;
 use crate::boundary::{self, BoundaryContext, WallModel};
 use crate::domain::Domain;
-use crate::guard::{Guard, GuardReport};
 use crate::integrator::{Integrator, Stepper};
 use crate::kernel::{Kernel, SmoothingKernel};
+use crate::monitor::{
+    self, CflViolation, CheckInput, LimitInputs, Monitor, MonitorConfig, MonitorReport,
+};
 use crate::neighbours::{make_search, NeighbourSearch, PairList, SearchKind};
 use crate::pair_pass::Execution;
 use crate::particles::Particles;
@@ -31,7 +35,8 @@ pub struct SimulationConfig<const D: usize> {
     pub shifting: Option<Shifting>,
     /// Initial particle spacing `dp` (used by shifting).
     pub spacing: f64,
-    pub guard: Guard,
+    /// The run-time monitor's checks.
+    pub monitor: MonitorConfig<D>,
     pub exec: Execution,
     pub search: SearchKind,
 }
@@ -47,7 +52,7 @@ impl<const D: usize> SimulationConfig<D> {
             body_force: BodyForce::none(),
             shifting: None,
             spacing,
-            guard: Guard::default(),
+            monitor: MonitorConfig::default(),
             exec: Execution::default(),
             search: SearchKind::Rebuild,
         }
@@ -82,6 +87,8 @@ pub struct Simulation<const D: usize> {
     time: f64,
     step: u64,
     last_good: Particles<D>,
+    last_good_step: u64,
+    monitor: Monitor<D>,
     /// Particles moved since the pair list was last updated.
     pairs_stale: bool,
 }
@@ -99,6 +106,8 @@ impl<const D: usize> Simulation<D> {
         let search = make_search(config.search, kernel.support());
         let mut sim = Self {
             last_good: particles.clone(),
+            last_good_step: 0,
+            monitor: Monitor::new(),
             particles,
             domain,
             pairs: PairList::default(),
@@ -112,6 +121,14 @@ impl<const D: usize> Simulation<D> {
             pairs_stale: true,
         };
         sim.evaluate(RateSet::All);
+        sim.monitor.maybe_set_energy_reference(
+            &sim.config.monitor,
+            &sim.particles,
+            sim.scheme.as_ref(),
+            &sim.config.body_force,
+            0.0,
+            0,
+        );
         Ok(sim)
     }
 
@@ -135,9 +152,64 @@ impl<const D: usize> Simulation<D> {
         &self.kernel
     }
 
-    /// The state before the last step (the last state that passed the guard once a step fails).
+    /// The last state that passed the monitor's checks (with `every = 1`, the state before
+    /// the last step once a step fails; a state that only warned counts as passed).
     pub fn last_good(&self) -> &Particles<D> {
         &self.last_good
+    }
+
+    /// The step [`Self::last_good`] was taken at.
+    pub fn last_good_step(&self) -> u64 {
+        self.last_good_step
+    }
+
+    /// The monitor's state: its reports (warnings, and the report that stopped the run).
+    pub fn monitor(&self) -> &Monitor<D> {
+        &self.monitor
+    }
+
+    /// What set the current limits: their inputs and the fastest and most accelerated fluid
+    /// particles.
+    pub fn limit_inputs(&self) -> LimitInputs {
+        let p = &self.particles;
+        let argmax = |f: &dyn Fn(usize) -> f64| {
+            p.fluid()
+                .map(|i| (i, f(i)))
+                .fold(None, |best: Option<(usize, f64)>, (i, v)| match best {
+                    Some((_, b)) if v <= b || v.is_nan() => best,
+                    _ => Some((i, v)),
+                })
+        };
+        let fastest = argmax(&|i| p.u[i].norm());
+        let accel = argmax(&|i| self.rates.du.get(i).map_or(0.0, |a| a.norm()));
+        LimitInputs {
+            h: self.kernel.h(),
+            c0: self.scheme.sound_speed(),
+            nu: self.scheme.kinematic_viscosity(),
+            max_speed: fastest.map_or(0.0, |f| f.1),
+            max_accel: accel.map_or(0.0, |a| a.1),
+            fastest: fastest.map(|f| f.0),
+            most_accelerated: accel.map(|a| a.0),
+        }
+    }
+
+    /// The fixed time step's violation of the current stability limit, if it has one (what a
+    /// scene checks before it runs).
+    pub fn fixed_dt_violation(&self) -> Option<CflViolation> {
+        let dt = self.config.timestep.fixed?;
+        let limits = self.dt_limits();
+        monitor::cfl::exceeds(dt, &limits).then(|| self.cfl_violation(dt, limits))
+    }
+
+    fn cfl_violation(&self, dt: f64, limits: DtLimits) -> CflViolation {
+        CflViolation {
+            dt,
+            limits,
+            config: self.config.timestep,
+            inputs: self.limit_inputs(),
+            time: self.time,
+            step: self.step + 1,
+        }
     }
 
     /// The stability limits at the current state.
@@ -156,11 +228,14 @@ impl<const D: usize> Simulation<D> {
         )
     }
 
-    /// Takes one step.
-    pub fn step(&mut self) -> Result<StepInfo, Box<GuardReport>> {
+    /// Takes one step; `Err` is the monitor's report when it stops the run.
+    pub fn step(&mut self) -> Result<StepInfo, Box<MonitorReport>> {
         let limits = self.dt_limits();
         let dt = self.config.timestep.dt(&limits);
-        self.last_good.clone_from(&self.particles);
+        if self.config.monitor.cfl && monitor::cfl::exceeds(dt, &limits) {
+            let v = self.cfl_violation(dt, limits);
+            self.monitor.note_cfl(v);
+        }
         self.config.integrator.advance(self, dt);
         if let Some(shifting) = self.config.shifting {
             shifting.apply(
@@ -175,9 +250,9 @@ impl<const D: usize> Simulation<D> {
         }
         self.time += dt;
         self.step += 1;
-        self.config
-            .guard
-            .check(&self.particles, self.scheme.rho0(), self.step, self.time)?;
+        if self.config.monitor.due(self.step) {
+            self.check()?;
+        }
         Ok(StepInfo {
             step: self.step,
             time: self.time,
@@ -193,7 +268,7 @@ impl<const D: usize> Simulation<D> {
         &mut self,
         t_end: f64,
         mut on_step: impl FnMut(&Self, &StepInfo),
-    ) -> Result<(), Box<GuardReport>> {
+    ) -> Result<(), Box<MonitorReport>> {
         while self.time < t_end {
             let info = self.step()?;
             on_step(self, &info);
@@ -202,8 +277,34 @@ impl<const D: usize> Simulation<D> {
     }
 
     /// Steps until `t_end`.
-    pub fn run_to(&mut self, t_end: f64) -> Result<(), Box<GuardReport>> {
+    pub fn run_to(&mut self, t_end: f64) -> Result<(), Box<MonitorReport>> {
         self.run_until(t_end, |_, _| {})
+    }
+
+    /// Runs the monitor's checks on the current state now; a state that passes becomes
+    /// [`Self::last_good`].
+    pub fn check(&mut self) -> Result<(), Box<MonitorReport>> {
+        let input = CheckInput {
+            ctx: RateContext {
+                particles: &self.particles,
+                pairs: &self.pairs,
+                domain: &self.domain,
+                body_force: self.config.body_force.at(self.time),
+                wall_density_rates: self.config.walls.walls_evolve_density(),
+                set: RateSet::All,
+                exec: self.config.exec,
+            },
+            scheme: self.scheme.as_ref(),
+            body_force: &self.config.body_force,
+            spacing: self.config.spacing,
+            step: self.step,
+            time: self.time,
+            last_good_step: self.last_good_step,
+        };
+        self.monitor.check(&self.config.monitor, &input)?;
+        self.last_good.clone_from(&self.particles);
+        self.last_good_step = self.step;
+        Ok(())
     }
 
     /// `p = p(rho)` for fluid particles.

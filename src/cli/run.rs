@@ -8,8 +8,13 @@
 //!   `step,t,dt,kinetic_energy,max_speed,min_rho,max_rho,pairs` and the scene measure's own;
 //! - `frame.png`: the final frame (or the frame closest to `--png-at`), fluid coloured by
 //!   speed from blue (still) to red (the frame's largest speed), walls grey;
-//! - when the guard stops the run: `last_good.vtu` (the state before the failing step) and
-//!   `failed.vtu` (the state it produced).
+//! - when the monitor stops the run: `report.txt` (the report as printed, then any warnings),
+//!   `report.json` (the same as structured fields: `scene`, `stopped`, `warnings`),
+//!   `last_good.vtu` (the last state that passed the checks) and `failed.vtu` (the state
+//!   that broke them, with a point-data array `flagged`: 1 for the particles the report
+//!   names, 2 for the worst);
+//! - when the monitor only warned: the warnings, printed as they happen and written to
+//!   `report.txt` and `report.json` at the end.
 
 use crate::scenes::builtin::{builtin, builtin_names};
 use crate::scenes::load::{build_parsed, located_warnings, parse_scene, SceneFileError};
@@ -18,7 +23,8 @@ use anyhow::{Context, Result};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 use plotters::prelude::*;
-use sph_runtime::output::{write_vtu, PvdCollection};
+use sph_runtime::monitor::MonitorReport;
+use sph_runtime::output::{write_vtu, write_vtu_flagged, PvdCollection};
 use sph_runtime::{Particles, Simulation};
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
@@ -176,7 +182,7 @@ impl Output {
         std::fs::create_dir_all(dir)
             .with_context(|| format!("cannot create the output folder {}", dir.display()))?;
         // Left by an earlier failed run into the same folder, they would describe that run.
-        for stale in ["last_good.vtu", "failed.vtu"] {
+        for stale in ["last_good.vtu", "failed.vtu", "report.txt", "report.json"] {
             let _ = std::fs::remove_file(dir.join(stale));
         }
         let csv_path = dir.join("diagnostics.csv");
@@ -311,26 +317,37 @@ fn execute(args: &RunArgs, scene: &mut Scene, name: &str, dir: &Path) -> Result<
     let mut next_frame = 1u64;
     let mut pair_sum: u128 = 0;
     let mut dt = 0.0;
+    let mut warned = 0;
     while sim.time() < end {
-        match sim.step() {
+        let result = sim.step();
+        let reports = sim.monitor().reports();
+        for w in reports[warned.min(reports.len())..]
+            .iter()
+            .filter(|r| !r.stopped)
+        {
+            bar.suspend(|| eprintln!("warning: {w}"));
+        }
+        warned = reports.len();
+        match result {
             Ok(info) => {
                 pair_sum += info.pairs as u128;
                 dt = info.dt;
             }
             Err(report) => {
                 bar.abandon();
-                eprintln!("the guard stopped the run: {report}");
+                eprintln!("{report}");
+                write_report(dir, name, sim, Some(&report))?;
                 let good = dir.join("last_good.vtu");
                 let failed = dir.join("failed.vtu");
                 write_vtu(&good, sim.last_good())
                     .with_context(|| format!("cannot write {}", good.display()))?;
-                write_vtu(&failed, &sim.particles)
+                write_vtu_flagged(&failed, &sim.particles, &flags(sim, &report))
                     .with_context(|| format!("cannot write {}", failed.display()))?;
                 eprintln!(
-                    "wrote {} (the state before step {}) and {} (the state it produced)",
-                    good.display(),
+                    "wrote {}/report.txt, report.json, last_good.vtu (the state after step {}) and failed.vtu (after step {}, offending particles flagged)",
+                    dir.display(),
+                    sim.last_good_step(),
                     report.step,
-                    failed.display()
                 );
                 summary(sim, started.elapsed(), out.time, pair_sum, &out, None);
                 return Ok(Outcome::Stopped);
@@ -362,7 +379,75 @@ fn execute(args: &RunArgs, scene: &mut Scene, name: &str, dir: &Path) -> Result<
     draw_frame(&png, particles, scene.dx)
         .with_context(|| format!("cannot write {}", png.display()))?;
     summary(sim, wall, out.time, pair_sum, &out, Some(png_time));
+    let warnings = sim.monitor().warnings().count();
+    if warnings > 0 {
+        write_report(dir, name, sim, None)?;
+        eprintln!(
+            "the monitor warned {warnings} time{}: see {}",
+            if warnings == 1 { "" } else { "s" },
+            dir.join("report.txt").display()
+        );
+    }
     Ok(Outcome::Finished)
+}
+
+/// `flagged` values for the owned particles: 2 for the report's worst offender, 1 for the
+/// others it lists and their pair partners.
+fn flags(sim: &Simulation<2>, report: &MonitorReport) -> Vec<u8> {
+    let p = &sim.particles;
+    let mut flags = vec![0u8; p.owned().len()];
+    let ids = report.flagged_ids();
+    for i in p.owned() {
+        if ids.binary_search(&p.id[i]).is_ok() {
+            flags[i] = 1;
+        }
+    }
+    if let Some(worst) = report.offenders.first() {
+        if let Some(f) = flags.get_mut(worst.index) {
+            *f = 2;
+        }
+    }
+    flags
+}
+
+/// Writes `report.txt` (the stopping report, then the warnings) and `report.json`.
+fn write_report(
+    dir: &Path,
+    name: &str,
+    sim: &Simulation<2>,
+    stopped: Option<&MonitorReport>,
+) -> Result<()> {
+    let warnings: Vec<&MonitorReport> = sim.monitor().warnings().collect();
+    let mut text = String::new();
+    if let Some(r) = stopped {
+        text.push_str(&format!("{r}\n"));
+    } else {
+        text.push_str(&format!(
+            "the run finished (step {}, t = {:.6e}); the monitor warned:\n",
+            sim.steps(),
+            sim.time()
+        ));
+    }
+    if !warnings.is_empty() {
+        if stopped.is_some() {
+            text.push_str(&format!("\nwarnings before it ({}):\n", warnings.len()));
+        }
+        for w in &warnings {
+            text.push_str(&format!("{w}\n"));
+        }
+    }
+    let txt = dir.join("report.txt");
+    std::fs::write(&txt, text).with_context(|| format!("cannot write {}", txt.display()))?;
+    let json = serde_json::json!({
+        "scene": name,
+        "stopped": stopped,
+        "warnings": warnings,
+    });
+    let path = dir.join("report.json");
+    let body = serde_json::to_string_pretty(&json)?;
+    std::fs::write(&path, body + "\n")
+        .with_context(|| format!("cannot write {}", path.display()))?;
+    Ok(())
 }
 
 fn summary(

@@ -25,9 +25,9 @@ use effects::Physics;
 use spec::*;
 use sph_runtime::body_force::BodyForce;
 use sph_runtime::boundary::WallModel;
-use sph_runtime::guard::Guard;
 use sph_runtime::integrator::Integrator;
 use sph_runtime::kernel::{Kernel, KernelKind, SmoothingKernel};
+use sph_runtime::monitor::{Action, DomainCheck, MonitorConfig};
 use sph_runtime::neighbours::SearchKind;
 use sph_runtime::pair_pass::Execution;
 use sph_runtime::shifting::Shifting;
@@ -233,9 +233,7 @@ impl SceneSpec {
             surface_threshold: s.surface_threshold,
             ..Shifting::default()
         });
-        c.guard = Guard {
-            density_band: positive("run.density_band", self.run.density_band)?,
-        };
+        c.monitor = self.monitor_config()?;
         c.exec = match self.run.threads {
             ThreadsSpec::Serial => Execution::Serial,
             ThreadsSpec::Parallel => Execution::Parallel,
@@ -254,6 +252,54 @@ impl SceneSpec {
             }
         };
         Ok(c)
+    }
+
+    /// The run-time monitor's settings from `[monitor]` (and the older `run.density_band`).
+    /// The box fluid must stay in is the domain's (for the tanks, opened at the top when the
+    /// scene is assembled).
+    pub fn monitor_config(&self) -> Result<MonitorConfig<2>, SceneError> {
+        let m = &self.monitor;
+        if m.every == 0 {
+            return Err(SceneError::new("monitor.every", "must be at least 1"));
+        }
+        if m.max_listed == 0 {
+            return Err(SceneError::new("monitor.max_listed", "must be at least 1"));
+        }
+        let density_band = match (m.density_band, self.run.density_band) {
+            (Some(_), Some(_)) => {
+                return Err(SceneError::new(
+                    "monitor.density_band",
+                    "given twice: also as `run.density_band`; keep the one in `[monitor]`",
+                ))
+            }
+            (Some(b), None) => positive("monitor.density_band", b)?,
+            (None, Some(b)) => positive("run.density_band", b)?,
+            (None, None) => 0.2,
+        };
+        let domain = if m.domain {
+            DomainCheck::Domain
+        } else {
+            DomainCheck::Off
+        };
+        Ok(MonitorConfig {
+            every: m.every,
+            action: match m.action {
+                ActionName::Stop => Action::Stop,
+                ActionName::Warn => Action::Warn,
+            },
+            density_band,
+            domain,
+            min_pair_distance: m
+                .min_pair_distance
+                .map(|f| positive("monitor.min_pair_distance", f))
+                .transpose()?,
+            max_energy_growth: m
+                .max_energy_growth
+                .map(|g| positive("monitor.max_energy_growth", g))
+                .transpose()?,
+            cfl: m.cfl,
+            max_listed: m.max_listed,
+        })
     }
 
     /// Checks every value and builds the scene with the scheme `[scheme]` names. Nothing is
@@ -306,8 +352,24 @@ impl SceneSpec {
         for i in particles.fluid() {
             particles.rho[i] = scheme.density(particles.p[i]);
         }
+        let mut config = config;
+        if let (DomainCheck::Domain, Geometry::DamBreak(_) | Geometry::HydrostaticTank(_)) =
+            (config.monitor.domain, &self.geometry)
+        {
+            // The tanks are open at the top: a splash above the walls has not left them.
+            let d = &layout.domain;
+            config.monitor.domain = DomainCheck::Box {
+                min: d.min,
+                max: Vector2::new(d.max.x, f64::INFINITY),
+            };
+        }
         let sim = Simulation::new(particles, layout.domain, scheme, config)
             .map_err(|e| SceneError::new("discretisation.h_over_dx", e.0))?;
+        // A fixed step above the stability limit of the initial state is refused here, so
+        // the run does not start only to be stopped at its first step.
+        if let Some(v) = sim.fixed_dt_violation() {
+            return Err(SceneError::new("integrator.fixed_dt", v.to_string()));
+        }
         Ok(Scene {
             spec: self.clone(),
             dx,

@@ -28,6 +28,10 @@ pub struct SceneSpec {
     pub shifting: Option<ShiftingSpec>,
     pub run: Run,
     pub scheme: SchemeSpec,
+    /// The run-time monitor's checks (default: every step, stop; density band 0.2, domain
+    /// and CFL checked).
+    #[serde(default)]
+    pub monitor: MonitorSpec,
 }
 
 /// Which built-in geometry and its parameters.
@@ -225,15 +229,12 @@ pub struct Run {
     pub end_time: f64,
     /// Time between output frames.
     pub output_interval: f64,
-    /// Largest allowed `|rho/rho0 - 1|` before the run stops.
-    #[serde(default = "default_band")]
-    pub density_band: f64,
+    /// Largest allowed `|rho/rho0 - 1|` before the run stops (default 0.2); the older
+    /// spelling of `monitor.density_band` (give one of them).
+    #[serde(default)]
+    pub density_band: Option<f64>,
     #[serde(default)]
     pub threads: ThreadsSpec,
-}
-
-fn default_band() -> f64 {
-    0.2
 }
 
 /// Serial or parallel pair passes.
@@ -288,4 +289,68 @@ pub enum Implementation {
     /// The `sph_scheme!` block of the paper's scheme (`crate::schemes`), the default.
     #[default]
     Generated,
+}
+
+/// The run-time monitor (`[monitor]`): what is checked, how often, and what a breach does.
+/// See `sph_runtime::monitor` for the checks.
+#[derive(Clone, Debug, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct MonitorSpec {
+    /// Check after every `every`-th step (default 1).
+    #[serde(default = "default_every")]
+    pub every: u64,
+    /// `stop` (default) or `warn`; non-finite values stop regardless.
+    #[serde(default)]
+    pub action: ActionName,
+    /// Largest allowed `|rho/rho0 - 1|` (default 0.2).
+    #[serde(default)]
+    pub density_band: Option<f64>,
+    /// Largest allowed rise of the total mechanical energy over its initial value, relative
+    /// to it (e.g. 0.01); not checked when absent.
+    #[serde(default)]
+    pub max_energy_growth: Option<f64>,
+    /// Smallest allowed pair distance in particle spacings (e.g. 0.2); not checked when
+    /// absent.
+    #[serde(default)]
+    pub min_pair_distance: Option<f64>,
+    /// Check that fluid stays inside the box of fluid and walls (default true).
+    #[serde(default = "default_true")]
+    pub domain: bool,
+    /// Check every step's `dt` against the stability limit (default true).
+    #[serde(default = "default_true")]
+    pub cfl: bool,
+    /// How many offending particles a report lists (default 10; all are counted).
+    #[serde(default = "default_listed")]
+    pub max_listed: usize,
+}
+
+fn default_every() -> u64 {
+    1
+}
+fn default_listed() -> usize {
+    10
+}
+
+impl Default for MonitorSpec {
+    fn default() -> Self {
+        Self {
+            every: 1,
+            action: ActionName::default(),
+            density_band: None,
+            max_energy_growth: None,
+            min_pair_distance: None,
+            domain: true,
+            cfl: true,
+            max_listed: 10,
+        }
+    }
+}
+
+/// What a breach does.
+#[derive(Clone, Copy, Debug, Default, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum ActionName {
+    #[default]
+    Stop,
+    Warn,
 }

@@ -13,7 +13,7 @@ pub mod pvd;
 pub mod vtu;
 
 pub use pvd::PvdCollection;
-pub use vtu::{frame_to_vtk, read_vtu, write_vtu};
+pub use vtu::{frame_to_vtk, read_vtu, write_vtu, write_vtu_flagged};
 
 use std::io;
 use std::path::Path;

@@ -8,7 +8,10 @@
 //! - cells: one `VTK_VERTEX` cell per particle, so filters that need cells work;
 //! - point data: `velocity` (3 components, padded like the points), `density`, `pressure`,
 //!   `mass` (all `Float64`), `kind` (`UInt8`: 0 fluid, 1 wall) and `id` (`UInt64`, the
-//!   particle's global id).
+//!   particle's global id);
+//! - with [`write_vtu_flagged`], also `flagged` (`UInt8`: 0 for most particles, 1 for those a
+//!   monitor report names, 2 for the worst of them), to find them in ParaView with a
+//!   threshold filter.
 
 use super::write_atomically;
 use crate::particles::{Kind, Particles};
@@ -94,9 +97,31 @@ pub fn frame_to_vtk<const D: usize>(particles: &Particles<D>) -> Vtk {
 
 /// Writes the owned particles to `path` (a `.vtu` file), atomically.
 pub fn write_vtu<const D: usize>(path: &Path, particles: &Particles<D>) -> io::Result<()> {
+    write_model(path, frame_to_vtk(particles))
+}
+
+/// Writes the owned particles with the point-data array `flagged` (one value per owned
+/// particle, in storage order; missing values are 0).
+pub fn write_vtu_flagged<const D: usize>(
+    path: &Path,
+    particles: &Particles<D>,
+    flagged: &[u8],
+) -> io::Result<()> {
+    let mut vtk = frame_to_vtk(particles);
+    let n = particles.owned().len();
+    let mut values = flagged[..flagged.len().min(n)].to_vec();
+    values.resize(n, 0);
+    if let DataSet::UnstructuredGrid { pieces, .. } = &mut vtk.data {
+        if let Some(vtkio::model::Piece::Inline(piece)) = pieces.first_mut() {
+            piece.data.point.push(scalars("flagged", values));
+        }
+    }
+    write_model(path, vtk)
+}
+
+fn write_model(path: &Path, vtk: Vtk) -> io::Result<()> {
     let mut bytes = Vec::new();
-    frame_to_vtk(particles)
-        .write_xml(&mut bytes)
+    vtk.write_xml(&mut bytes)
         .map_err(|e| io::Error::other(format!("cannot encode {}: {e}", path.display())))?;
     write_atomically(path, &bytes)
 }
@@ -179,6 +204,20 @@ mod tests {
             vec![KIND_FLUID, KIND_FLUID, KIND_WALL]
         );
         assert_eq!(field("id").cast_into::<u64>().unwrap(), vec![0, 1, 2]);
+
+        let flagged = dir.join("failed.vtu");
+        write_vtu_flagged(&flagged, &p, &[0, 2]).unwrap();
+        let DataSet::UnstructuredGrid { pieces, .. } = read_vtu(&flagged).unwrap().data else {
+            panic!("not an unstructured grid")
+        };
+        let Piece::Inline(piece) = &pieces[0] else {
+            panic!("piece not inline")
+        };
+        let flags = piece.data.point.iter().find_map(|a| match a {
+            Attribute::DataArray(d) if d.name == "flagged" => Some(d.data.clone()),
+            _ => None,
+        });
+        assert_eq!(flags.unwrap().cast_into::<u8>().unwrap(), vec![0, 2, 0]);
         std::fs::remove_dir_all(&dir).ok();
     }
 }

@@ -1,0 +1,65 @@
+//! What a single check hands the monitor before it becomes a [`super::MonitorReport`]: the
+//! bound broken, and the offending particles ranked worst first.
+
+use super::report::Check;
+
+/// One offending particle (or pair), before positions and terms are attached.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct Candidate {
+    pub index: usize,
+    pub field: &'static str,
+    pub value: f64,
+    /// For a pair: the other particle's index.
+    pub partner: Option<usize>,
+}
+
+/// A breach found by one check.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct Finding {
+    pub check: Check,
+    pub field: &'static str,
+    pub value: f64,
+    pub reason: String,
+    /// Worst first, at most the configured number.
+    pub candidates: Vec<Candidate>,
+    /// How many offended in all.
+    pub offending: usize,
+}
+
+/// Sorts `(severity, candidate)` by severity, largest first (NaN counts as the largest; ties
+/// by index, so the order does not depend on how the candidates were found), and keeps `cap`.
+pub(crate) fn worst_first(mut found: Vec<(f64, Candidate)>, cap: usize) -> (Vec<Candidate>, usize) {
+    let total = found.len();
+    let key = |s: f64| if s.is_nan() { f64::INFINITY } else { s };
+    found.sort_by(|(a, ca), (b, cb)| {
+        key(*b)
+            .total_cmp(&key(*a))
+            .then(ca.index.cmp(&cb.index))
+            .then(ca.partner.cmp(&cb.partner))
+    });
+    found.truncate(cap);
+    (found.into_iter().map(|(_, c)| c).collect(), total)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn c(index: usize) -> Candidate {
+        Candidate {
+            index,
+            field: "rho",
+            value: 0.0,
+            partner: None,
+        }
+    }
+
+    #[test]
+    fn worst_first_ranks_by_severity_then_index_and_caps() {
+        let found = vec![(1.0, c(4)), (f64::NAN, c(9)), (3.0, c(2)), (1.0, c(1))];
+        let (list, total) = worst_first(found, 3);
+        assert_eq!(total, 4);
+        let order: Vec<usize> = list.iter().map(|c| c.index).collect();
+        assert_eq!(order, vec![9, 2, 1]);
+    }
+}

@@ -1,0 +1,348 @@
+//! What the monitor reports: the step, time and check, the offending particles (worst first,
+//! capped), their positions, field and value, and which rate term drove each of them.
+//!
+//! A [`MonitorReport`] prints as a few lines of text ([`fmt::Display`]) and serialises (serde)
+//! to the same content as structured fields, for `report.json`. Non-finite numbers, which
+//! JSON has no literal for, are written as the strings `"NaN"`, `"inf"` and `"-inf"`.
+
+use crate::particles::Kind;
+use serde::{Serialize, Serializer};
+use std::fmt;
+
+/// Which check found the breach.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Check {
+    /// A position, velocity, density or pressure is NaN or infinite.
+    NonFinite,
+    /// `|rho / rho0 - 1|` exceeds the density band.
+    DensityBand,
+    /// A fluid particle is outside the domain's box on a closed side.
+    LeftDomain,
+    /// Two particles are closer than the allowed fraction of the particle spacing.
+    PairDistance,
+    /// The total mechanical energy rose above its initial value by more than allowed.
+    EnergyGrowth,
+    /// The time step taken exceeded the stability limit of the state it started from.
+    Cfl,
+}
+
+impl Check {
+    /// A short name (as in `report.json`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Check::NonFinite => "non_finite",
+            Check::DensityBand => "density_band",
+            Check::LeftDomain => "left_domain",
+            Check::PairDistance => "pair_distance",
+            Check::EnergyGrowth => "energy_growth",
+            Check::Cfl => "cfl",
+        }
+    }
+
+    /// A phrase for the report's first line.
+    pub fn describe(self) -> &'static str {
+        match self {
+            Check::NonFinite => "non-finite value",
+            Check::DensityBand => "density out of band",
+            Check::LeftDomain => "fluid left the domain",
+            Check::PairDistance => "particles too close",
+            Check::EnergyGrowth => "energy growth",
+            Check::Cfl => "time step above the stable limit",
+        }
+    }
+}
+
+impl fmt::Display for Check {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// One rate term's contribution to an offender's rate, as the report lists it.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Term {
+    /// The effect the term belongs to.
+    pub effect: String,
+    /// The field whose rate it adds to (`rho`, `u`, ...).
+    pub field: &'static str,
+    /// Its value (one component for a scalar rate, `D` for a vector).
+    #[serde(serialize_with = "numbers")]
+    pub value: Vec<f64>,
+    /// `|value|` (Euclidean norm for a vector).
+    #[serde(serialize_with = "number")]
+    pub magnitude: f64,
+}
+
+/// Which terms drove an offender, from [`crate::Scheme::contributions`].
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(tag = "kind", content = "terms", rename_all = "snake_case")]
+pub enum Terms {
+    /// The scheme gives no per-term breakdown (a hand-written scheme, which keeps the
+    /// trait's default).
+    HandWritten,
+    /// A compiled scheme listed no term for this particle (e.g. a wall particle, which has
+    /// no rates of its own).
+    NoneActive,
+    /// The terms, sorted by magnitude within each field, the offender's field first.
+    Listed(Vec<Term>),
+}
+
+/// One offending particle.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Offender {
+    /// Storage index.
+    pub index: usize,
+    /// Global id.
+    pub id: u64,
+    /// Fluid or wall.
+    #[serde(serialize_with = "kind_name")]
+    pub kind: Kind,
+    /// Position (at the failing state).
+    #[serde(serialize_with = "numbers")]
+    pub position: Vec<f64>,
+    /// The field the check found wrong (`x`, `u`, `rho`, `p`, `energy`).
+    pub field: &'static str,
+    /// Its value: the non-finite component, the density, the distance outside the box, the
+    /// pair distance, the energy gained since the reference, or the speed or acceleration
+    /// that set the violated limit.
+    #[serde(serialize_with = "number")]
+    pub value: f64,
+    /// For a pair: the id of the other particle.
+    pub partner: Option<u64>,
+    /// The rate terms acting on this particle, at the state named by
+    /// [`MonitorReport::terms_at`].
+    pub terms: Terms,
+}
+
+impl Offender {
+    /// The largest term for the offender's own field (falling back to any field), if listed.
+    pub fn largest_term(&self) -> Option<&Term> {
+        let Terms::Listed(terms) = &self.terms else {
+            return None;
+        };
+        let rate_field = rate_field(self.field);
+        terms
+            .iter()
+            .find(|t| t.field == rate_field)
+            .or_else(|| terms.first())
+    }
+}
+
+/// The rate that moves a checked field: `rho` for density and pressure, `u` otherwise
+/// (positions and energy change through the velocity).
+pub(crate) fn rate_field(field: &str) -> &'static str {
+    match field {
+        "rho" | "p" => "rho",
+        _ => "u",
+    }
+}
+
+/// A breach found by the monitor.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct MonitorReport {
+    /// The step after which the breach was found.
+    pub step: u64,
+    /// Simulated time after that step.
+    #[serde(serialize_with = "number")]
+    pub time: f64,
+    /// Which check failed.
+    pub check: Check,
+    /// True when the run was stopped, false for a warning.
+    pub stopped: bool,
+    /// The field the check is about (that of the worst offender; `dt` for the CFL check,
+    /// `energy` for the energy check).
+    pub field: &'static str,
+    /// The worst value found (the energy's relative growth, the time step, ...).
+    #[serde(serialize_with = "number")]
+    pub value: f64,
+    /// The bound that was broken, in words.
+    pub reason: String,
+    /// Offending particles, worst first, at most [`super::MonitorConfig::max_listed`].
+    pub offenders: Vec<Offender>,
+    /// How many particles (or pairs) offended in all.
+    pub offending: usize,
+    /// Where the per-term breakdown was evaluated.
+    pub terms_at: String,
+    /// The step of the last state that passed every check ([`crate::Simulation::last_good`]).
+    pub last_good_step: u64,
+    /// For a warning: how many later checks found the same breach before it cleared (the
+    /// warning is recorded once per episode).
+    pub repeated: u64,
+}
+
+impl MonitorReport {
+    /// Ids of the listed offenders (and their pair partners).
+    pub fn flagged_ids(&self) -> Vec<u64> {
+        let mut ids: Vec<u64> = self
+            .offenders
+            .iter()
+            .flat_map(|o| std::iter::once(o.id).chain(o.partner))
+            .collect();
+        ids.sort_unstable();
+        ids.dedup();
+        ids
+    }
+}
+
+impl std::error::Error for MonitorReport {}
+
+/// `v` with `sig` significant digits: plain in `[1e-3, 1e5)`, in exponent form outside.
+pub fn sig(v: f64, sig: usize) -> String {
+    let sig = sig.max(1);
+    if v == 0.0 || !v.is_finite() {
+        return format!("{v}");
+    }
+    if (1e-3..1e5).contains(&v.abs()) {
+        let digits = (sig as i32 - 1 - v.abs().log10().floor() as i32).max(0) as usize;
+        let s = format!("{v:.digits$}");
+        return if s.contains('.') {
+            s.trim_end_matches('0').trim_end_matches('.').to_owned()
+        } else {
+            s
+        };
+    }
+    format!("{v:.prec$e}", prec = sig - 1)
+}
+
+/// A number in a report line: seven significant digits.
+fn num(v: f64) -> String {
+    sig(v, 7)
+}
+
+/// `(a, b)` with short numbers.
+fn vector(v: &[f64]) -> String {
+    let parts: Vec<String> = v.iter().map(|&c| num(c)).collect();
+    format!("({})", parts.join(", "))
+}
+
+fn kind_word(k: Kind) -> &'static str {
+    match k {
+        Kind::Fluid => "fluid",
+        Kind::Wall => "wall",
+    }
+}
+
+impl fmt::Display for MonitorReport {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let verb = if self.stopped { "stopped" } else { "warning" };
+        writeln!(
+            f,
+            "monitor {verb} at step {} (t = {}): {} [{}]",
+            self.step,
+            num(self.time),
+            self.check.describe(),
+            self.check
+        )?;
+        writeln!(f, "  {} = {}: {}", self.field, num(self.value), self.reason)?;
+        if self.repeated > 0 {
+            writeln!(
+                f,
+                "  found again at {} later checks before it cleared",
+                self.repeated
+            )?;
+        }
+        let hand_written = !self.offenders.is_empty()
+            && self.offenders.iter().all(|o| o.terms == Terms::HandWritten);
+        if self.offenders.is_empty() {
+            writeln!(f, "  no particle to name")?;
+        } else if hand_written {
+            writeln!(
+                f,
+                "  {} offending, worst first ({} shown); no per-term breakdown (hand-written scheme):",
+                self.offending,
+                self.offenders.len(),
+            )?;
+        } else {
+            writeln!(
+                f,
+                "  {} offending, worst first ({} shown); rate terms at {}:",
+                self.offending,
+                self.offenders.len(),
+                self.terms_at
+            )?;
+        }
+        for o in &self.offenders {
+            write!(
+                f,
+                "    {} particle {} (id {}) at {}: {} = {}",
+                kind_word(o.kind),
+                o.index,
+                o.id,
+                vector(&o.position),
+                o.field,
+                num(o.value)
+            )?;
+            if let Some(p) = o.partner {
+                write!(f, " (with particle id {p})")?;
+            }
+            writeln!(f)?;
+            match &o.terms {
+                Terms::HandWritten if hand_written => {}
+                Terms::HandWritten => {
+                    writeln!(f, "      no per-term breakdown (hand-written scheme)")?
+                }
+                Terms::NoneActive => writeln!(
+                    f,
+                    "      no per-term breakdown (no active term acts on this particle)"
+                )?,
+                Terms::Listed(terms) => {
+                    if let Some(t) = o.largest_term() {
+                        writeln!(
+                            f,
+                            "      largest term: {} on d({})/dt = {} (magnitude {})",
+                            t.effect,
+                            t.field,
+                            if t.value.len() == 1 {
+                                num(t.value[0])
+                            } else {
+                                vector(&t.value)
+                            },
+                            num(t.magnitude)
+                        )?;
+                    }
+                    let list: Vec<String> = terms
+                        .iter()
+                        .map(|t| format!("{} d({})/dt {}", t.effect, t.field, sig(t.magnitude, 4)))
+                        .collect();
+                    writeln!(f, "      all terms by magnitude: {}", list.join(", "))?;
+                }
+            }
+        }
+        write!(f, "  last good state: after step {}", self.last_good_step)
+    }
+}
+
+/// A number for JSON: finite as a number, otherwise `"NaN"`, `"inf"` or `"-inf"`.
+fn number<S: Serializer>(v: &f64, s: S) -> Result<S::Ok, S::Error> {
+    if v.is_finite() {
+        s.serialize_f64(*v)
+    } else if v.is_nan() {
+        s.serialize_str("NaN")
+    } else if *v > 0.0 {
+        s.serialize_str("inf")
+    } else {
+        s.serialize_str("-inf")
+    }
+}
+
+fn numbers<S: Serializer>(v: &[f64], s: S) -> Result<S::Ok, S::Error> {
+    use serde::ser::SerializeSeq;
+    let mut seq = s.serialize_seq(Some(v.len()))?;
+    for x in v {
+        seq.serialize_element(&Num(*x))?;
+    }
+    seq.end()
+}
+
+struct Num(f64);
+
+impl Serialize for Num {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        number(&self.0, s)
+    }
+}
+
+fn kind_name<S: Serializer>(k: &Kind, s: S) -> Result<S::Ok, S::Error> {
+    s.serialize_str(kind_word(*k))
+}

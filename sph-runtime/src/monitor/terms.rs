@@ -1,0 +1,95 @@
+//! The per-term breakdown of an offender's rates, from [`Scheme::contributions`]: which
+//! physics pushed the particle out of bounds. Terms are grouped by the field whose rate they
+//! add to, the offender's own first (`d(rho)/dt` for a density, `d(u)/dt` for anything that
+//! moves), and sorted by magnitude within each group (a NaN term counts as the largest: it is
+//! the one that blew up).
+
+use super::report::{rate_field, Term, Terms};
+use crate::scheme::{RateContext, Scheme};
+
+/// The terms acting on particle `i` at the state `ctx` shows.
+pub(crate) fn breakdown<const D: usize>(
+    scheme: &dyn Scheme<D>,
+    ctx: &RateContext<'_, D>,
+    i: usize,
+    field: &str,
+) -> Terms {
+    let list = scheme.contributions(ctx, i);
+    if list.is_empty() {
+        return if scheme.plan().is_some() {
+            Terms::NoneActive
+        } else {
+            Terms::HandWritten
+        };
+    }
+    Terms::Listed(sorted(list, rate_field(field)))
+}
+
+/// Contributions as terms, `first_field`'s group first, each group by magnitude.
+pub(crate) fn sorted(list: Vec<crate::scheme::Contribution>, first_field: &str) -> Vec<Term> {
+    let mut terms: Vec<Term> = list
+        .into_iter()
+        .map(|c| Term {
+            magnitude: c.magnitude(),
+            effect: c.effect,
+            field: c.field,
+            value: c.value,
+        })
+        .collect();
+    let size = |t: &Term| {
+        if t.magnitude.is_nan() {
+            f64::INFINITY
+        } else {
+            t.magnitude
+        }
+    };
+    // Stable: terms of equal magnitude keep the scheme's declaration order.
+    terms.sort_by(|a, b| {
+        (a.field != first_field)
+            .cmp(&(b.field != first_field))
+            .then(a.field.cmp(b.field))
+            .then(size(b).total_cmp(&size(a)))
+    });
+    terms
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scheme::Contribution;
+
+    fn c(effect: &str, field: &'static str, value: Vec<f64>) -> Contribution {
+        Contribution {
+            effect: effect.into(),
+            field,
+            value,
+        }
+    }
+
+    #[test]
+    fn the_offenders_field_comes_first_and_each_group_by_magnitude() {
+        let list = vec![
+            c("continuity", "rho", vec![1.0]),
+            c("pressure", "u", vec![3.0, 4.0]),
+            c("diffusion", "rho", vec![-7.0]),
+            c("gravity", "u", vec![0.0, f64::NAN]),
+            c("viscosity", "u", vec![0.0, 6.0]),
+        ];
+        let names = |terms: &[Term]| terms.iter().map(|t| t.effect.clone()).collect::<Vec<_>>();
+        let by_u = sorted(list.clone(), "u");
+        assert_eq!(
+            names(&by_u),
+            [
+                "gravity",
+                "viscosity",
+                "pressure",
+                "diffusion",
+                "continuity"
+            ]
+        );
+        assert_eq!(by_u[2].magnitude, 5.0);
+        let by_rho = sorted(list, "rho");
+        assert_eq!(by_rho[0].effect, "diffusion");
+        assert_eq!(by_rho[0].magnitude, 7.0);
+    }
+}
