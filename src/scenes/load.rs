@@ -293,6 +293,25 @@ fn quoted_after<'m>(message: &'m str, prefix: &str) -> Option<&'m str> {
     rest.split('`').next()
 }
 
+/// serde's "unknown field `x`, expected one of `a`, `b`" (or "unknown variant") with "; did
+/// you mean `a`?" added when one of the expected names is a likely typo of `x`.
+fn with_suggestion(message: String) -> String {
+    let name = quoted_after(&message, "unknown field ")
+        .or_else(|| quoted_after(&message, "unknown variant "));
+    let Some(name) = name else {
+        return message;
+    };
+    let Some((_, expected)) = message.split_once(", expected") else {
+        return message;
+    };
+    // The names are every other piece between backticks.
+    let candidates = expected.split('`').skip(1).step_by(2);
+    match sph_runtime::effects::suggest(name, candidates) {
+        Some(best) => format!("{message}; did you mean `{best}`?"),
+        None => message,
+    }
+}
+
 /// Turns a `toml` error (syntax or shape) into a located error naming its key.
 fn toml_error(text: &str, origin: &str, e: &toml::de::Error) -> SceneFileError {
     let located = locate_toml_error(text, origin, e);
@@ -316,6 +335,7 @@ fn locate_toml_error(text: &str, origin: &str, e: &toml::de::Error) -> SceneFile
         .map(str::trim)
         .collect::<Vec<_>>()
         .join("; ");
+    let message = with_suggestion(message);
     let Some(span) = e.span() else {
         return SceneFileError::new(origin, text, None, None, message);
     };
