@@ -8,8 +8,9 @@ use rand::seq::SliceRandom;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use sph::check::{random_set, RandomSet};
+use sph::scenes::spec::KernelName;
 use sph::scenes::spec::SceneSpec;
-use sph::schemes::registry::{library, LibraryScheme};
+use sph::schemes::registry::{find_scheme, library, LibraryScheme};
 use sph_runtime::effects::EffectSet;
 use sph_runtime::kernel::{Kernel, KernelKind, SmoothingKernel};
 use sph_runtime::neighbours::{CellListRebuild, NeighbourSearch, PairList};
@@ -28,12 +29,16 @@ fn value(name: &str) -> Option<f64> {
         "nu" => 0.05,
         "alpha" => 0.1,
         "delta" => 0.1,
+        "ell" => DX,
+        "edac_alpha" => 0.5,
+        // No clamp on these sets: the summed density is used as it is.
+        "rho_floor" => 0.0,
         _ => return None,
     })
 }
 
-/// The scheme with every effect of its default set but the body force.
-fn build(s: &LibraryScheme) -> Box<dyn Scheme<2>> {
+/// Every effect of the scheme's default set but the body force.
+fn build_set(s: &LibraryScheme) -> EffectSet {
     let table = s.effects;
     let mut set = table.default_set();
     for (k, e) in table.effects.iter().enumerate() {
@@ -41,7 +46,17 @@ fn build(s: &LibraryScheme) -> Box<dyn Scheme<2>> {
             set = EffectSet(set.0 & !(1 << k));
         }
     }
-    (s.build)(Kernel::new(KernelKind::WendlandC2, H, 2), &value, set).unwrap()
+    EffectSet(set.0 | table.always().0)
+}
+
+/// The scheme with [`build_set`].
+fn build(s: &LibraryScheme) -> Box<dyn Scheme<2>> {
+    (s.build)(
+        Kernel::new(KernelKind::WendlandC2, H, 2),
+        &value,
+        build_set(s),
+    )
+    .unwrap()
 }
 
 /// Fields by summation, the equation of state, then all rates, as a step would.
@@ -201,6 +216,12 @@ fn renumbering_particles_does_not_change_the_rates() {
                 "{}: drho of {i}",
                 s.name
             );
+            let sp = r.dp.iter().map(|v| v.abs()).fold(1e-300, f64::max);
+            assert!(
+                (r.dp[i] - rq.dp[k]).abs() <= 1e-12 * sp,
+                "{}: dp of {i}",
+                s.name
+            );
             assert!(
                 (p.rho[i] - q.rho[k]).abs() <= 1e-12 * RHO0,
                 "{}: rho of {i}",
@@ -213,10 +234,15 @@ fn renumbering_particles_does_not_change_the_rates() {
 /// The built-in scene `scene` run with the library scheme `scheme`: its effects are the
 /// scene's that the scheme has, and an artificial viscosity `alpha` replaces `nu` where the
 /// scheme takes one (`nu = alpha h c0 / 8`).
-fn variant_scene(scene: &str, scheme: &LibraryScheme, resolution: Option<usize>) -> SceneSpec {
+fn variant_scene(scene: &str, row: &Row, resolution: Option<usize>) -> SceneSpec {
+    let scheme = &row.scheme;
     let mut spec = common::scene(scene);
     if let Some(n) = resolution {
         spec.discretisation.resolution = n;
+    }
+    if let Some(cutoff) = row.gaussian {
+        spec.discretisation.kernel = KernelName::Gaussian;
+        spec.discretisation.cutoff = Some(cutoff);
     }
     spec.scheme.name = scheme.name.to_string();
     let has = |e: &str| scheme.effects.index(e).is_some();
@@ -224,6 +250,8 @@ fn variant_scene(scene: &str, scheme: &LibraryScheme, resolution: Option<usize>)
     for e in &spec.scheme.effects {
         let e = match e.as_str() {
             "viscosity_morris" if !has(e) => "viscosity",
+            // EDAC's pressure damping takes the place of density diffusion.
+            "diffusion" | "diffusion_fluid" if has("damping") => "damping",
             other => other,
         };
         if has(e) {
@@ -231,17 +259,69 @@ fn variant_scene(scene: &str, scheme: &LibraryScheme, resolution: Option<usize>)
         }
     }
     spec.scheme.effects = effects;
-    let h = spec.discretisation.h_over_dx * spec.dx();
+    let (dx, rho0) = (spec.dx(), spec.fluid.rho0);
+    let h = spec.discretisation.h_over_dx * dx;
     let params = &mut spec.scheme.params;
     if scheme.params.contains(&"alpha") {
         if let Some(nu) = params.remove("nu") {
             params.insert("alpha".into(), 8.0 * nu / (h * spec.fluid.c0));
         }
     }
+    // The printed diffusion with lengths in particle spacings (in metres it blows up by
+    // design, tests/stability_guard.rs).
+    if scheme.params.contains(&"ell") {
+        params.insert("ell".into(), dx);
+    }
+    if scheme.params.contains(&"edac_alpha") {
+        params.insert("edac_alpha".into(), 0.5);
+    }
+    // The summation's free-surface clamp where there is a free surface.
+    if scheme.params.contains(&"rho_floor") {
+        let free_surface = matches!(scene, "dam_break" | "hydrostatic_tank");
+        let floor = if free_surface { rho0 } else { 0.0 };
+        params.insert("rho_floor".into(), floor);
+    }
     params.retain(|k, _| {
         scheme.params.contains(&k.as_str()) || (k == "alpha" && scheme.params.contains(&"nu"))
     });
     spec
+}
+
+/// One row of the README's variant table: a library scheme, on the scenes' kernels or on a
+/// Gaussian with the given cut-off (in units of h).
+struct Row {
+    label: String,
+    scheme: LibraryScheme,
+    gaussian: Option<f64>,
+}
+
+/// Every library scheme on the scenes' kernels, except the paper's scheme as printed, which
+/// runs on its own Gaussian (cut-off 2h) beside the corrected scheme on the same kernel.
+fn rows() -> Vec<Row> {
+    let mut rows = Vec::new();
+    for scheme in library() {
+        let name = scheme.name;
+        if name == "mueller2024_printed" {
+            let corrected = find_scheme("mueller2024").expect("the paper's scheme");
+            rows.push(Row {
+                label: "mueller2024_gaussian2h".into(),
+                scheme: corrected,
+                gaussian: Some(2.0),
+            });
+            rows.push(Row {
+                label: name.into(),
+                scheme,
+                gaussian: Some(2.0),
+            });
+        } else {
+            rows.push(Row {
+                label: name.into(),
+                scheme,
+                gaussian: None,
+            });
+        }
+    }
+    rows
 }
 
 /// Runs `spec` to its end time; the scene's measures at the end and the wall time per step,
@@ -266,23 +346,23 @@ fn every_variant_runs_the_built_in_scenes() {
     // `SPH_VARIANTS=a,b` runs only those schemes.
     let only = std::env::var("SPH_VARIANTS").ok();
     let mut failures = Vec::new();
-    for s in library() {
+    for row in rows() {
         if only
             .as_deref()
-            .is_some_and(|o| !o.split(',').any(|n| n == s.name))
+            .is_some_and(|o| !o.split(',').any(|n| n == row.label))
         {
             continue;
         }
-        let mut line = format!("{:<18}", s.name);
+        let mut line = format!("{:<26}", row.label);
         let mut record = |line: &mut String, r: Result<String, String>| match r {
             Ok(text) => *line += &text,
             Err(e) => {
                 *line += &format!(" | {e}");
-                failures.push(format!("{}: {e}", s.name));
+                failures.push(format!("{}: {e}", row.label));
             }
         };
         for n in [50, 100] {
-            let r = run_scene(&variant_scene("taylor_green", &s, Some(n))).map(
+            let r = run_scene(&variant_scene("taylor_green", &row, Some(n))).map(
                 |(m, per_step, steps)| {
                     format!(
                         " | TGV {n}²: max|u| {:+.1}%, L2 {:.1}% ({steps} steps, {:.2} ms/step)",
@@ -294,7 +374,7 @@ fn every_variant_runs_the_built_in_scenes() {
             );
             record(&mut line, r);
         }
-        let spec = variant_scene("dam_break", &s, None);
+        let spec = variant_scene("dam_break", &row, None);
         let mut scene = spec.build().unwrap();
         let start = std::time::Instant::now();
         let (errors, _) = common::surge_front_errors(&mut scene);
@@ -307,16 +387,17 @@ fn every_variant_runs_the_built_in_scenes() {
             100.0 * ahead,
             1e3 * per_step
         );
-        let r = run_scene(&variant_scene("hydrostatic_tank", &s, None)).map(|(m, per_step, _)| {
-            format!(
-                " | tank T=20: p RMS {:.2}%, max|u| {:.2}% ({:.2} ms/step)",
-                100.0 * m[1],
-                100.0 * m[2],
-                1e3 * per_step
-            )
-        });
+        let r =
+            run_scene(&variant_scene("hydrostatic_tank", &row, None)).map(|(m, per_step, _)| {
+                format!(
+                    " | tank T=20: p RMS {:.2}%, max|u| {:.2}% ({:.2} ms/step)",
+                    100.0 * m[1],
+                    100.0 * m[2],
+                    1e3 * per_step
+                )
+            });
         record(&mut line, r);
-        let r = run_scene(&variant_scene("poiseuille", &s, None)).map(|(m, per_step, _)| {
+        let r = run_scene(&variant_scene("poiseuille", &row, None)).map(|(m, per_step, _)| {
             format!(
                 " | poiseuille steady L2 {:.2}% ({:.2} ms/step)",
                 100.0 * m[0],
@@ -327,4 +408,77 @@ fn every_variant_runs_the_built_in_scenes() {
         println!("{line}");
     }
     assert!(failures.is_empty(), "{failures:#?}");
+}
+
+#[test]
+fn term_contributions_add_up_to_the_rates() {
+    // What a run-time report names as "the largest term" must be a true part of the rate:
+    // per particle and field, the active terms sum to the rate, and only active effects appear.
+    let set = SETS[1];
+    for s in library() {
+        let scheme = build(&s);
+        let (mut p, domain) = random_set(set, DX, RHO0);
+        let r = rates(scheme.as_ref(), &mut p, &domain);
+        let mut pairs = PairList::default();
+        CellListRebuild::new(scheme.kernel().support()).update(&p.x, &domain, &mut pairs);
+        let ctx = RateContext {
+            particles: &p,
+            pairs: &pairs,
+            domain: &domain,
+            body_force: Vector2::new(0.0, -9.81),
+            wall_density_rates: false,
+            set: RateSet::All,
+            exec: Execution::Serial,
+        };
+        let on = build_set(&s).names(s.effects);
+        let n = p.len();
+        for i in [0, 7, n / 2, n - 1] {
+            let terms = scheme.contributions(&ctx, i);
+            assert!(!terms.is_empty(), "{}: no terms", s.name);
+            for t in &terms {
+                assert!(
+                    on.contains(&t.effect.as_str()),
+                    "{}: {} is off",
+                    s.name,
+                    t.effect
+                );
+            }
+            let sum = |field: &str, n: usize| -> Vec<f64> {
+                let mut v = vec![0.0; n];
+                for t in terms.iter().filter(|t| t.field == field) {
+                    for (a, b) in v.iter_mut().zip(&t.value) {
+                        *a += b;
+                    }
+                }
+                v
+            };
+            let close = |a: f64, b: f64, scale: f64| (a - b).abs() <= 1e-12 * scale.max(1e-300);
+            let scale_u: f64 = terms
+                .iter()
+                .filter(|t| t.field == "u")
+                .map(|t| t.magnitude())
+                .sum();
+            assert!(scale_u > 0.0, "{}: no momentum terms", s.name);
+            let du = sum("u", 2);
+            assert!(
+                close(du[0], r.du[i][0], scale_u) && close(du[1], r.du[i][1], scale_u),
+                "{}: du of {i}: {du:?} vs {}",
+                s.name,
+                r.du[i]
+            );
+            for (field, rate) in [("rho", r.drho[i]), ("p", r.dp[i])] {
+                let scale: f64 = terms
+                    .iter()
+                    .filter(|t| t.field == field)
+                    .map(|t| t.magnitude())
+                    .sum();
+                let v = sum(field, 1)[0];
+                assert!(
+                    close(v, rate, scale),
+                    "{}: d{field} of {i}: {v} vs {rate}",
+                    s.name
+                );
+            }
+        }
+    }
 }

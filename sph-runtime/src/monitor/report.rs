@@ -116,25 +116,28 @@ pub struct Offender {
 }
 
 impl Offender {
-    /// The largest term for the offender's own field (falling back to any field), if listed.
+    /// The largest term of the rates that move the offender's field ([`rate_fields`]),
+    /// falling back to the largest listed, if terms are listed.
     pub fn largest_term(&self) -> Option<&Term> {
         let Terms::Listed(terms) = &self.terms else {
             return None;
         };
-        let rate_field = rate_field(self.field);
+        // Listed in the order of `rate_fields`, largest first within a field.
         terms
             .iter()
-            .find(|t| t.field == rate_field)
+            .find(|t| rate_fields(self.field).contains(&t.field))
             .or_else(|| terms.first())
     }
 }
 
-/// The rate that moves a checked field: `rho` for density and pressure, `u` otherwise
-/// (positions and energy change through the velocity).
-pub(crate) fn rate_field(field: &str) -> &'static str {
+/// The rates that move a checked field, most direct first: `d(rho)/dt` (then an evolved
+/// `d(p)/dt`) for a density, the other way round for a pressure, `d(u)/dt` otherwise
+/// (positions, energy and time-step limits change through the velocity).
+pub fn rate_fields(field: &str) -> &'static [&'static str] {
     match field {
-        "rho" | "p" => "rho",
-        _ => "u",
+        "rho" => &["rho", "p"],
+        "p" => &["p", "rho"],
+        _ => &["u"],
     }
 }
 

@@ -1,10 +1,10 @@
 //! The per-term breakdown of an offender's rates, from [`Scheme::contributions`]: which
 //! physics pushed the particle out of bounds. Terms are grouped by the field whose rate they
-//! add to, the offender's own first (`d(rho)/dt` for a density, `d(u)/dt` for anything that
-//! moves), and sorted by magnitude within each group (a NaN term counts as the largest: it is
-//! the one that blew up).
+//! add to, the rates that move the offender's field first ([`rate_fields`]: `d(rho)/dt` for a
+//! density, `d(u)/dt` for anything that moves), and sorted by magnitude within each group (a
+//! NaN term counts as the largest: it is the one that blew up).
 
-use super::report::{rate_field, Term, Terms};
+use super::report::{rate_fields, Term, Terms};
 use crate::scheme::{RateContext, Scheme};
 
 /// The terms acting on particle `i` at the state `ctx` shows.
@@ -22,11 +22,12 @@ pub(crate) fn breakdown<const D: usize>(
             Terms::HandWritten
         };
     }
-    Terms::Listed(sorted(list, rate_field(field)))
+    Terms::Listed(sorted(list, rate_fields(field)))
 }
 
-/// Contributions as terms, `first_field`'s group first, each group by magnitude.
-pub(crate) fn sorted(list: Vec<crate::scheme::Contribution>, first_field: &str) -> Vec<Term> {
+/// Contributions as terms, grouped by field in the order of `first` (other fields after,
+/// by name), each group by magnitude.
+pub(crate) fn sorted(list: Vec<crate::scheme::Contribution>, first: &[&str]) -> Vec<Term> {
     let mut terms: Vec<Term> = list
         .into_iter()
         .map(|c| Term {
@@ -44,9 +45,15 @@ pub(crate) fn sorted(list: Vec<crate::scheme::Contribution>, first_field: &str) 
         }
     };
     // Stable: terms of equal magnitude keep the scheme's declaration order.
+    let rank = |t: &Term| {
+        first
+            .iter()
+            .position(|f| *f == t.field)
+            .unwrap_or(first.len())
+    };
     terms.sort_by(|a, b| {
-        (a.field != first_field)
-            .cmp(&(b.field != first_field))
+        rank(a)
+            .cmp(&rank(b))
             .then(a.field.cmp(b.field))
             .then(size(b).total_cmp(&size(a)))
     });
@@ -76,7 +83,7 @@ mod tests {
             c("viscosity", "u", vec![0.0, 6.0]),
         ];
         let names = |terms: &[Term]| terms.iter().map(|t| t.effect.clone()).collect::<Vec<_>>();
-        let by_u = sorted(list.clone(), "u");
+        let by_u = sorted(list.clone(), &["u"]);
         assert_eq!(
             names(&by_u),
             [
@@ -88,8 +95,13 @@ mod tests {
             ]
         );
         assert_eq!(by_u[2].magnitude, 5.0);
-        let by_rho = sorted(list, "rho");
+        let by_rho = sorted(list.clone(), &["rho", "p"]);
         assert_eq!(by_rho[0].effect, "diffusion");
         assert_eq!(by_rho[0].magnitude, 7.0);
+        // An evolved pressure's terms come right after the density's.
+        let mut with_p = list;
+        with_p.push(c("edac", "p", vec![1e6]));
+        let names_rho = names(&sorted(with_p, &["rho", "p"]));
+        assert_eq!(names_rho[..3], ["diffusion", "continuity", "edac"]);
     }
 }
