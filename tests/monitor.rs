@@ -407,6 +407,32 @@ fn the_report_names_the_largest_term_for_each_offender() {
 }
 
 #[test]
+fn the_compiled_printed_diffusion_is_named_as_the_term_that_blew_up() {
+    // The paper's §1 diffusion as printed, compiled (`ell = 1 m` restores its units), in
+    // metres (dx = 2 mm): the density leaves the band within a few steps, driven by it.
+    let text = dam_break_text("")
+        .replace("resolution = 10 ", "resolution = 50 ")
+        .replace("[scheme]\n", "[scheme]\nname = \"mueller2024_printed\"\n")
+        .replace("delta = 0.1, ", "ell = 1.0, ");
+    let mut scene = build(&text);
+    let r = scene
+        .sim
+        .run_to(0.01)
+        .expect_err("the printed term blows up in metres");
+    assert_eq!((r.check, r.field), (Check::DensityBand, "rho"));
+    assert!(r.step < 10, "caught only at step {}", r.step);
+    for o in &r.offenders {
+        let t = o.largest_term().expect("compiled schemes list their terms");
+        assert_eq!((t.effect.as_str(), t.field), ("diffusion", "rho"), "{r}");
+    }
+    assert!(
+        r.to_string()
+            .contains("largest term: diffusion on d(rho)/dt"),
+        "{r}"
+    );
+}
+
+#[test]
 fn hand_written_and_compiled_schemes_say_what_breakdown_they_give() {
     let text = taylor_green_text("[monitor]\ndensity_band = 0.05\n");
     let mut looped = build(&text.replace("[scheme]", "[scheme]\nimplementation = \"loop\""));
@@ -422,10 +448,13 @@ fn hand_written_and_compiled_schemes_say_what_breakdown_they_give() {
     let mut compiled = build(&text);
     compiled.sim.particles.rho[3] = 1.5;
     let r = compiled.sim.check().unwrap_err();
-    assert_ne!(
-        r.offenders[0].terms,
-        Terms::HandWritten,
-        "the compiled scheme has a plan"
+    let Terms::Listed(terms) = &r.offenders[0].terms else {
+        panic!("the compiled scheme lists its terms: {r}")
+    };
+    let names: Vec<&str> = terms.iter().map(|t| t.effect.as_str()).collect();
+    assert!(
+        names.contains(&"continuity") && names.contains(&"viscosity"),
+        "{names:?}"
     );
 }
 

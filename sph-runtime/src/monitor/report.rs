@@ -291,17 +291,14 @@ impl fmt::Display for MonitorReport {
                 )?,
                 Terms::Listed(terms) => {
                     if let Some(t) = o.largest_term() {
+                        let value = match t.value.as_slice() {
+                            [v] => num(*v),
+                            v => format!("{} (magnitude {})", vector(v), num(t.magnitude)),
+                        };
                         writeln!(
                             f,
-                            "      largest term: {} on d({})/dt = {} (magnitude {})",
-                            t.effect,
-                            t.field,
-                            if t.value.len() == 1 {
-                                num(t.value[0])
-                            } else {
-                                vector(&t.value)
-                            },
-                            num(t.magnitude)
+                            "      largest term: {} on d({})/dt = {value}",
+                            t.effect, t.field
                         )?;
                     }
                     let list: Vec<String> = terms
