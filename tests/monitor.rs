@@ -480,15 +480,16 @@ fn monitor_table_errors_point_at_their_key() {
     let e = build_scene(&text, "x.toml").err().unwrap();
     assert_eq!(e.key.as_deref(), Some("monitor.min_pair_distance"));
 
-    let text = taylor_green_text("[monitor]\ndensity_band = 0.1\n")
-        .replace("[run]\n", "[run]\ndensity_band = 0.1\n");
+    let text = taylor_green_text("[monitor]\ndensity_band = 0\n");
     let e = build_scene(&text, "x.toml").err().unwrap();
     assert_eq!(e.key.as_deref(), Some("monitor.density_band"));
-    assert!(e.message.contains("given twice"), "{e}");
+    assert!(e.message.contains("positive"), "{e}");
 
-    // The older spelling still sets the band.
-    let text = taylor_green_text("").replace("[run]\n", "[run]\ndensity_band = 0.07\n");
-    assert_eq!(build(&text).sim.config.monitor.density_band, 0.07);
+    // The older spelling still sets the band; `[monitor]` replaces it.
+    let old = taylor_green_text("").replace("[run]\n", "[run]\ndensity_band = 0.07\n");
+    assert_eq!(build(&old).sim.config.monitor.density_band, 0.07);
+    let both = old.replace("[run]\n", "[monitor]\ndensity_band = 0.03\n\n[run]\n");
+    assert_eq!(build(&both).sim.config.monitor.density_band, 0.03);
 }
 
 /// A fresh, empty folder under `target/`.

@@ -280,16 +280,9 @@ impl SceneSpec {
         if m.max_listed == 0 {
             return Err(SceneError::new("monitor.max_listed", "must be at least 1"));
         }
-        let density_band = match (m.density_band, self.run.density_band) {
-            (Some(_), Some(_)) => {
-                return Err(SceneError::new(
-                    "monitor.density_band",
-                    "given twice: also as `run.density_band`; keep the one in `[monitor]`",
-                ))
-            }
-            (Some(b), None) => positive("monitor.density_band", b)?,
-            (None, Some(b)) => positive("run.density_band", b)?,
-            (None, None) => 0.2,
+        let density_band = match m.density_band {
+            Some(b) => positive("monitor.density_band", b)?,
+            None => positive("run.density_band", self.run.density_band)?,
         };
         let domain = if m.domain {
             DomainCheck::Domain

@@ -230,11 +230,15 @@ pub struct Run {
     /// Time between output frames.
     pub output_interval: f64,
     /// Largest allowed `|rho/rho0 - 1|` before the run stops (default 0.2); the older
-    /// spelling of `monitor.density_band` (give one of them).
-    #[serde(default)]
-    pub density_band: Option<f64>,
+    /// spelling of `monitor.density_band`, which replaces it when given.
+    #[serde(default = "default_band")]
+    pub density_band: f64,
     #[serde(default)]
     pub threads: ThreadsSpec,
+}
+
+fn default_band() -> f64 {
+    0.2
 }
 
 /// Serial or parallel pair passes.
@@ -302,7 +306,7 @@ pub struct MonitorSpec {
     /// `stop` (default) or `warn`; non-finite values stop regardless.
     #[serde(default)]
     pub action: ActionName,
-    /// Largest allowed `|rho/rho0 - 1|` (default 0.2).
+    /// Largest allowed `|rho/rho0 - 1|` (default: `run.density_band`, itself 0.2 by default).
     #[serde(default)]
     pub density_band: Option<f64>,
     /// Largest allowed rise of the total mechanical energy over its initial value, relative
