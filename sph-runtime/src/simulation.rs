@@ -5,7 +5,8 @@
 //!    above them is noted for the monitor's CFL check);
 //! 2. the integrator's kicks, drifts and evaluations (pair list when particles moved, fields
 //!    defined by pair sums, equation of state, wall model, rates);
-//! 3. optional particle shifting (fluid only) with the current pair list;
+//! 3. optional particle shifting (fluid only) with the current pair list, then the scheme's
+//!    own position updates (`after_step` items);
 //! 4. every `monitor.every` steps, the run-time monitor ([`crate::monitor`]). A breach that
 //!    stops the run is the step's error; the last state that passed is kept in
 //!    [`Simulation::last_good`].
@@ -21,7 +22,7 @@ use crate::monitor::{
 use crate::neighbours::{make_search, NeighbourSearch, PairList, SearchKind};
 use crate::pair_pass::Execution;
 use crate::particles::Particles;
-use crate::scheme::{FieldContext, RateContext, RateSet, Rates, Scheme};
+use crate::scheme::{AfterStepContext, FieldContext, RateContext, RateSet, Rates, Scheme};
 use crate::shifting::Shifting;
 use crate::timestep::{DtLimits, TimestepConfig};
 
@@ -248,6 +249,16 @@ impl<const D: usize> Simulation<D> {
                 self.config.exec,
             );
         }
+        let u_max = self.particles.max_speed();
+        self.scheme.after_step(&mut AfterStepContext {
+            particles: &mut self.particles,
+            pairs: &self.pairs,
+            domain: &self.domain,
+            exec: self.config.exec,
+            dt,
+            spacing: self.config.spacing,
+            u_max,
+        });
         self.time += dt;
         self.step += 1;
         if self.config.monitor.due(self.step) {
