@@ -27,7 +27,8 @@ pub(crate) struct Finding {
 }
 
 /// Sorts `(severity, candidate)` by severity, largest first (NaN counts as the largest; ties
-/// by index, so the order does not depend on how the candidates were found), and keeps `cap`.
+/// by index, so the order does not depend on how the candidates were found), and keeps `cap`
+/// (at least one, so a report always names its worst).
 pub(crate) fn worst_first(mut found: Vec<(f64, Candidate)>, cap: usize) -> (Vec<Candidate>, usize) {
     let total = found.len();
     let key = |s: f64| if s.is_nan() { f64::INFINITY } else { s };
@@ -37,7 +38,7 @@ pub(crate) fn worst_first(mut found: Vec<(f64, Candidate)>, cap: usize) -> (Vec<
             .then(ca.index.cmp(&cb.index))
             .then(ca.partner.cmp(&cb.partner))
     });
-    found.truncate(cap);
+    found.truncate(cap.max(1));
     (found.into_iter().map(|(_, c)| c).collect(), total)
 }
 
@@ -61,5 +62,7 @@ mod tests {
         assert_eq!(total, 4);
         let order: Vec<usize> = list.iter().map(|c| c.index).collect();
         assert_eq!(order, vec![9, 2, 1]);
+        let (list, total) = worst_first(vec![(1.0, c(4)), (2.0, c(5))], 0);
+        assert_eq!((list.len(), list[0].index, total), (1, 5, 2));
     }
 }
