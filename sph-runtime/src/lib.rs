@@ -25,6 +25,7 @@ pub mod energy;
 pub mod integrator;
 pub mod kernel;
 pub mod lattice;
+pub mod linalg;
 pub mod monitor;
 pub mod neighbours;
 pub mod output;
