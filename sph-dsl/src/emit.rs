@@ -585,9 +585,23 @@ impl Emitter<'_> {
         let (acc_ty, acc_zero) = self.accumulator(&slots);
         let (before, per_pair) = self.pair_loop(&pass, |k| self.effects_on(&plan.sum_effects(k)));
         let row = self.rate_row(Storage::X, true);
+        // Nothing to do, not even the pair loop, when every update's effect is off.
+        let names: Vec<&str> = plan
+            .rate(Storage::X)
+            .map(|r| {
+                r.terms
+                    .iter()
+                    .map(|t| t.effect.as_deref().unwrap_or("-"))
+                    .collect()
+            })
+            .unwrap_or_default();
+        let any_on = self.effects_on(&names);
         Some(quote! {
             #[allow(unused_variables, unused_parens, clippy::all)]
             fn after_step(&self, ctx: &mut #rt::AfterStepContext<'_, D>) {
+                if !#any_on {
+                    return;
+                }
                 let domain = ctx.domain;
                 let kernel = &self.kernel;
                 let h = #rt::kernel::SmoothingKernel::h(kernel);
