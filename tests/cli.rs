@@ -170,3 +170,42 @@ fn plan_prints_the_active_effects_passes_and_costs_of_a_scene() {
     assert!(out.contains("viscous not applied"), "{out}");
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn scheme_flag_runs_another_library_scheme_and_refuses_an_unknown_one() {
+    let dir = temp_dir("scheme");
+    let out = dir.join("out");
+    let bad = sph(&[
+        "run",
+        "dam_break",
+        "--scheme",
+        "edak",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let stderr = String::from_utf8_lossy(&bad.stderr);
+    assert_eq!(bad.status.code(), Some(2), "{stderr}");
+    assert!(stderr.contains("did you mean `edac`"), "{stderr}");
+    assert!(!out.exists(), "nothing is written for an unknown scheme");
+    let run = sph(&[
+        "run",
+        "dam_break",
+        "--scheme",
+        "edac",
+        "--end-time",
+        "0.01",
+        "--out",
+        out.to_str().unwrap(),
+        "--quiet",
+    ]);
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert!(run.status.success(), "{stderr}");
+    // The run's diagnostics exist, and the mapped scene switched EDAC's damping on.
+    assert!(out.join("diagnostics.csv").is_file());
+    let spec = sph::scenes::spec::SceneSpec::builtin("dam_break").unwrap();
+    let edac = sph::schemes::registry::find_scheme("edac").unwrap();
+    let mapped = sph::scenes::variant::with_scheme(&spec, &edac);
+    assert!(mapped.scheme.effects.iter().any(|e| e == "damping"));
+    assert!(!mapped.scheme.effects.iter().any(|e| e == "diffusion"));
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -23,6 +23,9 @@ use anyhow::{Context, Result};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 use plotters::prelude::*;
+use sph::scenes::variant::with_scheme;
+use sph::schemes::registry::{find_scheme, scheme_names};
+use sph_runtime::effects::suggest;
 use sph_runtime::monitor::MonitorReport;
 use sph_runtime::output::{write_vtu, write_vtu_flagged, PvdCollection};
 use sph_runtime::{Particles, Simulation};
@@ -54,6 +57,10 @@ pub struct RunArgs {
     /// No progress bar and no start-up line; errors and the summary are still printed.
     #[arg(long)]
     pub quiet: bool,
+    /// Run the scene with another library scheme (its effects and parameters mapped onto the
+    /// scheme's, see `sph::scenes::variant`), e.g. `--scheme edac`.
+    #[arg(long, value_name = "NAME")]
+    pub scheme: Option<String>,
 }
 
 /// Runs `sph run`; see the module documentation for exit codes and files.
@@ -99,6 +106,19 @@ fn prepare(args: &RunArgs) -> Result<(Scene, String), String> {
                 "error: --png-at must be a time of zero or more, got {t}"
             ));
         }
+    }
+    if let Some(name) = &args.scheme {
+        let Some(scheme) = find_scheme(name) else {
+            let names = scheme_names();
+            let hint = suggest(name, names.iter().copied())
+                .map(|n| format!("; did you mean `{n}`?"))
+                .unwrap_or_default();
+            return Err(format!(
+                "error: --scheme: no library scheme `{name}`{hint} (library: {})",
+                names.join(", ")
+            ));
+        };
+        spec = with_scheme(&spec, &scheme);
     }
     let scene = build_parsed(&spec, &text, &origin).map_err(show)?;
     print_warnings(&scene, &text, &origin);
