@@ -58,6 +58,44 @@ fn hydrostatic_tank_stays_at_rest_to_t100() {
     );
 }
 
+/// The same tank with Fourtakas et al.'s (2019) hydrostatic-corrected diffusion
+/// (`fourtakas2019`, the scene's effects mapped by `with_scheme`) to T = 100: every bound met.
+/// Measured (226 s): max|u| 1.19% sqrt(gH) once settled (at T = 19.2; 0.03% over the last
+/// quarter), pressure RMS ≤ 0.73%, free surface 0.096 dx and centre of mass 0.053 dx beyond
+/// the compression the equation of state predicts, |rho/rho0 - 1| ≤ 1.04%, none outside.
+/// Molteni–Colagrossi's term diffuses the hydrostatic density gradient itself, which lifts the
+/// top layer (the failure above); subtracting the hydrostatic part removes that.
+#[test]
+#[ignore = "long: the hydrostatic tank H/dx = 40 to T = 100 with fourtakas2019, about 4 minutes"]
+fn hydrostatic_tank_with_hydrostatic_diffusion_stays_at_rest_to_t100() {
+    let scheme = sph::schemes::registry::find_scheme("fourtakas2019").expect("library");
+    let spec = sph::scenes::variant::with_scheme(&tank(40), &scheme);
+    let start = std::time::Instant::now();
+    let f = run_tank(&spec, 100.0, 15.0);
+    println!(
+        "tank H/dx = 40, fourtakas2019, to T = 100 ({:.1} s): {f:#?}",
+        start.elapsed().as_secs_f64()
+    );
+    assert!(f.stopped.is_none(), "{:?}", f.stopped);
+    assert_eq!(f.outside, 0);
+    assert!(
+        f.pressure_rms_max < 0.03,
+        "pressure RMS {}",
+        f.pressure_rms_max
+    );
+    assert!(f.com_drift < 0.5, "centre of mass drift {} dx", f.com_drift);
+    assert!(
+        f.surface_drift < 0.5,
+        "surface drift {} dx",
+        f.surface_drift
+    );
+    assert!(
+        f.max_speed_settled < 0.015,
+        "max|u| {} sqrt(gH)",
+        f.max_speed_settled
+    );
+}
+
 /// Taylor–Green at Re = 10⁴, 50², the scene's Gaussian kernel, to t = 5. Measured: min pair
 /// distance 0.422 dx at t = 0.19 — below the 0.5 dx (a failure, as at 24² and 32²:
 /// the lattice is squeezed in the saddle-point strain before shifting has spread it), 0.699 dx
