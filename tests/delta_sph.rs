@@ -123,3 +123,28 @@ fn isolated_and_coincident_particles_get_finite_gradients() {
     assert_eq!((p.aux[0][0], p.aux[1][0]), (0.0, 0.0));
     assert!(p.aux[0][3] > 0.0 && p.aux[1][3] == 0.0);
 }
+
+#[test]
+fn without_its_diffusion_the_gradient_pass_is_skipped() {
+    // A disabled effect costs nothing: the renormalised gradient only δ-SPH's diffusion reads
+    // is not computed when that effect is off (the columns keep their zeros).
+    let set = RandomSet {
+        seed: 9,
+        n: 12,
+        periodic: false,
+    };
+    let on = (catalog::find("antuono2010").unwrap().make)();
+    let scheme = sph::schemes::Antuono2010::new(
+        catalog::CHECK_H,
+        sph::schemes::Antuono2010Params::from_fn(catalog::value).unwrap(),
+    )
+    .with_effects(&["viscosity"])
+    .unwrap();
+    for (s, computed) in [(on.as_ref(), true), (&scheme as &dyn Scheme<2>, false)] {
+        let (mut p, _) = random_set(set, catalog::CHECK_DX, RHO0);
+        linear_density(&mut p);
+        diffusion(s, &mut p, set);
+        let nonzero = p.owned().any(|i| p.aux[0][i] != 0.0);
+        assert_eq!(nonzero, computed);
+    }
+}

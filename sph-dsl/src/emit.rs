@@ -629,6 +629,34 @@ impl Emitter<'_> {
         })
     }
 
+    /// The effects (`-` for untagged terms and field equations) whose terms read `field`.
+    fn readers(&self, field: Storage) -> Vec<&str> {
+        let g = &self.plan.graph;
+        let reads = |root: NodeId| {
+            g.reachable(&[root], false)
+                .iter()
+                .any(|&n| matches!(g.node(n), Node::Field(s, _) if *s == field))
+        };
+        let mut out: Vec<&str> = Vec::new();
+        for r in &self.plan.rates {
+            for t in r.terms.iter().filter(|t| reads(t.expr)) {
+                let name = t.effect.as_deref().unwrap_or("-");
+                if !out.contains(&name) {
+                    out.push(name);
+                }
+            }
+        }
+        if self
+            .plan
+            .fields
+            .iter()
+            .any(|&(f, e)| f != field && reads(e))
+        {
+            out.push("-");
+        }
+        out
+    }
+
     /// `update_fields`: one pass per field defined by an equation with sums, in plan order,
     /// each written to the fluid rows before the next pass reads it.
     fn fields_fn(&mut self) -> Option<TokenStream> {
@@ -680,7 +708,13 @@ impl Emitter<'_> {
                     )
                 }
             };
+            // An auxiliary field only switched effects read is computed only when one is on.
+            let needed = match field {
+                Storage::Aux(_) => self.effects_on(&self.readers(field)),
+                _ => quote!(true),
+            };
             steps.extend(quote! {
+                if #needed {
                 let rows = #rows;
                 let values: ::std::vec::Vec<#value_ty> = {
                     let p: &#rt::Particles<D> = &*ctx.particles;
@@ -693,6 +727,7 @@ impl Emitter<'_> {
                     accs.iter().enumerate().map(|(i, acc)| { #b #total }).collect()
                 };
                 #store
+                }
             });
         }
         Some(quote! {
