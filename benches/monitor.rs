@@ -14,8 +14,12 @@ mod common;
 use common::{quantiles, step_from, Snapshot};
 use criterion::{criterion_group, criterion_main, Criterion};
 use sph::scenes::spec::{SceneSpec, ThreadsSpec};
+use sph_runtime::monitor::MonitorConfig;
 use sph_runtime::Simulation;
 use std::time::Duration;
+
+/// Sets up a monitor.
+type Configure = fn(&mut MonitorConfig<2>);
 
 /// The serial tank after 300 steps with the monitor `configure` sets up, and that state.
 fn tank(
@@ -34,7 +38,7 @@ fn tank(
 
 fn monitor_cost(c: &mut Criterion) {
     let (mut off, off_snap) = tank(|m| m.every = 1_000_000_000);
-    let sets: [(&str, fn(&mut sph_runtime::monitor::MonitorConfig<2>)); 2] = [
+    let sets: [(&str, Configure); 2] = [
         ("default", |_| {}),
         ("every_check", |m| {
             m.min_pair_distance = Some(0.2);
