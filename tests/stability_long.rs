@@ -23,21 +23,10 @@ fn dam_break_past_the_far_wall_impact_a40() {
     assert_dam_break(&f, 0.05);
 }
 
-/// The built-in hydrostatic tank (H/dx = 40, α = 0.05) to T = t sqrt(g/H) = 100, at rest
-/// from T = 15. Measured: pressure RMS ≤ 1.57% (met), centre of mass within 0.058 dx of the
-/// compression the equation of state predicts (met), no particle outside the tank,
-/// |rho/rho0 - 1| ≤ 1.04%; FAILS: the free surface (median over columns of the highest particle) is
-/// 2.03 dx above the predicted one at T = 100 (bound 0.5 dx), and max|u| reaches 1.64% of
-/// sqrt(gH) at T = 73.9 (bound 1.5%; 0.87% over the last quarter).
-#[test]
-#[ignore = "long: the hydrostatic tank H/dx = 40 to T = 100, 10-15 minutes; fails: free surface +2.03 dx beyond compression (bound 0.5 dx), max|u| 1.64% sqrt(gH) at T = 73.9 (bound 1.5%)"]
-fn hydrostatic_tank_stays_at_rest_to_t100() {
-    let start = std::time::Instant::now();
-    let f = run_tank(&tank(40), 100.0, 15.0);
-    println!(
-        "tank H/dx = 40 to T = 100 ({:.1} s): {f:#?}",
-        start.elapsed().as_secs_f64()
-    );
+/// The bounds for a tank held at rest: no stop, nothing outside, pressure RMS < 3%,
+/// centre of mass and free surface within 0.5 dx of the predicted compression, max|u| < 1.5%
+/// of sqrt(gH) once settled.
+fn assert_at_rest(f: &TankFigures) {
     assert!(f.stopped.is_none(), "{:?}", f.stopped);
     assert_eq!(f.outside, 0);
     assert!(
@@ -58,6 +47,24 @@ fn hydrostatic_tank_stays_at_rest_to_t100() {
     );
 }
 
+/// The built-in hydrostatic tank (H/dx = 40, α = 0.05) to T = t sqrt(g/H) = 100, at rest
+/// from T = 15. Measured: pressure RMS ≤ 1.57% (met), centre of mass within 0.058 dx of the
+/// compression the equation of state predicts (met), no particle outside the tank,
+/// |rho/rho0 - 1| ≤ 1.04%; FAILS: the free surface (median over columns of the highest particle) is
+/// 2.03 dx above the predicted one at T = 100 (bound 0.5 dx), and max|u| reaches 1.64% of
+/// sqrt(gH) at T = 73.9 (bound 1.5%; 0.87% over the last quarter).
+#[test]
+#[ignore = "long: the hydrostatic tank H/dx = 40 to T = 100, 10-15 minutes; fails: free surface +2.03 dx beyond compression (bound 0.5 dx), max|u| 1.64% sqrt(gH) at T = 73.9 (bound 1.5%)"]
+fn hydrostatic_tank_stays_at_rest_to_t100() {
+    let start = std::time::Instant::now();
+    let f = run_tank(&tank(40), 100.0, 15.0);
+    println!(
+        "tank H/dx = 40 to T = 100 ({:.1} s): {f:#?}",
+        start.elapsed().as_secs_f64()
+    );
+    assert_at_rest(&f);
+}
+
 /// The same tank with Fourtakas et al.'s (2019) hydrostatic-corrected diffusion
 /// (`fourtakas2019`, the scene's effects mapped by `with_scheme`) to T = 100: every bound met.
 /// Measured (226 s): max|u| 1.19% sqrt(gH) once settled (at T = 19.2; 0.03% over the last
@@ -76,24 +83,7 @@ fn hydrostatic_tank_with_hydrostatic_diffusion_stays_at_rest_to_t100() {
         "tank H/dx = 40, fourtakas2019, to T = 100 ({:.1} s): {f:#?}",
         start.elapsed().as_secs_f64()
     );
-    assert!(f.stopped.is_none(), "{:?}", f.stopped);
-    assert_eq!(f.outside, 0);
-    assert!(
-        f.pressure_rms_max < 0.03,
-        "pressure RMS {}",
-        f.pressure_rms_max
-    );
-    assert!(f.com_drift < 0.5, "centre of mass drift {} dx", f.com_drift);
-    assert!(
-        f.surface_drift < 0.5,
-        "surface drift {} dx",
-        f.surface_drift
-    );
-    assert!(
-        f.max_speed_settled < 0.015,
-        "max|u| {} sqrt(gH)",
-        f.max_speed_settled
-    );
+    assert_at_rest(&f);
 }
 
 /// Taylor–Green at Re = 10⁴, 50², the scene's Gaussian kernel, to t = 5. Measured: min pair

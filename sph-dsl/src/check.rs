@@ -463,16 +463,7 @@ impl Checker<'_> {
                     (Shape::Scalar, other) | (other, Shape::Scalar) => other,
                     (Shape::Matrix, other) => other,
                 };
-                let unit = match a.unit.zip(b.unit) {
-                    Some((x, y)) => match unit_mul(x, y) {
-                        Some(u) => Some(u),
-                        None => {
-                            self.diag.error_range(first, last, UNIT_OVERFLOW);
-                            return None;
-                        }
-                    },
-                    None => None,
-                };
+                let unit = self.combine(a.unit, b.unit, unit_mul, first, last)?;
                 (shape, unit)
             }
             BinOp::Div => {
@@ -484,16 +475,7 @@ impl Checker<'_> {
                     );
                     return None;
                 }
-                let unit = match a.unit.zip(b.unit) {
-                    Some((x, y)) => match unit_div(x, y) {
-                        Some(u) => Some(u),
-                        None => {
-                            self.diag.error_range(first, last, UNIT_OVERFLOW);
-                            return None;
-                        }
-                    },
-                    None => None,
-                };
+                let unit = self.combine(a.unit, b.unit, unit_div, first, last)?;
                 (a.shape, unit)
             }
             _ => {
@@ -529,6 +511,46 @@ impl Checker<'_> {
                 None
             }
             _ => Some(t),
+        }
+    }
+
+    /// `op(a, b)` of two known units (unknown if either is), or an error on `first..last` when
+    /// an exponent overflows.
+    fn combine(
+        &mut self,
+        a: Option<Unit>,
+        b: Option<Unit>,
+        op: fn(Unit, Unit) -> Option<Unit>,
+        first: Span,
+        last: Span,
+    ) -> Option<Option<Unit>> {
+        match a.zip(b) {
+            Some((x, y)) => match op(x, y) {
+                Some(u) => Some(Some(u)),
+                None => {
+                    self.diag.error_range(first, last, UNIT_OVERFLOW);
+                    None
+                }
+            },
+            None => Some(None),
+        }
+    }
+
+    /// Records an error on the first argument of `func` that is not a vector.
+    fn vectors(&mut self, args: &[Typed], func: &str) -> bool {
+        match args.iter().find(|t| t.shape != Shape::Vector) {
+            Some(t) => {
+                self.diag.error_range(
+                    t.span,
+                    t.last,
+                    format!(
+                        "expected a vector, found {}: the arguments of `{func}` must be vectors",
+                        t.shape.name()
+                    ),
+                );
+                false
+            }
+            None => true,
         }
     }
 
@@ -677,26 +699,10 @@ impl Checker<'_> {
         let loc = typed.iter().fold(Locality::Const, |l, t| l.join(t.loc));
         let (shape, unit) = match func {
             Func::Dot => {
-                for t in &typed {
-                    if t.shape != Shape::Vector {
-                        self.diag.error_range(
-                            t.span,
-                            t.last,
-                            "expected a vector, found a scalar: the arguments of `dot` must be vectors",
-                        );
-                        return None;
-                    }
+                if !self.vectors(&typed, "dot") {
+                    return None;
                 }
-                let unit = match typed[0].unit.zip(typed[1].unit) {
-                    Some((a, b)) => match unit_mul(a, b) {
-                        Some(u) => Some(u),
-                        None => {
-                            self.diag.error_range(first, last, UNIT_OVERFLOW);
-                            return None;
-                        }
-                    },
-                    None => None,
-                };
+                let unit = self.combine(typed[0].unit, typed[1].unit, unit_mul, first, last)?;
                 (Shape::Scalar, unit)
             }
             Func::Norm => {
@@ -793,26 +799,10 @@ impl Checker<'_> {
                 (Shape::Scalar, unit)
             }
             Func::Outer => {
-                for t in &typed {
-                    if t.shape != Shape::Vector {
-                        self.diag.error_range(
-                            t.span,
-                            t.last,
-                            format!("expected a vector, found {}: the arguments of `outer` must be vectors", t.shape.name()),
-                        );
-                        return None;
-                    }
+                if !self.vectors(&typed, "outer") {
+                    return None;
                 }
-                let unit = match typed[0].unit.zip(typed[1].unit) {
-                    Some((a, b)) => match unit_mul(a, b) {
-                        Some(u) => Some(u),
-                        None => {
-                            self.diag.error_range(first, last, UNIT_OVERFLOW);
-                            return None;
-                        }
-                    },
-                    None => None,
-                };
+                let unit = self.combine(typed[0].unit, typed[1].unit, unit_mul, first, last)?;
                 (Shape::Matrix, unit)
             }
             Func::Inverse => {
