@@ -13,12 +13,17 @@
 //! <grad rho>_i = L_i sum_j (rho_j - rho_i) gradW_ij V_j          (first pass, stored per particle)
 //! drho_i/dt += delta h c0 sum_j psi_ij . gradW_ij V_j,
 //! psi_ij = 2 [(rho_j - rho_i) - (<grad rho>_i + <grad rho>_j) . dx_ij / 2] dx_ij / (r^2 + eta^2)
+//!          (<grad rho>_j = <grad rho>_i for a wall particle j)
 //! ```
 //!
 //! `L_i` falls back to the identity where the matrix is singular (too few neighbours, see
 //! [`sph_runtime::linalg::inverse_or_identity`]). The gradient is an auxiliary field computed
-//! for fluid and wall particles in a field pass after each pair-list update; the diffusion in
-//! the density pass reads it at both ends of a pair. Everything else is
+//! in a field pass after each pair-list update; the diffusion in the density pass reads it at
+//! both ends of a fluid pair. For a wall neighbour it takes the fluid particle's own gradient
+//! at both ends (`fluid_j` selects): a wall particle's gradient comes from wall densities the
+//! wall model extrapolated, truncated in the deep layers, and using it let the density at the
+//! floor of the hydrostatic tank creep up (p RMS 4.6% at t sqrt(g/H) = 20 against 0.70% with
+//! the fluid's gradient, `sph run hydrostatic_tank --scheme antuono2010`). Everything else is
 //! [`super::Mueller2024`]'s paper scheme.
 
 use sph_macros::sph_scheme;
@@ -34,7 +39,7 @@ sph_scheme! {
         grad_rho = inverse(sum_j(outer(gradW_ij, dx_ij) * V_j)) * sum_j((rho_j - rho_i) * gradW_ij * V_j);
         p = c0 * c0 * (rho - rho0);
         effect continuity: d(rho)/dt += -rho_i * sum_j(dot(u_j - u_i, gradW_ij) * V_j);
-        effect diffusion: d(rho)/dt += delta * h * c0 * sum_j(2 * (rho_j - rho_i - 0.5 * dot(grad_rho_i + grad_rho_j, dx_ij)) * dot(dx_ij, gradW_ij) / (r2_ij + 0.01 * h * h) * V_j);
+        effect diffusion: d(rho)/dt += delta * h * c0 * sum_j(2 * (rho_j - rho_i - 0.5 * dot(grad_rho_i + fluid_j * grad_rho_j + (1 - fluid_j) * grad_rho_i, dx_ij)) * dot(dx_ij, gradW_ij) / (r2_ij + 0.01 * h * h) * V_j);
         effect pressure: d(u)/dt += -1 / rho_i * sum_j((p_j + p_i) * gradW_ij * V_j);
         effect viscosity: d(u)/dt += nu * rho0 / rho_i * sum_j(pi_ij * gradW_ij * V_j);
         effect viscosity_morris: d(u)/dt += nu / rho_i * sum_j((rho_i + rho_j) * dot(dx_ij, gradW_ij) / (r2_ij + 0.01 * h * h) * (ug_j - u_i) * V_j);
