@@ -3,7 +3,7 @@
 //! a particle far outside the band is being crushed or torn apart, usually by a term that is
 //! wrong for the scene's units or by a time step that is too long.
 
-use super::finding::{worst_first, Candidate, Finding};
+use super::finding::{Candidate, Finding};
 use super::report::Check;
 use crate::particles::Particles;
 
@@ -30,20 +30,11 @@ pub(crate) fn find<const D: usize>(
             ))
         })
         .collect();
-    if found.is_empty() {
-        return None;
-    }
-    let (candidates, offending) = worst_first(found, cap);
-    Some(Finding {
-        check: Check::DensityBand,
-        field: "rho",
-        value: candidates[0].value,
-        reason: format!(
+    Finding::ranked(Check::DensityBand, found, cap, |_| {
+        format!(
             "density left the band rho0 * (1 +- {band}) = [{}, {}]",
             rho0 * (1.0 - band),
             rho0 * (1.0 + band)
-        ),
-        candidates,
-        offending,
+        )
     })
 }

@@ -3,7 +3,7 @@
 //! it has gone through a wall; periodic axes wrap positions and are never breached. An open
 //! side (the top of a tank) is given as an infinite bound ([`super::DomainCheck::Box`]).
 
-use super::finding::{worst_first, Candidate, Finding};
+use super::finding::{Candidate, Finding};
 use super::report::Check;
 use crate::domain::Domain;
 use crate::particles::Particles;
@@ -75,20 +75,11 @@ pub(crate) fn find<const D: usize>(
             ))
         })
         .collect();
-    if found.is_empty() {
-        return None;
-    }
-    let (candidates, offending) = worst_first(found, cap);
-    Some(Finding {
-        check: Check::LeftDomain,
-        field: "x",
-        value: candidates[0].value,
-        reason: format!(
+    Finding::ranked(Check::LeftDomain, found, cap, |_| {
+        format!(
             "distance outside the box {} (walls included, open sides and periodic axes unbounded)",
             bounds.describe()
-        ),
-        candidates,
-        offending,
+        )
     })
 }
 

@@ -26,6 +26,31 @@ pub(crate) struct Finding {
     pub offending: usize,
 }
 
+impl Finding {
+    /// The breach `found` describes, if it holds any candidate: ranked by [`worst_first`],
+    /// with the worst candidate's field and value, and the reason `reason` gives for it.
+    pub(crate) fn ranked(
+        check: Check,
+        found: Vec<(f64, Candidate)>,
+        cap: usize,
+        reason: impl FnOnce(&Candidate) -> String,
+    ) -> Option<Finding> {
+        if found.is_empty() {
+            return None;
+        }
+        let (candidates, offending) = worst_first(found, cap);
+        let worst = &candidates[0];
+        Some(Finding {
+            check,
+            field: worst.field,
+            value: worst.value,
+            reason: reason(worst),
+            candidates,
+            offending,
+        })
+    }
+}
+
 /// Sorts `(severity, candidate)` by severity, largest first (NaN counts as the largest; ties
 /// by index, so the order does not depend on how the candidates were found), and keeps `cap`
 /// (at least one, so a report always names its worst).

@@ -2,7 +2,7 @@
 //! or density. Nothing after such a value means anything, so this check stops the run even
 //! when the monitor is set to warn.
 
-use super::finding::{worst_first, Candidate, Finding};
+use super::finding::{Candidate, Finding};
 use super::report::Check;
 use crate::particles::Particles;
 use crate::vector::Vector;
@@ -33,23 +33,13 @@ pub(crate) fn find<const D: usize>(p: &Particles<D>, cap: usize) -> Option<Findi
             Some((0.0, candidate))
         })
         .collect();
-    if found.is_empty() {
-        return None;
-    }
-    let (candidates, offending) = worst_first(found, cap);
-    let first = &candidates[0];
-    let what = match first.field {
-        "x" => "position",
-        "u" => "velocity",
-        "p" => "pressure",
-        _ => "density",
-    };
-    Some(Finding {
-        check: Check::NonFinite,
-        field: first.field,
-        value: first.value,
-        reason: format!("{what} is not finite"),
-        candidates,
-        offending,
+    Finding::ranked(Check::NonFinite, found, cap, |first| {
+        let what = match first.field {
+            "x" => "position",
+            "u" => "velocity",
+            "p" => "pressure",
+            _ => "density",
+        };
+        format!("{what} is not finite")
     })
 }

@@ -4,7 +4,7 @@
 //! through a wall. Checked over the current pair list; pairs of two wall particles (which do
 //! not move) are skipped.
 
-use super::finding::{worst_first, Candidate, Finding};
+use super::finding::{Candidate, Finding};
 use super::report::{sig, Check};
 use crate::domain::Domain;
 use crate::neighbours::PairList;
@@ -39,22 +39,12 @@ pub(crate) fn find<const D: usize>(
             ))
         })
         .collect();
-    if found.is_empty() {
-        return None;
-    }
-    let (candidates, offending) = worst_first(found, cap);
-    let closest = candidates[0].value;
-    Some(Finding {
-        check: Check::PairDistance,
-        field: "x",
-        value: closest,
-        reason: format!(
+    Finding::ranked(Check::PairDistance, found, cap, |closest| {
+        format!(
             "closest pair distance {} dx, below the bound {fraction} dx = {} (dx = {})",
-            sig(closest / spacing, 3),
+            sig(closest.value / spacing, 3),
             sig(limit, 4),
             sig(spacing, 4)
-        ),
-        candidates,
-        offending,
+        )
     })
 }
