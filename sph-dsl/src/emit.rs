@@ -153,7 +153,8 @@ impl Emitter<'_> {
             Node::BodyForce => quote!(ctx.body_force),
             Node::Global(k) => match k {
                 Global::Dt => quote!(ctx.dt),
-                Global::UMax => quote!(ctx.u_max),
+                // Derived where it is needed: only an update that runs reads it.
+                Global::UMax => quote!(p.max_speed()),
                 Global::Dp => quote!(ctx.spacing),
                 Global::WDp => quote!(::sph::__private::runtime::kernel::SmoothingKernel::w(
                     kernel,

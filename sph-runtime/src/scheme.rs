@@ -128,8 +128,6 @@ pub struct AfterStepContext<'a, const D: usize> {
     pub dt: f64,
     /// The initial particle spacing.
     pub spacing: f64,
-    /// The largest fluid speed after the step.
-    pub u_max: f64,
 }
 
 /// A WCSPH scheme: rates from particles and pairs, plus its equation of state.

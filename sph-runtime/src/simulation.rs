@@ -249,7 +249,6 @@ impl<const D: usize> Simulation<D> {
                 self.config.exec,
             );
         }
-        let u_max = self.particles.max_speed();
         self.scheme.after_step(&mut AfterStepContext {
             particles: &mut self.particles,
             pairs: &self.pairs,
@@ -257,7 +256,6 @@ impl<const D: usize> Simulation<D> {
             exec: self.config.exec,
             dt,
             spacing: self.config.spacing,
-            u_max,
         });
         self.time += dt;
         self.step += 1;
