@@ -6,6 +6,9 @@
 //! - [`reference`]: the source paper's WCSPH scheme written by hand (loop and matrix forms);
 //! - [`check`]: compare any scheme's rates with a reference on random particle sets;
 //! - [`scenes`]: dam break, hydrostatic tank, Taylor–Green and Poiseuille, from TOML files;
+//! - [`study`]: what accuracy costs in time, measured on the scenes with a known answer;
+//! - [`plot`]: the pictures (frames, diagnostics, study plots);
+//! - [`data`]: the reference data the scenes are compared with;
 //! - [`cli`]: the `sph` program.
 
 // Generated code names the runtime as `::sph::__private::runtime`; this makes that path
@@ -14,9 +17,13 @@ extern crate self as sph;
 
 pub mod check;
 pub mod cli;
+pub mod data;
+pub mod format;
+pub mod plot;
 pub mod reference;
 pub mod scenes;
 pub mod schemes;
+pub mod study;
 
 pub use sph_macros::sph_scheme;
 pub use sph_runtime as runtime;

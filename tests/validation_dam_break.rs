@@ -19,7 +19,7 @@ fn surge_front_follows_martin_and_moyce() {
     let speed = errors
         .iter()
         .map(|&(t, _)| {
-            (common::interpolate(&history, t + 0.05) - common::interpolate(&history, t - 0.05))
+            (sph::data::interpolate(&history, t + 0.05) - sph::data::interpolate(&history, t - 0.05))
                 / 0.1
         })
         .fold(0.0, f64::max);

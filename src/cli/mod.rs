@@ -5,6 +5,9 @@
 //! sph plan [SCENE] [--full]
 //! sph explain [SCHEME] [--list]
 //! sph check [SCHEME] [--tolerance TOL]
+//! sph study [--quick] [--cases a,b] [--out DIR]
+//! sph study recommend --case CASE --error E [--out DIR]
+//! sph study report [--out DIR]
 //! ```
 //!
 //! Exit codes: 0 success; 1 the run failed (the guard stopped it, or output could not be
@@ -14,6 +17,7 @@ pub mod check;
 pub mod explain;
 pub mod plan;
 pub mod run;
+pub mod study;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -37,6 +41,9 @@ pub enum Command {
     Explain(explain::ExplainArgs),
     /// Compares library schemes with their hand-written references on random particle sets.
     Check(check::CheckArgs),
+    /// Measures what accuracy costs in time: sweeps resolution, kernel, scheme and fixes on
+    /// cases with a known answer, writes `study.csv` and plots.
+    Study(study::StudyArgs),
 }
 
 /// Parses the command line and runs it.
@@ -46,5 +53,6 @@ pub fn main() -> ExitCode {
         Command::Plan(args) => plan::plan(&args),
         Command::Explain(args) => explain::explain(&args),
         Command::Check(args) => check::check(&args),
+        Command::Study(args) => study::study(&args),
     }
 }

@@ -7,7 +7,10 @@
 //! - `diagnostics.csv`: one row per frame, columns
 //!   `step,t,dt,kinetic_energy,max_speed,min_rho,max_rho,pairs` and the scene measure's own;
 //! - `frame.png`: the final frame (or the frame closest to `--png-at`), fluid coloured by
-//!   speed from blue (still) to red (the frame's largest speed), walls grey;
+//!   speed (or `--png-field`) on the viridis map with a colour bar, walls grey, the scene,
+//!   field, unit and time in the title (see [`crate::plot::frame`]);
+//! - `diagnostics.png`: the scene's measure against its reference over the run, from the
+//!   rows of `diagnostics.csv` (see [`crate::plot::diagnostics`]);
 //! - when the monitor stops the run: `report.txt` (the report as printed, then any warnings),
 //!   `report.json` (the same as structured fields: `scene`, `stopped`, `warnings`),
 //!   `last_good.vtu` (the last state that passed the checks) and `failed.vtu` (the state
@@ -22,7 +25,9 @@ use crate::scenes::{Scene, SceneMeasure};
 use anyhow::{Context, Result};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
-use plotters::prelude::*;
+use sph::format::csv_number;
+use sph::plot::diagnostics::draw_diagnostics;
+use sph::plot::frame::{draw_frame, FrameField, FrameLabel};
 use sph::scenes::variant::with_scheme;
 use sph::schemes::registry::{find_scheme, scheme_names};
 use sph_runtime::effects::suggest;
@@ -36,9 +41,6 @@ use std::time::{Duration, Instant};
 
 /// The scene run when none is named.
 pub const DEFAULT_SCENE: &str = "dam_break";
-
-/// Width of `frame.png` in pixels.
-const PNG_WIDTH: u32 = 900;
 
 /// Arguments of `sph run`.
 #[derive(Debug, Args)]
@@ -54,6 +56,9 @@ pub struct RunArgs {
     /// Draw `frame.png` from the output frame closest to this time (default: the last).
     #[arg(long, value_name = "T")]
     pub png_at: Option<f64>,
+    /// The field `frame.png` colours the fluid by.
+    #[arg(long, value_enum, default_value = "speed")]
+    pub png_field: FrameField,
     /// No progress bar and no start-up line; errors and the summary are still printed.
     #[arg(long)]
     pub quiet: bool,
@@ -187,6 +192,9 @@ struct Output {
     frames: usize,
     last_frame_time: f64,
     time: Duration,
+    /// `diagnostics.csv`'s header and rows, for `diagnostics.png`.
+    header: Vec<String>,
+    rows: Vec<Vec<f64>>,
     /// The frame `frame.png` will show: wanted time, then `(distance, time, particles)`.
     png_at: Option<f64>,
     png_frame: Option<(f64, f64, Particles<2>)>,
@@ -231,6 +239,8 @@ impl Output {
             frames: 0,
             last_frame_time: f64::NAN,
             time: Duration::ZERO,
+            header,
+            rows: Vec::new(),
             png_at,
             png_frame: None,
         })
@@ -253,22 +263,24 @@ impl Output {
         let (min_rho, max_rho) = p.fluid().fold((f64::NAN, f64::NAN), |(lo, hi), i| {
             (lo.min(p.rho[i]), hi.max(p.rho[i]))
         });
+        let mut values = vec![
+            sim.steps() as f64,
+            sim.time(),
+            dt,
+            p.kinetic_energy(),
+            p.max_speed(),
+            min_rho,
+            max_rho,
+            sim.pairs.len() as f64,
+        ];
+        values.extend(measure.values(sim));
         let mut row = vec![sim.steps().to_string()];
-        row.extend(
-            [
-                sim.time(),
-                dt,
-                p.kinetic_energy(),
-                p.max_speed(),
-                min_rho,
-                max_rho,
-            ]
-            .map(number),
-        );
+        row.extend(values[1..7].iter().map(|v| csv_number(*v)));
         row.push(sim.pairs.len().to_string());
-        row.extend(measure.values(sim).into_iter().map(number));
+        row.extend(values[8..].iter().map(|v| csv_number(*v)));
         self.csv.write_record(&row)?;
         self.csv.flush()?;
+        self.rows.push(values);
 
         if let Some(want) = self.png_at {
             let distance = (sim.time() - want).abs();
@@ -283,18 +295,6 @@ impl Output {
         self.time += start.elapsed();
         Ok(())
     }
-}
-
-/// A number for the CSV file: shortest round-trip form, exponent form when long.
-fn number(v: f64) -> String {
-    let plain = format!("{v}");
-    if plain.len() > 12 && v != 0.0 {
-        let exp = format!("{v:e}");
-        if exp.len() < plain.len() {
-            return exp;
-        }
-    }
-    plain
 }
 
 fn progress_bar(quiet: bool) -> ProgressBar {
@@ -396,8 +396,20 @@ fn execute(args: &RunArgs, scene: &mut Scene, name: &str, dir: &Path) -> Result<
         Some((_, t, p)) => (*t, p),
         None => (sim.time(), &sim.particles),
     };
-    draw_frame(&png, particles, scene.dx)
+    let label = FrameLabel {
+        scene: &scene.spec.name,
+        time: png_time,
+        field: args.png_field,
+    };
+    draw_frame(&png, particles, scene.dx, &label)
         .with_context(|| format!("cannot write {}", png.display()))?;
+    let panels = measure.panels();
+    if !panels.is_empty() {
+        let path = dir.join("diagnostics.png");
+        let title = format!("{}: {}", scene.spec.name, scene.spec.description);
+        draw_diagnostics(&path, &title, &out.header, &out.rows, &panels)
+            .with_context(|| format!("cannot write {}", path.display()))?;
+    }
     summary(sim, wall, out.time, pair_sum, &out, Some(png_time));
     let warnings = sim.monitor().warnings().count();
     if warnings > 0 {
@@ -489,7 +501,9 @@ fn summary(
         n * steps as f64 / s,
         pair_sum as f64 / s,
     );
-    let png = png.map_or(String::new(), |t| format!(", frame.png (t = {t:.6})"));
+    let png = png.map_or(String::new(), |t| {
+        format!(", frame.png (t = {t:.6}), diagnostics.png")
+    });
     println!(
         "wrote {}: {} frame{}, {}, diagnostics.csv{png}",
         out.dir.display(),
@@ -502,79 +516,9 @@ fn summary(
     );
 }
 
-/// Colour for a normalised speed `s` in `[0, 1]`: blue through cyan, green and yellow to red.
-fn speed_colour(s: f64) -> HSLColor {
-    let s = if s.is_finite() {
-        s.clamp(0.0, 1.0)
-    } else {
-        1.0
-    };
-    HSLColor((1.0 - s) * 240.0 / 360.0, 1.0, 0.5)
-}
-
-/// Draws `particles` into a PNG about [`PNG_WIDTH`] pixels wide with equal axis scaling:
-/// fluid coloured by speed (blue still, red the largest speed), walls grey, white background.
-pub fn draw_frame(path: &Path, particles: &Particles<2>, dx: f64) -> Result<()> {
-    let owned = particles.owned();
-    let finite = |i: &usize| particles.x[*i].iter().all(|c| c.is_finite());
-    let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
-    for i in owned.clone().filter(finite) {
-        for c in 0..2 {
-            lo[c] = lo[c].min(particles.x[i][c]);
-            hi[c] = hi[c].max(particles.x[i][c]);
-        }
-    }
-    if lo[0] > hi[0] {
-        (lo, hi) = ([0.0; 2], [1.0; 2]);
-    }
-    let pad = dx.max(1e-12);
-    let (w, h) = ((hi[0] - lo[0]) + 2.0 * pad, (hi[1] - lo[1]) + 2.0 * pad);
-    let margin = 10.0;
-    let inner = PNG_WIDTH as f64 - 2.0 * margin;
-    // Equal scaling; a very tall scene is made narrower rather than taller than 3x the width.
-    let scale = (inner / w).min(3.0 * inner / h);
-    let width = (w * scale + 2.0 * margin).round() as u32;
-    let height = (h * scale + 2.0 * margin).round().max(2.0 * margin + 1.0) as u32;
-    let radius = ((0.5 * dx * scale).round() as i32).max(1);
-    let pixel = |i: usize| {
-        let x = margin + (particles.x[i][0] - lo[0] + pad) * scale;
-        let y = height as f64 - margin - (particles.x[i][1] - lo[1] + pad) * scale;
-        (x.round() as i32, y.round() as i32)
-    };
-    let max_speed = particles.max_speed();
-
-    let root = BitMapBackend::new(path, (width, height)).into_drawing_area();
-    root.fill(&WHITE)?;
-    let grey = RGBColor(150, 150, 150).filled();
-    for i in particles.walls().filter(finite) {
-        root.draw(&Circle::new(pixel(i), radius, grey))?;
-    }
-    for i in particles.fluid().filter(finite) {
-        let s = if max_speed > 0.0 {
-            particles.u[i].norm() / max_speed
-        } else {
-            0.0
-        };
-        root.draw(&Circle::new(pixel(i), radius, speed_colour(s).filled()))?;
-    }
-    root.present()?;
-    Ok(())
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn numbers_stay_short_and_exact() {
-        for v in [0.0, 0.05, 1.0, 1234.5, 1e-20, 6.02e23, 0.1 + 0.2, -3.5e-7] {
-            let s = number(v);
-            assert_eq!(s.parse::<f64>().unwrap(), v, "{s}");
-            assert!(s.len() <= 24, "{s}");
-        }
-        assert_eq!(number(0.05), "0.05");
-        assert_eq!(number(1e-20), "1e-20");
-    }
 
     #[test]
     fn scene_names_become_safe_file_names() {

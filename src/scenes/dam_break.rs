@@ -11,7 +11,10 @@
 //! right scaling for the square column (`n = 1` in Martin & Moyce's `T = n t sqrt(g/a)`).
 
 use super::spec::{DamBreakGeometry, SceneSpec};
-use super::{cells, downward_gravity, open_tank, resting_block, Layout, SceneError, SceneMeasure};
+use super::{
+    cells, downward_gravity, open_tank, resting_block, Layout, Panel, Reference, SceneError,
+    SceneMeasure,
+};
 use crate::reference::PaperWcsph;
 use sph_runtime::{Particles, Simulation};
 
@@ -81,6 +84,21 @@ impl SurgeFront {
     }
 }
 
+/// The window of Martin & Moyce's surge-front data the errors are taken over: before
+/// `T = 0.5` the front has barely moved (and the data is read off a plot), after `T = 2.5`
+/// the run has ended (`T = 2.6` in the tests and the study).
+pub const FRONT_WINDOW: (f64, f64) = (0.5, 2.5);
+
+/// `(T, relative error)` of a front history `(T, x/a)` against Martin & Moyce (1952) at the
+/// data's times in [`FRONT_WINDOW`], the history interpolated linearly.
+pub fn front_errors(history: &[(f64, f64)]) -> Vec<(f64, f64)> {
+    crate::data::martin_moyce_surge_front()
+        .into_iter()
+        .filter(|(t, _)| (FRONT_WINDOW.0..=FRONT_WINDOW.1).contains(t))
+        .map(|(t, x)| (t, (crate::data::interpolate(history, t) - x) / x))
+        .collect()
+}
+
 impl SceneMeasure for SurgeFront {
     fn as_any(&self) -> &dyn std::any::Any {
         self
@@ -98,6 +116,30 @@ impl SceneMeasure for SurgeFront {
             self.dimensionless_time(sim.time()),
             self.front(p),
             self.residual_height(p),
+        ]
+    }
+    fn panels(&self) -> Vec<Panel> {
+        vec![
+            Panel {
+                title: "surge front against Martin & Moyce (1952)",
+                x: ("T_sqrt_g_over_a", "T = t √(g/a)"),
+                y: ("front_over_a", "x_front / a"),
+                reference: Some(Reference::Points {
+                    label: "Martin & Moyce (1952)".into(),
+                    points: crate::data::martin_moyce_surge_front(),
+                }),
+                log_y: false,
+            },
+            Panel {
+                title: "residual column height against Martin & Moyce (1952)",
+                x: ("T_sqrt_g_over_a", "T = t √(g/a)"),
+                y: ("height_over_H", "h / H at the left wall"),
+                reference: Some(Reference::Points {
+                    label: "Martin & Moyce (1952)".into(),
+                    points: crate::data::martin_moyce_height(),
+                }),
+                log_y: false,
+            },
         ]
     }
 }

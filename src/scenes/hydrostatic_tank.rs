@@ -11,7 +11,9 @@
 //! `sum_j p_j W_j V_j / sum_j W_j V_j` over fluid particles, and `max |u| / sqrt(g H)`.
 
 use super::spec::{HydrostaticGeometry, SceneSpec};
-use super::{cells, downward_gravity, open_tank, resting_block, Layout, SceneError, SceneMeasure};
+use super::{
+    cells, downward_gravity, open_tank, resting_block, Layout, Panel, SceneError, SceneMeasure,
+};
 use crate::reference::PaperWcsph;
 use sph_runtime::body_force::BodyForce;
 use sph_runtime::kernel::{Kernel, SmoothingKernel};
@@ -134,6 +136,24 @@ impl SceneMeasure for CentreLinePressure {
             t * (self.g / self.depth).sqrt(),
             self.rms_error(p, t),
             self.speed_ratio(p),
+        ]
+    }
+    fn panels(&self) -> Vec<Panel> {
+        vec![
+            Panel {
+                title: "centre-line pressure error against ρ g (H - y)",
+                x: ("t_sqrt_g_over_H", "t √(g/H)"),
+                y: ("pressure_rms_error", "RMS error / (ρ g H)"),
+                reference: None,
+                log_y: true,
+            },
+            Panel {
+                title: "largest speed (at rest: 0)",
+                x: ("t_sqrt_g_over_H", "t √(g/H)"),
+                y: ("max_speed_over_sqrt_gH", "max |u| / √(g H)"),
+                reference: None,
+                log_y: true,
+            },
         ]
     }
 }

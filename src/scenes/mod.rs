@@ -13,6 +13,7 @@
 pub mod builtin;
 pub mod dam_break;
 pub mod effects;
+pub mod error_norms;
 pub mod hydrostatic_tank;
 pub mod load;
 pub mod poiseuille;
@@ -68,6 +69,36 @@ pub trait SceneMeasure: Send {
     fn names(&self) -> Vec<String>;
     /// Values at the simulation's current state, one per name.
     fn values(&self, sim: &Simulation<2>) -> Vec<f64>;
+    /// The panels of `diagnostics.png`: which columns of `diagnostics.csv` to draw against
+    /// which, and what they should follow.
+    fn panels(&self) -> Vec<Panel> {
+        Vec::new()
+    }
+}
+
+/// One panel of `diagnostics.png`: the column `y` of `diagnostics.csv` against the column
+/// `x`, each with its axis label, beside the reference the scene compares it with.
+pub struct Panel {
+    pub title: &'static str,
+    pub x: (&'static str, &'static str),
+    pub y: (&'static str, &'static str),
+    pub reference: Option<Reference>,
+    /// Draw `y` on a log axis.
+    pub log_y: bool,
+}
+
+/// What a panel's measured curve is compared with.
+pub enum Reference {
+    /// Measured points (drawn as markers), e.g. an experiment's.
+    Points {
+        label: String,
+        points: Vec<(f64, f64)>,
+    },
+    /// An exact solution `y(x)` (drawn as a line).
+    Curve {
+        label: String,
+        y: Box<dyn Fn(f64) -> f64>,
+    },
 }
 
 /// Particles and box made by a geometry.

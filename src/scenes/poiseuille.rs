@@ -11,7 +11,7 @@
 //! `sqrt(sum_k (u_k - u(y_k, t))^2 / sum_k u(y_k, t)^2)`.
 
 use super::spec::PoiseuilleGeometry;
-use super::{cells, wall_layers, Layout, SceneError, SceneMeasure};
+use super::{cells, wall_layers, Layout, Panel, Reference, SceneError, SceneMeasure};
 use crate::reference::PaperWcsph;
 use sph_runtime::lattice::{block, walls, Sides};
 use sph_runtime::{Domain, Particle, Particles, Simulation, Vector2};
@@ -64,6 +64,20 @@ impl PoiseuilleSeries {
                 )
             })
             .collect()
+    }
+
+    /// The mean `u_x` of the fluid within half a spacing of the centre line `y = L/2`.
+    pub fn centre_velocity(&self, p: &Particles<2>) -> f64 {
+        let mid = 0.5 * self.width;
+        let (sum, n) = p
+            .fluid()
+            .filter(|&i| (p.x[i].y - mid).abs() <= 0.5 * self.dx)
+            .fold((0.0, 0usize), |(s, n), i| (s + p.u[i].x, n + 1));
+        if n > 0 {
+            sum / n as f64
+        } else {
+            f64::NAN
+        }
     }
 
     /// Relative L2 error of the layer profile against the series at time `t`.
@@ -143,9 +157,34 @@ impl SceneMeasure for PoiseuilleSeries {
         self
     }
     fn names(&self) -> Vec<String> {
-        vec!["profile_l2_error".into()]
+        vec!["profile_l2_error".into(), "centre_velocity".into()]
     }
     fn values(&self, sim: &Simulation<2>) -> Vec<f64> {
-        vec![self.l2_error(&sim.particles, sim.time())]
+        vec![
+            self.l2_error(&sim.particles, sim.time()),
+            self.centre_velocity(&sim.particles),
+        ]
+    }
+    fn panels(&self) -> Vec<Panel> {
+        let series = *self;
+        vec![
+            Panel {
+                title: "centre-line velocity against the series solution",
+                x: ("t", "t [s]"),
+                y: ("centre_velocity", "u at y = L/2 [m/s]"),
+                reference: Some(Reference::Curve {
+                    label: "series (Morris et al. 1997)".into(),
+                    y: Box::new(move |t| series.velocity(0.5 * series.width, t)),
+                }),
+                log_y: false,
+            },
+            Panel {
+                title: "velocity profile error against the series solution",
+                x: ("t", "t [s]"),
+                y: ("profile_l2_error", "relative L2 error of the profile"),
+                reference: None,
+                log_y: true,
+            },
+        ]
     }
 }

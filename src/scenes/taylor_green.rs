@@ -13,7 +13,7 @@
 //! `sqrt(sum_i |u_i - u_exact(x_i, t)|^2 / sum_i |u_exact(x_i, t)|^2)`.
 
 use super::spec::TaylorGreenGeometry;
-use super::{cells, Layout, SceneError, SceneMeasure};
+use super::{cells, Layout, Panel, Reference, SceneError, SceneMeasure};
 use crate::reference::PaperWcsph;
 use sph_runtime::lattice::block;
 use sph_runtime::{Domain, Particle, Particles, Simulation, Vector2};
@@ -122,6 +122,28 @@ impl SceneMeasure for TaylorGreen {
         vec![
             self.max_speed_ratio(&sim.particles, sim.time()),
             self.l2_error(&sim.particles, sim.time()),
+        ]
+    }
+    fn panels(&self) -> Vec<Panel> {
+        let tg = *self;
+        vec![
+            Panel {
+                title: "largest speed against the analytic decay",
+                x: ("t", "t [s]"),
+                y: ("max_speed", "max |u| [m/s]"),
+                reference: Some(Reference::Curve {
+                    label: "exact: U exp(-8 π² ν t / L²)".into(),
+                    y: Box::new(move |t| tg.max_speed(t)),
+                }),
+                log_y: false,
+            },
+            Panel {
+                title: "velocity error against the analytic field",
+                x: ("t", "t [s]"),
+                y: ("velocity_l2_error", "relative L2 error of u"),
+                reference: None,
+                log_y: true,
+            },
         ]
     }
 }

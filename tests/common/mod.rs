@@ -13,26 +13,11 @@ pub fn scene(name: &str) -> SceneSpec {
     toml::from_str(builtin(name).expect("built-in scene")).expect("built-in scene parses")
 }
 
-/// Rows of a reference CSV in `tests/data/` (lines starting with `#` and the header skipped).
+/// Rows of a reference table in `data/` (see `sph::data`).
 pub fn reference_csv(name: &str) -> Vec<Vec<f64>> {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/").to_string() + name;
-    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
-    text.lines()
-        .filter(|l| !l.starts_with('#'))
-        .skip(1)
-        .map(|l| l.split(',').map(|v| v.trim().parse().unwrap()).collect())
-        .collect()
-}
-
-/// Linear interpolation in a table of `(x, y)` rows sorted by `x`.
-pub fn interpolate(table: &[(f64, f64)], x: f64) -> f64 {
-    let k = table
-        .iter()
-        .position(|&(tx, _)| tx >= x)
-        .unwrap_or(table.len() - 1)
-        .max(1);
-    let ((x0, y0), (x1, y1)) = (table[k - 1], table[k]);
-    y0 + (y1 - y0) * (x - x0) / (x1 - x0)
+    sph::data::table(name)
+        .unwrap_or_else(|| panic!("no reference table {name}"))
+        .rows
 }
 
 /// Points `(x, y)`.
@@ -60,16 +45,7 @@ pub fn surge_front_errors(scene: &mut Scene) -> (Series, Series) {
             ))
         })
         .unwrap();
-    let data: Vec<(f64, f64)> = reference_csv("martin_moyce_square_column_surge_front.csv")
-        .iter()
-        .map(|r| (r[0], r[1]))
-        .collect();
-    let errors = data
-        .iter()
-        .filter(|(t, _)| (0.5..=2.5).contains(t))
-        .map(|&(t, x)| (t, (interpolate(&history, t) - x) / x))
-        .collect();
-    (errors, history)
+    (sph::scenes::dam_break::front_errors(&history), history)
 }
 
 /// Largest `|rho_i / rho0 - 1|` over fluid particles.

@@ -1,0 +1,77 @@
+//! Error norms of a particle velocity field against an exact field `u_e(x)`, over the fluid
+//! particles (all of equal volume on the initial lattice, so unweighted sums):
+//!
+//! ```text
+//! relative L2 of u      sqrt( sum_i |u_i - u_e(x_i)|^2 / sum_i |u_e(x_i)|^2 )
+//! relative L-inf of u   max_i |u_i - u_e(x_i)| / max_i |u_e(x_i)|
+//! relative L1 of |u|    sum_i | |u_i| - |u_e(x_i)| | / sum_i |u_e(x_i)|
+//! ```
+//!
+//! The first two compare the vectors (direction included); the third compares speeds only,
+//! as a decay measure does.
+
+use sph_runtime::{Particles, Vector2};
+
+/// The three norms of [the module](self).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct VelocityErrors {
+    pub l2: f64,
+    pub linf: f64,
+    pub speed_l1: f64,
+}
+
+/// The norms of `p`'s fluid velocities against `exact` at the particles' positions; NaN
+/// where the exact field is zero everywhere.
+pub fn velocity_errors(p: &Particles<2>, exact: impl Fn(&Vector2) -> Vector2) -> VelocityErrors {
+    let (mut d2, mut e2, mut dmax, mut emax, mut ds, mut es) = (0.0, 0.0, 0.0f64, 0.0f64, 0.0, 0.0);
+    for i in p.fluid() {
+        let e = exact(&p.x[i]);
+        let d = (p.u[i] - e).norm();
+        let speed = e.norm();
+        d2 += d * d;
+        e2 += speed * speed;
+        dmax = dmax.max(d);
+        emax = emax.max(speed);
+        ds += (p.u[i].norm() - speed).abs();
+        es += speed;
+    }
+    let ratio = |a: f64, b: f64| if b > 0.0 { a / b } else { f64::NAN };
+    VelocityErrors {
+        l2: ratio(d2, e2).sqrt(),
+        linf: ratio(dmax, emax),
+        speed_l1: ratio(ds, es),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use sph_runtime::Particle;
+
+    #[test]
+    fn norms_of_a_known_error() {
+        // Two particles with exact speeds 1 and 3; the first is 10% slow, the second points
+        // the wrong way at the right speed.
+        let at = |x: f64, u: Vector2| Particle {
+            x: Vector2::new(x, 0.0),
+            u,
+            rho: 1.0,
+            p: 0.0,
+            m: 1.0,
+        };
+        let p = Particles::new(
+            &[
+                at(0.0, Vector2::new(0.9, 0.0)),
+                at(1.0, Vector2::new(0.0, 3.0)),
+            ],
+            &[],
+        );
+        let exact = |x: &Vector2| Vector2::new(1.0 + 2.0 * x.x, 0.0);
+        let e = velocity_errors(&p, exact);
+        let d2: f64 = 0.1 * 0.1 + 18.0;
+        assert!((e.l2 - (d2 / 10.0).sqrt()).abs() < 1e-15);
+        assert!((e.linf - 18f64.sqrt() / 3.0).abs() < 1e-15);
+        assert!((e.speed_l1 - 0.1 / 4.0).abs() < 1e-15);
+        assert!(velocity_errors(&p, |_| Vector2::zeros()).l2.is_nan());
+    }
+}

@@ -1,0 +1,241 @@
+//! The README's findings, computed from `study.csv`: what the Gaussian's 3h cut-off costs
+//! and buys against 2h, what shifting costs and buys in Taylor–Green, each scheme's
+//! convergence order, and the cheapest configuration reaching 1% on the cases that ask for
+//! it. [`markdown`] writes them as the README shows them; a test compares the README's
+//! section with it, so no number there is typed by hand.
+//!
+//! Comparisons are between *matched* runs: two rows of one case at one resolution whose
+//! axes are equal but for the one compared.
+
+use super::analysis::{recommend, Convergence};
+use super::case::case;
+use super::plots::{by_case, convergences};
+use super::record::Row;
+use crate::format::{percent, seconds, sig3};
+use std::fmt::Write as _;
+
+/// Pairs `(row with axis = a, row with axis = b)` of `rows` at equal resolution and with
+/// every other axis equal, finished, coarse to fine.
+pub fn matched<'a>(rows: &[&'a Row], axis: &str, a: &str, b: &str) -> Vec<(&'a Row, &'a Row)> {
+    let others_equal = |x: &Row, y: &Row| {
+        x.axes
+            .iter()
+            .all(|(k, v)| k == axis || y.axes.get(k) == Some(v))
+    };
+    let mut pairs: Vec<(&Row, &Row)> = rows
+        .iter()
+        .filter(|r| r.ok() && r.axis(axis) == a)
+        .filter_map(|&ra| {
+            rows.iter()
+                .find(|rb| {
+                    rb.ok()
+                        && rb.axis(axis) == b
+                        && rb.resolution == ra.resolution
+                        && others_equal(ra, rb)
+                })
+                .map(|&rb| (ra, rb))
+        })
+        .collect();
+    pairs.sort_by_key(|(r, _)| r.resolution);
+    pairs
+}
+
+fn ratio(a: Option<f64>, b: Option<f64>) -> String {
+    match (a, b) {
+        (Some(a), Some(b)) if b > 0.0 => format!("{}×", sig3(a / b)),
+        _ => "–".into(),
+    }
+}
+
+/// A table comparing `axis = a` with `axis = b` in every case that has matched runs.
+fn comparison(out: &mut String, rows: &[Row], axis: &str, a: &str, b: &str) -> usize {
+    let mut n = 0;
+    let _ = writeln!(
+        out,
+        "| case | resolution | error, {axis} = {a} | error, {axis} = {b} | time, {a} | time, {b} | time {b} / {a} |"
+    );
+    let _ = writeln!(out, "| --- | ---: | ---: | ---: | ---: | ---: | ---: |");
+    for (name, of) in by_case(rows) {
+        for (ra, rb) in matched(&of, axis, a, b) {
+            let _ = writeln!(
+                out,
+                "| {name} | {} | {} | {} | {} | {} | {} |",
+                ra.resolution,
+                percent(ra.error),
+                percent(rb.error),
+                seconds(ra.time()),
+                seconds(rb.time()),
+                ratio(rb.time(), ra.time()),
+            );
+            n += 1;
+        }
+    }
+    out.push('\n');
+    n
+}
+
+/// The cases whose configurations' orders the findings list.
+const ORDER_CASES: [&str; 2] = ["taylor_green", "poiseuille"];
+
+/// The cases the 1% question is asked of.
+const TARGET_CASES: [&str; 3] = ["taylor_green", "poiseuille", "hydrostatic_tank"];
+
+/// The error the cheapest-configuration question asks for.
+pub const TARGET: f64 = 0.01;
+
+fn levels(c: &Convergence) -> String {
+    c.points
+        .iter()
+        .map(|p| p.0.to_string())
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// The findings as the README shows them.
+pub fn markdown(rows: &[Row]) -> String {
+    let mut out = String::new();
+    let time_note = "Times are the median wall time of the steps on all threads; errors are \
+                     each case's headline error (see the columns of `study.csv`).";
+    let _ = writeln!(out, "{time_note}\n");
+
+    let _ = writeln!(
+        out,
+        "**The Gaussian's cut-off: 3h against 2h.** The same runs with the kernel cut at 2h \
+         and at 3h:\n"
+    );
+    comparison(&mut out, rows, "kernel", "gaussian_2h", "gaussian_3h");
+
+    let _ = writeln!(
+        out,
+        "**δ⁺ shifting in Taylor–Green.** The same runs with the runtime's shifting off and \
+         on:\n"
+    );
+    let tg: Vec<Row> = rows
+        .iter()
+        .filter(|r| r.case == "taylor_green")
+        .cloned()
+        .collect();
+    comparison(&mut out, &tg, "shifting", "off", "on");
+
+    let _ = writeln!(
+        out,
+        "**Convergence order of each scheme** (the least-squares order `p` of the headline \
+         error against `dx`, the order between the two finest resolutions, and the finest \
+         error; \"stalls\" where the finest order is below a third of `p` or below 0.3):\n"
+    );
+    let _ = writeln!(
+        out,
+        "| case | scheme | resolutions | order p | finest order | finest error | stalls |"
+    );
+    let _ = writeln!(out, "| --- | --- | --- | ---: | ---: | ---: | --- |");
+    for name in ORDER_CASES {
+        let of: Vec<&Row> = rows.iter().filter(|r| r.case == name).collect();
+        for (config, conv) in convergences(&of) {
+            let scheme = if config == "baseline" {
+                of.iter()
+                    .find(|r| r.config == config)
+                    .map_or(String::new(), |r| r.axis("scheme").to_string())
+            } else if let Some(s) = config.strip_prefix("scheme=") {
+                s.to_string()
+            } else {
+                continue;
+            };
+            let _ = writeln!(
+                out,
+                "| {name} | {scheme} | {} | {} | {} | {} | {} |",
+                levels(&conv),
+                conv.order.map_or("–".into(), sig3),
+                conv.local.last().map_or("–".into(), |p| sig3(*p)),
+                percent(conv.finest().map(|f| f.1)),
+                if conv.stalls() { "yes" } else { "no" },
+            );
+        }
+    }
+    out.push('\n');
+
+    let _ = writeln!(
+        out,
+        "**The cheapest configuration reaching {}** (by wall time; the next cheaper run, \
+         which missed it; where none reached it, the most accurate run):\n",
+        percent(Some(TARGET))
+    );
+    let _ = writeln!(
+        out,
+        "| case | error | cheapest reaching it | its error | its time | next cheaper (missed) | its error | its time |"
+    );
+    let _ = writeln!(out, "| --- | --- | --- | ---: | ---: | --- | ---: | ---: |");
+    for name in TARGET_CASES {
+        let of: Vec<&Row> = rows.iter().filter(|r| r.case == name).collect();
+        if of.is_empty() {
+            continue;
+        }
+        let headline = case(name).map_or("error", |c| c.headline);
+        let rec = recommend(&of, TARGET);
+        let cell = |r: Option<&Row>| match r {
+            Some(r) => (
+                format!("{} @ {}", r.config, r.resolution),
+                percent(r.error),
+                seconds(r.time()),
+            ),
+            None => ("–".into(), "–".into(), "–".into()),
+        };
+        let (c, ce, ct) = match rec.cheapest {
+            Some(_) => cell(rec.cheapest),
+            None => {
+                let (b, be, bt) = cell(rec.best);
+                (format!("none; best: {b}"), be, bt)
+            }
+        };
+        let (n, ne, nt) = cell(rec.next_cheaper);
+        let _ = writeln!(
+            out,
+            "| {name} | `{headline}` | {c} | {ce} | {ct} | {n} | {ne} | {nt} |"
+        );
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn row(case: &str, kernel: &str, res: usize, error: f64, time: f64) -> Row {
+        Row {
+            case: case.into(),
+            config: if kernel == "gaussian_3h" {
+                "baseline".into()
+            } else {
+                format!("kernel={kernel}")
+            },
+            axes: [
+                ("kernel".to_string(), kernel.to_string()),
+                ("scheme".to_string(), "mueller2024".to_string()),
+            ]
+            .into(),
+            resolution: res,
+            dx: 1.0 / res as f64,
+            status: "ok".into(),
+            error: Some(error),
+            wall_s_all: Some(time),
+            ..Row::default()
+        }
+    }
+
+    #[test]
+    fn matched_runs_differ_in_one_axis_only() {
+        let rows = [
+            row("taylor_green", "gaussian_3h", 20, 0.04, 2.0),
+            row("taylor_green", "gaussian_2h", 20, 0.08, 1.0),
+            row("taylor_green", "gaussian_2h", 30, 0.05, 3.0),
+        ];
+        let refs: Vec<&Row> = rows.iter().collect();
+        let m = matched(&refs, "kernel", "gaussian_2h", "gaussian_3h");
+        assert_eq!(m.len(), 1);
+        assert_eq!(m[0].0.error, Some(0.08));
+        let text = markdown(&rows);
+        assert!(
+            text.contains("| taylor_green | 20 | 8.00% | 4.00% | 1.00 s | 2.00 s | 2.00× |"),
+            "{text}"
+        );
+    }
+}

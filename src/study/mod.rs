@@ -1,0 +1,49 @@
+//! `sph study`: what accuracy costs in time, measured.
+//!
+//! A study runs each [case](case) (a scene with a known answer) in many configurations —
+//! the case's baseline scene with one [axis](axis) set otherwise: kernel and cut-off,
+//! `h/dx`, scheme, shifting, wall model, viscous operator, diffusion, integrator, CFL number,
+//! neighbour search — each at several resolutions ([`plan`]). Every run records its errors
+//! against the exact answer ([`metric`]) and its wall time, the median of `repeats` runs on
+//! one thread and on all ([`runner`]), into `study.csv` ([`record`]; resumable: a rerun
+//! measures only what the file lacks for this code version). From the file come the Pareto
+//! front of error against time, convergence orders and the cheapest configuration reaching an
+//! error ([`analysis`]), the pictures ([`plots`]) and the README's findings ([`findings`]).
+//!
+//! ```no_run
+//! use sph::study::{plan::StudyPlan, report, runner::{run_plan, Progress}};
+//! # struct Quiet;
+//! # impl Progress for Quiet {
+//! #     fn start(&mut self, _: usize, _: f64) {}
+//! #     fn begin(&mut self, _: usize, _: &sph::study::plan::Run) {}
+//! #     fn done(&mut self, _: usize, _: &sph::study::record::Row, _: f64) {}
+//! #     fn skipped(&mut self, _: &sph::study::plan::Run) {}
+//! # }
+//! let plan = StudyPlan::quick().only_cases(&["taylor_green".into()]).unwrap();
+//! let dir = std::path::Path::new("out/study-quick");
+//! let (rows, _) = run_plan(&plan, dir, &mut Quiet).unwrap();
+//! report(dir, &rows).unwrap(); // the plots, pareto_front.md and findings.md
+//! ```
+
+pub mod analysis;
+pub mod axis;
+pub mod case;
+pub mod findings;
+pub mod metric;
+pub mod plan;
+pub mod plots;
+pub mod record;
+pub mod runner;
+
+use record::Row;
+use std::path::{Path, PathBuf};
+
+/// Draws every plot of `rows` and writes `pareto_front.md` and `findings.md` into `dir`;
+/// returns the files written.
+pub fn report(dir: &Path, rows: &[Row]) -> anyhow::Result<Vec<PathBuf>> {
+    let mut files = plots::draw_all(dir, rows)?;
+    let path = dir.join("findings.md");
+    std::fs::write(&path, findings::markdown(rows))?;
+    files.push(path);
+    Ok(files)
+}

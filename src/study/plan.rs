@@ -1,0 +1,340 @@
+//! What a study runs: for each case, a list of configurations (the baseline scene, and the
+//! baseline with one or more axes set otherwise), each at a list of resolutions.
+//!
+//! Two plans ship: [`StudyPlan::quick`] (every case at three small resolutions, a few
+//! configurations; minutes) and [`StudyPlan::full`] (every axis the case can take, one at a
+//! time around the baseline, at three or four resolutions; hours). Each run is timed
+//! `repeats` times at each thread count of `threads` (0 standing for all the machine's
+//! threads), and the median kept.
+
+use super::axis::{apply_all, read_all};
+use super::case::{case, Case};
+use crate::scenes::spec::SceneSpec;
+
+/// One configuration: the case's baseline scene with `overrides` (axis, value).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Config {
+    pub overrides: Vec<(String, String)>,
+    /// Resolutions of this configuration, if not its case's.
+    pub levels: Option<Vec<usize>>,
+}
+
+impl Config {
+    /// The baseline.
+    pub fn baseline() -> Self {
+        Self {
+            overrides: Vec::new(),
+            levels: None,
+        }
+    }
+
+    /// The baseline with `axis` set to `value`.
+    pub fn with(axis: &str, value: &str) -> Self {
+        Self {
+            overrides: vec![(axis.into(), value.into())],
+            levels: None,
+        }
+    }
+
+    /// This configuration at `levels` instead of its case's resolutions.
+    pub fn at(mut self, levels: &[usize]) -> Self {
+        self.levels = Some(levels.to_vec());
+        self
+    }
+
+    /// `baseline`, or the overrides as `axis=value` joined by `+`.
+    pub fn label(&self) -> String {
+        if self.overrides.is_empty() {
+            return "baseline".into();
+        }
+        self.overrides
+            .iter()
+            .map(|(a, v)| format!("{a}={v}"))
+            .collect::<Vec<_>>()
+            .join("+")
+    }
+}
+
+/// One case of a plan.
+#[derive(Clone, Debug)]
+pub struct CasePlan {
+    pub case: &'static Case,
+    /// Resolutions (the scene's `discretisation.resolution`), coarse to fine.
+    pub levels: Vec<usize>,
+    /// End time in the case's unit, if not the case's own.
+    pub end: Option<f64>,
+    pub configs: Vec<Config>,
+}
+
+impl CasePlan {
+    /// The case `name` at `levels`, with the baseline only.
+    pub fn new(name: &str, levels: &[usize]) -> Self {
+        Self {
+            case: case(name).unwrap_or_else(|| panic!("no case `{name}`")),
+            levels: levels.to_vec(),
+            end: None,
+            configs: vec![Config::baseline()],
+        }
+    }
+
+    /// Adds one configuration per value: the baseline with `axis` set to it.
+    pub fn vary(mut self, axis: &str, values: &[&str]) -> Self {
+        self.configs
+            .extend(values.iter().map(|v| Config::with(axis, v)));
+        self
+    }
+
+    /// Adds a configuration.
+    pub fn config(mut self, config: Config) -> Self {
+        self.configs.push(config);
+        self
+    }
+
+    /// Ends at `end` (in the case's unit of time).
+    pub fn until(mut self, end: f64) -> Self {
+        self.end = Some(end);
+        self
+    }
+}
+
+/// A whole study.
+#[derive(Clone, Debug)]
+pub struct StudyPlan {
+    /// `quick`, `full`, or a test's own name (the `plan` column).
+    pub name: String,
+    pub cases: Vec<CasePlan>,
+    /// Timed runs per thread count (the median is kept).
+    pub repeats: usize,
+    /// Thread counts each run is timed at; 0 is all the machine's threads.
+    pub threads: Vec<usize>,
+}
+
+/// The schemes of the library other than the baseline's.
+const OTHER_SCHEMES: &[&str] = &[
+    "mueller2024_printed",
+    "antuono2010",
+    "becker2007",
+    "crespo2015",
+    "edac",
+    "fourtakas2019",
+    "sun2017",
+];
+
+impl StudyPlan {
+    /// Minutes on two cores: every case at three small resolutions, the baseline and the
+    /// choices the README's findings are about.
+    pub fn quick() -> Self {
+        Self {
+            name: "quick".into(),
+            cases: vec![
+                CasePlan::new("taylor_green", &[16, 24, 32])
+                    .vary("kernel", &["gaussian_2h"])
+                    .vary("shifting", &["off"]),
+                CasePlan::new("poiseuille", &[10, 15, 20]).vary("kernel", &["gaussian_2h"]),
+                CasePlan::new("hydrostatic_tank", &[10, 15, 20]),
+                CasePlan::new("dam_break", &[10, 15, 20]).vary("walls", &["dbc"]),
+            ],
+            repeats: 3,
+            threads: vec![1, 0],
+        }
+    }
+
+    /// Hours on two cores: each axis a case can take, one at a time around the baseline.
+    pub fn full() -> Self {
+        let tg_fine = [20, 30, 40, 60];
+        let poiseuille_fine = [10, 15, 20, 30, 40];
+        let tank_fine = [10, 15, 20, 30, 40];
+        let dam_fine = [10, 20, 30, 40, 60];
+        Self {
+            name: "full".into(),
+            cases: vec![
+                CasePlan {
+                    configs: vec![
+                        Config::baseline().at(&tg_fine),
+                        Config::with("kernel", "gaussian_2h").at(&tg_fine),
+                        Config::with("shifting", "off").at(&tg_fine),
+                    ],
+                    ..CasePlan::new("taylor_green", &[20, 30, 40])
+                }
+                .vary("kernel", &["wendland_c2", "cubic_spline"])
+                .vary("h_over_dx", &["1.0", "1.6", "2.0"])
+                .vary("scheme", OTHER_SCHEMES)
+                .vary("viscosity", &["viscosity_morris"])
+                .vary("diffusion", &["off"])
+                .vary("integrator", &["euler"])
+                .vary("cfl", &["0.1", "0.4"])
+                .vary("search", &["verlet", "incremental"]),
+                CasePlan {
+                    configs: vec![Config::baseline().at(&poiseuille_fine)],
+                    ..CasePlan::new("poiseuille", &[10, 15, 20, 30])
+                }
+                .vary("kernel", &["gaussian_2h", "wendland_c2", "cubic_spline"])
+                .vary("h_over_dx", &["1.0", "1.6", "2.0"])
+                .vary("scheme", OTHER_SCHEMES)
+                .vary("walls", &["dbc"])
+                .vary("viscosity", &["viscosity"])
+                .vary("shifting", &["on"]),
+                CasePlan {
+                    configs: vec![Config::baseline().at(&tank_fine)],
+                    ..CasePlan::new("hydrostatic_tank", &[10, 15, 20, 30])
+                }
+                .vary("kernel", &["gaussian_3h", "cubic_spline"])
+                .vary("scheme", OTHER_SCHEMES)
+                .vary("walls", &["dbc"])
+                .vary("diffusion", &["diffusion_fluid", "off"]),
+                CasePlan {
+                    configs: vec![Config::baseline().at(&dam_fine)],
+                    ..CasePlan::new("dam_break", &[10, 20, 30, 40])
+                }
+                .vary("kernel", &["gaussian_3h", "cubic_spline"])
+                .vary("scheme", OTHER_SCHEMES)
+                .vary("walls", &["dbc"])
+                .vary("diffusion", &["diffusion_fluid", "off"])
+                .vary("viscosity", &["viscosity_morris"]),
+            ],
+            repeats: 3,
+            threads: vec![1, 0],
+        }
+    }
+
+    /// The plan called `name` (`quick` or `full`).
+    pub fn named(name: &str) -> Option<Self> {
+        match name {
+            "quick" => Some(Self::quick()),
+            "full" => Some(Self::full()),
+            _ => None,
+        }
+    }
+
+    /// Keeps only the cases named in `names`; `Err` names an unknown one.
+    pub fn only_cases(mut self, names: &[String]) -> Result<Self, String> {
+        for n in names {
+            if !self.cases.iter().any(|c| c.case.name == n) {
+                let known: Vec<&str> = self.cases.iter().map(|c| c.case.name).collect();
+                return Err(format!(
+                    "no case `{n}` in the {} plan (cases: {})",
+                    self.name,
+                    known.join(", ")
+                ));
+            }
+        }
+        self.cases
+            .retain(|c| names.iter().any(|n| n == c.case.name));
+        Ok(self)
+    }
+
+    /// Every run of the plan, in order: case by case, configuration by configuration,
+    /// coarse to fine. A configuration whose axis values equal an earlier one's is left out.
+    pub fn runs(&self) -> Vec<Run> {
+        let mut runs: Vec<Run> = Vec::new();
+        for cp in &self.cases {
+            let base = SceneSpec::builtin(cp.case.scene).expect("a case's scene is built in");
+            let end = cp.end.unwrap_or(cp.case.end);
+            let mut seen: Vec<Vec<(&'static str, String)>> = Vec::new();
+            for config in &cp.configs {
+                let applied = apply_all(&base, &config.overrides);
+                if let Ok(spec) = &applied {
+                    let values = read_all(spec);
+                    if seen.contains(&values) {
+                        continue;
+                    }
+                    seen.push(values);
+                }
+                for &level in config.levels.as_deref().unwrap_or(&cp.levels) {
+                    let spec = applied.clone().map(|mut s| {
+                        s.discretisation.resolution = level;
+                        s.run.end_time = end * (cp.case.time_unit)(&s);
+                        s
+                    });
+                    runs.push(Run {
+                        case: cp.case,
+                        config: config.label(),
+                        level,
+                        end,
+                        spec,
+                    });
+                }
+            }
+        }
+        runs
+    }
+}
+
+/// One run of a plan: a configuration of a case at one resolution.
+#[derive(Clone, Debug)]
+pub struct Run {
+    pub case: &'static Case,
+    /// [`Config::label`].
+    pub config: String,
+    /// The resolution.
+    pub level: usize,
+    /// End time in the case's unit.
+    pub end: f64,
+    /// The scene to run (its `run.end_time` set), or why the configuration is invalid.
+    pub spec: Result<SceneSpec, String>,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_run_of_the_shipped_plans_is_a_valid_scene() {
+        for plan in [StudyPlan::quick(), StudyPlan::full()] {
+            for run in plan.runs() {
+                let spec = run.spec.as_ref().unwrap_or_else(|e| {
+                    panic!("{} {} {}: {e}", plan.name, run.case.name, run.config)
+                });
+                spec.physics().unwrap_or_else(|e| {
+                    panic!("{} {} {}: {e}", plan.name, run.case.name, run.config)
+                });
+            }
+        }
+    }
+
+    #[test]
+    fn configurations_vary_one_axis_and_drop_repeats() {
+        let plan = StudyPlan {
+            name: "t".into(),
+            cases: vec![CasePlan::new("taylor_green", &[16, 24])
+                .vary("shifting", &["on", "off"])
+                .vary("kernel", &["wendland_c2"])],
+            repeats: 1,
+            threads: vec![1],
+        };
+        let runs = plan.runs();
+        // shifting=on is the baseline again: left out.
+        let labels: Vec<(String, usize)> =
+            runs.iter().map(|r| (r.config.clone(), r.level)).collect();
+        assert_eq!(
+            labels,
+            [
+                ("baseline".to_string(), 16),
+                ("baseline".to_string(), 24),
+                ("shifting=off".to_string(), 16),
+                ("shifting=off".to_string(), 24),
+                ("kernel=wendland_c2".to_string(), 16),
+                ("kernel=wendland_c2".to_string(), 24),
+            ]
+        );
+        let spec = runs[2].spec.as_ref().unwrap();
+        assert!(spec.shifting.is_none());
+        assert_eq!(spec.discretisation.resolution, 16);
+        assert_eq!(spec.run.end_time, 2.0);
+    }
+
+    #[test]
+    fn unknown_cases_are_named() {
+        let e = StudyPlan::quick()
+            .only_cases(&["taylor_gren".into()])
+            .unwrap_err();
+        assert!(
+            e.contains("taylor_gren") && e.contains("taylor_green"),
+            "{e}"
+        );
+        let p = StudyPlan::quick()
+            .only_cases(&["poiseuille".into()])
+            .unwrap();
+        assert_eq!(p.cases.len(), 1);
+    }
+}
