@@ -1,4 +1,4 @@
-//! Rate evaluation throughput (DESIGN.md §4 "Measuring"): the paper's scheme compiled from
+//! Rate evaluation throughput: the paper's scheme compiled from
 //! `sph_scheme!` (`Mueller2024`) against the hand-written per-particle loop
 //! (`LoopReference`) and the literal matrix formulation (`MatrixReference`), with identical
 //! parameters (Wendland C2, Molteni–Colagrossi diffusion including walls, the paper's viscous

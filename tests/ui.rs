@@ -1,6 +1,7 @@
 //! Compile-time diagnostics of `sph_scheme!`: every `tests/ui/fail/*.rs` must be rejected with
-//! exactly the errors in its `.stderr` (each pointing at the offending token), and every
-//! `tests/ui/pass/*.rs` must compile and run from a crate that depends only on `sph`.
+//! exactly the errors in its `.stderr` (each pointing at the offending token). The blocks that
+//! must compile are tests of the suite (`tests/suite/ui_pass/`), so trybuild only checks
+//! (`cargo check`) and never builds the dependencies.
 //!
 //! Regenerate the expected output with `TRYBUILD=overwrite cargo test --release --test ui`.
 
@@ -8,5 +9,4 @@
 fn ui() {
     let t = trybuild::TestCases::new();
     t.compile_fail("tests/ui/fail/*.rs");
-    t.pass("tests/ui/pass/*.rs");
 }

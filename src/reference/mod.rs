@@ -1,6 +1,6 @@
 //! The paper's WCSPH scheme written by hand, twice, as references for generated code.
 //!
-//! Müller (2024), "Matrix Based SPH Formulation", §1, with the errata of DESIGN.md applied:
+//! Müller (2024), "Matrix Based SPH Formulation", §1, with the errata of the README (section "Errata of the source paper") applied:
 //!
 //! ```text
 //! drho_i/dt = -rho_i sum_j (u_j - u_i).gradW_ij V_j
@@ -21,7 +21,8 @@
 //!
 //! `ug_j` is the velocity a wall shows to the viscous term (see `sph_runtime::boundary`).
 //! Wall neighbours enter the density diffusion only when `diffusion_with_walls` is set
-//! (DESIGN.md §2: one-sided diffusion at the floor lets the hydrostatic pressure drift).
+//! (one-sided diffusion at the floor lets the hydrostatic pressure drift: measured by
+//! `sph study`, configuration `diffusion=diffusion_fluid` of the tank).
 //!
 //! - [`loop_reference`]: the per-particle neighbour loop (the paper's "common approach");
 //! - [`matrix_reference`]: the literal matrix formulation of §2–4.

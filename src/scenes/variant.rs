@@ -1,5 +1,5 @@
 //! A scene run with another library scheme: what `sph run --scheme NAME` and the variant
-//! table (`tests/variants.rs`) use to put every scheme on the same built-in scenes.
+//! table (the test suite's `variants`) use to put every scheme on the same built-in scenes.
 //!
 //! The scene's effects are kept where the scheme has them, under its names:
 //!

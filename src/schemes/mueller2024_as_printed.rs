@@ -5,7 +5,7 @@
 //! drho_i/dt += c0 sum_j (rho_j - rho_i) dx_ij.gradW_ij / |dx_ij|^2 V_j
 //! ```
 //!
-//! which has units of density / (length · time): a length is missing (DESIGN.md, errata). The
+//! which has units of density / (length · time): a length is missing (see the README's errata). The
 //! printed formula is only meaningful in the unit of length it was written in, so this block
 //! states that length as a parameter `ell` (metres) and writes `c0 ell sum_j ...`: `ell = 1 m`
 //! is the formula in SI units, `ell = dx` the formula with lengths measured in particle
@@ -13,7 +13,7 @@
 //! [`super::Mueller2024`]) with `delta = ell / (2 h)`: with `ell = dx` and `h = 1.3 dx`,
 //! `delta = 0.38` (the corrected scheme uses 0.1); with `ell = 1 m` and the dam break's
 //! `h = 0.0016 m`, `delta = 310` and the run is stopped within a few steps
-//! (`tests/stability_guard.rs`).
+//! (the test suite's `stability_guard`).
 //!
 //! Everything else is as printed too: `p = c0^2 (rho - rho0)`, the `(p_i + p_j)` pressure
 //! term, the paper's viscous term `nu rho0 / rho_i sum_j pi_ij gradW_ij V_j` with

@@ -1,5 +1,5 @@
 //! The source paper's WCSPH scheme (Müller 2024, "Matrix Based SPH Formulation", §1) as one
-//! `sph_scheme!` block, with the errata of DESIGN.md applied: the equation of state
+//! `sph_scheme!` block, with the errata of the README applied: the equation of state
 //! `p = c0^2 (rho - rho0)`, the diffusion term in Molteni & Colagrossi's dimensionally
 //! correct form `delta h c0 sum_j 2 (rho_j - rho_i) dx.gradW / |r|^2 V_j`, and both pair
 //! denominators regularised by `eta^2 = 0.01 h^2`.
@@ -17,7 +17,7 @@
 //! | `gravity` | the scene's body force | |
 //!
 //! This is the block checked against the hand-written references in [`crate::reference`]
-//! (see `tests/generated_vs_reference.rs` and `sph check`), one effect set at a time.
+//! (see the test suite's `generated_vs_reference` and `sph check`), one effect set at a time.
 
 use sph_macros::sph_scheme;
 

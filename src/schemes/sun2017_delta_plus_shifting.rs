@@ -12,8 +12,8 @@
 //! capped at 0.2 dp (`U` is the largest fluid speed after the step, `dp` the particle
 //! spacing): the same update as the runtime's `[shifting]` table
 //! ([`sph_runtime::shifting`]), here an effect of the block, `after_step x += ...`, planned
-//! as a pair pass of its own that runs once after the step. `tests/after_step.rs` checks the
-//! two agree. Everything else is [`super::Mueller2024`]'s paper scheme.
+//! as a pair pass of its own that runs once after the step. The test suite's `after_step`
+//! checks the two agree. Everything else is [`super::Mueller2024`]'s paper scheme.
 
 use sph_macros::sph_scheme;
 

@@ -140,8 +140,13 @@ impl StudyPlan {
     }
 
     /// Hours on two cores: each axis a case can take, one at a time around the baseline.
+    ///
+    /// The Taylor–Green resolutions are multiples of 4: on a lattice of `n ≡ 2 (mod 4)`
+    /// particles per side, particles sit on the vortices' centre lines and the error at
+    /// `t = 2` is several times that of the neighbouring multiples of 4 (26, 30, 34 against
+    /// 28, 32, 36), which would hide the trend with resolution.
     pub fn full() -> Self {
-        let tg_fine = [20, 30, 40, 60];
+        let tg_fine = [20, 28, 40, 56];
         let poiseuille_fine = [10, 15, 20, 30, 40];
         let tank_fine = [10, 15, 20, 30, 40];
         let dam_fine = [10, 20, 30, 40, 60];
@@ -153,13 +158,13 @@ impl StudyPlan {
                         Config::baseline().at(&tg_fine),
                         Config::with("kernel", "gaussian_2h").at(&tg_fine),
                         Config::with("shifting", "off").at(&tg_fine),
+                        Config::with("viscosity", "viscosity_morris").at(&tg_fine),
                     ],
-                    ..CasePlan::new("taylor_green", &[20, 30, 40])
+                    ..CasePlan::new("taylor_green", &[20, 28, 40])
                 }
                 .vary("kernel", &["wendland_c2", "cubic_spline"])
                 .vary("h_over_dx", &["1.0", "1.6", "2.0"])
                 .vary("scheme", OTHER_SCHEMES)
-                .vary("viscosity", &["viscosity_morris"])
                 .vary("diffusion", &["off"])
                 .vary("integrator", &["euler"])
                 .vary("cfl", &["0.1", "0.4"])

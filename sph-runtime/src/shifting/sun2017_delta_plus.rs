@@ -10,8 +10,8 @@
 //!
 //! where `dp` is the particle spacing and `U` a velocity scale (the current largest fluid speed
 //! unless the scene fixes one). `gradW_ij` points from `i` to `j`, so `-grad C` moves a particle
-//! away from crowded neighbours. Options: the anti-clumping factor can be switched off (the
-//! quick check in DESIGN.md §2 found shifting without it does not cure Taylor–Green); particles
+//! away from crowded neighbours. Options: the anti-clumping factor can be switched off (a
+//! check before this project started found shifting without it does not cure Taylor–Green); particles
 //! whose kernel sum `sum_j W_ij V_j` (self included) is below a threshold are left alone, a
 //! crude free-surface test; the shift is capped at `max_shift` (in units of `dp`).
 //! Fields are not Taylor-corrected to the new position.

@@ -4,7 +4,7 @@
 //! within 2% (relative L2) of the series and within 5% at t = 0.1 L^2/nu. The DBC-wall and
 //! paper-viscosity figures are measured and printed beside it.
 
-mod common;
+use crate::common;
 
 use sph::scenes::poiseuille::PoiseuilleSeries;
 use sph::scenes::spec::{SceneSpec, WallModelName, Walls};

@@ -2,7 +2,7 @@
 //! (1e-13 relative over 100 steps), and the plan of a scene without viscosity contains no
 //! viscosity term, no gather only viscosity needs, and no viscous time-step limit.
 
-mod common;
+use crate::common;
 
 use sph::scenes::spec::SceneSpec;
 use sph_runtime::Particles;

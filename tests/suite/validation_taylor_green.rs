@@ -4,7 +4,7 @@
 //! L2 error of the velocity field below 5%. The paper's scheme without shifting is run too;
 //! its error is printed and must be large (particles string up at the saddle points).
 
-mod common;
+use crate::common;
 
 use sph::scenes::taylor_green::TaylorGreen;
 
@@ -61,7 +61,8 @@ fn shifting_keeps_the_decay_within_five_percent() {
     );
     assert!(umax.abs() < 0.05, "max |u| off by {umax}");
     assert!(l2 < 0.05, "L2 error {l2}");
-    // The unshifted scheme fails badly (DESIGN.md: -46% to -65%); shifting is what fixes it.
+    // The unshifted scheme fails badly (a check before this project started measured -46% to
+    // -65% of max |u| at t = 1); shifting is what fixes it.
     assert!(
         umax_plain < -0.2 && l2_plain > 0.2,
         "without shifting: {umax_plain}, {l2_plain}"

@@ -1,5 +1,5 @@
 //! The hard cases of the stability suite, as runs that return what they measured; the fast
-//! tier (`tests/stability.rs`) and the long tier (`tests/stability_long.rs`) run them at
+//! tier (`stability`) and the long tier (`stability_long`) run them at
 //! different resolutions and durations and assert bounds on the figures.
 
 use sph::scenes::spec::{DamBreakGeometry, Geometry, KernelName, SceneSpec};

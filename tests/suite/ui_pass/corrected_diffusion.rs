@@ -1,6 +1,6 @@
-// The paper's §1 diffusion term in Molteni & Colagrossi's dimensionally correct form (compare
-// `fail/08_unit_mismatch_paper_diffusion.rs`, the term as printed): `delta * h` restores the
-// missing length and `0.01 * h * h` regularises the pair denominator.
+//! The paper's §1 diffusion term in Molteni & Colagrossi's dimensionally correct form (compare
+//! `fail/08_unit_mismatch_paper_diffusion.rs`, the term as printed): `delta * h` restores the
+//! missing length and `0.01 * h * h` regularises the pair denominator.
 use sph::sph_scheme;
 
 sph_scheme! {
@@ -16,7 +16,8 @@ sph_scheme! {
     }
 }
 
-fn main() {
+#[test]
+fn compiles_and_runs() {
     let _ = CorrectedDiffusion::<2>::new(
         0.01,
         CorrectedDiffusionParams {

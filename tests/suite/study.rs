@@ -4,8 +4,8 @@
 
 use sph::study::plan::{CasePlan, Run, StudyPlan};
 use sph::study::record::Row;
-use sph::study::runner::{run_plan, Progress};
 use sph::study::report;
+use sph::study::runner::{run_plan, Progress};
 
 struct Silent;
 
@@ -36,7 +36,11 @@ fn colours(path: &std::path::Path) -> usize {
     let img = image::open(path)
         .unwrap_or_else(|e| panic!("{}: {e}", path.display()))
         .to_rgb8();
-    assert!(img.width() > 100 && img.height() > 100, "{}", path.display());
+    assert!(
+        img.width() > 100 && img.height() > 100,
+        "{}",
+        path.display()
+    );
     let mut seen: Vec<[u8; 3]> = img.pixels().map(|p| p.0).collect();
     seen.sort_unstable();
     seen.dedup();
@@ -55,10 +59,21 @@ fn a_tiny_sweep_measures_converges_resumes_and_plots() {
     assert_eq!(rows.len(), runs.len());
     assert_eq!(summary.measured, runs.len());
     for (row, run) in rows.iter().zip(&runs) {
-        assert_eq!((row.case.as_str(), &row.config), (run.case.name, &run.config));
+        assert_eq!(
+            (row.case.as_str(), &row.config),
+            (run.case.name, &run.config)
+        );
         assert_eq!(row.resolution, run.level);
-        assert_eq!(row.status, "ok", "{} {} {}", row.case, row.config, row.resolution);
-        assert!(row.deterministic, "{} {}: 1 thread and all differ", row.case, row.config);
+        assert_eq!(
+            row.status, "ok",
+            "{} {} {}",
+            row.case, row.config, row.resolution
+        );
+        assert!(
+            row.deterministic,
+            "{} {}: 1 thread and all differ",
+            row.case, row.config
+        );
         assert_eq!(row.wall_s_1_runs.len(), 1);
         assert_eq!(row.wall_s_all_runs.len(), 1);
         assert!(row.steps > 0 && row.pairs_per_step > 0.0);
@@ -101,6 +116,9 @@ fn a_tiny_sweep_measures_converges_resumes_and_plots() {
         assert!(colours(&path) > 8, "{name} is nearly blank");
     }
     let front = std::fs::read_to_string(dir.join("pareto_front.md")).unwrap();
-    assert!(front.contains("**taylor_green**") && front.contains("| baseline | 20 |"), "{front}");
+    assert!(
+        front.contains("**taylor_green**") && front.contains("| baseline | 20 |"),
+        "{front}"
+    );
     std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -2,7 +2,7 @@
 //! periodic sets (fast), and every variant on the four built-in scenes (`--ignored`: the
 //! figures of the README's variant table).
 
-mod common;
+use crate::common;
 
 use rand::seq::SliceRandom;
 use rand::SeedableRng;

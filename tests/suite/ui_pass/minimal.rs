@@ -1,5 +1,5 @@
-// The block every `fail/` case starts from compiles: each failing case differs from it only by
-// the error it shows.
+//! The block every `fail/` case starts from compiles: each failing case differs from it only by
+//! the error it shows.
 use sph::sph_scheme;
 
 sph_scheme! {
@@ -14,8 +14,15 @@ sph_scheme! {
     }
 }
 
-fn main() {
+#[test]
+fn compiles_and_runs() {
     use sph::runtime::Scheme;
-    let s = Minimal::<2>::new(0.01, MinimalParams { c0: 10.0, rho0: 1000.0 });
+    let s = Minimal::<2>::new(
+        0.01,
+        MinimalParams {
+            c0: 10.0,
+            rho0: 1000.0,
+        },
+    );
     assert_eq!(s.pressure(1000.0), 0.0);
 }

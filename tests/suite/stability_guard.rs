@@ -1,7 +1,7 @@
 //! The paper's §1 diffusion term as printed (coefficient c0, a length short) in SI units:
 //! the run-time guard must stop the run with a report, not let it produce garbage.
 
-mod common;
+use crate::common;
 
 #[test]
 fn printed_diffusion_in_metres_is_caught_by_the_guard() {

@@ -1,5 +1,5 @@
-// `pow` takes a negative integer power written as a literal (`-2` is a negation in Rust's
-// grammar), in a rate term and in the equation of state (whose derivative is taken).
+//! `pow` takes a negative integer power written as a literal (`-2` is a negation in Rust's
+//! grammar), in a rate term and in the equation of state (whose derivative is taken).
 use sph::sph_scheme;
 
 sph_scheme! {
@@ -15,8 +15,15 @@ sph_scheme! {
     }
 }
 
-fn main() {
-    let s = NegativePower::<2>::new(0.01, NegativePowerParams { c0: 10.0, rho0: 1000.0 });
+#[test]
+fn compiles_and_runs() {
+    let s = NegativePower::<2>::new(
+        0.01,
+        NegativePowerParams {
+            c0: 10.0,
+            rho0: 1000.0,
+        },
+    );
     // p = c0^2 rho0 (1 - rho0 / rho): dp/drho = c0^2 rho0^2 / rho^2 = c0^2 at rho = rho0.
     assert!((s.dp_drho(1000.0) - 100.0).abs() < 1e-9);
 }

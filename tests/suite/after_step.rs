@@ -2,7 +2,7 @@
 //! `sun2017` block moves particles exactly as the runtime's hand-written `[shifting]` does
 //! (Taylor–Green, 60 steps), and switching the effect off leaves them unshifted.
 
-mod common;
+use crate::common;
 
 use sph::scenes::spec::SceneSpec;
 

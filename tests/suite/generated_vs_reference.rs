@@ -2,7 +2,7 @@
 //! hand-written loop and matrix references (1e-12 relative, random sets with walls and
 //! periodic axes), and over 200 steps of the dam break the positions agree to 1e-9.
 
-mod common;
+use crate::common;
 
 use sph::check::{compare, DEFAULT_SETS};
 use sph::reference::{Diffusion, LoopReference, MatrixReference, PaperWcsph, Viscosity};
@@ -78,7 +78,7 @@ fn cases() -> Vec<(Box<dyn Scheme<2>>, PaperWcsph)> {
                 ..paper(gaussian2, true, visc)
             },
         ),
-        // (The references always add the body force; `gravity` off is tested in tests/effects.rs.)
+        // (The references always add the body force; `gravity` off is tested in the suite's `effects`.)
         case(
             wendland,
             &["gravity"],

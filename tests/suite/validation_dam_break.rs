@@ -5,7 +5,7 @@
 //! behind the data by more than 5% (frictionless SPH runs ahead); the front speed below
 //! Ritter's frictionless bound 2 sqrt(g a).
 
-mod common;
+use crate::common;
 
 #[test]
 fn surge_front_follows_martin_and_moyce() {
@@ -19,7 +19,8 @@ fn surge_front_follows_martin_and_moyce() {
     let speed = errors
         .iter()
         .map(|&(t, _)| {
-            (sph::data::interpolate(&history, t + 0.05) - sph::data::interpolate(&history, t - 0.05))
+            (sph::data::interpolate(&history, t + 0.05)
+                - sph::data::interpolate(&history, t - 0.05))
                 / 0.1
         })
         .fold(0.0, f64::max);

@@ -1,5 +1,5 @@
-// A block that names the sets to compile with `specialise:`; any other valid set runs the
-// generic variant, which must compute the same rates as a specialised one would.
+//! A block that names the sets to compile with `specialise:`; any other valid set runs the
+//! generic variant, which must compute the same rates as a specialised one would.
 use sph::sph_scheme;
 use sph_runtime::kernel::SmoothingKernel;
 use sph_runtime::pair_pass::Execution;
@@ -21,7 +21,12 @@ sph_scheme! {
     }
 }
 
-fn rates(s: &Picky, p: &Particles<2>, d: &Domain<2>, pairs: &sph_runtime::neighbours::PairList) -> Rates<2> {
+fn rates(
+    s: &Picky,
+    p: &Particles<2>,
+    d: &Domain<2>,
+    pairs: &sph_runtime::neighbours::PairList,
+) -> Rates<2> {
     let mut out = Rates::zeros(p.len());
     let ctx = RateContext {
         particles: p,
@@ -36,15 +41,26 @@ fn rates(s: &Picky, p: &Particles<2>, d: &Domain<2>, pairs: &sph_runtime::neighb
     out
 }
 
-fn main() {
+#[test]
+fn compiles_and_runs() {
     use sph_runtime::neighbours::{CellListRebuild, NeighbourSearch, PairList};
-    let params = PickyParams { c0: 10.0, rho0: 1.0, nu: 0.1 };
-    let all = Picky::new(0.13, params).with_effects(&["pressure", "viscosity", "gravity"]).unwrap();
-    let generic = Picky::new(0.13, params).with_effects(&["viscosity", "gravity"]).unwrap();
+    let params = PickyParams {
+        c0: 10.0,
+        rho0: 1.0,
+        nu: 0.1,
+    };
+    let all = Picky::new(0.13, params)
+        .with_effects(&["pressure", "viscosity", "gravity"])
+        .unwrap();
+    let generic = Picky::new(0.13, params)
+        .with_effects(&["viscosity", "gravity"])
+        .unwrap();
     let no_viscosity = Picky::new(0.13, PickyParams { nu: 0.0, ..params })
         .with_effects(&["pressure", "viscosity", "gravity"])
         .unwrap();
-    let generic_pressure = Picky::new(0.13, params).with_effects(&["pressure", "gravity"]).unwrap();
+    let generic_pressure = Picky::new(0.13, params)
+        .with_effects(&["pressure", "gravity"])
+        .unwrap();
     assert_eq!(Picky::<2>::VARIANTS.len(), 1);
     assert!(all.is_specialised() && !generic.is_specialised());
     assert!(!generic.plan().unwrap().specialised);
@@ -53,7 +69,13 @@ fn main() {
     for j in 0..6 {
         for i in 0..6 {
             let x = Vector2::new(0.1 * i as f64 + 0.01 * (j % 3) as f64, 0.1 * j as f64);
-            fluid.push(Particle { x, u: Vector2::new(0.1 * j as f64, -0.2 * i as f64), rho: 1.0 + 0.01 * i as f64, p: 0.0, m: 0.01 });
+            fluid.push(Particle {
+                x,
+                u: Vector2::new(0.1 * j as f64, -0.2 * i as f64),
+                rho: 1.0 + 0.01 * i as f64,
+                p: 0.0,
+                m: 0.01,
+            });
         }
     }
     let mut p = Particles::new(&fluid, &[]);
@@ -75,9 +97,20 @@ fn main() {
     for i in 0..p.len() {
         let g = Vector2::new(0.0, -1.0);
         let sum = q.du[i] + v.du[i] - g;
-        assert!((a.du[i] - sum).norm() <= 1e-12 * (1.0 + a.du[i].norm()), "{i}: {} vs {}", a.du[i], sum);
-        assert!((q.du[i] - n.du[i]).norm() <= 1e-12 * (1.0 + q.du[i].norm()), "{i}");
+        assert!(
+            (a.du[i] - sum).norm() <= 1e-12 * (1.0 + a.du[i].norm()),
+            "{i}: {} vs {}",
+            a.du[i],
+            sum
+        );
+        assert!(
+            (q.du[i] - n.du[i]).norm() <= 1e-12 * (1.0 + q.du[i].norm()),
+            "{i}"
+        );
         assert_eq!(a.drho[i], v.drho[i]);
     }
-    assert!(a.du.iter().any(|u| (u - Vector2::new(0.0, -1.0)).norm() > 1e-6));
+    assert!(a
+        .du
+        .iter()
+        .any(|u| (u - Vector2::new(0.0, -1.0)).norm() > 1e-6));
 }

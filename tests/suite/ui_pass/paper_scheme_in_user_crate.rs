@@ -1,6 +1,6 @@
-// The paper's scheme block (src/schemes/mueller2024_paper_wcsph.rs) in a user crate that depends
-// only on `sph` and imports only `sph::sph_scheme`: the generated code must name the runtime
-// through a path that resolves from here.
+//! The paper's scheme block (src/schemes/mueller2024_paper_wcsph.rs) in a user crate that depends
+//! only on `sph` and imports only `sph::sph_scheme`: the generated code must name the runtime
+//! through a path that resolves from here.
 use sph::sph_scheme;
 
 sph_scheme! {
@@ -22,7 +22,8 @@ sph_scheme! {
     }
 }
 
-fn main() {
+#[test]
+fn compiles_and_runs() {
     let params = Mueller2024Params {
         c0: 20.0,
         rho0: 1000.0,

@@ -2,7 +2,7 @@
 //! impact on the far wall), the paper's incremental bin update and a Verlet list give exactly
 //! the pair list of a fresh cell-list rebuild.
 
-mod common;
+use crate::common;
 
 use sph_runtime::kernel::SmoothingKernel;
 use sph_runtime::neighbours::{IncrementalBins, NeighbourSearch, PairList, VerletList};

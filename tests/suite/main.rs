@@ -1,0 +1,38 @@
+//! The integration tests, in one binary so that the suite links the library once
+//! (`cargo test --release --test suite`; one file with `cargo test --release --test suite
+//! stability::`). Each module was a test file of its own and keeps its own docs.
+//!
+//! The long tier is the `#[ignore]`d tests of `stability_long` and `variants`:
+//! `cargo test --release --test suite stability_long -- --ignored`.
+
+mod common;
+
+mod after_step;
+mod cli;
+mod delta_sph;
+mod density_summation;
+mod effects;
+mod generated_vs_reference;
+mod monitor;
+mod neighbours_dam_break;
+mod reference_agreement;
+mod stability;
+mod stability_guard;
+mod stability_long;
+mod study;
+mod validation_dam_break;
+mod validation_hydrostatic;
+mod validation_poiseuille;
+mod validation_taylor_green;
+mod variants;
+
+/// The blocks that must compile in a user's crate (the passing half of the macro's UI
+/// tests; the failing half is `tests/ui.rs`): each compiles as part of this crate, which
+/// depends on `sph` like a user's, and runs as a test.
+mod ui_pass {
+    mod corrected_diffusion;
+    mod minimal;
+    mod paper_scheme_in_user_crate;
+    mod pow_negative_power;
+    mod specialised_and_generic_effect_sets;
+}
