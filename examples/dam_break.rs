@@ -4,32 +4,18 @@
 //!
 //! Run with `cargo run --release --example dam_break`.
 
+use sph::data::{interpolate, martin_moyce_surge_front};
 use sph::scenes::builtin::builtin;
 use sph::scenes::load::{build_parsed, parse_scene};
 
-/// Martin & Moyce (1952), square column: `(T, x/a)`, as tabulated in jax-sph's
-/// `validation/ref/dambreak_data.py` (the same points as TrixiParticles.jl's).
-const MARTIN_MOYCE: [(f64, f64); 11] = [
-    (0.43, 1.11),
-    (0.62, 1.22),
-    (0.80, 1.44),
-    (0.97, 1.67),
-    (1.14, 1.89),
-    (1.29, 2.11),
-    (1.45, 2.33),
-    (1.62, 2.56),
-    (1.76, 2.78),
-    (1.93, 3.00),
-    (2.07, 3.22),
-];
-
-/// The experiment's front at `big_t`, linearly interpolated (`None` outside the data).
+/// The experiment's front at `big_t` (`None` outside the data): Martin & Moyce (1952), square
+/// column, as the program ships it (`sph::data`), linearly interpolated.
 fn experiment(big_t: f64) -> Option<f64> {
-    let seg = MARTIN_MOYCE
-        .windows(2)
-        .find(|w| (w[0].0..=w[1].0).contains(&big_t))?;
-    let ((t0, x0), (t1, x1)) = (seg[0], seg[1]);
-    Some(x0 + (x1 - x0) * (big_t - t0) / (t1 - t0))
+    let data = martin_moyce_surge_front();
+    let (first, last) = (data.first()?.0, data.last()?.0);
+    (first..=last)
+        .contains(&big_t)
+        .then(|| interpolate(&data, big_t))
 }
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {

@@ -40,6 +40,14 @@ pub fn matched<'a>(rows: &[&'a Row], axis: &str, a: &str, b: &str) -> Vec<(&'a R
     pairs
 }
 
+/// A signed error as a percentage with its sign (`+1.20%`, `-0.50%`).
+fn signed_percent(v: Option<f64>) -> String {
+    match v {
+        Some(e) if e > 0.0 => format!("+{}", percent(Some(e))),
+        other => percent(other),
+    }
+}
+
 fn ratio(a: Option<f64>, b: Option<f64>) -> String {
     match (a, b) {
         (Some(a), Some(b)) if b > 0.0 => format!("{}×", sig3(a / b)),
@@ -97,6 +105,24 @@ pub fn markdown(rows: &[Row]) -> String {
     let time_note = "Times are the median wall time of the steps on all threads; errors are \
                      each case's headline error (see the columns of `study.csv`).";
     let _ = writeln!(out, "{time_note}\n");
+    let configurations: std::collections::BTreeSet<(&str, &str)> = rows
+        .iter()
+        .map(|r| (r.case.as_str(), r.config.as_str()))
+        .collect();
+    let timed: f64 = rows
+        .iter()
+        .flat_map(|r| r.wall_s_1_runs.iter().chain(&r.wall_s_all_runs))
+        .sum();
+    let _ = writeln!(
+        out,
+        "The study: {} runs of {} configurations over {} cases; its timed runs add up to {} \
+         ({} h), which is the study's run time less building and measuring the scenes.\n",
+        rows.len(),
+        configurations.len(),
+        by_case(rows).len(),
+        seconds(Some(timed)),
+        sig3(timed / 3600.0),
+    );
 
     let _ = writeln!(
         out,
@@ -120,14 +146,15 @@ pub fn markdown(rows: &[Row]) -> String {
     let _ = writeln!(
         out,
         "**Convergence order of each scheme** (the least-squares order `p` of the headline \
-         error against `dx`, the order between the two finest resolutions, and the finest \
-         error; \"stalls\" where the finest order is below a third of `p` or below 0.3):\n"
+         error against `dx`, the order between the two finest resolutions, the finest error \
+         and, for Taylor–Green, the decay-rate error there; \"stalls\" where the finest \
+         order is below a third of `p` or below 0.3):\n"
     );
     let _ = writeln!(
         out,
-        "| case | scheme | resolutions | order p | finest order | finest error | stalls |"
+        "| case | scheme | resolutions | order p | finest order | finest error | decay-rate error | stalls |"
     );
-    let _ = writeln!(out, "| --- | --- | --- | ---: | ---: | ---: | --- |");
+    let _ = writeln!(out, "| --- | --- | --- | ---: | ---: | ---: | ---: | --- |");
     for name in ORDER_CASES {
         let of: Vec<&Row> = rows.iter().filter(|r| r.case == name).collect();
         for (config, conv) in convergences(&of) {
@@ -140,18 +167,49 @@ pub fn markdown(rows: &[Row]) -> String {
             } else {
                 continue;
             };
+            let decay = conv.finest().and_then(|(n, _)| {
+                of.iter()
+                    .find(|r| r.config == config && r.resolution == n)
+                    .and_then(|r| r.errors.get("decay_rate_error").copied())
+            });
             let _ = writeln!(
                 out,
-                "| {name} | {scheme} | {} | {} | {} | {} | {} |",
+                "| {name} | {scheme} | {} | {} | {} | {} | {} | {} |",
                 levels(&conv),
                 conv.order.map_or("–".into(), sig3),
                 conv.local.last().map_or("–".into(), |p| sig3(*p)),
                 percent(conv.finest().map(|f| f.1)),
+                signed_percent(decay),
                 if conv.stalls() { "yes" } else { "no" },
             );
         }
     }
     out.push('\n');
+    let baseline: Vec<&Row> = rows
+        .iter()
+        .filter(|r| r.case == "taylor_green" && r.config == "baseline" && r.ok())
+        .collect();
+    if !baseline.is_empty() {
+        let mut by_level: Vec<&Row> = baseline;
+        by_level.sort_by_key(|r| r.resolution);
+        let cells: Vec<String> = by_level
+            .iter()
+            .map(|r| {
+                format!(
+                    "{}²: {} (decay rate {})",
+                    r.resolution,
+                    percent(r.error),
+                    signed_percent(r.errors.get("decay_rate_error").copied())
+                )
+            })
+            .collect();
+        let _ = writeln!(
+            out,
+            "Taylor–Green's baseline by resolution, headline error and decay-rate error \
+             (positive: the vortex decays too fast): {}.\n",
+            cells.join("; ")
+        );
+    }
 
     let _ = writeln!(
         out,

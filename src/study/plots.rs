@@ -16,6 +16,8 @@ use super::record::Row;
 use crate::format::{percent, seconds, tick};
 use crate::plot::{category_colour, log_axis, log_range, register_fonts, text};
 use anyhow::Result;
+use plotters::coord::combinators::WithKeyPoints;
+use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
@@ -67,6 +69,51 @@ pub fn draw_all(dir: &Path, rows: &[Row]) -> Result<Vec<PathBuf>> {
     Ok(written)
 }
 
+/// A chart on `area` with log axes over `xr` and `yr`, titled and labelled in the study's
+/// style.
+type LogLog<'a> = ChartContext<
+    'a,
+    BitMapBackend<'a>,
+    Cartesian2d<WithKeyPoints<LogCoord<f64>>, WithKeyPoints<LogCoord<f64>>>,
+>;
+
+fn log_log<'a>(
+    area: &DrawingArea<BitMapBackend<'a>, Shift>,
+    title: &str,
+    (x_desc, xr): (&str, std::ops::Range<f64>),
+    (y_desc, yr): (&str, std::ops::Range<f64>),
+) -> Result<LogLog<'a>> {
+    let mut chart = ChartBuilder::on(area)
+        .caption(title, text(20))
+        .margin(15)
+        .x_label_area_size(50)
+        .y_label_area_size(80)
+        .build_cartesian_2d(log_axis(xr), log_axis(yr))?;
+    chart
+        .configure_mesh()
+        .x_desc(x_desc)
+        .y_desc(y_desc)
+        .label_style(text(13))
+        .axis_desc_style(text(14))
+        .x_label_formatter(&|v| tick(*v))
+        .y_label_formatter(&|v| tick(*v))
+        .light_line_style(RGBColor(235, 235, 235))
+        .draw()?;
+    Ok(chart)
+}
+
+/// The series labels of `chart`, upper right, in the study's style.
+fn legend(chart: &mut LogLog) -> Result<()> {
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperRight)
+        .label_font(text(12))
+        .background_style(WHITE.mix(0.85))
+        .border_style(RGBColor(200, 200, 200))
+        .draw()?;
+    Ok(())
+}
+
 fn draw_pareto(path: &Path, name: &str, rows: &[&Row]) -> Result<()> {
     let done: Vec<&Row> = rows
         .iter()
@@ -78,25 +125,15 @@ fn draw_pareto(path: &Path, name: &str, rows: &[&Row]) -> Result<()> {
     root.fill(&WHITE)?;
     let xr = log_range(done.iter().filter_map(|r| r.time()), 1.4);
     let yr = log_range(done.iter().filter_map(|r| r.error), 1.4);
-    let mut chart = ChartBuilder::on(&root)
-        .caption(
-            format!("{name}: error against wall time (Pareto front joined)"),
-            text(20),
-        )
-        .margin(15)
-        .x_label_area_size(50)
-        .y_label_area_size(80)
-        .build_cartesian_2d(log_axis(xr), log_axis(yr))?;
-    chart
-        .configure_mesh()
-        .x_desc("wall time of the steps [s], all threads, median of the repeats")
-        .y_desc(headline_label(name))
-        .label_style(text(13))
-        .axis_desc_style(text(14))
-        .x_label_formatter(&|v| tick(*v))
-        .y_label_formatter(&|v| tick(*v))
-        .light_line_style(RGBColor(235, 235, 235))
-        .draw()?;
+    let mut chart = log_log(
+        &root,
+        &format!("{name}: error against wall time (Pareto front joined)"),
+        (
+            "wall time of the steps [s], all threads, median of the repeats",
+            xr,
+        ),
+        (&headline_label(name), yr),
+    )?;
     let mut families: Vec<&str> = Vec::new();
     for r in &done {
         let f = family(&r.config);
@@ -132,13 +169,7 @@ fn draw_pareto(path: &Path, name: &str, rows: &[&Row]) -> Result<()> {
                 + Text::new(run_label(done[k]), offset, text(11)),
         ))?;
     }
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
-        .label_font(text(12))
-        .background_style(WHITE.mix(0.85))
-        .border_style(RGBColor(200, 200, 200))
-        .draw()?;
+    legend(&mut chart)?;
     root.present()?;
     Ok(())
 }
@@ -165,7 +196,7 @@ fn draw_convergence(path: &Path, name: &str, rows: &[&Row]) -> Result<()> {
     let lines = convergences(rows);
     let root = BitMapBackend::new(path, (1200, 700)).into_drawing_area();
     root.fill(&WHITE)?;
-    let (plot, legend) = root.split_horizontally(860);
+    let (plot, side) = root.split_horizontally(860);
     let xr = log_range(
         lines
             .iter()
@@ -176,24 +207,14 @@ fn draw_convergence(path: &Path, name: &str, rows: &[&Row]) -> Result<()> {
         lines.iter().flat_map(|(_, c)| c.points.iter().map(|p| p.2)),
         1.4,
     );
-    let mut chart = ChartBuilder::on(&plot)
-        .caption(format!("{name}: error against resolution"), text(20))
-        .margin(15)
-        .x_label_area_size(50)
-        .y_label_area_size(80)
-        .build_cartesian_2d(log_axis(xr), log_axis(yr))?;
-    chart
-        .configure_mesh()
-        .x_desc("resolution (particles across the reference length)")
-        .y_desc(headline_label(name))
-        .label_style(text(13))
-        .axis_desc_style(text(14))
-        .x_label_formatter(&|v| tick(*v))
-        .y_label_formatter(&|v| tick(*v))
-        .light_line_style(RGBColor(235, 235, 235))
-        .draw()?;
-    let legend = legend.margin(60, 10, 10, 10);
-    legend.draw(&Text::new(
+    let mut chart = log_log(
+        &plot,
+        &format!("{name}: error against resolution"),
+        ("resolution (particles across the reference length)", xr),
+        (&headline_label(name), yr),
+    )?;
+    let side = side.margin(60, 10, 10, 10);
+    side.draw(&Text::new(
         "configuration (fitted order p)",
         (0, 0),
         text(14),
@@ -215,9 +236,9 @@ fn draw_convergence(path: &Path, name: &str, rows: &[&Row]) -> Result<()> {
                 }),
         )?;
         let y = 24 + 20 * k as i32;
-        legend.draw(&PathElement::new(vec![(0, y + 7), (22, y + 7)], style))?;
+        side.draw(&PathElement::new(vec![(0, y + 7), (22, y + 7)], style))?;
         let order = conv.order.map_or("–".to_string(), |p| format!("{p:.2}"));
-        legend.draw(&Text::new(
+        side.draw(&Text::new(
             format!("{label} (p = {order})"),
             (28, y),
             text(12),
@@ -242,22 +263,12 @@ fn draw_cost(path: &Path, rows: &[Row]) -> Result<()> {
         1.5,
     );
     let threads = rows.iter().map(|r| r.threads_all).max().unwrap_or(1);
-    let mut chart = ChartBuilder::on(&root)
-        .caption("wall time per particle and step", text(20))
-        .margin(15)
-        .x_label_area_size(50)
-        .y_label_area_size(80)
-        .build_cartesian_2d(log_axis(xr), log_axis(yr))?;
-    chart
-        .configure_mesh()
-        .x_desc("particles (fluid and wall)")
-        .y_desc("seconds per particle-step")
-        .label_style(text(13))
-        .axis_desc_style(text(14))
-        .x_label_formatter(&|v| tick(*v))
-        .y_label_formatter(&|v| tick(*v))
-        .light_line_style(RGBColor(235, 235, 235))
-        .draw()?;
+    let mut chart = log_log(
+        &root,
+        "wall time per particle and step",
+        ("particles (fluid and wall)", xr),
+        ("seconds per particle-step", yr),
+    )?;
     for (k, (name, of)) in by_case(rows).into_iter().enumerate() {
         let colour = category_colour(k);
         chart
@@ -274,13 +285,7 @@ fn draw_cost(path: &Path, rows: &[Row]) -> Result<()> {
             .label(format!("{name}, {threads} threads"))
             .legend(move |(x, y)| Circle::new((x + 8, y), 4, colour.stroke_width(1)));
     }
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
-        .label_font(text(12))
-        .background_style(WHITE.mix(0.85))
-        .border_style(RGBColor(200, 200, 200))
-        .draw()?;
+    legend(&mut chart)?;
     root.present()?;
     Ok(())
 }

@@ -1,5 +1,5 @@
-//! The `sph` program end to end: a bad scene is refused before anything is written, and a
-//! short Taylor–Green run writes every output file.
+//! The `sph` program end to end: a bad scene is refused before anything is written, a short
+//! Taylor–Green run writes every output file, and `sph study recommend` reads a study.
 
 use std::path::PathBuf;
 use std::process::{Command, Output};
@@ -104,8 +104,103 @@ fn a_short_taylor_green_run_writes_its_output() {
             .any(|n| n.starts_with("frame_") && n.ends_with(".vtu")),
         "{names:?}"
     );
-    let png = std::fs::read(out.join("frame.png")).unwrap();
-    assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n");
+    for picture in ["frame.png", "diagnostics.png"] {
+        let png = std::fs::read(out.join(picture)).unwrap();
+        assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n", "{picture}");
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn study_recommend_reads_a_study_and_refuses_bad_arguments() {
+    let study = concat!(env!("CARGO_MANIFEST_DIR"), "/docs/study");
+    let text = |o: &Output| {
+        format!(
+            "{}{}",
+            String::from_utf8_lossy(&o.stdout),
+            String::from_utf8_lossy(&o.stderr)
+        )
+    };
+    let reached = sph(&[
+        "study",
+        "recommend",
+        "--case",
+        "taylor_green",
+        "--error",
+        "0.5",
+        "--out",
+        study,
+    ]);
+    assert_eq!(reached.status.code(), Some(0), "{}", text(&reached));
+    assert!(
+        text(&reached).contains("cheapest that reached it: "),
+        "{}",
+        text(&reached)
+    );
+    let missed = sph(&[
+        "study",
+        "recommend",
+        "--case",
+        "taylor_green",
+        "--error",
+        "1e-9",
+        "--out",
+        study,
+    ]);
+    assert_eq!(missed.status.code(), Some(0), "{}", text(&missed));
+    assert!(
+        text(&missed).contains("no measured configuration reached it")
+            && text(&missed).contains("most accurate measured: "),
+        "{}",
+        text(&missed)
+    );
+    let unknown = sph(&[
+        "study",
+        "recommend",
+        "--case",
+        "taylor_gren",
+        "--error",
+        "0.01",
+        "--out",
+        study,
+    ]);
+    assert_eq!(unknown.status.code(), Some(2));
+    assert!(
+        text(&unknown).contains("no case `taylor_gren`") && text(&unknown).contains("taylor_green"),
+        "{}",
+        text(&unknown)
+    );
+    let negative = sph(&[
+        "study",
+        "recommend",
+        "--case",
+        "poiseuille",
+        "--error",
+        "-1",
+        "--out",
+        study,
+    ]);
+    assert_eq!(negative.status.code(), Some(2));
+    assert!(
+        text(&negative).contains("--error must be a positive"),
+        "{}",
+        text(&negative)
+    );
+
+    // A study of an unknown case is refused before anything is written.
+    let dir = temp_dir("study");
+    let out = dir.join("out");
+    let bad = sph(&[
+        "study",
+        "--quick",
+        "--cases",
+        "dam_brake",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(bad.status.code(), Some(2), "{}", text(&bad));
+    assert!(text(&bad).contains("no case `dam_brake`"), "{}", text(&bad));
+    assert!(!out.exists(), "nothing may be written for a bad --cases");
     std::fs::remove_dir_all(&dir).ok();
 }
 

@@ -15,6 +15,7 @@ mod effects;
 mod generated_vs_reference;
 mod monitor;
 mod neighbours_dam_break;
+mod readme_findings;
 mod reference_agreement;
 mod stability;
 mod stability_guard;

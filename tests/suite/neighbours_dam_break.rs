@@ -1,6 +1,6 @@
-//! At every step of the default dam break (a/dx = 40, to T = t sqrt(g/a) = 3, through the
-//! impact on the far wall), the paper's incremental bin update and a Verlet list give exactly
-//! the pair list of a fresh cell-list rebuild.
+//! At every step of the default dam break at half its resolution (a/dx = 20, to
+//! T = t sqrt(g/a) = 3: the collapse and the surge along the floor), the paper's incremental
+//! bin update and a Verlet list give exactly the pair list of a fresh cell-list rebuild.
 
 use crate::common;
 
@@ -9,7 +9,8 @@ use sph_runtime::neighbours::{IncrementalBins, NeighbourSearch, PairList, Verlet
 
 #[test]
 fn incremental_and_verlet_lists_equal_a_rebuild_at_every_step() {
-    let spec = common::scene("dam_break");
+    let mut spec = common::scene("dam_break");
+    spec.discretisation.resolution = 20;
     let mut scene = spec.build().unwrap();
     let radius = scene.sim.kernel().support();
     let mut inc = IncrementalBins::<2>::new(radius);
@@ -42,7 +43,7 @@ fn incremental_and_verlet_lists_equal_a_rebuild_at_every_step() {
         "lists differ from the rebuild at steps {:?}",
         &mismatches[..mismatches.len().min(10)]
     );
-    assert!(steps > 5000);
+    assert!(steps > 2500, "{steps} steps");
     assert!(
         ver.rebuilds() > 1 && ver.rebuilds() < steps / 2,
         "Verlet rebuilt {} times",

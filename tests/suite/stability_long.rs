@@ -27,6 +27,12 @@ fn dam_break_past_the_far_wall_impact_a40() {
 /// centre of mass and free surface within 0.5 dx of the predicted compression, max|u| < 1.5%
 /// of sqrt(gH) once settled.
 fn assert_at_rest(f: &TankFigures) {
+    assert_at_rest_but(f, 0.5, 0.015);
+}
+
+/// [`assert_at_rest`] with the free-surface bound `surface` (in dx) and the speed bound
+/// `speed` (over sqrt(gH)) given: for a scheme whose limitation is measured.
+fn assert_at_rest_but(f: &TankFigures, surface: f64, speed: f64) {
     assert!(f.stopped.is_none(), "{:?}", f.stopped);
     assert_eq!(f.outside, 0);
     assert!(
@@ -36,12 +42,12 @@ fn assert_at_rest(f: &TankFigures) {
     );
     assert!(f.com_drift < 0.5, "centre of mass drift {} dx", f.com_drift);
     assert!(
-        f.surface_drift < 0.5,
+        f.surface_drift < surface,
         "surface drift {} dx",
         f.surface_drift
     );
     assert!(
-        f.max_speed_settled < 0.015,
+        f.max_speed_settled < speed,
         "max|u| {} sqrt(gH)",
         f.max_speed_settled
     );
@@ -64,25 +70,8 @@ fn hydrostatic_tank_with_molteni_colagrossi_diffusion_to_t100() {
         "tank H/dx = 40 to T = 100 ({:.1} s): {f:#?}",
         start.elapsed().as_secs_f64()
     );
-    assert!(f.stopped.is_none(), "{:?}", f.stopped);
-    assert_eq!(f.outside, 0);
-    assert!(
-        f.pressure_rms_max < 0.03,
-        "pressure RMS {}",
-        f.pressure_rms_max
-    );
-    assert!(f.com_drift < 0.5, "centre of mass drift {} dx", f.com_drift);
     // The limitation, as measured (2.03 dx; 1.64%).
-    assert!(
-        f.surface_drift < 2.1,
-        "surface drift {} dx",
-        f.surface_drift
-    );
-    assert!(
-        f.max_speed_settled < 0.017,
-        "max|u| {} sqrt(gH)",
-        f.max_speed_settled
-    );
+    assert_at_rest_but(&f, 2.1, 0.017);
 }
 
 /// The same tank with Fourtakas et al.'s (2019) hydrostatic-corrected diffusion
