@@ -5,7 +5,8 @@
 //! - [`schemes`]: the library of variants written that way;
 //! - [`reference`]: the source paper's WCSPH scheme written by hand (loop and matrix forms);
 //! - [`check`]: compare any scheme's rates with a reference on random particle sets;
-//! - [`scenes`]: dam break, hydrostatic tank, Taylor–Green and Poiseuille, from TOML files;
+//! - [`scenes`]: dam break, hydrostatic tank, Taylor–Green and Poiseuille, and any case built
+//!   from bodies (shapes, initial fields as [`expr`] expressions, probes), from TOML files;
 //! - [`study`]: what accuracy costs in time, measured on the scenes with a known answer;
 //! - [`plot`]: the pictures (frames, diagnostics, study plots);
 //! - [`data`]: the reference data the scenes are compared with;
@@ -18,6 +19,7 @@ extern crate self as sph;
 pub mod check;
 pub mod cli;
 pub mod data;
+pub mod expr;
 pub mod format;
 pub mod plot;
 pub mod reference;

@@ -42,6 +42,18 @@ pub fn plan(args: &PlanArgs) -> ExitCode {
         p.walls().len(),
         sim.pairs.len()
     );
+    for b in &scene.bodies {
+        println!(
+            "  body `{}` ({:?}): {} particles",
+            b.name, b.role, b.particles
+        );
+    }
+    for s in &scene.probes.specs {
+        println!("  probe `{}`: {:?} at {:?}", s.name, s.quantity, s.at);
+    }
+    if !p.walls().is_empty() {
+        println!("  wall motion: none, walls are at rest (moving walls are not supported yet)");
+    }
     let Some(info) = sim.scheme().plan() else {
         println!(
             "scheme: {} (hand-written: no compiled plan to show)",

@@ -21,6 +21,7 @@
 
 use crate::scenes::builtin::{builtin, builtin_names};
 use crate::scenes::load::{build_parsed, located_warnings, parse_scene, SceneFileError};
+use crate::scenes::probes::Probes;
 use crate::scenes::{Scene, SceneMeasure};
 use anyhow::{Context, Result};
 use clap::Args;
@@ -297,6 +298,54 @@ impl Output {
     }
 }
 
+/// `probes.csv`: the scene's probes every `interval`, and its rows for `probes.png`.
+struct ProbeLog {
+    csv: csv::Writer<std::fs::File>,
+    header: Vec<String>,
+    rows: Vec<Vec<f64>>,
+    interval: f64,
+    next: u64,
+}
+
+impl ProbeLog {
+    /// The log, or `None` for a scene without probes.
+    fn create(dir: &Path, probes: &Probes, interval: f64) -> Result<Option<Self>> {
+        if probes.is_empty() {
+            return Ok(None);
+        }
+        let path = dir.join("probes.csv");
+        let mut csv = csv::Writer::from_path(&path)
+            .with_context(|| format!("cannot create {}", path.display()))?;
+        let mut header = vec!["t".to_string()];
+        header.extend(probes.names());
+        csv.write_record(&header)?;
+        Ok(Some(Self {
+            csv,
+            header,
+            rows: Vec::new(),
+            interval,
+            next: 0,
+        }))
+    }
+
+    /// Writes a row when the simulation has reached the next probe time (or `force`).
+    fn sample(&mut self, sim: &Simulation<2>, probes: &Probes, force: bool) -> Result<()> {
+        let t = sim.time();
+        let due = t >= self.next as f64 * self.interval * (1.0 - 1e-12);
+        if !(due || force) || self.rows.last().is_some_and(|r| r[0] == t) {
+            return Ok(());
+        }
+        let mut values = vec![t];
+        values.extend(probes.values(sim));
+        self.csv
+            .write_record(values.iter().map(|v| csv_number(*v)))?;
+        self.csv.flush()?;
+        self.rows.push(values);
+        self.next = ((t / self.interval) * (1.0 + 1e-12)).floor() as u64 + 1;
+        Ok(())
+    }
+}
+
 fn progress_bar(quiet: bool) -> ProgressBar {
     if quiet || !std::io::stderr().is_terminal() {
         return ProgressBar::hidden();
@@ -326,9 +375,15 @@ fn execute(args: &RunArgs, scene: &mut Scene, name: &str, dir: &Path) -> Result<
         );
     }
     let mut out = Output::create(dir, name, scene.measure.as_ref(), args.png_at)?;
+    let probe_interval = scene.spec.run.probe_interval.unwrap_or(interval);
+    let mut probe_log = ProbeLog::create(dir, &scene.probes, probe_interval)?;
+    let probes = &scene.probes;
     let sim = &mut scene.sim;
     let measure = scene.measure.as_ref();
     out.frame(sim, measure, 0.0)?;
+    if let Some(log) = probe_log.as_mut() {
+        log.sample(sim, probes, true)?;
+    }
 
     let bar = progress_bar(args.quiet);
     bar.set_message(format!("step 0 t = 0 n = {n}"));
@@ -374,6 +429,9 @@ fn execute(args: &RunArgs, scene: &mut Scene, name: &str, dir: &Path) -> Result<
             }
         }
         let t = sim.time();
+        if let Some(log) = probe_log.as_mut() {
+            log.sample(sim, probes, false)?;
+        }
         if t >= next_frame as f64 * interval * (1.0 - 1e-12) {
             out.frame(sim, measure, dt)?;
             // A step longer than the interval passes several output times: skip those.
@@ -387,6 +445,20 @@ fn execute(args: &RunArgs, scene: &mut Scene, name: &str, dir: &Path) -> Result<
     }
     if out.last_frame_time != sim.time() {
         out.frame(sim, measure, dt)?;
+    }
+    if let Some(log) = probe_log.as_mut() {
+        log.sample(sim, probes, true)?;
+        let path = dir.join("probes.png");
+        let title = format!("{}: probes", scene.spec.name);
+        draw_diagnostics(&path, &title, &log.header, &log.rows, &probes.panels())
+            .with_context(|| format!("cannot write {}", path.display()))?;
+        if !args.quiet {
+            println!(
+                "probes: {} rows of {} columns in probes.csv, drawn in probes.png",
+                log.rows.len(),
+                log.header.len() - 1
+            );
+        }
     }
     bar.finish_and_clear();
     let wall = started.elapsed();

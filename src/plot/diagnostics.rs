@@ -35,7 +35,7 @@ pub fn draw_diagnostics(
     let body = root.titled(title, text(20))?;
     let areas = body.split_evenly((n as usize, 1));
     for (panel, area) in panels.iter().zip(areas) {
-        let (xc, yc) = (column(panel.x.0)?, column(panel.y.0)?);
+        let (xc, yc) = (column(&panel.x.0)?, column(&panel.y.0)?);
         let data: Vec<(f64, f64)> = rows
             .iter()
             .map(|r| (r[xc], r[yc]))
@@ -82,15 +82,15 @@ fn draw_panel(
     macro_rules! draw {
         ($yr:expr) => {{
             let mut chart = ChartBuilder::on(area)
-                .caption(panel.title, text(16))
+                .caption(&panel.title, text(16))
                 .margin(10)
                 .x_label_area_size(45)
                 .y_label_area_size(75)
                 .build_cartesian_2d(xr.clone(), $yr)?;
             chart
                 .configure_mesh()
-                .x_desc(panel.x.1)
-                .y_desc(panel.y.1)
+                .x_desc(&panel.x.1)
+                .y_desc(&panel.y.1)
                 .label_style(text(13))
                 .axis_desc_style(text(14))
                 .y_label_formatter(&|v| tick(*v))

@@ -1,7 +1,7 @@
 //! The scene files shipped in `scenes/`, embedded in the binary.
 
 /// `(name, TOML text)` of every built-in scene; the first is the default.
-pub const BUILTIN: [(&str, &str); 4] = [
+pub const BUILTIN: [(&str, &str); 5] = [
     ("dam_break", include_str!("../../scenes/dam_break.toml")),
     (
         "hydrostatic_tank",
@@ -12,6 +12,10 @@ pub const BUILTIN: [(&str, &str); 4] = [
         include_str!("../../scenes/taylor_green.toml"),
     ),
     ("poiseuille", include_str!("../../scenes/poiseuille.toml")),
+    (
+        "hydrostatic_probes",
+        include_str!("../../scenes/hydrostatic_probes.toml"),
+    ),
 ];
 
 /// The TOML text of the built-in scene `name`.

@@ -121,9 +121,9 @@ impl SceneMeasure for SurgeFront {
     fn panels(&self) -> Vec<Panel> {
         vec![
             Panel {
-                title: "surge front against Martin & Moyce (1952)",
-                x: ("T_sqrt_g_over_a", "T = t √(g/a)"),
-                y: ("front_over_a", "x_front / a"),
+                title: "surge front against Martin & Moyce (1952)".into(),
+                x: ("T_sqrt_g_over_a".into(), "T = t √(g/a)".into()),
+                y: ("front_over_a".into(), "x_front / a".into()),
                 reference: Some(Reference::Points {
                     label: "Martin & Moyce (1952)".into(),
                     points: crate::data::martin_moyce_surge_front(),
@@ -131,9 +131,9 @@ impl SceneMeasure for SurgeFront {
                 log_y: false,
             },
             Panel {
-                title: "residual column height against Martin & Moyce (1952)",
-                x: ("T_sqrt_g_over_a", "T = t √(g/a)"),
-                y: ("height_over_H", "h / H at the left wall"),
+                title: "residual column height against Martin & Moyce (1952)".into(),
+                x: ("T_sqrt_g_over_a".into(), "T = t √(g/a)".into()),
+                y: ("height_over_H".into(), "h / H at the left wall".into()),
                 reference: Some(Reference::Points {
                     label: "Martin & Moyce (1952)".into(),
                     points: crate::data::martin_moyce_height(),

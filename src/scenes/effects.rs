@@ -58,7 +58,11 @@ pub fn applies_body_force(e: &sph_runtime::effects::EffectInfo) -> bool {
 
 /// True when the geometry has wall particles.
 pub fn has_walls(geometry: &Geometry) -> bool {
-    !matches!(geometry, Geometry::TaylorGreen(_))
+    match geometry {
+        Geometry::TaylorGreen(_) => false,
+        Geometry::Bodies(g) => g.bodies.iter().any(|b| b.role == super::spec::Role::Wall),
+        _ => true,
+    }
 }
 
 /// True when the geometry drives the flow with a body force of its own.

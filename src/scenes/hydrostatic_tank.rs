@@ -141,16 +141,16 @@ impl SceneMeasure for CentreLinePressure {
     fn panels(&self) -> Vec<Panel> {
         vec![
             Panel {
-                title: "centre-line pressure error against ρ g (H - y)",
-                x: ("t_sqrt_g_over_H", "t √(g/H)"),
-                y: ("pressure_rms_error", "RMS error / (ρ g H)"),
+                title: "centre-line pressure error against ρ g (H - y)".into(),
+                x: ("t_sqrt_g_over_H".into(), "t √(g/H)".into()),
+                y: ("pressure_rms_error".into(), "RMS error / (ρ g H)".into()),
                 reference: None,
                 log_y: true,
             },
             Panel {
-                title: "largest speed (at rest: 0)",
-                x: ("t_sqrt_g_over_H", "t √(g/H)"),
-                y: ("max_speed_over_sqrt_gH", "max |u| / √(g H)"),
+                title: "largest speed (at rest: 0)".into(),
+                x: ("t_sqrt_g_over_H".into(), "t √(g/H)".into()),
+                y: ("max_speed_over_sqrt_gH".into(), "max |u| / √(g H)".into()),
                 reference: None,
                 log_y: true,
             },

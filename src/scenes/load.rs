@@ -17,7 +17,8 @@
 //! ```
 
 use super::spec::{
-    DamBreakGeometry, HydrostaticGeometry, PoiseuilleGeometry, SceneSpec, TaylorGreenGeometry,
+    BodiesGeometry, DamBreakGeometry, HydrostaticGeometry, PoiseuilleGeometry, SceneSpec,
+    TaylorGreenGeometry,
 };
 use super::{Scene, SceneError};
 use serde::de::{self, DeserializeOwned, IntoDeserializer};
@@ -155,7 +156,11 @@ pub fn locate_scene_error(text: &str, origin: &str, e: &SceneError) -> SceneFile
     let Ok(doc) = ImDocument::parse(text) else {
         return SceneFileError::new(origin, text, None, Some(e.key.clone()), e.message.clone());
     };
-    let (offset, missing) = find_key(&doc, &e.key);
+    let (mut offset, missing) = find_key(&doc, &e.key);
+    if let (Some(inside), None) = (e.offset, &missing) {
+        // An expression's problem: point into the string (escapes aside, bytes match).
+        offset = string_start(&doc, &e.key).map(|s| s + inside).or(offset);
+    }
     let message = match missing {
         None => e.message.clone(),
         Some(parent) if parent.is_empty() => {
@@ -190,36 +195,97 @@ fn read(path: &Path, origin: &str) -> Result<String, SceneFileError> {
     })
 }
 
-/// Byte offset of dotted `key` in `doc`. When the key is absent: the offset of the deepest
-/// existing parent (its table header or key; `None` for the root) and that parent's dotted
-/// name as the second value.
+/// A place being walked to: an item, an entry of an array of tables, or an array element.
+#[derive(Clone, Copy)]
+enum Node<'a> {
+    Item(&'a Item),
+    Table(&'a toml_edit::Table),
+    Value(&'a toml_edit::Value),
+}
+
+impl<'a> Node<'a> {
+    fn table_like(self) -> Option<&'a dyn TableLike> {
+        match self {
+            Node::Item(i) => i.as_table_like(),
+            Node::Table(t) => Some(t),
+            Node::Value(v) => v.as_inline_table().map(|t| t as &dyn TableLike),
+        }
+    }
+
+    /// The child at `seg` (a key, or an index into an array), and where it starts.
+    fn child(self, seg: &str) -> Option<(Option<usize>, Node<'a>)> {
+        if let Ok(k) = seg.parse::<usize>() {
+            return match self {
+                Node::Item(Item::ArrayOfTables(a)) => {
+                    let t = a.get(k)?;
+                    Some((t.span().map(|s| s.start), Node::Table(t)))
+                }
+                Node::Item(Item::Value(toml_edit::Value::Array(a)))
+                | Node::Value(toml_edit::Value::Array(a)) => {
+                    let v = a.get(k)?;
+                    Some((v.span().map(|s| s.start), Node::Value(v)))
+                }
+                _ => None,
+            };
+        }
+        let (key, item) = self.table_like()?.get_key_value(seg)?;
+        let at = match item {
+            // A `[table]` header is the better place to point at than its first key.
+            Item::Table(t) => t.span().or_else(|| key.span()),
+            _ => key.span().or_else(|| item.span()),
+        };
+        Some((at.map(|s| s.start), Node::Item(item)))
+    }
+
+    fn value(self) -> Option<&'a toml_edit::Value> {
+        match self {
+            Node::Item(i) => i.as_value(),
+            Node::Value(v) => Some(v),
+            Node::Table(_) => None,
+        }
+    }
+}
+
+/// Byte offset of dotted `key` in `doc` (a segment that is a number indexes an array or an
+/// array of tables: `geometry.bodies.1.shape`). When the key is absent: the offset of the
+/// deepest existing parent (its table header or key; `None` for the root) and that parent's
+/// dotted name as the second value.
 fn find_key(doc: &ImDocument<&str>, key: &str) -> (Option<usize>, Option<String>) {
-    let mut table: &dyn TableLike = doc.as_table();
+    let mut node = Node::Item(doc.as_item());
     let mut found: Option<usize> = None;
     let mut path: Vec<&str> = Vec::new();
-    let segments: Vec<&str> = key.split('.').collect();
-    for (n, seg) in segments.iter().enumerate() {
-        let Some((k, item)) = table.get_key_value(seg) else {
+    for seg in key.split('.') {
+        if seg.parse::<usize>().is_err() && node.table_like().is_none() && !path.is_empty() {
+            // A value where the key wants a table: point at the value.
+            return (found, None);
+        }
+        let Some((at, next)) = node.child(seg) else {
             return (found, Some(path.join(".")));
         };
         path.push(seg);
-        found = k.span().or_else(|| item.span()).map(|s| s.start).or(found);
-        if n + 1 == segments.len() {
-            return (found, None);
-        }
-        match item.as_table_like() {
-            Some(t) => {
-                // A `[table]` header is the better place to point at than its first key.
-                if let Item::Table(t) = item {
-                    found = t.span().map(|s| s.start).or(found);
-                }
-                table = t;
-            }
-            // A value where the key wants a table: point at the value.
-            None => return (found, None),
-        }
+        found = at.or(found);
+        node = next;
     }
     (found, None)
+}
+
+/// The byte offset where the string value at dotted `key` starts (after its opening quote).
+fn string_start(doc: &ImDocument<&str>, key: &str) -> Option<usize> {
+    let mut node = Node::Item(doc.as_item());
+    for seg in key.split('.') {
+        node = node.child(seg)?.1;
+    }
+    let value = node.value()?;
+    value.as_str()?;
+    let start = value.span()?.start;
+    // `"..."` and `'...'` open with one quote character, `"""` and `'''` with three.
+    let rest = &doc.raw()[start..];
+    let quote = if rest.starts_with("\"\"\"") || rest.starts_with("'''") {
+        3
+    } else {
+        1
+    };
+    Some(start + quote)
 }
 
 /// A place in the document: a key (or table header) and its value.
@@ -376,6 +442,7 @@ fn probe_geometry(text: &str) -> Option<Result<(), toml::de::Error>> {
         "hydrostatic_tank" => probe::<HydrostaticGeometry>(text),
         "taylor_green" => probe::<TaylorGreenGeometry>(text),
         "poiseuille" => probe::<PoiseuilleGeometry>(text),
+        "bodies" => probe::<BodiesGeometry>(text),
         _ => return None,
     })
 }

@@ -10,6 +10,7 @@
 //!
 //! Which effects a scene switches on, and the checks on them, are in [`effects`].
 
+pub mod bodies;
 pub mod builtin;
 pub mod dam_break;
 pub mod effects;
@@ -17,6 +18,8 @@ pub mod error_norms;
 pub mod hydrostatic_tank;
 pub mod load;
 pub mod poiseuille;
+pub mod probes;
+pub mod shapes;
 pub mod spec;
 pub mod taylor_green;
 pub mod variant;
@@ -42,6 +45,8 @@ use std::fmt;
 pub struct SceneError {
     pub key: String,
     pub message: String,
+    /// For a string value (an expression): the byte offset of the problem inside it.
+    pub offset: Option<usize>,
 }
 
 impl SceneError {
@@ -49,7 +54,14 @@ impl SceneError {
         Self {
             key: key.into(),
             message: message.into(),
+            offset: None,
         }
+    }
+
+    /// The same error, pointing `offset` bytes into the key's string value.
+    pub fn at_offset(mut self, offset: usize) -> Self {
+        self.offset = Some(offset);
+        self
     }
 }
 
@@ -79,9 +91,10 @@ pub trait SceneMeasure: Send {
 /// One panel of `diagnostics.png`: the column `y` of `diagnostics.csv` against the column
 /// `x`, each with its axis label, beside the reference the scene compares it with.
 pub struct Panel {
-    pub title: &'static str,
-    pub x: (&'static str, &'static str),
-    pub y: (&'static str, &'static str),
+    pub title: String,
+    /// `(column, axis label)`.
+    pub x: (String, String),
+    pub y: (String, String),
     pub reference: Option<Reference>,
     /// Draw `y` on a log axis.
     pub log_y: bool,
@@ -114,6 +127,10 @@ pub struct Scene {
     pub dx: f64,
     pub sim: Simulation<2>,
     pub measure: Box<dyn SceneMeasure>,
+    /// The scene's `[[probes]]`, written to `probes.csv`.
+    pub probes: probes::Probes,
+    /// For a scene of bodies: each body's particle count (empty for the built-in geometries).
+    pub bodies: Vec<bodies::BodyCount>,
     /// What the scene's checks found that does not stop it (an unused parameter, ...).
     pub warnings: Vec<SceneError>,
 }
@@ -159,6 +176,7 @@ impl SceneSpec {
             Geometry::HydrostaticTank(g) => g.depth,
             Geometry::TaylorGreen(g) => g.length,
             Geometry::Poiseuille(g) => g.width,
+            Geometry::Bodies(g) => g.reference_length,
         }
     }
 
@@ -380,12 +398,22 @@ impl SceneSpec {
         };
         let config = self.config_for(&physics)?;
         let dx = self.dx();
+        let mut warnings = physics.warnings;
+        let mut body_counts = Vec::new();
         let (layout, measure): (Layout, Box<dyn SceneMeasure>) = match &self.geometry {
             Geometry::DamBreak(g) => dam_break::build(self, g, dx, &params)?,
             Geometry::HydrostaticTank(g) => hydrostatic_tank::build(self, g, dx, &params, &config)?,
             Geometry::TaylorGreen(g) => taylor_green::build(g, dx, &params)?,
             Geometry::Poiseuille(g) => poiseuille::build(g, dx, &params)?,
+            Geometry::Bodies(g) => {
+                positive("geometry.reference_length", g.reference_length)?;
+                let built = bodies::build(self, g, dx, &params)?;
+                body_counts = built.counts;
+                warnings.extend(built.warnings);
+                (built.layout, Box::new(bodies::NoMeasure))
+            }
         };
+        let probes = probes::Probes::new(&self.probes, &layout.domain)?;
         let mut particles = layout.particles;
         // The geometry set pressures; the densities follow from the scheme's own equation of
         // state (Tait, linear, ...), so the initial state is at the pressure it was built for.
@@ -393,15 +421,22 @@ impl SceneSpec {
             particles.rho[i] = scheme.density(particles.p[i]);
         }
         let mut config = config;
-        if let (DomainCheck::Domain, Geometry::DamBreak(_) | Geometry::HydrostaticTank(_)) =
-            (config.monitor.domain, &self.geometry)
-        {
-            // The tanks are open at the top: a splash above the walls has not left them.
+        if let DomainCheck::Domain = config.monitor.domain {
             let d = &layout.domain;
-            config.monitor.domain = DomainCheck::Box {
-                min: d.min,
-                max: Vector2::new(d.max.x, f64::INFINITY),
-            };
+            match &self.geometry {
+                // The tanks are open at the top: a splash above the walls has not left them.
+                Geometry::DamBreak(_) | Geometry::HydrostaticTank(_) => {
+                    config.monitor.domain = DomainCheck::Box {
+                        min: d.min,
+                        max: Vector2::new(d.max.x, f64::INFINITY),
+                    };
+                }
+                Geometry::Bodies(g) => {
+                    let (min, max) = bodies::monitor_box(g, d);
+                    config.monitor.domain = DomainCheck::Box { min, max };
+                }
+                _ => {}
+            }
         }
         let sim = Simulation::new(particles, layout.domain, scheme, config)
             .map_err(|e| SceneError::new("discretisation.h_over_dx", e.0))?;
@@ -415,7 +450,9 @@ impl SceneSpec {
             dx,
             sim,
             measure,
-            warnings: physics.warnings,
+            probes,
+            bodies: body_counts,
+            warnings,
         })
     }
 }

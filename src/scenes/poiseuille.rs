@@ -169,9 +169,9 @@ impl SceneMeasure for PoiseuilleSeries {
         let series = *self;
         vec![
             Panel {
-                title: "centre-line velocity against the series solution",
-                x: ("t", "t [s]"),
-                y: ("centre_velocity", "u at y = L/2 [m/s]"),
+                title: "centre-line velocity against the series solution".into(),
+                x: ("t".into(), "t [s]".into()),
+                y: ("centre_velocity".into(), "u at y = L/2 [m/s]".into()),
                 reference: Some(Reference::Curve {
                     label: "series (Morris et al. 1997)".into(),
                     y: Box::new(move |t| series.velocity(0.5 * series.width, t)),
@@ -179,9 +179,12 @@ impl SceneMeasure for PoiseuilleSeries {
                 log_y: false,
             },
             Panel {
-                title: "velocity profile error against the series solution",
-                x: ("t", "t [s]"),
-                y: ("profile_l2_error", "relative L2 error of the profile"),
+                title: "velocity profile error against the series solution".into(),
+                x: ("t".into(), "t [s]".into()),
+                y: (
+                    "profile_l2_error".into(),
+                    "relative L2 error of the profile".into(),
+                ),
                 reference: None,
                 log_y: true,
             },

@@ -32,6 +32,9 @@ pub struct SceneSpec {
     /// and CFL checked).
     #[serde(default)]
     pub monitor: MonitorSpec,
+    /// Point probes written to `probes.csv` (see [`super::probes`]).
+    #[serde(default)]
+    pub probes: Vec<super::probes::ProbeSpec>,
 }
 
 /// Which built-in geometry and its parameters.
@@ -42,6 +45,93 @@ pub enum Geometry {
     HydrostaticTank(HydrostaticGeometry),
     TaylorGreen(TaylorGreenGeometry),
     Poiseuille(PoiseuilleGeometry),
+    /// Any case: fluid and wall bodies cut from shapes (see [`super::bodies`]).
+    Bodies(BodiesGeometry),
+}
+
+/// A case built from bodies: `[[geometry.bodies]]` entries, each a shape filled with fluid or
+/// with wall layers, on one lattice of spacing `reference_length / resolution`.
+#[derive(Clone, Debug, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct BodiesGeometry {
+    /// The length that `discretisation.resolution` particles span.
+    pub reference_length: f64,
+    /// Named numbers the bodies' expressions may use.
+    #[serde(default)]
+    pub constants: BTreeMap<String, f64>,
+    /// The box the particles live in (default: the bodies' bounds, nothing periodic).
+    #[serde(default)]
+    pub domain: Option<DomainSpec>,
+    pub bodies: Vec<BodySpec>,
+}
+
+/// The domain box.
+#[derive(Clone, Debug, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct DomainSpec {
+    pub min: [f64; 2],
+    pub max: [f64; 2],
+    /// Periodic axes, `[x, y]`.
+    #[serde(default)]
+    pub periodic: [bool; 2],
+    /// Sides the fluid may leave through without the monitor stopping the run (a tank's
+    /// open top: `open = ["top"]`).
+    #[serde(default)]
+    pub open: Vec<BoxSide>,
+}
+
+/// A side of an axis-aligned box.
+#[derive(Clone, Copy, Debug, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum BoxSide {
+    Left,
+    Right,
+    Bottom,
+    Top,
+}
+
+/// What a body is made of.
+#[derive(Clone, Copy, Debug, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum Role {
+    Fluid,
+    Wall,
+}
+
+/// Where a wall body's layers lie.
+#[derive(Clone, Copy, Debug, Default, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum WallSide {
+    /// Inside the shape's boundary (the shape is the wall).
+    #[default]
+    Inside,
+    /// Outside it (the shape is the container the wall surrounds).
+    Outside,
+}
+
+/// One body.
+#[derive(Clone, Debug, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct BodySpec {
+    pub name: String,
+    pub role: Role,
+    pub shape: super::shapes::Shape,
+    /// Fluid: initial velocity `[u, v]`, expressions of `x`, `y` (default at rest).
+    #[serde(default)]
+    pub velocity: Option<[String; 2]>,
+    /// Fluid: initial pressure, an expression of `x`, `y` (default 0); the density follows
+    /// from the scheme's equation of state.
+    #[serde(default)]
+    pub pressure: Option<String>,
+    /// Wall: the number of particle layers (default: enough for the kernel's support).
+    #[serde(default)]
+    pub layers: Option<usize>,
+    /// Wall: whether the layers lie inside or outside the shape's boundary.
+    #[serde(default)]
+    pub side: WallSide,
+    /// Wall: sides of the shape's bounding box beyond which no layer is put (an open top).
+    #[serde(default)]
+    pub open: Vec<BoxSide>,
 }
 
 /// A water column of width `column_width` and height `column_height` against the left wall
@@ -235,6 +325,9 @@ pub struct Run {
     pub density_band: f64,
     #[serde(default)]
     pub threads: ThreadsSpec,
+    /// Time between the rows of `probes.csv` (default: `output_interval`).
+    #[serde(default)]
+    pub probe_interval: Option<f64>,
 }
 
 fn default_band() -> f64 {

@@ -128,9 +128,9 @@ impl SceneMeasure for TaylorGreen {
         let tg = *self;
         vec![
             Panel {
-                title: "largest speed against the analytic decay",
-                x: ("t", "t [s]"),
-                y: ("max_speed", "max |u| [m/s]"),
+                title: "largest speed against the analytic decay".into(),
+                x: ("t".into(), "t [s]".into()),
+                y: ("max_speed".into(), "max |u| [m/s]".into()),
                 reference: Some(Reference::Curve {
                     label: "exact: U exp(-8 π² ν t / L²)".into(),
                     y: Box::new(move |t| tg.max_speed(t)),
@@ -138,9 +138,9 @@ impl SceneMeasure for TaylorGreen {
                 log_y: false,
             },
             Panel {
-                title: "velocity error against the analytic field",
-                x: ("t", "t [s]"),
-                y: ("velocity_l2_error", "relative L2 error of u"),
+                title: "velocity error against the analytic field".into(),
+                x: ("t".into(), "t [s]".into()),
+                y: ("velocity_l2_error".into(), "relative L2 error of u".into()),
                 reference: None,
                 log_y: true,
             },

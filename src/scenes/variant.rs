@@ -42,10 +42,12 @@ pub fn with_scheme(spec: &SceneSpec, scheme: &LibraryScheme) -> SceneSpec {
     spec.scheme.effects = effects;
     let (dx, rho0, c0) = (spec.dx(), spec.fluid.rho0, spec.fluid.c0);
     let h = spec.discretisation.h_over_dx * dx;
-    let free_surface = matches!(
-        spec.geometry,
-        Geometry::DamBreak(_) | Geometry::HydrostaticTank(_)
-    );
+    let free_surface = match &spec.geometry {
+        Geometry::DamBreak(_) | Geometry::HydrostaticTank(_) => true,
+        // Bodies have a free surface unless the domain is periodic both ways.
+        Geometry::Bodies(g) => g.domain.as_ref().is_none_or(|d| d.periodic != [true, true]),
+        _ => false,
+    };
     let takes = |p: &str| scheme.params.contains(&p);
     let params = &mut spec.scheme.params;
     if takes("alpha") && !takes("nu") {

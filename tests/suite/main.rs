@@ -8,6 +8,7 @@
 mod common;
 
 mod after_step;
+mod bodies;
 mod cli;
 mod delta_sph;
 mod density_summation;

@@ -1,0 +1,264 @@
+//! Scenes built from bodies (`geometry.type = "bodies"`): the shapes fill the lattice as the
+//! built-in geometries do, initial fields follow their expressions, probes read the analytic
+//! hydrostatic pressure, and bad input is refused with its file, line, column and key.
+
+use crate::common;
+use sph::scenes::builtin::builtin;
+use sph::scenes::load::build_scene;
+use sph_runtime::Vector2;
+
+/// The built-in scene `name` with `from` replaced by `to` (which must occur).
+fn edited(name: &str, from: &str, to: &str) -> String {
+    let text = builtin(name).expect("built-in scene");
+    assert!(text.contains(from), "`{from}` is not in {name}");
+    text.replacen(from, to, 1)
+}
+
+/// Sorted positions, rounded to 1e-9 so that equal lattices compare equal.
+fn sorted(points: impl Iterator<Item = Vector2>) -> Vec<(i64, i64)> {
+    let mut v: Vec<(i64, i64)> = points
+        .map(|x| ((x.x * 1e9).round() as i64, (x.y * 1e9).round() as i64))
+        .collect();
+    v.sort_unstable();
+    v
+}
+
+#[test]
+fn a_tank_of_bodies_is_the_built_in_tank() {
+    let bodies = common::scene("hydrostatic_probes").build().unwrap();
+    let mut spec = common::scene("hydrostatic_tank");
+    spec.discretisation.resolution = 20;
+    let tank = spec.build().unwrap();
+    let (a, b) = (&bodies.sim.particles, &tank.sim.particles);
+    assert_eq!(a.n_fluid(), 800);
+    assert_eq!(
+        sorted(a.fluid().map(|i| a.x[i])),
+        sorted(b.fluid().map(|i| b.x[i]))
+    );
+    assert_eq!(
+        sorted(a.walls().map(|i| a.x[i])),
+        sorted(b.walls().map(|i| b.x[i])),
+        "the container's layers (corners filled, top open) differ from the built-in tank's"
+    );
+}
+
+#[test]
+fn pressure_probes_read_rho_g_depth_at_t_sqrt_g_over_h_20() {
+    let mut scene = common::scene("hydrostatic_probes").build().unwrap();
+    let end = scene.spec.run.end_time;
+    scene.sim.run_until(end, |_, _| {}).unwrap();
+    let names = scene.probes.names();
+    let values = scene.probes.values(&scene.sim);
+    let (rho0, g, depth) = (1000.0, 9.81, 1.0);
+    for spec in scene
+        .probes
+        .specs
+        .iter()
+        .filter(|s| s.name.starts_with("p_"))
+    {
+        let k = names.iter().position(|n| *n == spec.name).unwrap();
+        let exact = rho0 * g * (depth - spec.at[1]);
+        let error = (values[k] - exact) / exact;
+        println!(
+            "probe {} at y = {}: p = {:.1}, rho g (H - y) = {exact:.1}, error {:+.3}%",
+            spec.name,
+            spec.at[1],
+            values[k],
+            100.0 * error
+        );
+        assert!(error.abs() < 0.01, "{}: {:.3}%", spec.name, 100.0 * error);
+    }
+    // The fluid is at rest: the velocity probe reads well under 1% of sqrt(g H).
+    let u = Vector2::new(values[names.len() - 2], values[names.len() - 1]);
+    assert!(u.norm() < 0.01 * (g * depth).sqrt(), "{u:?}");
+}
+
+/// A disc and an ellipse of fluid with an initial velocity field, no walls.
+const DROP: &str = r#"
+name = "drop"
+[geometry]
+type = "bodies"
+reference_length = 1.0
+constants = { A0 = 2.0 }
+[[geometry.bodies]]
+name = "disc"
+role = "fluid"
+shape = { type = "circle", centre = [0.0, 0.0], radius = 1.0 }
+velocity = ["-A0*x", "A0*y"]
+pressure = "rho0 * A0^2 * (1 - x^2 - y^2) / 2"
+[[geometry.bodies]]
+name = "ellipse"
+role = "fluid"
+shape = { type = "ellipse", centre = [4.0, 0.0], semi_axes = [2.0, 0.5] }
+[discretisation]
+resolution = 40
+h_over_dx = 1.3
+kernel = "wendland_c2"
+[fluid]
+rho0 = 1000.0
+c0 = 20.0
+[scheme]
+effects = []
+[run]
+end_time = 1.0
+output_interval = 0.1
+"#;
+
+#[test]
+fn circles_and_ellipses_fill_their_area_and_fields_follow_their_expressions() {
+    let scene = build_scene(DROP, "drop.toml").unwrap_or_else(|e| panic!("{e}"));
+    let p = &scene.sim.particles;
+    let dx = scene.dx;
+    let (mut disc, mut ellipse) = (0usize, 0usize);
+    for i in p.fluid() {
+        let x = p.x[i];
+        if x.x < 2.0 {
+            disc += 1;
+            assert!(x.norm() < 1.0);
+            assert!((p.u[i] - Vector2::new(-2.0 * x.x, 2.0 * x.y)).norm() < 1e-12);
+            let expected = 1000.0 * 4.0 * (1.0 - x.norm_squared()) / 2.0;
+            assert!((p.p[i] - expected).abs() < 1e-9 * 2000.0);
+        } else {
+            ellipse += 1;
+            assert_eq!(p.u[i], Vector2::zeros());
+        }
+    }
+    // The lattice covers the area to within the boundary's strip: |N dx^2 - A| < perimeter dx.
+    let pi = std::f64::consts::PI;
+    let disc_area = disc as f64 * dx * dx;
+    assert!((disc_area - pi).abs() < 2.0 * pi * dx, "{disc_area}");
+    let ellipse_area = ellipse as f64 * dx * dx;
+    // Ramanujan's perimeter of the ellipse with a = 2, b = 0.5.
+    let ellipse_perimeter = pi * (3.0 * 2.5 - (6.5f64 * 3.5).sqrt());
+    assert!(
+        (ellipse_area - pi).abs() < ellipse_perimeter * dx,
+        "{ellipse_area}"
+    );
+}
+
+/// The error for `text`, with its rendered `file:line:col: key ...` line.
+fn refused(text: &str) -> (sph::scenes::load::SceneFileError, String) {
+    match build_scene(text, "case.toml") {
+        Ok(_) => panic!("the scene was accepted"),
+        Err(e) => {
+            let line = e.to_string();
+            (e, line)
+        }
+    }
+}
+
+/// The 1-based line and column of the first occurrence of `needle` in `text`.
+fn place(text: &str, needle: &str) -> (usize, usize) {
+    let at = text.find(needle).unwrap_or_else(|| panic!("no `{needle}`"));
+    let line = text[..at].matches('\n').count() + 1;
+    let col = at - text[..at].rfind('\n').map_or(0, |i| i + 1) + 1;
+    (line, col)
+}
+
+#[test]
+fn bad_bodies_are_refused_at_their_place() {
+    // An unknown shape names the shapes there are.
+    let text = DROP.replacen("type = \"ellipse\"", "type = \"oval\"", 1);
+    let (_, line) = refused(&text);
+    assert!(line.contains("unknown variant `oval`"), "{line}");
+    assert!(line.contains("`ellipse`"), "{line}");
+
+    // A polygon of two vertices.
+    let text = DROP.replacen(
+        "{ type = \"ellipse\", centre = [4.0, 0.0], semi_axes = [2.0, 0.5] }",
+        "{ type = \"polygon\", vertices = [[3.0, 0.0], [4.0, 0.0]] }",
+        1,
+    );
+    let (e, line) = refused(&text);
+    assert_eq!(e.key.as_deref(), Some("geometry.bodies.1.shape"), "{line}");
+    assert_eq!(
+        e.location,
+        Some(place(&text, "shape = { type = \"polygon\""))
+    );
+    assert!(line.contains("at least three vertices"), "{line}");
+
+    // A polygon whose edges cross.
+    let text = DROP.replacen(
+        "{ type = \"ellipse\", centre = [4.0, 0.0], semi_axes = [2.0, 0.5] }",
+        "{ type = \"polygon\", vertices = [[3.0, 0.0], [4.0, 1.0], [4.0, 0.0], [3.0, 1.0]] }",
+        1,
+    );
+    let (e, line) = refused(&text);
+    assert_eq!(e.key.as_deref(), Some("geometry.bodies.1.shape"));
+    assert!(line.contains("cross"), "{line}");
+
+    // An expression naming an unknown symbol: the column is the symbol's.
+    let text = DROP.replacen("\"A0*y\"", "\"A0*y + B1\"", 1);
+    let (e, line) = refused(&text);
+    assert_eq!(e.key.as_deref(), Some("geometry.bodies.0.velocity.1"));
+    assert_eq!(e.location, Some(place(&text, "B1\"]")), "{line}");
+    assert!(line.contains("unknown name `B1`"), "{line}");
+
+    // An expression that does not parse.
+    let text = DROP.replacen("\"-A0*x\"", "\"-A0*(x\"", 1);
+    let (e, line) = refused(&text);
+    assert_eq!(e.key.as_deref(), Some("geometry.bodies.0.velocity.0"));
+    assert!(line.contains("is not an expression"), "{line}");
+    assert_eq!(e.location.map(|l| l.0), Some(place(&text, "\"-A0*(x\"").0));
+}
+
+#[test]
+fn bodies_outside_the_domain_swallowed_by_walls_or_probes_outside_are_refused() {
+    // A fluid body reaching outside the stated domain.
+    let text = edited(
+        "hydrostatic_probes",
+        "max = [2.0, 1.0] }",
+        "max = [2.5, 1.0] }",
+    );
+    let (e, line) = refused(&text);
+    assert_eq!(e.key.as_deref(), Some("geometry.bodies.0.shape"), "{line}");
+    assert!(line.contains("outside the domain"), "{line}");
+
+    // A fluid body entirely inside a wall body.
+    let text = edited(
+        "hydrostatic_probes",
+        "[[geometry.bodies]]\nname = \"tank\"",
+        "[[geometry.bodies]]\nname = \"block\"\nrole = \"wall\"\nlayers = 40\nshape = { type = \"rectangle\", min = [-0.1, -0.1], max = [2.1, 1.1] }\n\n[[geometry.bodies]]\nname = \"tank\"",
+    );
+    let (e, line) = refused(&text);
+    assert_eq!(e.key.as_deref(), Some("geometry.bodies.0.shape"), "{line}");
+    assert!(
+        line.contains("every particle of the fluid body `water`"),
+        "{line}"
+    );
+
+    // A probe outside the domain.
+    let text = edited("hydrostatic_probes", "at = [1.0, 0.25]", "at = [3.0, 0.25]");
+    let (e, line) = refused(&text);
+    assert_eq!(e.key.as_deref(), Some("probes.2.at"), "{line}");
+    assert_eq!(e.location, Some(place(&text, "at = [3.0, 0.25]")));
+    assert!(line.contains("outside the domain"), "{line}");
+}
+
+#[test]
+fn a_wall_that_removes_part_of_a_fluid_body_is_reported() {
+    let text = edited(
+        "hydrostatic_probes",
+        "[[geometry.bodies]]\nname = \"tank\"",
+        "[[geometry.bodies]]\nname = \"post\"\nrole = \"wall\"\nshape = { type = \"circle\", centre = [1.0, 0.3], radius = 0.1 }\n\n[[geometry.bodies]]\nname = \"tank\"",
+    );
+    let scene = build_scene(&text, "case.toml").unwrap_or_else(|e| panic!("{e}"));
+    let w = scene
+        .warnings
+        .iter()
+        .find(|w| w.key == "geometry.bodies.0.shape")
+        .expect("a warning about the fluid body");
+    assert!(
+        w.message
+            .contains("of the 800 particles of the fluid body `water`"),
+        "{}",
+        w.message
+    );
+    // The post is solid (its layers reach its centre), and no fluid sits on a wall point.
+    let p = &scene.sim.particles;
+    let removed: usize = w.message.split(' ').next().unwrap().parse().unwrap();
+    assert_eq!(p.n_fluid(), 800 - removed);
+    assert!(p
+        .fluid()
+        .all(|i| (p.x[i] - Vector2::new(1.0, 0.3)).norm() > 0.1));
+}
