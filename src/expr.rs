@@ -3,8 +3,11 @@
 //! An expression is arithmetic (`+ - * / ^`, unary minus, parentheses) over numbers, the
 //! variables a field allows (`x`, `y`, and `t` where time makes sense), the scene's
 //! constants, `pi`, and the functions `sin cos tan asin acos atan atan2 sinh cosh tanh exp ln
-//! log10 sqrt abs floor ceil min max pow`. Every number is a float: `1/2` is `0.5` (the
-//! `evalexpr` crate, which parses and evaluates, would otherwise divide integers).
+//! log10 sqrt abs floor ceil min max pow`. Every number is a float: `1/2` is `0.5`.
+//!
+//! The `evalexpr` crate parses; its tree is then compiled once into a small tree of `f64`
+//! operations with the constants folded in, which evaluates in tens of nanoseconds (a moving
+//! wall's velocity is evaluated at every wall particle several times a step).
 //!
 //! Checked when parsed, before anything runs: a syntax error, or a name that is not a
 //! variable, constant or function, is an [`ExprError`] with the byte offset of the problem
@@ -20,10 +23,7 @@
 //! assert_eq!(err.offset, 4);
 //! ```
 
-use evalexpr::{
-    ContextWithMutableFunctions, ContextWithMutableVariables, DefaultNumericTypes, Function,
-    HashMapContext, Node, Value,
-};
+use evalexpr::{DefaultNumericTypes, Node, Operator, Value};
 use std::collections::BTreeMap;
 use std::fmt;
 
@@ -40,10 +40,10 @@ impl fmt::Display for ExprError {
     }
 }
 
-/// One-argument functions by name.
 type Unary = fn(f64) -> f64;
 type Binary = fn(f64, f64) -> f64;
 
+/// One-argument functions by name.
 const UNARY: [(&str, Unary); 16] = [
     ("sin", f64::sin),
     ("cos", f64::cos),
@@ -63,7 +63,7 @@ const UNARY: [(&str, Unary); 16] = [
     ("ceil", f64::ceil),
 ];
 
-/// Two-argument functions by name.
+/// Two-argument functions by name (and the binary operators).
 const BINARY: [(&str, Binary); 4] = [
     ("atan2", f64::atan2),
     ("min", f64::min),
@@ -71,67 +71,34 @@ const BINARY: [(&str, Binary); 4] = [
     ("pow", f64::powf),
 ];
 
+/// The compiled expression.
+#[derive(Clone, Debug)]
+enum Op {
+    Const(f64),
+    Var(usize),
+    Neg(Box<Op>),
+    Unary(Unary, Box<Op>),
+    Binary(Binary, Box<Op>, Box<Op>),
+}
+
+impl Op {
+    fn eval(&self, v: &[f64]) -> f64 {
+        match self {
+            Op::Const(c) => *c,
+            Op::Var(k) => v.get(*k).copied().unwrap_or(f64::NAN),
+            Op::Neg(a) => -a.eval(v),
+            Op::Unary(f, a) => f(a.eval(v)),
+            Op::Binary(f, a, b) => f(a.eval(v), b.eval(v)),
+        }
+    }
+}
+
 /// A parsed, checked expression of the variables it was parsed with.
 #[derive(Clone, Debug)]
 pub struct Expr {
     source: String,
-    tree: Node<DefaultNumericTypes>,
-    variables: Vec<String>,
-    constants: BTreeMap<String, f64>,
-}
-
-fn float_of(v: &Value) -> Result<f64, evalexpr::EvalexprError> {
-    v.as_number()
-}
-
-fn context_with_functions() -> HashMapContext {
-    let mut c = HashMapContext::new();
-    for (name, f) in UNARY {
-        let _ = c.set_function(
-            name.into(),
-            Function::new(move |a| Ok(Value::Float(f(float_of(a)?)))),
-        );
-    }
-    for (name, f) in BINARY {
-        let _ = c.set_function(
-            name.into(),
-            Function::new(move |a| {
-                let t = a.as_fixed_len_tuple(2)?;
-                Ok(Value::Float(f(float_of(&t[0])?, float_of(&t[1])?)))
-            }),
-        );
-    }
-    c
-}
-
-/// `text` with every integer literal written as a float (`2` -> `2.0`), so that `/` never
-/// divides integers. Digits that are part of a name (`A0`) or already of a float are kept.
-fn floats_only(text: &str) -> String {
-    let bytes = text.as_bytes();
-    let mut out = String::with_capacity(text.len() + 8);
-    let mut i = 0;
-    while i < bytes.len() {
-        let c = bytes[i] as char;
-        let after_name = i > 0 && {
-            let p = bytes[i - 1] as char;
-            p.is_alphanumeric() || p == '_' || p == '.'
-        };
-        if c.is_ascii_digit() && !after_name {
-            let start = i;
-            while i < bytes.len() && bytes[i].is_ascii_digit() {
-                i += 1;
-            }
-            out.push_str(&text[start..i]);
-            let next = bytes.get(i).map(|&b| b as char);
-            if !matches!(next, Some('.' | 'e' | 'E')) {
-                out.push_str(".0");
-            }
-            continue;
-        }
-        out.push(c);
-        i += 1;
-    }
-    out
+    op: Op,
+    reads: Vec<bool>,
 }
 
 /// Byte offset of the first whole-word occurrence of `name` in `text`.
@@ -144,6 +111,163 @@ fn word_offset(text: &str, name: &str) -> usize {
             !before.is_some_and(is_word) && !after.is_some_and(is_word)
         })
         .map_or(0, |(i, _)| i)
+}
+
+/// Compiles evalexpr's tree, resolving names (variables by index, constants by value).
+struct Compiler<'a> {
+    text: &'a str,
+    variables: &'a [&'a str],
+    constants: &'a BTreeMap<String, f64>,
+    reads: Vec<bool>,
+}
+
+impl Compiler<'_> {
+    fn error(&self, at: usize, message: String) -> ExprError {
+        ExprError {
+            offset: at,
+            message,
+        }
+    }
+
+    fn known(&self) -> String {
+        let mut names: Vec<&str> = self.variables.to_vec();
+        names.extend(self.constants.keys().map(String::as_str));
+        names.push("pi");
+        names.join(", ")
+    }
+
+    fn children<const N: usize>(&mut self, node: &Node) -> Result<[Box<Op>; N], ExprError> {
+        let c = node.children();
+        if c.len() != N {
+            return Err(self.error(
+                0,
+                format!(
+                    "`{}`: an operator has the wrong number of operands",
+                    self.text
+                ),
+            ));
+        }
+        let mut out: Vec<Box<Op>> = Vec::with_capacity(N);
+        for child in c {
+            out.push(Box::new(self.compile(child)?));
+        }
+        Ok(out.try_into().unwrap_or_else(|_| unreachable!()))
+    }
+
+    fn compile(&mut self, node: &Node) -> Result<Op, ExprError> {
+        let binary = |f: Binary| f;
+        let op = match node.operator() {
+            Operator::RootNode => {
+                let [a] = self.children::<1>(node)?;
+                *a
+            }
+            Operator::Add => self.binary(node, binary(|a, b| a + b))?,
+            Operator::Sub => self.binary(node, binary(|a, b| a - b))?,
+            Operator::Mul => self.binary(node, binary(|a, b| a * b))?,
+            Operator::Div => self.binary(node, binary(|a, b| a / b))?,
+            Operator::Mod => self.binary(node, binary(|a, b| a % b))?,
+            Operator::Exp => self.binary(node, f64::powf)?,
+            Operator::Neg => {
+                let [a] = self.children::<1>(node)?;
+                Op::Neg(a)
+            }
+            Operator::Const { value } => match value {
+                Value::Float(f) => Op::Const(*f),
+                Value::Int(i) => Op::Const(*i as f64),
+                other => {
+                    return Err(self.error(0, format!("`{}`: `{other}` is not a number", self.text)))
+                }
+            },
+            Operator::VariableIdentifierRead { identifier } => {
+                let name = identifier.as_str();
+                if let Some(k) = self.variables.iter().position(|v| *v == name) {
+                    self.reads[k] = true;
+                    Op::Var(k)
+                } else if let Some(c) = self.constants.get(name) {
+                    Op::Const(*c)
+                } else if name == "pi" {
+                    Op::Const(std::f64::consts::PI)
+                } else {
+                    return Err(self.error(
+                        word_offset(self.text, name),
+                        format!(
+                            "unknown name `{name}` in `{}` (known here: {}; constants go in the scene's `constants`)",
+                            self.text,
+                            self.known()
+                        ),
+                    ));
+                }
+            }
+            Operator::FunctionIdentifier { identifier } => {
+                let name = identifier.as_str();
+                // The argument list is a parenthesised node: one expression, or a tuple.
+                let mut arg = node;
+                while arg.children().len() == 1
+                    && matches!(arg.children()[0].operator(), Operator::RootNode)
+                {
+                    arg = &arg.children()[0];
+                }
+                let args = arg.children();
+                let tuple = args.len() == 1 && matches!(args[0].operator(), Operator::Tuple);
+                let unary = UNARY.iter().find(|f| f.0 == name).map(|f| f.1);
+                let two = BINARY.iter().find(|f| f.0 == name).map(|f| f.1);
+                match (unary, two, tuple) {
+                    (Some(f), _, false) => {
+                        let [a] = self.children::<1>(node)?;
+                        Op::Unary(f, a)
+                    }
+                    (_, Some(f), true) => {
+                        let [a, b] = self.children::<2>(&args[0])?;
+                        Op::Binary(f, a, b)
+                    }
+                    (None, None, _) => {
+                        let names: Vec<&str> = UNARY
+                            .iter()
+                            .map(|f| f.0)
+                            .chain(BINARY.iter().map(|f| f.0))
+                            .collect();
+                        return Err(self.error(
+                            word_offset(self.text, name),
+                            format!(
+                                "unknown function `{name}` in `{}` (functions: {})",
+                                self.text,
+                                names.join(" ")
+                            ),
+                        ));
+                    }
+                    _ => {
+                        return Err(self.error(
+                            word_offset(self.text, name),
+                            format!(
+                                "`{name}` takes {} in `{}`",
+                                if unary.is_some() {
+                                    "one argument"
+                                } else {
+                                    "two arguments"
+                                },
+                                self.text
+                            ),
+                        ))
+                    }
+                }
+            }
+            other => {
+                return Err(self.error(
+                    0,
+                    format!(
+                        "`{}`: `{other}` has no place in an expression of numbers",
+                        self.text
+                    ),
+                ))
+            }
+        };
+        Ok(op)
+    }
+
+    fn binary(&mut self, node: &Node, f: Binary) -> Result<Op, ExprError> {
+        let [a, b] = self.children::<2>(node)?;
+        Ok(Op::Binary(f, a, b))
+    }
 }
 
 impl Expr {
@@ -160,55 +284,23 @@ impl Expr {
                 message: "the expression is empty".into(),
             });
         }
-        let tree = evalexpr::build_operator_tree::<DefaultNumericTypes>(&floats_only(text))
-            .map_err(|e| ExprError {
+        let tree =
+            evalexpr::build_operator_tree::<DefaultNumericTypes>(text).map_err(|e| ExprError {
                 offset: 0,
                 message: format!("`{text}` is not an expression: {e}"),
             })?;
-        let known = |n: &str| variables.contains(&n) || constants.contains_key(n) || n == "pi";
-        let listing = || {
-            let mut names: Vec<&str> = variables.to_vec();
-            names.extend(constants.keys().map(String::as_str));
-            names.push("pi");
-            names.join(", ")
+        let mut compiler = Compiler {
+            text,
+            variables,
+            constants,
+            reads: vec![false; variables.len()],
         };
-        if let Some(name) = tree.iter_variable_identifiers().find(|n| !known(n)) {
-            return Err(ExprError {
-                offset: word_offset(text, name),
-                message: format!(
-                    "unknown name `{name}` in `{text}` (known here: {}; constants go in the scene's `constants`)",
-                    listing()
-                ),
-            });
-        }
-        let functions: Vec<&str> = UNARY
-            .iter()
-            .map(|f| f.0)
-            .chain(BINARY.iter().map(|f| f.0))
-            .collect();
-        if let Some(name) = tree
-            .iter_function_identifiers()
-            .find(|n| !functions.contains(n))
-        {
-            return Err(ExprError {
-                offset: word_offset(text, name),
-                message: format!(
-                    "unknown function `{name}` in `{text}` (functions: {})",
-                    functions.join(" ")
-                ),
-            });
-        }
-        let expr = Expr {
+        let op = compiler.compile(&tree)?;
+        Ok(Expr {
             source: text.to_owned(),
-            tree,
-            variables: variables.iter().map(|v| v.to_string()).collect(),
-            constants: constants.clone(),
-        };
-        // Evaluate once at zero so a wrong number of function arguments, or a comparison
-        // where a number belongs, is found now rather than when the field is filled.
-        expr.try_eval(&vec![0.0; variables.len()])
-            .map_err(|message| ExprError { offset: 0, message })?;
-        Ok(expr)
+            op,
+            reads: compiler.reads,
+        })
     }
 
     /// The expression's text as written.
@@ -216,49 +308,15 @@ impl Expr {
         &self.source
     }
 
+    /// True when the expression reads the variable number `k` (in the order given to
+    /// [`Expr::parse`]).
+    pub fn reads(&self, k: usize) -> bool {
+        self.reads.get(k).copied().unwrap_or(false)
+    }
+
     /// The value at `values` of the variables (in the order given to [`Expr::parse`]).
     pub fn eval(&self, values: &[f64]) -> f64 {
-        self.try_eval(values).unwrap_or(f64::NAN)
-    }
-
-    /// An evaluator that reuses one context for many evaluations (filling a body's field).
-    pub fn evaluator(&self) -> Evaluator<'_> {
-        let mut context = context_with_functions();
-        for (k, v) in &self.constants {
-            let _ = context.set_value(k.clone(), Value::Float(*v));
-        }
-        let _ = context.set_value("pi".into(), Value::Float(std::f64::consts::PI));
-        Evaluator {
-            expr: self,
-            context,
-        }
-    }
-
-    fn try_eval(&self, values: &[f64]) -> Result<f64, String> {
-        self.evaluator().try_eval(values)
-    }
-}
-
-/// Evaluates one [`Expr`] at many points.
-pub struct Evaluator<'e> {
-    expr: &'e Expr,
-    context: HashMapContext,
-}
-
-impl Evaluator<'_> {
-    /// The value at `values` of the variables.
-    pub fn eval(&mut self, values: &[f64]) -> f64 {
-        self.try_eval(values).unwrap_or(f64::NAN)
-    }
-
-    fn try_eval(&mut self, values: &[f64]) -> Result<f64, String> {
-        for (name, v) in self.expr.variables.iter().zip(values) {
-            let _ = self.context.set_value(name.clone(), Value::Float(*v));
-        }
-        self.expr
-            .tree
-            .eval_number_with_context(&self.context)
-            .map_err(|e| format!("cannot evaluate `{}`: {e}", self.expr.source))
+        self.op.eval(values)
     }
 }
 
@@ -271,22 +329,19 @@ mod tests {
     }
 
     #[test]
-    fn integers_are_floats_but_names_keep_their_digits() {
-        assert_eq!(
-            floats_only("1/2 + A0*3 - 2.5e3 + x2"),
-            "1.0/2.0 + A0*3.0 - 2.5e3 + x2"
-        );
+    fn integers_are_floats_and_constants_are_folded() {
         let c = BTreeMap::from([("A0".to_string(), 4.0)]);
-        let e = Expr::parse("1/2 * A0 + 2^3", &["x"], &c).unwrap();
-        assert_eq!(e.eval(&[0.0]), 10.0);
+        let e = Expr::parse("1/2 * A0 + 2^3 - 7 % 4 + 2.5e1 * x2", &["x2"], &c).unwrap();
+        assert_eq!(e.eval(&[2.0]), 2.0 + 8.0 - 3.0 + 50.0);
+        assert!(e.reads(0));
+        assert!(!Expr::parse("A0 * 2", &["x"], &c).unwrap().reads(0));
     }
 
     #[test]
     fn functions_and_pi() {
         let e = Expr::parse("sin(pi/2) + atan2(1, 1)*4/pi + sqrt(x)", &["x"], &none()).unwrap();
         assert!((e.eval(&[9.0]) - 5.0).abs() < 1e-12);
-        let mut ev = e.evaluator();
-        assert!((ev.eval(&[16.0]) - 6.0).abs() < 1e-12);
+        assert!((e.clone().eval(&[16.0]) - 6.0).abs() < 1e-12);
     }
 
     #[test]
@@ -308,6 +363,14 @@ mod tests {
             err.message
         );
         assert!(Expr::parse("  ", &["x"], &none()).is_err());
-        assert!(Expr::parse("atan2(x)", &["x"], &none()).is_err());
+        let err = Expr::parse("1 + atan2(x)", &["x"], &none()).unwrap_err();
+        assert_eq!(err.offset, 4);
+        assert!(
+            err.message.contains("takes two arguments"),
+            "{}",
+            err.message
+        );
+        assert!(Expr::parse("x > 1", &["x"], &none()).is_err());
+        assert!(Expr::parse("sin(x, x)", &["x"], &none()).is_err());
     }
 }

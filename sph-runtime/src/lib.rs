@@ -37,6 +37,7 @@ pub mod shifting;
 pub mod simulation;
 pub mod timestep;
 pub mod vector;
+pub mod wall_motion;
 
 pub use domain::Domain;
 pub use particles::{Kind, Particle, Particles};

@@ -25,6 +25,7 @@ use crate::particles::Particles;
 use crate::scheme::{AfterStepContext, FieldContext, RateContext, RateSet, Rates, Scheme};
 use crate::shifting::Shifting;
 use crate::timestep::{DtLimits, TimestepConfig};
+use crate::wall_motion::MovingWalls;
 
 /// How a simulation runs (everything but the particles, domain and scheme).
 #[derive(Clone, Debug)]
@@ -40,6 +41,8 @@ pub struct SimulationConfig<const D: usize> {
     pub monitor: MonitorConfig<D>,
     pub exec: Execution,
     pub search: SearchKind,
+    /// Walls that move with a prescribed velocity (default none; see [`crate::wall_motion`]).
+    pub moving_walls: MovingWalls<D>,
 }
 
 impl<const D: usize> SimulationConfig<D> {
@@ -56,6 +59,7 @@ impl<const D: usize> SimulationConfig<D> {
             monitor: MonitorConfig::default(),
             exec: Execution::default(),
             search: SearchKind::Rebuild,
+            moving_walls: MovingWalls::none(),
         }
     }
 }
@@ -92,6 +96,9 @@ pub struct Simulation<const D: usize> {
     monitor: Monitor<D>,
     /// Particles moved since the pair list was last updated.
     pairs_stale: bool,
+    /// The length of the step in progress (moving walls take their end-of-step velocity
+    /// from it when they drift).
+    pending_dt: f64,
 }
 
 impl<const D: usize> Simulation<D> {
@@ -104,6 +111,10 @@ impl<const D: usize> Simulation<D> {
     ) -> Result<Self, SetupError> {
         let kernel = scheme.kernel();
         domain.check_radius(kernel.support()).map_err(SetupError)?;
+        config.moving_walls.check(&particles).map_err(SetupError)?;
+        let mut particles = particles;
+        let mut config = config;
+        config.moving_walls.set_velocity(&mut particles, 0.0);
         let search = make_search(config.search, kernel.support());
         let mut sim = Self {
             last_good: particles.clone(),
@@ -120,6 +131,7 @@ impl<const D: usize> Simulation<D> {
             time: 0.0,
             step: 0,
             pairs_stale: true,
+            pending_dt: 0.0,
         };
         sim.evaluate(RateSet::All);
         sim.monitor.maybe_set_energy_reference(
@@ -237,6 +249,11 @@ impl<const D: usize> Simulation<D> {
             let v = self.cfl_violation(dt, limits);
             self.monitor.note_cfl(v);
         }
+        let time = self.time;
+        self.config
+            .moving_walls
+            .set_midpoint_velocity(&mut self.particles, time, dt);
+        self.pending_dt = dt;
         self.config.integrator.advance(self, dt);
         if let Some(shifting) = self.config.shifting {
             shifting.apply(
@@ -361,6 +378,13 @@ impl<const D: usize> Stepper for Simulation<D> {
             p.x[i] += u * dt;
             self.domain.wrap(&mut p.x[i]);
         }
+        if !self.config.moving_walls.is_empty() {
+            self.config.moving_walls.drift(p, &self.domain, dt);
+            // A drift ends the step (kick-drift-kick and Euler drift once): the walls take
+            // their velocity and acceleration at the step's end.
+            let end = self.time + self.pending_dt;
+            self.config.moving_walls.set_velocity(p, end);
+        }
         self.pairs_stale = true;
     }
 
@@ -389,6 +413,7 @@ impl<const D: usize> Stepper for Simulation<D> {
                 kernel: &self.kernel,
                 scheme: self.scheme.as_ref(),
                 body_force,
+                wall_acceleration: &self.config.moving_walls.acceleration,
                 exec: self.config.exec,
             };
             boundary::apply(self.config.walls, &mut self.particles, &ctx);

@@ -43,16 +43,26 @@ pub fn plan(args: &PlanArgs) -> ExitCode {
         sim.pairs.len()
     );
     for b in &scene.bodies {
+        let motion = match &b.velocity {
+            Some([u, v]) => format!(", moving at u = {u}, v = {v}"),
+            None => String::new(),
+        };
         println!(
-            "  body `{}` ({:?}): {} particles",
+            "  body `{}` ({:?}): {} particles{motion}",
             b.name, b.role, b.particles
         );
     }
-    for s in &scene.probes.specs {
-        println!("  probe `{}`: {:?} at {:?}", s.name, s.quantity, s.at);
+    for probe in &scene.probes.probes {
+        let s = &probe.spec;
+        let place = match (s.at, s.from, s.to) {
+            (Some(at), _, _) => format!("at {at:?}"),
+            (_, Some(a), Some(b)) => format!("from {a:?} to {b:?}"),
+            _ => String::new(),
+        };
+        println!("  probe `{}`: {:?} {place}", s.name, s.quantity);
     }
-    if !p.walls().is_empty() {
-        println!("  wall motion: none, walls are at rest (moving walls are not supported yet)");
+    if !p.walls().is_empty() && sim.config.moving_walls.is_empty() {
+        println!("  walls: at rest");
     }
     let Some(info) = sim.scheme().plan() else {
         println!(

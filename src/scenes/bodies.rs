@@ -15,8 +15,10 @@
 //!   (`-layers dx <= d(x) < 0`), or outside it with `side = "outside"` (`0 < d(x) <=
 //!   layers dx`, so the shape is the container). Outside a rectangle the depth is measured in
 //!   the max norm, so a container's corners are filled. `open = ["top"]` leaves out the
-//!   layers beyond a side of the shape's bounding box. Wall particles start at rest with
-//!   `rho = rho0`.
+//!   layers beyond a side of the shape's bounding box. Wall particles start with
+//!   `rho = rho0`, at rest unless the body has a `velocity`: expressions of `x`, `y` and `t`
+//!   that make it a moving wall (see `sph_runtime::wall_motion`; a translation, a rotation
+//!   `["-W*(y - yc)", "W*(x - xc)"]`, an oscillation `["A*w*cos(w*t)", "0"]`).
 //!
 //! Where a fluid point is also a wall point the wall wins; where two fluid bodies overlap the
 //! earlier one keeps the point. Both are reported as warnings naming the body and the count.
@@ -27,8 +29,10 @@ use super::spec::{BodiesGeometry, BodySpec, BoxSide, Role, SceneSpec, WallSide};
 use super::{Layout, SceneError, SceneMeasure};
 use crate::expr::Expr;
 use crate::reference::PaperWcsph;
+use sph_runtime::wall_motion::{path_acceleration, MovingGroup, WallMotion};
 use sph_runtime::{Domain, Particle, Particles, Simulation, Vector2};
 use std::collections::{BTreeMap, HashSet};
+use std::sync::Arc;
 
 /// One body as built: its name, role and number of particles.
 #[derive(Clone, Debug, PartialEq)]
@@ -36,11 +40,15 @@ pub struct BodyCount {
     pub name: String,
     pub role: Role,
     pub particles: usize,
+    /// A moving wall's velocity, `[u, v]` as written.
+    pub velocity: Option<[String; 2]>,
 }
 
 /// What [`build`] makes: the layout, each body's count, and the warnings about overlaps.
 pub struct Built {
     pub layout: Layout,
+    /// The wall bodies that move, by their range in the wall block.
+    pub moving: Vec<MovingGroup<2>>,
     pub counts: Vec<BodyCount>,
     pub warnings: Vec<SceneError>,
 }
@@ -82,11 +90,10 @@ pub fn build(
                 lattice_points(&body.shape, dx, 0.0, |d| d < 0.0)
             }
             Role::Wall => {
-                if body.velocity.is_some() || body.pressure.is_some() {
+                if body.pressure.is_some() {
                     return Err(SceneError::new(
-                        format!("{key}.velocity"),
-                        "wall bodies are at rest: a wall's initial velocity or pressure is not \
-                         supported yet",
+                        format!("{key}.pressure"),
+                        "a wall's pressure comes from the wall model, not from the scene",
                     ));
                 }
                 let layers = body
@@ -153,6 +160,34 @@ pub fn build(
         counts.push((*k, kept.len()));
         fluid.extend(fluid_particles(body, &key, &kept, dx, params, &constants)?);
     }
+    let mut moving = Vec::new();
+    let mut first = 0;
+    for (k, points) in &walls {
+        let body = &g.bodies[*k];
+        let range = first..first + points.len();
+        first = range.end;
+        if let Some(velocity) = &body.velocity {
+            let key = format!("geometry.bodies.{k}");
+            let motion = ExprMotion::new(velocity, &key, &constants)?;
+            for &ij in points {
+                let x = at(ij, dx);
+                let u = motion.velocity(&x, 0.0);
+                if !(u.x.is_finite() && u.y.is_finite()) {
+                    return Err(SceneError::new(
+                        format!("{key}.velocity"),
+                        format!(
+                            "the wall `{}`'s velocity is not finite at ({}, {}) at t = 0",
+                            body.name, x.x, x.y
+                        ),
+                    ));
+                }
+            }
+            moving.push(MovingGroup {
+                walls: range,
+                motion: Arc::new(motion),
+            });
+        }
+    }
     let m = params.rho0 * dx * dx;
     let wall: Vec<Particle<2>> = walls
         .iter()
@@ -174,17 +209,29 @@ pub fn build(
             name: g.bodies[k].name.clone(),
             role: g.bodies[k].role,
             particles,
+            velocity: match g.bodies[k].role {
+                Role::Wall => g.bodies[k].velocity.clone(),
+                Role::Fluid => None,
+            },
         })
         .collect();
     Ok(Built {
         layout: Layout { particles, domain },
+        moving,
         counts,
         warnings,
     })
 }
 
 /// The box a monitor keeps fluid in: the domain with its open sides pushed to infinity.
+/// Without a stated domain, nothing bounds the fluid (a free drop).
 pub fn monitor_box(g: &BodiesGeometry, domain: &Domain<2>) -> (Vector2, Vector2) {
+    if g.domain.is_none() {
+        return (
+            Vector2::repeat(f64::NEG_INFINITY),
+            Vector2::repeat(f64::INFINITY),
+        );
+    }
     let (mut lo, mut hi) = (domain.min, domain.max);
     for side in g.domain.iter().flat_map(|d| d.open.iter()) {
         match side {
@@ -314,7 +361,6 @@ fn fluid_particles(
         format!("{key}.pressure"),
         body.pressure.as_deref().unwrap_or("0"),
     )?;
-    let (mut ue, mut ve, mut pe) = (ue.evaluator(), ve.evaluator(), pe.evaluator());
     let m = params.rho0 * dx * dx;
     let mut out = Vec::with_capacity(points.len());
     for &ij in points {
@@ -419,6 +465,46 @@ fn domain(
         ));
     }
     Ok(Domain::new(lo, hi).with_periodic(d.periodic))
+}
+
+/// A wall body's velocity: expressions of `x`, `y` and `t`. Without `x`, `y` or `t` it is a
+/// translation at constant velocity, whose acceleration is exactly zero.
+#[derive(Debug)]
+pub struct ExprMotion {
+    u: Expr,
+    v: Expr,
+    constant: bool,
+}
+
+impl ExprMotion {
+    fn new(
+        velocity: &[String; 2],
+        key: &str,
+        constants: &BTreeMap<String, f64>,
+    ) -> Result<ExprMotion, SceneError> {
+        let parse = |k: usize| {
+            Expr::parse(&velocity[k], &["x", "y", "t"], constants).map_err(|e| {
+                SceneError::new(format!("{key}.velocity.{k}"), e.message).at_offset(e.offset)
+            })
+        };
+        let (u, v) = (parse(0)?, parse(1)?);
+        let constant = (0..3).all(|k| !u.reads(k) && !v.reads(k));
+        Ok(ExprMotion { u, v, constant })
+    }
+}
+
+impl WallMotion<2> for ExprMotion {
+    fn velocity(&self, x: &Vector2, t: f64) -> Vector2 {
+        let at = [x.x, x.y, t];
+        Vector2::new(self.u.eval(&at), self.v.eval(&at))
+    }
+    fn acceleration(&self, x: &Vector2, t: f64) -> Vector2 {
+        if self.constant {
+            Vector2::zeros()
+        } else {
+            path_acceleration(self, x, t)
+        }
+    }
 }
 
 /// A bodies scene measures nothing of its own; its probes do.

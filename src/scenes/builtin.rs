@@ -1,7 +1,7 @@
 //! The scene files shipped in `scenes/`, embedded in the binary.
 
 /// `(name, TOML text)` of every built-in scene; the first is the default.
-pub const BUILTIN: [(&str, &str); 5] = [
+pub const BUILTIN: [(&str, &str); 8] = [
     ("dam_break", include_str!("../../scenes/dam_break.toml")),
     (
         "hydrostatic_tank",
@@ -15,6 +15,15 @@ pub const BUILTIN: [(&str, &str); 5] = [
     (
         "hydrostatic_probes",
         include_str!("../../scenes/hydrostatic_probes.toml"),
+    ),
+    ("couette", include_str!("../../scenes/couette.toml")),
+    (
+        "rotating_disc",
+        include_str!("../../scenes/rotating_disc.toml"),
+    ),
+    (
+        "elliptical_drop",
+        include_str!("../../scenes/elliptical_drop.toml"),
     ),
 ];
 

@@ -400,6 +400,7 @@ impl SceneSpec {
         let dx = self.dx();
         let mut warnings = physics.warnings;
         let mut body_counts = Vec::new();
+        let mut moving = Vec::new();
         let (layout, measure): (Layout, Box<dyn SceneMeasure>) = match &self.geometry {
             Geometry::DamBreak(g) => dam_break::build(self, g, dx, &params)?,
             Geometry::HydrostaticTank(g) => hydrostatic_tank::build(self, g, dx, &params, &config)?,
@@ -409,11 +410,12 @@ impl SceneSpec {
                 positive("geometry.reference_length", g.reference_length)?;
                 let built = bodies::build(self, g, dx, &params)?;
                 body_counts = built.counts;
+                moving = built.moving;
                 warnings.extend(built.warnings);
                 (built.layout, Box::new(bodies::NoMeasure))
             }
         };
-        let probes = probes::Probes::new(&self.probes, &layout.domain)?;
+        let probes = probes::Probes::new(&self.probes, &layout.domain, dx)?;
         let mut particles = layout.particles;
         // The geometry set pressures; the densities follow from the scheme's own equation of
         // state (Tait, linear, ...), so the initial state is at the pressure it was built for.
@@ -421,6 +423,7 @@ impl SceneSpec {
             particles.rho[i] = scheme.density(particles.p[i]);
         }
         let mut config = config;
+        config.moving_walls.groups = moving;
         if let DomainCheck::Domain = config.monitor.domain {
             let d = &layout.domain;
             match &self.geometry {

@@ -1,7 +1,7 @@
-//! Probes: what a scene asks to be measured at fixed points, written to `probes.csv`.
+//! Probes: what a scene asks to be measured, written to `probes.csv`.
 //!
-//! A point probe at `x` reports the Shepard interpolant over the fluid particles within the
-//! kernel's support,
+//! A **point probe** at `x` reports the Shepard interpolant over the fluid particles within
+//! the kernel's support,
 //!
 //! ```text
 //! f(x) = sum_j f_j W(x - x_j) V_j / sum_j W(x - x_j) V_j,     V_j = m_j / rho_j,
@@ -11,13 +11,35 @@
 //! (`quantity = "velocity"`, columns `NAME_u` and `NAME_v`), distances taken through periodic
 //! axes. Walls are left out, so a probe next to a wall reads the fluid, not the wall's
 //! extrapolated values; a probe with no fluid particle in reach reads NaN (it is in air).
-//! A scene lists its probes as
+//!
+//! A **line probe** (`from`, `to`, `points = N`) is `N` point probes evenly spaced from `from`
+//! to `to`, columns `NAME_0` ... `NAME_{N-1}` (with `_u`, `_v` for velocity): a profile.
+//!
+//! An **elevation gauge** (`quantity = "elevation"`, `from` below, `to` above) reports where
+//! along the segment the fluid fraction `phi(x) = sum_j W(x - x_j) V_j` (1 inside the fluid,
+//! 1/2 on a flat free surface, 0 in air) last falls below 1/2, scanning from `from` at a
+//! quarter of a particle spacing and interpolating linearly: the `y` of that point (for a
+//! vertical gauge, the surface's height). A gauge entirely in air reads `from`'s `y`, one
+//! entirely in fluid `to`'s.
 //!
 //! ```toml
 //! [[probes]]
 //! name = "p_mid"
 //! quantity = "pressure"
 //! at = [1.0, 0.5]
+//!
+//! [[probes]]
+//! name = "profile"
+//! quantity = "velocity"
+//! from = [0.25, 0.0]
+//! to = [0.25, 1.0]
+//! points = 11
+//!
+//! [[probes]]
+//! name = "surface"
+//! quantity = "elevation"
+//! from = [1.0, 0.0]
+//! to = [1.0, 1.2]
 //! ```
 
 use super::{Panel, SceneError};
@@ -25,23 +47,35 @@ use serde::Deserialize;
 use sph_runtime::kernel::SmoothingKernel;
 use sph_runtime::{Domain, Particles, Simulation, Vector2};
 
-/// What a point probe measures.
+/// What a probe measures.
 #[derive(Clone, Copy, Debug, Deserialize, PartialEq, Eq)]
 #[serde(rename_all = "snake_case")]
 pub enum Quantity {
     Pressure,
     Velocity,
+    /// The free surface's height along a gauge.
+    Elevation,
 }
 
-/// One `[[probes]]` entry.
+/// One `[[probes]]` entry: a point (`at`), or a segment (`from`, `to`) for a line probe
+/// (`points`) or an elevation gauge.
 #[derive(Clone, Debug, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct ProbeSpec {
-    /// Column name in `probes.csv` (velocity probes add `_u` and `_v`).
+    /// Column name in `probes.csv` (see the module docs for the suffixes).
     pub name: String,
     pub quantity: Quantity,
-    /// Where, in the scene's units.
-    pub at: [f64; 2],
+    /// A point probe's place, in the scene's units.
+    #[serde(default)]
+    pub at: Option<[f64; 2]>,
+    /// A line probe's or a gauge's ends.
+    #[serde(default)]
+    pub from: Option<[f64; 2]>,
+    #[serde(default)]
+    pub to: Option<[f64; 2]>,
+    /// A line probe's number of points (at least 2).
+    #[serde(default)]
+    pub points: Option<usize>,
 }
 
 /// The Shepard interpolant at `x` of `value(j)` over the fluid particles, or NaN where none
@@ -53,6 +87,22 @@ pub fn shepard(
     x: Vector2,
     value: impl Fn(usize) -> f64,
 ) -> f64 {
+    let (num, den) = sums(p, domain, kernel, x, value);
+    if den > 0.0 {
+        num / den
+    } else {
+        f64::NAN
+    }
+}
+
+/// `(sum_j value_j W_j V_j, sum_j W_j V_j)` over the fluid particles near `x`.
+fn sums(
+    p: &Particles<2>,
+    domain: &Domain<2>,
+    kernel: &impl SmoothingKernel,
+    x: Vector2,
+    value: impl Fn(usize) -> f64,
+) -> (f64, f64) {
     let (mut num, mut den) = (0.0, 0.0);
     for j in p.fluid() {
         let w = kernel.w(domain.delta(&x, &p.x[j]).norm_squared());
@@ -62,22 +112,45 @@ pub fn shepard(
             den += w * v;
         }
     }
-    if den > 0.0 {
-        num / den
-    } else {
-        f64::NAN
-    }
+    (num, den)
+}
+
+/// Where a probe measures.
+#[derive(Clone, Debug, PartialEq)]
+enum Place {
+    Point(Vector2),
+    Line(Vec<Vector2>),
+    Gauge(Vector2, Vector2),
+}
+
+/// One checked probe.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Probe {
+    pub spec: ProbeSpec,
+    place: Place,
 }
 
 /// A scene's probes, checked.
 #[derive(Clone, Debug, Default)]
 pub struct Probes {
-    pub specs: Vec<ProbeSpec>,
+    pub probes: Vec<Probe>,
+    /// The scene's particle spacing (a gauge scans at a quarter of it).
+    spacing: f64,
+}
+
+fn v(a: [f64; 2]) -> Vector2 {
+    Vector2::new(a[0], a[1])
 }
 
 impl Probes {
-    /// Checks names (unique, non-empty) and places (finite, inside `domain`).
-    pub fn new(specs: &[ProbeSpec], domain: &Domain<2>) -> Result<Probes, SceneError> {
+    /// Checks names (unique, non-empty), shapes (a point, or a segment) and places (finite,
+    /// inside `domain`).
+    pub fn new(
+        specs: &[ProbeSpec],
+        domain: &Domain<2>,
+        spacing: f64,
+    ) -> Result<Probes, SceneError> {
+        let mut probes = Vec::with_capacity(specs.len());
         for (k, s) in specs.iter().enumerate() {
             let key = |field: &str| format!("probes.{k}.{field}");
             if s.name.trim().is_empty() || s.name.contains(',') {
@@ -92,42 +165,126 @@ impl Probes {
                     format!("another probe is already called `{}`", s.name),
                 ));
             }
-            let inside = (0..2).all(|a| {
-                s.at[a].is_finite() && s.at[a] >= domain.min[a] && s.at[a] <= domain.max[a]
+            let inside = |field: &str, p: [f64; 2]| {
+                let ok = (0..2)
+                    .all(|a| p[a].is_finite() && p[a] >= domain.min[a] && p[a] <= domain.max[a]);
+                if ok {
+                    Ok(v(p))
+                } else {
+                    Err(SceneError::new(
+                        key(field),
+                        format!(
+                            "the probe `{}`'s `{field}` {p:?} is outside the domain [{}, {}] x [{}, {}]",
+                            s.name, domain.min.x, domain.max.x, domain.min.y, domain.max.y
+                        ),
+                    ))
+                }
+            };
+            let place = match (s.at, s.from, s.to, s.quantity) {
+                (Some(at), None, None, Quantity::Pressure | Quantity::Velocity) => {
+                    if s.points.is_some() {
+                        return Err(SceneError::new(
+                            key("points"),
+                            "`points` belongs to a line probe (`from`, `to`)",
+                        ));
+                    }
+                    Place::Point(inside("at", at)?)
+                }
+                (None, Some(a), Some(b), q) => {
+                    let (a, b) = (inside("from", a)?, inside("to", b)?);
+                    if a == b {
+                        return Err(SceneError::new(key("to"), "`to` must differ from `from`"));
+                    }
+                    match q {
+                        Quantity::Elevation => {
+                            if s.points.is_some() {
+                                return Err(SceneError::new(
+                                    key("points"),
+                                    "an elevation gauge scans its whole segment: no `points`",
+                                ));
+                            }
+                            Place::Gauge(a, b)
+                        }
+                        _ => {
+                            let n = s.points.unwrap_or(20);
+                            if n < 2 {
+                                return Err(SceneError::new(
+                                    key("points"),
+                                    "a line probe needs at least 2 points",
+                                ));
+                            }
+                            let line = (0..n)
+                                .map(|i| a + (b - a) * (i as f64 / (n - 1) as f64))
+                                .collect();
+                            Place::Line(line)
+                        }
+                    }
+                }
+                (_, _, _, Quantity::Elevation) => {
+                    return Err(SceneError::new(
+                        key("quantity"),
+                        "an elevation gauge is a segment: give `from` (below) and `to` (above), not `at`",
+                    ))
+                }
+                _ => {
+                    return Err(SceneError::new(
+                        key("at"),
+                        "a probe is a point (`at`) or a line (`from` and `to`), not both or neither",
+                    ))
+                }
+            };
+            probes.push(Probe {
+                spec: s.clone(),
+                place,
             });
-            if !inside {
-                return Err(SceneError::new(
-                    key("at"),
-                    format!(
-                        "the probe `{}` at {:?} is outside the domain [{}, {}] x [{}, {}]",
-                        s.name, s.at, domain.min.x, domain.max.x, domain.min.y, domain.max.y
-                    ),
-                ));
-            }
         }
-        Ok(Probes {
-            specs: specs.to_vec(),
-        })
+        Ok(Probes { probes, spacing })
     }
 
     pub fn is_empty(&self) -> bool {
-        self.specs.is_empty()
+        self.probes.is_empty()
     }
 
     /// The columns of `probes.csv` after `t`.
     pub fn names(&self) -> Vec<String> {
-        self.specs
-            .iter()
-            .flat_map(|s| match s.quantity {
-                Quantity::Pressure => vec![s.name.clone()],
-                Quantity::Velocity => vec![format!("{}_u", s.name), format!("{}_v", s.name)],
-            })
-            .collect()
+        let mut out = Vec::new();
+        for p in &self.probes {
+            let name = &p.spec.name;
+            let point = |out: &mut Vec<String>, base: String| match p.spec.quantity {
+                Quantity::Velocity => {
+                    out.push(format!("{base}_u"));
+                    out.push(format!("{base}_v"));
+                }
+                _ => out.push(base),
+            };
+            match &p.place {
+                Place::Point(_) | Place::Gauge(..) => point(&mut out, name.clone()),
+                Place::Line(xs) => {
+                    (0..xs.len()).for_each(|i| point(&mut out, format!("{name}_{i}")))
+                }
+            }
+        }
+        out
     }
 
-    /// One panel of `probes.png` per column of `probes.csv`, against `t`.
+    /// One panel of `probes.png` per point probe and gauge column (line probes, which are
+    /// profiles, are in `probes.csv` only), against `t`.
     pub fn panels(&self) -> Vec<Panel> {
-        self.names()
+        let mut names = Vec::new();
+        for p in self
+            .probes
+            .iter()
+            .filter(|p| !matches!(p.place, Place::Line(_)))
+        {
+            match p.spec.quantity {
+                Quantity::Velocity => {
+                    names.push(format!("{}_u", p.spec.name));
+                    names.push(format!("{}_v", p.spec.name));
+                }
+                _ => names.push(p.spec.name.clone()),
+            }
+        }
+        names
             .into_iter()
             .map(|name| Panel {
                 title: format!("probe `{name}`"),
@@ -142,18 +299,52 @@ impl Probes {
     /// The probes' readings now, one per name.
     pub fn values(&self, sim: &Simulation<2>) -> Vec<f64> {
         let (p, d, k) = (&sim.particles, &sim.domain, sim.kernel());
-        self.specs
-            .iter()
-            .flat_map(|s| {
-                let x = Vector2::new(s.at[0], s.at[1]);
-                match s.quantity {
-                    Quantity::Pressure => vec![shepard(p, d, k, x, |j| p.p[j])],
-                    Quantity::Velocity => vec![
-                        shepard(p, d, k, x, |j| p.u[j].x),
-                        shepard(p, d, k, x, |j| p.u[j].y),
-                    ],
-                }
-            })
-            .collect()
+        let mut out = Vec::new();
+        let read = |out: &mut Vec<f64>, x: Vector2, q: Quantity| match q {
+            Quantity::Velocity => {
+                out.push(shepard(p, d, k, x, |j| p.u[j].x));
+                out.push(shepard(p, d, k, x, |j| p.u[j].y));
+            }
+            _ => out.push(shepard(p, d, k, x, |j| p.p[j])),
+        };
+        for probe in &self.probes {
+            match &probe.place {
+                Place::Point(x) => read(&mut out, *x, probe.spec.quantity),
+                Place::Line(xs) => xs
+                    .iter()
+                    .for_each(|x| read(&mut out, *x, probe.spec.quantity)),
+                Place::Gauge(a, b) => out.push(self.elevation(p, d, k, *a, *b)),
+            }
+        }
+        out
+    }
+
+    /// The gauge reading from `a` to `b` (see the module docs).
+    fn elevation(
+        &self,
+        p: &Particles<2>,
+        d: &Domain<2>,
+        k: &impl SmoothingKernel,
+        a: Vector2,
+        b: Vector2,
+    ) -> f64 {
+        let length = (b - a).norm();
+        let step = 0.25 * self.spacing;
+        let n = (length / step).ceil().max(1.0) as usize;
+        let fraction = |s: f64| sums(p, d, k, a + (b - a) * (s / length), |_| 0.0).1;
+        let mut crossing = 0.0;
+        let mut prev = (0.0, fraction(0.0));
+        for i in 1..=n {
+            let s = (i as f64 * step).min(length);
+            let f = fraction(s);
+            if prev.1 >= 0.5 && f < 0.5 {
+                crossing = prev.0 + (prev.1 - 0.5) / (prev.1 - f) * (s - prev.0);
+            }
+            prev = (s, f);
+        }
+        if prev.1 >= 0.5 {
+            crossing = length;
+        }
+        a.y + (b.y - a.y) * crossing / length
     }
 }

@@ -5,6 +5,7 @@
 use crate::common;
 use sph::scenes::builtin::builtin;
 use sph::scenes::load::build_scene;
+use sph_runtime::kernel::SmoothingKernel;
 use sph_runtime::Vector2;
 
 /// The built-in scene `name` with `from` replaced by `to` (which must occur).
@@ -52,25 +53,45 @@ fn pressure_probes_read_rho_g_depth_at_t_sqrt_g_over_h_20() {
     let (rho0, g, depth) = (1000.0, 9.81, 1.0);
     for spec in scene
         .probes
-        .specs
+        .probes
         .iter()
-        .filter(|s| s.name.starts_with("p_"))
+        .map(|p| &p.spec)
+        .filter(|s| s.name.starts_with("p_") && s.at.is_some())
     {
         let k = names.iter().position(|n| *n == spec.name).unwrap();
-        let exact = rho0 * g * (depth - spec.at[1]);
+        let y = spec.at.unwrap()[1];
+        let exact = rho0 * g * (depth - y);
         let error = (values[k] - exact) / exact;
         println!(
-            "probe {} at y = {}: p = {:.1}, rho g (H - y) = {exact:.1}, error {:+.3}%",
+            "probe {} at y = {y}: p = {:.1}, rho g (H - y) = {exact:.1}, error {:+.3}%",
             spec.name,
-            spec.at[1],
             values[k],
             100.0 * error
         );
         assert!(error.abs() < 0.01, "{}: {:.3}%", spec.name, 100.0 * error);
     }
     // The fluid is at rest: the velocity probe reads well under 1% of sqrt(g H).
-    let u = Vector2::new(values[names.len() - 2], values[names.len() - 1]);
+    let value = |name: &str| values[names.iter().position(|n| n == name).unwrap()];
+    let u = Vector2::new(value("u_centre_u"), value("u_centre_v"));
     assert!(u.norm() < 0.01 * (g * depth).sqrt(), "{u:?}");
+    // The elevation gauge finds the surface at H (within a tenth of a spacing), and the line
+    // probe is the hydrostatic profile within 1% of rho g H at its points deeper than the
+    // kernel's reach (2h) below the surface; nearer, the interpolant sees only the deeper
+    // particles and reads high (printed).
+    let surface = value("surface");
+    println!("elevation gauge: {surface:.4} (H = {depth})");
+    assert!((surface - depth).abs() < 0.1 * scene.dx, "{surface}");
+    let reach = scene.sim.kernel().support();
+    for i in 0..10 {
+        let y = 0.05 + 0.1 * i as f64;
+        let p = value(&format!("p_profile_{i}"));
+        let exact = rho0 * g * (depth - y);
+        let error = (p - exact) / (rho0 * g * depth);
+        println!("line probe at y = {y:.2}: error {:+.3}% of rho g H", 100.0 * error);
+        if depth - y > reach {
+            assert!(error.abs() < 0.01, "y = {y}: {p} vs {exact}");
+        }
+    }
 }
 
 /// A disc and an ellipse of fluid with an initial velocity field, no walls.

@@ -22,9 +22,12 @@ mod stability;
 mod stability_guard;
 mod stability_long;
 mod study;
+mod validation_couette;
 mod validation_dam_break;
+mod validation_elliptical_drop;
 mod validation_hydrostatic;
 mod validation_poiseuille;
+mod validation_rotating_disc;
 mod validation_taylor_green;
 mod variants;
 

@@ -8,9 +8,10 @@
 //! rho_w = rho(p_w)                                                                      (inverse EOS)
 //! ```
 //!
-//! Walls are fixed here (`u_w = a_w = 0`), so `ug_w` is minus the kernel-averaged fluid
-//! velocity: the no-slip condition seen by the viscous term. The continuity and pressure terms
-//! see the wall's true velocity `u_w = 0`. A wall particle with no fluid neighbour gets
+//! For walls at rest (`u_w = a_w = 0`) `ug_w` is minus the kernel-averaged fluid velocity:
+//! the no-slip condition seen by the viscous term. A moving wall ([`crate::wall_motion`])
+//! brings its velocity `u_w` and acceleration `a_w`. The continuity and pressure terms see the
+//! wall's true velocity `u_w`. A wall particle with no fluid neighbour gets
 //! `p_w = 0`, `rho_w = rho(0)`, `ug_w = 0` (no division by an empty sum). When the scheme
 //! does not read `ug` (no viscous term active), its sum is skipped and `ug_w` is left as is.
 
@@ -67,7 +68,11 @@ pub fn apply<const D: usize>(particles: &mut Particles<D>, ctx: &BoundaryContext
     for (k, s) in sums.iter().enumerate() {
         let w = walls.start + k;
         if s.w > 0.0 {
-            let pw = (s.pw + ctx.body_force.dot(&s.rho_r_w)) / s.w;
+            let g = match ctx.wall_acceleration.get(k) {
+                Some(a) => ctx.body_force - a,
+                None => ctx.body_force,
+            };
+            let pw = (s.pw + g.dot(&s.rho_r_w)) / s.w;
             particles.p[w] = pw;
             particles.rho[w] = ctx.scheme.density(pw);
             if ghost {
@@ -77,7 +82,7 @@ pub fn apply<const D: usize>(particles: &mut Particles<D>, ctx: &BoundaryContext
             particles.p[w] = 0.0;
             particles.rho[w] = ctx.scheme.density(0.0);
             if ghost {
-                particles.ug[w] = Vector::<D>::zeros();
+                particles.ug[w] = particles.u[w];
             }
         }
     }

@@ -5,9 +5,11 @@
 //! | DBC (DualSPHysics' dynamic boundary) | [`dbc`] | continuity equation | equation of state | 0 |
 //! | Adami, Hu & Adams (2012) | [`adami2012`] | inverse EOS of the extrapolated pressure | extrapolated from fluid | minus the kernel-averaged fluid velocity |
 //!
-//! Wall particles never move (`u = 0`). The field `ug` holds the velocity a neighbour sees in
-//! the viscous term; both models write it for walls and copy `u` into it for fluid particles, unless the scheme
-//! does not read it ([`Scheme::reads_ghost_velocity`]).
+//! Wall particles are at rest (`u = 0`) unless they are moving walls
+//! ([`crate::wall_motion`]), whose velocity `u_w` and acceleration `a_w` both models take in.
+//! The field `ug` holds the velocity a neighbour sees in the viscous term; both models write
+//! it for walls and copy `u` into it for fluid particles, unless the scheme does not read it
+//! ([`Scheme::reads_ghost_velocity`]).
 
 pub mod adami2012;
 pub mod dbc;
@@ -44,6 +46,8 @@ pub struct BoundaryContext<'a, const D: usize> {
     pub kernel: &'a Kernel,
     pub scheme: &'a dyn Scheme<D>,
     pub body_force: Vector<D>,
+    /// `a_w` per wall particle (indexed from the first wall); empty when no wall moves.
+    pub wall_acceleration: &'a [Vector<D>],
     pub exec: Execution,
 }
 
