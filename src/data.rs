@@ -9,6 +9,7 @@
 //! | `martin_moyce_square_column_height.csv` | the same experiment: residual column height `h/H` against `T` |
 //! | `poiseuille_morris1997_series.csv` | the series solution of Morris, Fox & Zhu (1997), computed independently |
 //! | `tgv_re100_decay_analytic.csv` | the analytic Taylor–Green decay at Re = 100 |
+//! | `buchner_2002_pressure_P1_jaxsph.csv` | Buchner's (2002) dam-break experiment, pressure at sensor P1 (far wall, y = 0.2 H) as `p/(rho g H)` against `t sqrt(g/H)`, as digitised in jax-sph's validation data |
 //!
 //! ```
 //! let front = sph::data::table("martin_moyce_square_column_surge_front.csv").unwrap();
@@ -33,6 +34,10 @@ const FILES: &[(&str, &str)] = &[
     (
         "tgv_re100_decay_analytic.csv",
         include_str!("../data/tgv_re100_decay_analytic.csv"),
+    ),
+    (
+        "buchner_2002_pressure_P1_jaxsph.csv",
+        include_str!("../data/buchner_2002_pressure_P1_jaxsph.csv"),
     ),
 ];
 

@@ -43,6 +43,9 @@ pub struct SimulationConfig<const D: usize> {
     pub search: SearchKind,
     /// Walls that move with a prescribed velocity (default none; see [`crate::wall_motion`]).
     pub moving_walls: MovingWalls<D>,
+    /// Per wall particle: free-slip for the viscous terms (Adami's model; empty: all
+    /// no-slip).
+    pub free_slip: Vec<bool>,
 }
 
 impl<const D: usize> SimulationConfig<D> {
@@ -60,6 +63,7 @@ impl<const D: usize> SimulationConfig<D> {
             exec: Execution::default(),
             search: SearchKind::Rebuild,
             moving_walls: MovingWalls::none(),
+            free_slip: Vec::new(),
         }
     }
 }
@@ -414,6 +418,7 @@ impl<const D: usize> Stepper for Simulation<D> {
                 scheme: self.scheme.as_ref(),
                 body_force,
                 wall_acceleration: &self.config.moving_walls.acceleration,
+                free_slip: &self.config.free_slip,
                 exec: self.config.exec,
             };
             boundary::apply(self.config.walls, &mut self.particles, &ctx);

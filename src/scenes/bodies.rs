@@ -25,7 +25,9 @@
 //! A fluid body left with no particle and a body outside the stated domain are errors.
 
 use super::shapes::Shape;
-use super::spec::{BodiesGeometry, BodySpec, BoxSide, Role, SceneSpec, WallSide};
+use super::spec::{
+    BodiesGeometry, BodySpec, BoxSide, Role, SceneSpec, Slip, WallModelName, WallSide,
+};
 use super::{Layout, SceneError, SceneMeasure};
 use crate::expr::Expr;
 use crate::reference::PaperWcsph;
@@ -47,6 +49,8 @@ pub struct BodyCount {
 /// What [`build`] makes: the layout, each body's count, and the warnings about overlaps.
 pub struct Built {
     pub layout: Layout,
+    /// Per wall particle: free-slip (empty when every wall is no-slip).
+    pub free_slip: Vec<bool>,
     /// The wall bodies that move, by their range in the wall block.
     pub moving: Vec<MovingGroup<2>>,
     pub counts: Vec<BodyCount>,
@@ -160,6 +164,26 @@ pub fn build(
         counts.push((*k, kept.len()));
         fluid.extend(fluid_particles(body, &key, &kept, dx, params, &constants)?);
     }
+    let mut free_slip: Vec<bool> = walls
+        .iter()
+        .flat_map(|(k, p)| std::iter::repeat_n(g.bodies[*k].slip == Slip::FreeSlip, p.len()))
+        .collect();
+    if !free_slip.iter().any(|&f| f) {
+        free_slip.clear();
+    } else if spec
+        .walls
+        .as_ref()
+        .is_some_and(|w| w.model == WallModelName::Dbc)
+    {
+        let k = walls
+            .iter()
+            .find(|(k, _)| g.bodies[*k].slip == Slip::FreeSlip)
+            .map_or(0, |w| w.0);
+        return Err(SceneError::new(
+            format!("geometry.bodies.{k}.slip"),
+            "free slip is a choice of Adami's wall model (`[walls] model = \"adami\"`); DBC walls have no ghost velocity to set",
+        ));
+    }
     let mut moving = Vec::new();
     let mut first = 0;
     for (k, points) in &walls {
@@ -217,6 +241,7 @@ pub fn build(
         .collect();
     Ok(Built {
         layout: Layout { particles, domain },
+        free_slip,
         moving,
         counts,
         warnings,

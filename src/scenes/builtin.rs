@@ -1,7 +1,7 @@
 //! The scene files shipped in `scenes/`, embedded in the binary.
 
 /// `(name, TOML text)` of every built-in scene; the first is the default.
-pub const BUILTIN: [(&str, &str); 8] = [
+pub const BUILTIN: [(&str, &str); 9] = [
     ("dam_break", include_str!("../../scenes/dam_break.toml")),
     (
         "hydrostatic_tank",
@@ -24,6 +24,10 @@ pub const BUILTIN: [(&str, &str); 8] = [
     (
         "elliptical_drop",
         include_str!("../../scenes/elliptical_drop.toml"),
+    ),
+    (
+        "buchner_dam_break",
+        include_str!("../../scenes/buchner_dam_break.toml"),
     ),
 ];
 

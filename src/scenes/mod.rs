@@ -401,6 +401,7 @@ impl SceneSpec {
         let mut warnings = physics.warnings;
         let mut body_counts = Vec::new();
         let mut moving = Vec::new();
+        let mut free_slip = Vec::new();
         let (layout, measure): (Layout, Box<dyn SceneMeasure>) = match &self.geometry {
             Geometry::DamBreak(g) => dam_break::build(self, g, dx, &params)?,
             Geometry::HydrostaticTank(g) => hydrostatic_tank::build(self, g, dx, &params, &config)?,
@@ -411,6 +412,7 @@ impl SceneSpec {
                 let built = bodies::build(self, g, dx, &params)?;
                 body_counts = built.counts;
                 moving = built.moving;
+                free_slip = built.free_slip;
                 warnings.extend(built.warnings);
                 (built.layout, Box::new(bodies::NoMeasure))
             }
@@ -424,6 +426,7 @@ impl SceneSpec {
         }
         let mut config = config;
         config.moving_walls.groups = moving;
+        config.free_slip = free_slip;
         if let DomainCheck::Domain = config.monitor.domain {
             let d = &layout.domain;
             match &self.geometry {

@@ -132,6 +132,20 @@ pub struct BodySpec {
     /// Wall: sides of the shape's bounding box beyond which no layer is put (an open top).
     #[serde(default)]
     pub open: Vec<BoxSide>,
+    /// Wall: `no_slip` (default) or `free_slip` for the viscous terms (Adami walls only).
+    #[serde(default)]
+    pub slip: Slip,
+}
+
+/// What a wall does to the fluid's tangential velocity in the viscous terms.
+#[derive(Clone, Copy, Debug, Default, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum Slip {
+    /// Adami's ghost velocity `2 u_w - <u_f>`: the fluid sticks to the wall.
+    #[default]
+    NoSlip,
+    /// Ghost velocity `<u_f>`: no mean shear from the wall.
+    FreeSlip,
 }
 
 /// A water column of width `column_width` and height `column_height` against the left wall

@@ -87,7 +87,10 @@ fn pressure_probes_read_rho_g_depth_at_t_sqrt_g_over_h_20() {
         let p = value(&format!("p_profile_{i}"));
         let exact = rho0 * g * (depth - y);
         let error = (p - exact) / (rho0 * g * depth);
-        println!("line probe at y = {y:.2}: error {:+.3}% of rho g H", 100.0 * error);
+        println!(
+            "line probe at y = {y:.2}: error {:+.3}% of rho g H",
+            100.0 * error
+        );
         if depth - y > reach {
             assert!(error.abs() < 0.01, "y = {y}: {p} vs {exact}");
         }

@@ -22,6 +22,7 @@ mod stability;
 mod stability_guard;
 mod stability_long;
 mod study;
+mod validation_buchner;
 mod validation_couette;
 mod validation_dam_break;
 mod validation_elliptical_drop;

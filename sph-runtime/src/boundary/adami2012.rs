@@ -4,7 +4,8 @@
 //!
 //! ```text
 //! p_w  = ( sum_f p_f W_wf + (g - a_w) . sum_f rho_f (x_w - x_f) W_wf ) / sum_f W_wf     (eq. 27)
-//! ug_w = 2 u_w - sum_f u_f W_wf / sum_f W_wf                                            (eq. 22-23)
+//! ug_w = 2 u_w - sum_f u_f W_wf / sum_f W_wf          (no-slip, eq. 22-23)
+//! ug_w = sum_f u_f W_wf / sum_f W_wf                    (free-slip: no mean shear from the wall)
 //! rho_w = rho(p_w)                                                                      (inverse EOS)
 //! ```
 //!
@@ -76,7 +77,12 @@ pub fn apply<const D: usize>(particles: &mut Particles<D>, ctx: &BoundaryContext
             particles.p[w] = pw;
             particles.rho[w] = ctx.scheme.density(pw);
             if ghost {
-                particles.ug[w] = particles.u[w] * 2.0 - s.u_w / s.w;
+                let mean = s.u_w / s.w;
+                particles.ug[w] = if ctx.free_slip.get(k).copied().unwrap_or(false) {
+                    mean
+                } else {
+                    particles.u[w] * 2.0 - mean
+                };
             }
         } else {
             particles.p[w] = 0.0;

@@ -48,6 +48,9 @@ pub struct BoundaryContext<'a, const D: usize> {
     pub body_force: Vector<D>,
     /// `a_w` per wall particle (indexed from the first wall); empty when no wall moves.
     pub wall_acceleration: &'a [Vector<D>],
+    /// Per wall particle (indexed from the first wall): true where the wall is free-slip for
+    /// the viscous terms (Adami's model only); empty when every wall is no-slip.
+    pub free_slip: &'a [bool],
     pub exec: Execution,
 }
 
