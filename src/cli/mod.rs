@@ -8,6 +8,7 @@
 //! sph study [--quick] [--cases a,b] [--out DIR]
 //! sph study recommend --case CASE --error E [--out DIR]
 //! sph study report [--out DIR]
+//! sph new FILE [--from SCENE]
 //! ```
 //!
 //! Exit codes: 0 success; 1 the run failed (the guard stopped it, or output could not be
@@ -15,6 +16,7 @@
 
 pub mod check;
 pub mod explain;
+pub mod new;
 pub mod plan;
 pub mod run;
 pub mod study;
@@ -44,6 +46,8 @@ pub enum Command {
     /// Measures what accuracy costs in time: sweeps resolution, kernel, scheme and fixes on
     /// cases with a known answer, writes `study.csv` and plots.
     Study(study::StudyArgs),
+    /// Writes a scene file to start a case from (a copy of a built-in scene).
+    New(new::NewArgs),
 }
 
 /// Parses the command line and runs it.
@@ -54,5 +58,6 @@ pub fn main() -> ExitCode {
         Command::Explain(args) => explain::explain(&args),
         Command::Check(args) => check::check(&args),
         Command::Study(args) => study::study(&args),
+        Command::New(args) => new::new(&args),
     }
 }

@@ -304,3 +304,48 @@ fn scheme_flag_runs_another_library_scheme_and_refuses_an_unknown_one() {
     assert!(!mapped.scheme.effects.iter().any(|e| e == "diffusion"));
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn sph_new_writes_a_scene_that_plans_and_never_overwrites() {
+    let dir = temp_dir("new");
+    let file = dir.join("my_case.toml");
+    let path = file.to_str().unwrap();
+    let made = sph(&["new", path]);
+    assert!(
+        made.status.success(),
+        "{}",
+        String::from_utf8_lossy(&made.stderr)
+    );
+    let text = std::fs::read_to_string(&file).unwrap();
+    assert_eq!(
+        text,
+        sph::scenes::builtin::builtin("hydrostatic_probes").unwrap()
+    );
+    // The written file is a case of bodies that `sph plan` reads: its bodies and probes.
+    let plan = sph(&["plan", path]);
+    let shown = String::from_utf8_lossy(&plan.stdout);
+    assert!(
+        plan.status.success(),
+        "{}",
+        String::from_utf8_lossy(&plan.stderr)
+    );
+    assert!(
+        shown.contains("body `water` (Fluid): 800 particles"),
+        "{shown}"
+    );
+    assert!(shown.contains("probe `surface`: Elevation"), "{shown}");
+    // A second `new` refuses to overwrite (even an edited file), and an unknown scene is named.
+    std::fs::write(&file, "edited").unwrap();
+    let again = sph(&["new", path]);
+    assert_eq!(again.status.code(), Some(2));
+    assert_eq!(std::fs::read_to_string(&file).unwrap(), "edited");
+    let unknown = sph(&[
+        "new",
+        dir.join("b.toml").to_str().unwrap(),
+        "--from",
+        "nope",
+    ]);
+    assert_eq!(unknown.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&unknown.stderr).contains("no built-in scene `nope`"));
+    assert!(!dir.join("b.toml").exists());
+}
