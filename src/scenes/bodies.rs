@@ -79,17 +79,17 @@ pub fn build(
         body.shape.check(&format!("{key}.shape"))?;
         let points = match body.role {
             Role::Fluid => {
-                for field in ["layers", "open"] {
-                    let given = match field {
-                        "layers" => body.layers.is_some(),
-                        _ => !body.open.is_empty(),
-                    };
-                    if given {
-                        return Err(SceneError::new(
-                            format!("{key}.{field}"),
-                            "only a wall body takes this",
-                        ));
-                    }
+                let wall_only = [
+                    ("layers", body.layers.is_some()),
+                    ("open", !body.open.is_empty()),
+                    ("side", body.side != WallSide::Inside),
+                    ("slip", body.slip != Slip::NoSlip),
+                ];
+                if let Some((field, _)) = wall_only.iter().find(|(_, given)| *given) {
+                    return Err(SceneError::new(
+                        format!("{key}.{field}"),
+                        "only a wall body takes this",
+                    ));
                 }
                 lattice_points(&body.shape, dx, 0.0, |d| d < 0.0)
             }

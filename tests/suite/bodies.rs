@@ -286,3 +286,32 @@ fn a_wall_that_removes_part_of_a_fluid_body_is_reported() {
         .fluid()
         .all(|i| (p.x[i] - Vector2::new(1.0, 0.3)).norm() > 0.1));
 }
+
+#[test]
+fn a_moving_wall_whose_velocity_is_not_finite_at_t0_or_misspelt_is_refused() {
+    let text = edited(
+        "hydrostatic_probes",
+        "side = \"outside\"        # the layers",
+        "velocity = [\"sqrt(x - 10)\", \"0\"]\nside = \"outside\"        # the layers",
+    );
+    let (e, line) = refused(&text);
+    assert_eq!(
+        e.key.as_deref(),
+        Some("geometry.bodies.1.velocity"),
+        "{line}"
+    );
+    assert!(line.contains("not finite"), "{line}");
+    let text = edited(
+        "hydrostatic_probes",
+        "side = \"outside\"        # the layers",
+        "velocity = [\"w*t\", \"0\"]\nside = \"outside\"        # the layers",
+    );
+    let (e, line) = refused(&text);
+    assert_eq!(
+        e.key.as_deref(),
+        Some("geometry.bodies.1.velocity.0"),
+        "{line}"
+    );
+    assert_eq!(e.location, Some(place(&text, "w*t")));
+    assert!(line.contains("unknown name `w`"), "{line}");
+}
