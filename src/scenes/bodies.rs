@@ -26,7 +26,8 @@
 
 use super::shapes::Shape;
 use super::spec::{
-    BodiesGeometry, BodySpec, BoxSide, Role, SceneSpec, Slip, WallModelName, WallSide,
+    BodiesGeometry, BodySpec, BoxSide, ParticleFileSpec, Role, SceneSpec, Slip, WallModelName,
+    WallSide,
 };
 use super::{Layout, SceneError, SceneMeasure};
 use crate::expr::Expr;
@@ -68,7 +69,8 @@ pub fn build(
     let mut warnings = Vec::new();
     let mut walls: Vec<(usize, Vec<(i64, i64)>)> = Vec::new();
     let mut fluids: Vec<(usize, Vec<(i64, i64)>)> = Vec::new();
-    if !g.bodies.iter().any(|b| b.role == Role::Fluid) {
+    let fluid_files = g.particles.iter().any(|f| f.role == Role::Fluid);
+    if !fluid_files && !g.bodies.iter().any(|b| b.role == Role::Fluid) {
         return Err(SceneError::new(
             "geometry.bodies",
             "no body has role = \"fluid\"",
@@ -224,10 +226,25 @@ pub fn build(
             m,
         })
         .collect();
+    let mut wall = wall;
+    let mut file_counts = Vec::new();
+    for (k, file) in g.particles.iter().enumerate() {
+        let read = read_particles(spec, file, &format!("geometry.particles.{k}"), params, dx)?;
+        file_counts.push(BodyCount {
+            name: file.name.clone(),
+            role: file.role,
+            particles: read.len(),
+            velocity: None,
+        });
+        match file.role {
+            Role::Fluid => fluid.extend(read),
+            Role::Wall => wall.extend(read),
+        }
+    }
     let domain = domain(g, &fluid, &wall, dx)?;
     let particles = Particles::new(&fluid, &wall);
     counts.sort_unstable();
-    let counts = counts
+    let mut counts: Vec<BodyCount> = counts
         .into_iter()
         .map(|(k, particles)| BodyCount {
             name: g.bodies[k].name.clone(),
@@ -239,6 +256,7 @@ pub fn build(
             },
         })
         .collect();
+    counts.extend(file_counts);
     Ok(Built {
         layout: Layout { particles, domain },
         free_slip,
@@ -490,6 +508,108 @@ fn domain(
         ));
     }
     Ok(Domain::new(lo, hi).with_periodic(d.periodic))
+}
+
+/// The particles of `file` (a CSV with a header row): positions from its `x`, `y` columns,
+/// for fluid also `u`, `v`, `p` (each 0 where no column is named), masses `rho0 dx^2`.
+fn read_particles(
+    spec: &SceneSpec,
+    file: &ParticleFileSpec,
+    key: &str,
+    params: &PaperWcsph,
+    dx: f64,
+) -> Result<Vec<Particle<2>>, SceneError> {
+    let path = match &spec.base_dir {
+        Some(dir) => dir.join(&file.path),
+        None => std::path::PathBuf::from(&file.path),
+    };
+    let mut reader = csv::ReaderBuilder::new()
+        .comment(Some(b'#'))
+        .trim(csv::Trim::All)
+        .from_path(&path)
+        .map_err(|e| {
+            SceneError::new(
+                format!("{key}.path"),
+                format!("cannot read {}: {e}", path.display()),
+            )
+        })?;
+    let header: Vec<String> = reader
+        .headers()
+        .map_err(|e| SceneError::new(format!("{key}.path"), format!("{}: {e}", path.display())))?
+        .iter()
+        .map(str::to_owned)
+        .collect();
+    let c = &file.columns;
+    let wall = file.role == Role::Wall;
+    let wanted = [
+        ("x", Some(&c.x)),
+        ("y", Some(&c.y)),
+        ("u", c.u.as_ref()),
+        ("v", c.v.as_ref()),
+        ("p", c.p.as_ref()),
+    ];
+    let mut index = [None; 5];
+    for (slot, (field, name)) in wanted.iter().enumerate() {
+        let Some(name) = name else { continue };
+        if wall && slot >= 2 {
+            return Err(SceneError::new(
+                format!("{key}.columns.{field}"),
+                "a wall's velocity and pressure come from the wall model: only `x` and `y`",
+            ));
+        }
+        index[slot] = Some(header.iter().position(|h| h == *name).ok_or_else(|| {
+            SceneError::new(
+                format!("{key}.columns.{field}"),
+                format!(
+                    "{} has no column `{name}` (its columns: {})",
+                    path.display(),
+                    header.join(", ")
+                ),
+            )
+        })?);
+    }
+    let m = params.rho0 * dx * dx;
+    let mut out = Vec::new();
+    for (row, record) in reader.records().enumerate() {
+        let record = record.map_err(|e| {
+            SceneError::new(format!("{key}.path"), format!("{}: {e}", path.display()))
+        })?;
+        let mut value = [0.0; 5];
+        for (slot, col) in index.iter().enumerate() {
+            let Some(col) = col else { continue };
+            let text = record.get(*col).unwrap_or("");
+            value[slot] = text
+                .parse::<f64>()
+                .ok()
+                .filter(|v| v.is_finite())
+                .ok_or_else(|| {
+                    SceneError::new(
+                        format!("{key}.path"),
+                        format!(
+                            "{}, data row {}: `{text}` in column `{}` is not a finite number",
+                            path.display(),
+                            row + 1,
+                            header[*col]
+                        ),
+                    )
+                })?;
+        }
+        let [x, y, u, v, p] = value;
+        out.push(Particle {
+            x: Vector2::new(x, y),
+            u: Vector2::new(u, v),
+            rho: if wall { params.rho0 } else { params.density(p) },
+            p,
+            m,
+        });
+    }
+    if out.is_empty() {
+        return Err(SceneError::new(
+            format!("{key}.path"),
+            format!("{} has no particles", path.display()),
+        ));
+    }
+    Ok(out)
 }
 
 /// A wall body's velocity: expressions of `x`, `y` and `t`. Without `x`, `y` or `t` it is a

@@ -114,8 +114,13 @@ fn line_column(text: &str, offset: usize) -> (usize, usize) {
 }
 
 /// Parses a scene. `origin` names the text in errors (usually its path).
+/// Paths in the scene are relative to the folder of `origin` (unless it is `builtin:NAME`).
 pub fn parse_scene(text: &str, origin: &str) -> Result<SceneSpec, SceneFileError> {
-    toml::from_str::<SceneSpec>(text).map_err(|e| toml_error(text, origin, &e))
+    let mut spec = toml::from_str::<SceneSpec>(text).map_err(|e| toml_error(text, origin, &e))?;
+    if !origin.starts_with("builtin:") {
+        spec.base_dir = Path::new(origin).parent().map(Path::to_path_buf);
+    }
+    Ok(spec)
 }
 
 /// Reads and parses a scene file.

@@ -35,6 +35,10 @@ pub struct SceneSpec {
     /// Point probes written to `probes.csv` (see [`super::probes`]).
     #[serde(default)]
     pub probes: Vec<super::probes::ProbeSpec>,
+    /// The folder the scene file is in (set by the loader; paths in the scene are relative
+    /// to it; the current folder when the scene has no file).
+    #[serde(skip)]
+    pub base_dir: Option<std::path::PathBuf>,
 }
 
 /// Which built-in geometry and its parameters.
@@ -62,7 +66,39 @@ pub struct BodiesGeometry {
     /// The box the particles live in (default: the bodies' bounds, nothing periodic).
     #[serde(default)]
     pub domain: Option<DomainSpec>,
+    /// Bodies cut from shapes: `[[geometry.bodies]]`.
+    #[serde(default)]
     pub bodies: Vec<BodySpec>,
+    /// Bodies read from files: `[[geometry.particles]]`.
+    #[serde(default)]
+    pub particles: Vec<ParticleFileSpec>,
+}
+
+/// A body whose particles are read from a CSV file (a header row naming the columns, then
+/// one particle per row), e.g. one written by another program or a probe of this one.
+#[derive(Clone, Debug, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct ParticleFileSpec {
+    pub name: String,
+    pub role: Role,
+    /// The CSV file, relative to the scene file's folder.
+    pub path: String,
+    /// Which columns hold what: `x` and `y` (required), `u`, `v` and `p` (fluid; default 0).
+    pub columns: ParticleColumns,
+}
+
+/// Column names of a particle file.
+#[derive(Clone, Debug, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct ParticleColumns {
+    pub x: String,
+    pub y: String,
+    #[serde(default)]
+    pub u: Option<String>,
+    #[serde(default)]
+    pub v: Option<String>,
+    #[serde(default)]
+    pub p: Option<String>,
 }
 
 /// The domain box.

@@ -315,3 +315,67 @@ fn a_moving_wall_whose_velocity_is_not_finite_at_t0_or_misspelt_is_refused() {
     assert_eq!(e.location, Some(place(&text, "w*t")));
     assert!(line.contains("unknown name `w`"), "{line}");
 }
+
+/// A scene of one fluid body read from `points.csv` beside it, and the folder.
+fn scene_with_particle_file(tag: &str, csv: &str, columns: &str) -> (std::path::PathBuf, String) {
+    let dir = std::env::temp_dir().join(format!("sph-bodies-{tag}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("points.csv"), csv).unwrap();
+    let text = DROP
+        .split("[[geometry.bodies]]")
+        .next()
+        .unwrap()
+        .to_string()
+        + &format!(
+            "[[geometry.particles]]\nname = \"from file\"\nrole = \"fluid\"\npath = \"points.csv\"\ncolumns = {columns}\n"
+        )
+        + &DROP[DROP.find("[discretisation]").unwrap()..];
+    let path = dir.join("case.toml");
+    std::fs::write(&path, &text).unwrap();
+    (path, text)
+}
+
+#[test]
+fn particles_are_read_from_a_csv_beside_the_scene_and_a_missing_column_is_named() {
+    let csv = "# written by hand\nx,y,speed_x,pressure\n0.0,0.0,1.5,10\n0.025,0.0,2.5,20\n0.0,0.025,3.5,30\n";
+    let columns = "{ x = \"x\", y = \"y\", u = \"speed_x\", p = \"pressure\" }";
+    let (path, _) = scene_with_particle_file("csv", csv, columns);
+    let scene = sph::scenes::load::build_scene_file(&path).unwrap_or_else(|e| panic!("{e}"));
+    let p = &scene.sim.particles;
+    assert_eq!(p.n_fluid(), 3);
+    let mut read: Vec<(f64, f64, f64)> = p.fluid().map(|i| (p.x[i].x, p.u[i].x, p.p[i])).collect();
+    read.sort_by(|a, b| a.1.total_cmp(&b.1));
+    // (The pressure goes through the equation of state and back: equal to rounding.)
+    let same = |a: (f64, f64, f64), b: (f64, f64, f64)| {
+        a.0 == b.0 && a.1 == b.1 && (a.2 - b.2).abs() < 1e-9 * b.2
+    };
+    assert!(same(read[0], (0.0, 1.5, 10.0)), "{:?}", read[0]);
+    assert!(same(read[2], (0.0, 3.5, 30.0)), "{:?}", read[2]);
+    assert_eq!(scene.bodies[0].name, "from file");
+
+    // A column the scene names but the file lacks.
+    let columns = "{ x = \"x\", y = \"y\", v = \"speed_y\" }";
+    let (path, text) = scene_with_particle_file("missing", csv, columns);
+    let e = sph::scenes::load::build_scene_file(&path)
+        .err()
+        .expect("refused");
+    let line = e.to_string();
+    assert_eq!(
+        e.key.as_deref(),
+        Some("geometry.particles.0.columns.v"),
+        "{line}"
+    );
+    assert!(
+        line.contains("no column `speed_y`") && line.contains("x, y, speed_x, pressure"),
+        "{line}"
+    );
+    assert_eq!(e.location.map(|l| l.0), Some(place(&text, "columns = {").0));
+    // A value that is not a number names its row and column.
+    let (path, _) = scene_with_particle_file("nan", "x,y\n0.0,zero\n", "{ x = \"x\", y = \"y\" }");
+    let line = sph::scenes::load::build_scene_file(&path)
+        .err()
+        .expect("refused")
+        .to_string();
+    assert!(line.contains("data row 1: `zero` in column `y`"), "{line}");
+}
