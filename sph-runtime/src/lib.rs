@@ -22,6 +22,7 @@ pub mod boundary;
 pub mod domain;
 pub mod effects;
 pub mod energy;
+pub mod force_field;
 pub mod integrator;
 pub mod kernel;
 pub mod lattice;

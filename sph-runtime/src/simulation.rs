@@ -14,6 +14,7 @@
 use crate::body_force::BodyForce;
 use crate::boundary::{self, BoundaryContext, WallModel};
 use crate::domain::Domain;
+use crate::force_field::ForceField;
 use crate::integrator::{Integrator, Stepper};
 use crate::kernel::{Kernel, SmoothingKernel};
 use crate::monitor::{
@@ -26,6 +27,7 @@ use crate::scheme::{AfterStepContext, FieldContext, RateContext, RateSet, Rates,
 use crate::shifting::Shifting;
 use crate::timestep::{DtLimits, TimestepConfig};
 use crate::wall_motion::MovingWalls;
+use std::sync::Arc;
 
 /// How a simulation runs (everything but the particles, domain and scheme).
 #[derive(Clone, Debug)]
@@ -46,6 +48,9 @@ pub struct SimulationConfig<const D: usize> {
     /// Per wall particle: free-slip for the viscous terms (Adami's model; empty: all
     /// no-slip).
     pub free_slip: Vec<bool>,
+    /// A force per unit mass that depends on position and time, added to the fluid's
+    /// momentum rates (default none; see [`crate::force_field`]).
+    pub force_field: Option<Arc<dyn ForceField<D>>>,
 }
 
 impl<const D: usize> SimulationConfig<D> {
@@ -64,6 +69,7 @@ impl<const D: usize> SimulationConfig<D> {
             search: SearchKind::Rebuild,
             moving_walls: MovingWalls::none(),
             free_slip: Vec::new(),
+            force_field: None,
         }
     }
 }
@@ -280,6 +286,7 @@ impl<const D: usize> Simulation<D> {
         });
         self.time += dt;
         self.step += 1;
+        self.pending_dt = 0.0;
         if self.config.monitor.due(self.step) {
             self.check()?;
         }
@@ -434,5 +441,13 @@ impl<const D: usize> Stepper for Simulation<D> {
             exec: self.config.exec,
         };
         self.scheme.rates(&ctx, &mut self.rates);
+        if let (Some(field), true) = (&self.config.force_field, set.momentum()) {
+            // Within a step the momentum rates are taken after the drift: at its end.
+            let t = self.time + self.pending_dt;
+            let p = &self.particles;
+            for i in p.fluid() {
+                self.rates.du[i] += field.force(&p.x[i], t);
+            }
+        }
     }
 }

@@ -287,6 +287,15 @@ pub fn monitor_box(g: &BodiesGeometry, domain: &Domain<2>) -> (Vector2, Vector2)
     (lo, hi)
 }
 
+/// The constants a scene's expressions may use: a geometry of bodies' own, and `rho0`, `c0`,
+/// `g` and `dx`.
+pub fn scene_constants(spec: &SceneSpec, dx: f64) -> Result<BTreeMap<String, f64>, SceneError> {
+    match &spec.geometry {
+        super::spec::Geometry::Bodies(g) => constants(spec, g, dx),
+        _ => constants(spec, &BodiesGeometry::default(), dx),
+    }
+}
+
 /// The expressions' constants: the scene's, and `rho0`, `c0`, `g`, `dx`.
 fn constants(
     spec: &SceneSpec,
@@ -649,6 +658,34 @@ impl WallMotion<2> for ExprMotion {
         } else {
             path_acceleration(self, x, t)
         }
+    }
+}
+
+/// The scene's `fluid.force`: expressions of `x`, `y` and `t`.
+#[derive(Debug)]
+pub struct ExprForce {
+    f: [Expr; 2],
+}
+
+impl ExprForce {
+    /// Parses `fluid.force` with the scene's constants.
+    pub fn new(spec: &SceneSpec, dx: f64, force: &[String; 2]) -> Result<ExprForce, SceneError> {
+        let constants = scene_constants(spec, dx)?;
+        let parse = |k: usize| {
+            Expr::parse(&force[k], &["x", "y", "t"], &constants).map_err(|e| {
+                SceneError::new(format!("fluid.force.{k}"), e.message).at_offset(e.offset)
+            })
+        };
+        Ok(ExprForce {
+            f: [parse(0)?, parse(1)?],
+        })
+    }
+}
+
+impl sph_runtime::force_field::ForceField<2> for ExprForce {
+    fn force(&self, x: &Vector2, t: f64) -> Vector2 {
+        let at = [x.x, x.y, t];
+        Vector2::new(self.f[0].eval(&at), self.f[1].eval(&at))
     }
 }
 

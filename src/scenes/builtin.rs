@@ -1,7 +1,7 @@
 //! The scene files shipped in `scenes/`, embedded in the binary.
 
 /// `(name, TOML text)` of every built-in scene; the first is the default.
-pub const BUILTIN: [(&str, &str); 9] = [
+pub const BUILTIN: [(&str, &str); 10] = [
     ("dam_break", include_str!("../../scenes/dam_break.toml")),
     (
         "hydrostatic_tank",
@@ -28,6 +28,10 @@ pub const BUILTIN: [(&str, &str); 9] = [
     (
         "buchner_dam_break",
         include_str!("../../scenes/buchner_dam_break.toml"),
+    ),
+    (
+        "central_force_drop",
+        include_str!("../../scenes/central_force_drop.toml"),
     ),
 ];
 

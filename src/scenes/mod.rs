@@ -299,6 +299,10 @@ impl SceneSpec {
             ..Shifting::default()
         });
         c.monitor = self.monitor_config()?;
+        if let Some(force) = &self.fluid.force {
+            let field = bodies::ExprForce::new(self, dx, force)?;
+            c.force_field = Some(std::sync::Arc::new(field));
+        }
         c.exec = match self.run.threads {
             ThreadsSpec::Serial => Execution::Serial,
             ThreadsSpec::Parallel => Execution::Parallel,

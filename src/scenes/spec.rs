@@ -55,7 +55,7 @@ pub enum Geometry {
 
 /// A case built from bodies: `[[geometry.bodies]]` entries, each a shape filled with fluid or
 /// with wall layers, on one lattice of spacing `reference_length / resolution`.
-#[derive(Clone, Debug, Deserialize, PartialEq)]
+#[derive(Clone, Debug, Default, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct BodiesGeometry {
     /// The length that `discretisation.resolution` particles span.
@@ -275,6 +275,11 @@ pub struct Fluid {
     /// Gravity ramp time (0: applied at once).
     #[serde(default)]
     pub gravity_ramp: f64,
+    /// A force per unit mass that depends on position and time, `[fx, fy]` as expressions of
+    /// `x`, `y`, `t` (and the geometry's constants), added to the fluid's momentum rates
+    /// besides `gravity` (e.g. a central force `["-k*x", "-k*y"]`).
+    #[serde(default)]
+    pub force: Option<[String; 2]>,
 }
 
 /// Wall model.
