@@ -379,3 +379,16 @@ fn particles_are_read_from_a_csv_beside_the_scene_and_a_missing_column_is_named(
         .to_string();
     assert!(line.contains("data row 1: `zero` in column `y`"), "{line}");
 }
+
+#[test]
+fn a_body_force_expression_with_an_unknown_name_is_refused_at_the_name() {
+    let text = edited(
+        "central_force_drop",
+        "force = [\"-k*x\", \"-k*y\"]",
+        "force = [\"-k*x\", \"-q*y\"]",
+    );
+    let (e, line) = refused(&text);
+    assert_eq!(e.key.as_deref(), Some("fluid.force.1"), "{line}");
+    assert_eq!(e.location, Some(place(&text, "q*y")));
+    assert!(line.contains("unknown name `q`"), "{line}");
+}
