@@ -194,7 +194,7 @@ pub fn build(
         first = range.end;
         if let Some(velocity) = &body.velocity {
             let key = format!("geometry.bodies.{k}");
-            let motion = ExprMotion::new(velocity, &key, &constants)?;
+            let motion = VectorExpr::parse(velocity, &format!("{key}.velocity"), &constants)?;
             for &ij in points {
                 let x = at(ij, dx);
                 let u = motion.velocity(&x, 0.0);
@@ -621,39 +621,48 @@ fn read_particles(
     Ok(out)
 }
 
-/// A wall body's velocity: expressions of `x`, `y` and `t`. Without `x`, `y` or `t` it is a
-/// translation at constant velocity, whose acceleration is exactly zero.
+/// A vector field `[fx, fy]` written as two expressions of `x`, `y` and `t`: a moving wall's
+/// velocity (a [`WallMotion`]) or the scene's `fluid.force` (a `ForceField`). Without `x`,
+/// `y` or `t` it is constant, and as a wall motion its acceleration is exactly zero.
 #[derive(Debug)]
-pub struct ExprMotion {
-    u: Expr,
-    v: Expr,
-    constant: bool,
+pub struct VectorExpr {
+    c: [Expr; 2],
 }
 
-impl ExprMotion {
-    fn new(
-        velocity: &[String; 2],
+impl VectorExpr {
+    /// Parses `texts`; an error names `{key}.0` or `{key}.1` and the place in the text.
+    pub fn parse(
+        texts: &[String; 2],
         key: &str,
         constants: &BTreeMap<String, f64>,
-    ) -> Result<ExprMotion, SceneError> {
+    ) -> Result<VectorExpr, SceneError> {
         let parse = |k: usize| {
-            Expr::parse(&velocity[k], &["x", "y", "t"], constants).map_err(|e| {
-                SceneError::new(format!("{key}.velocity.{k}"), e.message).at_offset(e.offset)
-            })
+            Expr::parse(&texts[k], &["x", "y", "t"], constants)
+                .map_err(|e| SceneError::new(format!("{key}.{k}"), e.message).at_offset(e.offset))
         };
-        let (u, v) = (parse(0)?, parse(1)?);
-        let constant = (0..3).all(|k| !u.reads(k) && !v.reads(k));
-        Ok(ExprMotion { u, v, constant })
+        Ok(VectorExpr {
+            c: [parse(0)?, parse(1)?],
+        })
+    }
+
+    /// The value at `x` at time `t`.
+    pub fn at(&self, x: &Vector2, t: f64) -> Vector2 {
+        let v = [x.x, x.y, t];
+        Vector2::new(self.c[0].eval(&v), self.c[1].eval(&v))
+    }
+
+    /// True when neither component reads `x`, `y` or `t`.
+    pub fn is_constant(&self) -> bool {
+        (0..3).all(|k| !self.c[0].reads(k) && !self.c[1].reads(k))
     }
 }
 
-impl WallMotion<2> for ExprMotion {
+impl WallMotion<2> for VectorExpr {
     fn velocity(&self, x: &Vector2, t: f64) -> Vector2 {
-        let at = [x.x, x.y, t];
-        Vector2::new(self.u.eval(&at), self.v.eval(&at))
+        self.at(x, t)
     }
     fn acceleration(&self, x: &Vector2, t: f64) -> Vector2 {
-        if self.constant {
+        if self.is_constant() {
             Vector2::zeros()
         } else {
             path_acceleration(self, x, t)
@@ -661,31 +670,9 @@ impl WallMotion<2> for ExprMotion {
     }
 }
 
-/// The scene's `fluid.force`: expressions of `x`, `y` and `t`.
-#[derive(Debug)]
-pub struct ExprForce {
-    f: [Expr; 2],
-}
-
-impl ExprForce {
-    /// Parses `fluid.force` with the scene's constants.
-    pub fn new(spec: &SceneSpec, dx: f64, force: &[String; 2]) -> Result<ExprForce, SceneError> {
-        let constants = scene_constants(spec, dx)?;
-        let parse = |k: usize| {
-            Expr::parse(&force[k], &["x", "y", "t"], &constants).map_err(|e| {
-                SceneError::new(format!("fluid.force.{k}"), e.message).at_offset(e.offset)
-            })
-        };
-        Ok(ExprForce {
-            f: [parse(0)?, parse(1)?],
-        })
-    }
-}
-
-impl sph_runtime::force_field::ForceField<2> for ExprForce {
+impl sph_runtime::force_field::ForceField<2> for VectorExpr {
     fn force(&self, x: &Vector2, t: f64) -> Vector2 {
-        let at = [x.x, x.y, t];
-        Vector2::new(self.f[0].eval(&at), self.f[1].eval(&at))
+        self.at(x, t)
     }
 }
 

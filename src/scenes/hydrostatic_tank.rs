@@ -16,8 +16,8 @@ use super::{
 };
 use crate::reference::PaperWcsph;
 use sph_runtime::body_force::BodyForce;
-use sph_runtime::kernel::{Kernel, SmoothingKernel};
-use sph_runtime::{Particles, Simulation, SimulationConfig, Vector2};
+use sph_runtime::kernel::Kernel;
+use sph_runtime::{Domain, Particles, Simulation, SimulationConfig, Vector2};
 
 /// Builds the tank layout and its measure.
 pub fn build(
@@ -71,22 +71,17 @@ pub struct CentreLinePressure {
 }
 
 impl CentreLinePressure {
-    /// Shepard-interpolated pressure at `y` on the centre line.
+    /// Shepard-interpolated pressure at `y` on the centre line ([`super::probes::shepard`];
+    /// 0 where no fluid particle is in reach).
     pub fn pressure_at(&self, p: &Particles<2>, y: f64) -> f64 {
         let probe = Vector2::new(self.x, y);
-        let (mut num, mut den) = (0.0, 0.0);
-        for i in p.fluid() {
-            let w = self.kernel.w((p.x[i] - probe).norm_squared());
-            if w > 0.0 {
-                let v = p.volume(i);
-                num += p.p[i] * w * v;
-                den += w * v;
-            }
-        }
-        if den > 0.0 {
-            num / den
-        } else {
+        // The tank has no periodic axis: any box gives plain distances.
+        let open = Domain::new(probe, probe);
+        let v = super::probes::shepard(p, &open, &self.kernel, probe, |j| p.p[j]);
+        if v.is_nan() {
             0.0
+        } else {
+            v
         }
     }
 

@@ -300,7 +300,8 @@ impl SceneSpec {
         });
         c.monitor = self.monitor_config()?;
         if let Some(force) = &self.fluid.force {
-            let field = bodies::ExprForce::new(self, dx, force)?;
+            let constants = bodies::scene_constants(self, dx)?;
+            let field = bodies::VectorExpr::parse(force, "fluid.force", &constants)?;
             c.force_field = Some(std::sync::Arc::new(field));
         }
         c.exec = match self.run.threads {

@@ -130,6 +130,26 @@ pub struct Probe {
     place: Place,
 }
 
+impl Probe {
+    /// Its columns of `probes.csv`: `NAME` (with `_k` per point of a line, and `_u`, `_v` for
+    /// velocity).
+    fn columns(&self) -> Vec<String> {
+        let bases = match &self.place {
+            Place::Line(xs) => (0..xs.len())
+                .map(|i| format!("{}_{i}", self.spec.name))
+                .collect(),
+            _ => vec![self.spec.name.clone()],
+        };
+        match self.spec.quantity {
+            Quantity::Velocity => bases
+                .into_iter()
+                .flat_map(|b| [format!("{b}_u"), format!("{b}_v")])
+                .collect(),
+            _ => bases,
+        }
+    }
+}
+
 /// A scene's probes, checked.
 #[derive(Clone, Debug, Default)]
 pub struct Probes {
@@ -247,45 +267,16 @@ impl Probes {
 
     /// The columns of `probes.csv` after `t`.
     pub fn names(&self) -> Vec<String> {
-        let mut out = Vec::new();
-        for p in &self.probes {
-            let name = &p.spec.name;
-            let point = |out: &mut Vec<String>, base: String| match p.spec.quantity {
-                Quantity::Velocity => {
-                    out.push(format!("{base}_u"));
-                    out.push(format!("{base}_v"));
-                }
-                _ => out.push(base),
-            };
-            match &p.place {
-                Place::Point(_) | Place::Gauge(..) => point(&mut out, name.clone()),
-                Place::Line(xs) => {
-                    (0..xs.len()).for_each(|i| point(&mut out, format!("{name}_{i}")))
-                }
-            }
-        }
-        out
+        self.probes.iter().flat_map(Probe::columns).collect()
     }
 
     /// One panel of `probes.png` per point probe and gauge column (line probes, which are
     /// profiles, are in `probes.csv` only), against `t`.
     pub fn panels(&self) -> Vec<Panel> {
-        let mut names = Vec::new();
-        for p in self
-            .probes
+        self.probes
             .iter()
             .filter(|p| !matches!(p.place, Place::Line(_)))
-        {
-            match p.spec.quantity {
-                Quantity::Velocity => {
-                    names.push(format!("{}_u", p.spec.name));
-                    names.push(format!("{}_v", p.spec.name));
-                }
-                _ => names.push(p.spec.name.clone()),
-            }
-        }
-        names
-            .into_iter()
+            .flat_map(Probe::columns)
             .map(|name| Panel {
                 title: format!("probe `{name}`"),
                 x: ("t".into(), "t".into()),
