@@ -19,6 +19,7 @@
 
 pub mod body_force;
 pub mod boundary;
+pub mod connectivity;
 pub mod domain;
 pub mod effects;
 pub mod energy;

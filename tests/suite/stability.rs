@@ -83,6 +83,54 @@ fn tensile_instability_trigger() {
     }
 }
 
+/// The body with negative pressure, the free disc (`scenes/rotating_free_disc.toml`,
+/// R/dx = 20, a third of a revolution, t = 2), for every library scheme without shifting and
+/// with surface-aware shifting; `monaghan2000` with its artificial stress on. A scheme
+/// *holds* the disc when the fluid stays one body, no pair comes closer than 0.3 dx, the
+/// radius stays within 10% and `L` within 1%; it *fails* when the fluid is in more than one
+/// body. The outcome of each is stated (the bounds, then what was measured, in the README's
+/// stability table); the physical instability of the disc (see `validation_free_disc`) is
+/// still small at t = 2.
+#[test]
+fn free_disc_for_every_scheme() {
+    use crate::validation_free_disc::{run_spec, DiscFigures};
+    let holds = |f: &DiscFigures| {
+        f.stopped.is_none()
+            && f.bodies == 1
+            && f.closest_pair > 0.3
+            && f.radius < 0.1
+            && f.angular_momentum < 0.01
+    };
+    let mut wrong = Vec::new();
+    for s in sph::schemes::registry::library() {
+        let mut spec = sph::scenes::variant::with_scheme(&common::scene("rotating_free_disc"), &s);
+        if s.effects
+            .effects
+            .iter()
+            .any(|e| e.name == "artificial_stress")
+        {
+            spec.scheme.set_effect("artificial_stress", true);
+        }
+        for aware in [None, Some(true)] {
+            let f = run_spec(spec.clone(), aware, 2.0);
+            // Measured: without shifting every scheme but the artificial stress's lets the
+            // disc fall apart; with surface-aware shifting all hold it but becker2007 (its
+            // summation density is clamped at rho0, so it has no tension to hold the disc),
+            // crespo2015 (its artificial viscosity pairs particles: closest 0.143 dx) and
+            // sun2017 (its own shifting, blind to the surface, replaces the runtime's).
+            let expected = match (s.name, aware.is_some()) {
+                ("monaghan2000", _) => true,
+                ("becker2007" | "crespo2015" | "sun2017", true) => false,
+                (_, shifted) => shifted,
+            };
+            if holds(&f) != expected || (!expected && f.bodies == 1) {
+                wrong.push(format!("{} shifting {aware:?}: {f:?}", s.name));
+            }
+        }
+    }
+    assert!(wrong.is_empty(), "{wrong:#?}");
+}
+
 /// Mach 0.3 at the CFL limit. Taylor–Green (32², Re = 100, c0 = U / 0.3) with the fixed step
 /// 0.25 h / (c0 + 1.1 U): measured |rho/rho0 - 1| ≤ 6.2% (the initial pressure field alone is
 /// ±Ma²/2 = 4.5%), max speed 0.9994 U < 1.1 U (so the step stays within 2.3% of the limit),
