@@ -94,13 +94,47 @@ impl<const D: usize> Default for SurfaceSums<D> {
 }
 
 impl<const D: usize> SurfaceSums<D> {
+    /// `lambda`, the smallest eigenvalue of `B`; a NaN (a non-finite neighbourhood) gives 0,
+    /// on the surface.
+    pub fn lambda(&self) -> f64 {
+        min_symmetric_eigenvalue(&self.matrix()).max(0.0)
+    }
+
+    /// The outward unit normal `-B^-1 g / |B^-1 g|` (zero where there is no direction).
+    pub fn normal(&self) -> Vector<D> {
+        let nu = -(inverse_or_identity(&self.matrix()) * self.g);
+        let len = nu.norm();
+        if len > 0.0 && len.is_finite() {
+            nu / len
+        } else {
+            Vector::<D>::zeros()
+        }
+    }
+
     /// Adds neighbour `j`: `dx = x_j - x_i`, `f = -W'(r)/r` (so `gradW_ij = f dx`), `vj` its
     /// volume.
     #[inline(always)]
     pub fn add(&mut self, dx: &Vector<D>, f: f64, vj: f64) {
         let grad = dx * (f * vj);
-        self.b += dx * grad.transpose();
+        // `B` is symmetric (`dx dx^T f V`): only its upper triangle is summed, and
+        // [`SurfaceSums::matrix`] mirrors it.
+        for a in 0..D {
+            for b in a..D {
+                self.b[(a, b)] += dx[a] * grad[b];
+            }
+        }
         self.g += grad;
+    }
+
+    /// `B` from its summed upper triangle.
+    fn matrix(&self) -> Matrix<D> {
+        let mut m = self.b;
+        for a in 0..D {
+            for b in 0..a {
+                m[(a, b)] = m[(b, a)];
+            }
+        }
+        m
     }
 }
 
@@ -134,26 +168,22 @@ impl<const D: usize> SurfaceField<D> {
 impl FreeSurface {
     /// `lambda`, the normal and the class from a row's sums.
     pub fn classify<const D: usize>(&self, s: &SurfaceSums<D>) -> SurfacePoint<D> {
-        // `max` also turns a NaN (a non-finite neighbourhood) into 0: on the surface.
-        let lambda = min_symmetric_eigenvalue(&s.b).max(0.0);
-        let nu = -(inverse_or_identity(&s.b) * s.g);
-        let len = nu.norm();
-        let normal = if len > 0.0 && len.is_finite() {
-            nu / len
-        } else {
-            Vector::<D>::zeros()
-        };
-        let class = if lambda < self.surface_below {
+        let lambda = s.lambda();
+        SurfacePoint {
+            lambda,
+            normal: s.normal(),
+            class: self.class_of(lambda),
+        }
+    }
+
+    /// The class `lambda` alone gives (before [`FreeSurface::refine`]).
+    pub fn class_of(&self, lambda: f64) -> SurfaceClass {
+        if lambda < self.surface_below {
             SurfaceClass::Surface
         } else if lambda <= self.interior_above {
             SurfaceClass::NearSurface
         } else {
             SurfaceClass::Interior
-        };
-        SurfacePoint {
-            lambda,
-            normal,
-            class,
         }
     }
 
@@ -163,12 +193,17 @@ impl FreeSurface {
         point: SurfacePoint<D>,
         surface_neighbour: bool,
     ) -> SurfacePoint<D> {
-        match point.class {
-            SurfaceClass::Interior if surface_neighbour => SurfacePoint {
-                class: SurfaceClass::NearSurface,
-                ..point
-            },
-            _ => point,
+        SurfacePoint {
+            class: self.refine_class(point.class, surface_neighbour),
+            ..point
+        }
+    }
+
+    /// [`FreeSurface::refine`] of a class alone.
+    pub fn refine_class(&self, class: SurfaceClass, surface_neighbour: bool) -> SurfaceClass {
+        match class {
+            SurfaceClass::Interior if surface_neighbour => SurfaceClass::NearSurface,
+            c => c,
         }
     }
 

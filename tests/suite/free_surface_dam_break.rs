@@ -3,9 +3,10 @@
 //! at 5 a): the surge front, the fluid volume `sum m/rho` and the spacing at the free surface
 //! (the mean distance from a surface particle to its nearest fluid neighbour, in dx).
 //!
-//! Measured: surface-aware shifting (the default) keeps the front within 1.09% of the run
-//! without shifting (largest at T = 2.3; the issue asks 1%: the front is one particle, and
-//! the two runs' fronts differ by that much), the volume within 0.10% (as without shifting)
+//! Measured: surface-aware shifting (the default) keeps the front within 0.83% of the run
+//! without shifting (the issue asks 1%; it was 1.09% before the sum of `B_i` changed at
+//! round-off: the front is one particle, and which one leads moves with round-off), the
+//! volume within 0.10% (as without shifting)
 //! and the surface spacing at 1.00 dx; shifting that ignores the surface runs the front 31%
 //! ahead and opens the surface to 1.63 dx.
 
@@ -116,8 +117,8 @@ fn surface_aware_shifting_leaves_the_dam_break_as_it_was() {
             none.surface_spacing
         );
     }
-    // Measured 1.09% (asked 1%), 0.10%, 1.00 dx.
-    assert!(front_deviation(&aware, &none) < 0.012);
+    // Measured 0.83% (the issue's bound, 1%), 0.10%, 1.00 dx.
+    assert!(front_deviation(&aware, &none) < 0.01);
     assert!(aware.volume < 0.005);
     assert!(aware.surface_spacing <= 1.2);
     // What the surface treatment fixes (measured 31%, 1.63 dx).

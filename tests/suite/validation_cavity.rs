@@ -73,7 +73,7 @@ fn the_sliding_lid_drives_the_cavity_and_shifting_drifts_its_volume() {
     // Without shifting the closed box keeps its volume and mean density (measured +0.02%).
     assert!(still.volume.abs() < 0.002, "{still:?}");
     assert!(still.density.abs() < 0.005, "{still:?}");
-    // With δ⁺ shifting the volume drifts (measured -0.52% at t = 2): the limitation.
+    // With δ⁺ shifting the volume drifts (measured -0.59% at t = 2): the limitation.
     let shifted = run(true, 2.0);
     assert!(
         (-0.01..-0.0025).contains(&shifted.volume),
@@ -86,7 +86,7 @@ fn the_sliding_lid_drives_the_cavity_and_shifting_drifts_its_volume() {
 fn over_twenty_time_units_shifting_loses_volume_and_kinetic_energy() {
     let still = run(false, 20.0);
     let shifted = run(true, 20.0);
-    // Measured: no shifting -0.10%; shifting -1.76% and 15% less kinetic energy.
+    // Measured: no shifting -0.10%; shifting -1.50% and 14% less kinetic energy.
     assert!(still.volume.abs() < 0.002, "{still:?}");
     assert!(still.density.abs() < 0.005, "{still:?}");
     assert!((-0.03..-0.01).contains(&shifted.volume), "{shifted:?}");

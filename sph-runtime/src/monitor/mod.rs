@@ -331,7 +331,12 @@ impl<const D: usize> Monitor<D> {
                 field: c.field,
                 value: c.value,
                 partner: c.partner.filter(|&j| j < p.len()).map(|j| p.id[j]),
-                terms: terms::breakdown(input.scheme, &input.ctx, c.index, c.field),
+                terms: match c.partner.filter(|&j| j < p.len()) {
+                    Some(j) if f.check == Check::PairDistance => {
+                        terms::pair_breakdown(input.scheme, &input.ctx, c.index, j, c.field)
+                    }
+                    _ => terms::breakdown(input.scheme, &input.ctx, c.index, c.field),
+                },
             })
             .collect();
         MonitorReport {

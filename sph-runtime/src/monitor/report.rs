@@ -86,6 +86,12 @@ pub enum Terms {
     NoneActive,
     /// The terms, sorted by magnitude within each field, the offender's field first.
     Listed(Vec<Term>),
+    /// For a pair found too close: each `d(u)/dt` term's share of the pair's relative
+    /// acceleration, `value = a_j - a_i` (the term's rate at the partner minus at the
+    /// offender) and `magnitude = -(a_j - a_i) . e_ij` with `e_ij` the unit vector from the
+    /// offender to its partner: how hard the term pulls the two together (negative: it
+    /// pushes them apart). Sorted by that, the strongest pull first.
+    Closing(Vec<Term>),
 }
 
 /// One offending particle.
@@ -119,8 +125,10 @@ impl Offender {
     /// The largest term of the rates that move the offender's field ([`rate_fields`]),
     /// falling back to the largest listed, if terms are listed.
     pub fn largest_term(&self) -> Option<&Term> {
-        let Terms::Listed(terms) = &self.terms else {
-            return None;
+        let terms = match &self.terms {
+            Terms::Listed(terms) => terms,
+            Terms::Closing(terms) => return terms.first(),
+            _ => return None,
         };
         // Listed in the order of `rate_fields`, largest first within a field.
         terms
@@ -325,6 +333,26 @@ impl fmt::Display for MonitorReport {
                         .map(|t| format!("{} d({})/dt {}", t.effect, t.field, sig(t.magnitude, 4)))
                         .collect();
                     writeln!(f, "      all terms by magnitude: {}", list.join(", "))?;
+                }
+                Terms::Closing(terms) => {
+                    if let Some(t) = terms.first() {
+                        writeln!(
+                            f,
+                            "      pulling the pair together most: {} (closing acceleration {}, relative d(u)/dt = {})",
+                            t.effect,
+                            num(t.magnitude),
+                            vector(&t.value)
+                        )?;
+                    }
+                    let list: Vec<String> = terms
+                        .iter()
+                        .map(|t| format!("{} {}", t.effect, sig(t.magnitude, 4)))
+                        .collect();
+                    writeln!(
+                        f,
+                        "      all d(u)/dt terms by closing acceleration (negative: apart): {}",
+                        list.join(", ")
+                    )?;
                 }
             }
         }

@@ -25,6 +25,63 @@ pub(crate) fn breakdown<const D: usize>(
     Terms::Listed(sorted(list, rate_fields(field)))
 }
 
+/// The `d(u)/dt` terms on the relative motion of the pair `(i, j)` ([`Terms::Closing`]):
+/// which physics pulls the two together. Falls back to [`breakdown`] of `i` when the pair
+/// has no direction (coincident) or neither particle lists a term.
+pub(crate) fn pair_breakdown<const D: usize>(
+    scheme: &dyn Scheme<D>,
+    ctx: &RateContext<'_, D>,
+    i: usize,
+    j: usize,
+    field: &str,
+) -> Terms {
+    let p = ctx.particles;
+    let d = ctx.domain.delta(&p.x[i], &p.x[j]);
+    let r = d.norm();
+    let (at_i, at_j) = (scheme.contributions(ctx, i), scheme.contributions(ctx, j));
+    if r <= 0.0 || !r.is_finite() || (at_i.is_empty() && at_j.is_empty()) {
+        return breakdown(scheme, ctx, i, field);
+    }
+    let e = d / r;
+    // Each effect once, in the order the offender lists them, then the partner's others.
+    let mut effects: Vec<&str> = Vec::new();
+    for c in at_i.iter().chain(&at_j).filter(|c| c.field == "u") {
+        if !effects.contains(&c.effect.as_str()) {
+            effects.push(&c.effect);
+        }
+    }
+    let rate = |list: &[crate::scheme::Contribution], effect: &str| -> Vec<f64> {
+        list.iter()
+            .find(|c| c.field == "u" && c.effect == effect)
+            .map(|c| c.value.clone())
+            .unwrap_or_else(|| vec![0.0; D])
+    };
+    let mut terms: Vec<Term> = effects
+        .iter()
+        .map(|&effect| {
+            let (a_i, a_j) = (rate(&at_i, effect), rate(&at_j, effect));
+            let value: Vec<f64> = a_j.iter().zip(&a_i).map(|(aj, ai)| aj - ai).collect();
+            let closing = -value.iter().zip(e.iter()).map(|(v, e)| v * e).sum::<f64>();
+            Term {
+                effect: effect.to_owned(),
+                field: "u",
+                value,
+                magnitude: closing,
+            }
+        })
+        .collect();
+    // A NaN pull counts as the strongest (it is the one that blew up); stable otherwise.
+    let key = |t: &Term| {
+        if t.magnitude.is_nan() {
+            f64::INFINITY
+        } else {
+            t.magnitude
+        }
+    };
+    terms.sort_by(|a, b| key(b).total_cmp(&key(a)));
+    Terms::Closing(terms)
+}
+
 /// Contributions as terms, grouped by field in the order of `first` (other fields after,
 /// by name), each group by magnitude.
 pub(crate) fn sorted(list: Vec<crate::scheme::Contribution>, first: &[&str]) -> Vec<Term> {

@@ -49,7 +49,7 @@
 //! `d/dt sum_i V_i = -2 sum_i V_i u_i . grad C_i` (plus wall terms) whenever the flow keeps
 //! undoing the shifts. Measured in the lid-driven cavity (`scenes/lid_driven_cavity.toml`,
 //! Re = 100, 50², background pressure, δ-SPH diffusion; no shifting: -0.10% by t = 20):
-//! plain shifting -0.64% at t = 3 and -1.76% at t = 20, the kinetic energy 15% below the
+//! plain shifting -0.59% at t = 2 and -1.50% at t = 20, the kinetic energy 14% below the
 //! run without shifting; `correct_density` +0.75% at t = 3; `wall_reach = 1.5` +0.96% at
 //! t = 3 and a particle through the corner of the lid. The drift changes sign with either
 //! option but does not vanish: the anti-clumping weighting makes `grad C` of the shift and
@@ -57,7 +57,7 @@
 //! position.
 
 use crate::domain::Domain;
-use crate::free_surface::{FreeSurface, SurfaceClass, SurfacePoint, SurfaceSums};
+use crate::free_surface::{FreeSurface, SurfaceClass, SurfaceSums};
 use crate::kernel::{Kernel, SmoothingKernel};
 use crate::neighbours::PairList;
 use crate::pair_pass::{for_each_row, Execution};
@@ -184,55 +184,44 @@ impl Shifting {
                     .collect();
             }
         }
-        let previous_classes: &[SurfaceClass] = previous;
-        let support2 = kernel.support().powi(2);
-        let mut sums = vec![Sums::<D>::default(); nf];
-        for_each_row(
-            exec,
-            pairs,
-            0..nf,
-            &mut sums,
-            |_| Sums::default(),
-            |i, j, s| {
-                let dx = domain.delta(&p.x[i], &p.x[j]);
-                let r2 = dx.norm_squared();
-                let (w, f) = kernel.w_f(r2);
-                let vj = p.volume(j);
-                let factor = if self.anti_clumping {
-                    1.0 + self.anti_clumping_r * (w / w_dp).powi(self.anti_clumping_n)
-                } else {
-                    1.0
-                };
-                s.grad_c += dx * (factor * f * vj);
-                if self.free_surface.is_some() {
-                    s.surface.add(&dx, f, vj);
-                    s.surface_neighbour |=
-                        j < nf && previous_classes[j] == SurfaceClass::Surface && r2 < support2;
-                }
-                if j >= nf && self.wall_reach > 0.0 {
-                    s.wall_normal += dx * (f * vj);
-                    s.wall_r2 = s.wall_r2.min(r2);
-                }
-            },
-        );
+        // The volumes once per particle rather than a division per pair, and the kernel's
+        // kind matched once outside the pair loop (measured by `cargo bench --bench shifting`).
+        let volumes: Vec<f64> = (0..p.len()).map(|j| p.volume(j)).collect();
+        let rows = Rows {
+            p,
+            volumes: &volumes,
+            previous: previous.as_slice(),
+            w_dp,
+            nf,
+        };
+        let sums = match kernel {
+            Kernel::Gaussian(k) => self.sums_with_power(&rows, around, k),
+            Kernel::WendlandC2(k) => self.sums_with_power(&rows, around, k),
+            Kernel::CubicSpline(k) => self.sums_with_power(&rows, around, k),
+        };
         let coef = self.beta * h * u_scale * dt;
         let cap = self.max_shift * spacing;
         let reach2 = (self.wall_reach * spacing).powi(2);
-        let surface: Option<(FreeSurface, Vec<SurfacePoint<D>>)> = self
-            .free_surface
-            .map(|fs| (fs, sums.iter().map(|s| fs.classify(&s.surface)).collect()));
-        if let Some((_, points)) = &surface {
-            *previous = points.iter().map(|pt| pt.class).collect();
+        // The classes from `lambda`; the normal only where the shift needs it (near the
+        // surface), which is a few particles in a large body.
+        let classes: Option<(FreeSurface, Vec<SurfaceClass>)> = self.free_surface.map(|fs| {
+            let classes = sums.iter().map(|s| fs.class_of(s.surface.lambda()));
+            (fs, classes.collect())
+        });
+        if let Some((_, classes)) = &classes {
+            previous.clone_from(classes);
         }
         sums.iter()
             .enumerate()
             .map(|(i, s)| {
                 let mut dr = -s.grad_c * coef;
-                if let Some((fs, points)) = &surface {
-                    let pt = fs.refine(points[i], s.surface_neighbour);
-                    match pt.class {
+                if let Some((fs, classes)) = &classes {
+                    match fs.refine_class(classes[i], s.surface_neighbour) {
                         SurfaceClass::Surface => return Vector::<D>::zeros(),
-                        SurfaceClass::NearSurface => dr -= pt.normal * dr.dot(&pt.normal),
+                        SurfaceClass::NearSurface => {
+                            let normal = s.surface.normal();
+                            dr -= normal * dr.dot(&normal);
+                        }
                         SurfaceClass::Interior => {}
                     }
                 }
@@ -249,6 +238,72 @@ impl Shifting {
             })
             .collect()
     }
+
+    /// [`Shifting::sums`] with the anti-clumping power: Lind's `n = 4` (the default) as two
+    /// squarings, compiled as such (`powi` with an exponent known only at run time is a
+    /// library call per pair).
+    fn sums_with_power<const D: usize, K: SmoothingKernel>(
+        &self,
+        rows: &Rows<'_, D>,
+        around: &Around<'_, D>,
+        k: &K,
+    ) -> Vec<Sums<D>> {
+        match self.anti_clumping_n {
+            4 => self.sums(rows, around, k, |q| (q * q) * (q * q)),
+            n => self.sums(rows, around, k, |q| q.powi(n)),
+        }
+    }
+
+    /// The sums of every fluid row with kernel `k`; `power(q)` is `q^n`.
+    fn sums<const D: usize, K: SmoothingKernel>(
+        &self,
+        rows: &Rows<'_, D>,
+        around: &Around<'_, D>,
+        k: &K,
+        power: impl Fn(f64) -> f64 + Sync,
+    ) -> Vec<Sums<D>> {
+        let Rows {
+            p,
+            volumes,
+            previous,
+            w_dp,
+            nf,
+        } = *rows;
+        let domain = around.domain;
+        let support2 = k.support().powi(2);
+        let inv_w_dp = 1.0 / w_dp;
+        let aware = self.free_surface.is_some();
+        let mut sums = vec![Sums::<D>::default(); nf];
+        for_each_row(
+            around.exec,
+            around.pairs,
+            0..nf,
+            &mut sums,
+            |_| Sums::default(),
+            |i, j, s| {
+                let dx = domain.delta(&p.x[i], &p.x[j]);
+                let r2 = dx.norm_squared();
+                let (w, f) = k.w_f(r2);
+                let vj = volumes[j];
+                let factor = if self.anti_clumping {
+                    1.0 + self.anti_clumping_r * power(w * inv_w_dp)
+                } else {
+                    1.0
+                };
+                s.grad_c += dx * (factor * f * vj);
+                if aware {
+                    s.surface.add(&dx, f, vj);
+                    s.surface_neighbour |=
+                        j < nf && previous[j] == SurfaceClass::Surface && r2 < support2;
+                }
+                if j >= nf && self.wall_reach > 0.0 {
+                    s.wall_normal += dx * (f * vj);
+                    s.wall_r2 = s.wall_r2.min(r2);
+                }
+            },
+        );
+        sums
+    }
 }
 
 /// The neighbourhood the shifting passes sum over.
@@ -258,6 +313,19 @@ struct Around<'a, const D: usize> {
     domain: &'a Domain<D>,
     kernel: &'a Kernel,
     exec: Execution,
+}
+
+/// What the shifting pass reads of the particles.
+#[derive(Clone, Copy)]
+struct Rows<'a, const D: usize> {
+    p: &'a Particles<D>,
+    /// `m / rho` of every particle.
+    volumes: &'a [f64],
+    /// The fluid particles' classes from the previous call.
+    previous: &'a [SurfaceClass],
+    /// `W(dp)`.
+    w_dp: f64,
+    nf: usize,
 }
 
 /// What the shifting pass sums over a fluid particle's neighbours.
