@@ -56,7 +56,11 @@ fn surface_spacing(sim: &sph_runtime::Simulation<2>, dx: f64) -> f64 {
 }
 
 pub fn run(shifting: Option<bool>) -> Figures {
-    let mut spec = common::scene("dam_break");
+    run_spec(common::scene("dam_break"), shifting)
+}
+
+/// [`run`] on a changed scene (a scheme with shifting of its own keeps it).
+pub fn run_spec(mut spec: sph::scenes::spec::SceneSpec, shifting: Option<bool>) -> Figures {
     spec.shifting = shifting.map(|aware| sph::scenes::spec::ShiftingSpec {
         free_surface: Some(aware),
         ..Default::default()
@@ -94,7 +98,7 @@ pub fn run(shifting: Option<bool>) -> Figures {
 }
 
 /// The largest `|front / front without shifting - 1|` over the samples.
-fn front_deviation(f: &Figures, none: &Figures) -> f64 {
+pub fn front_deviation(f: &Figures, none: &Figures) -> f64 {
     f.front
         .iter()
         .zip(&none.front)

@@ -116,7 +116,7 @@ fn free_disc_for_every_scheme() {
             // Measured: without shifting every scheme but the artificial stress's lets the
             // disc fall apart; with surface-aware shifting all hold it but becker2007 (its
             // summation density is clamped at rho0, so it has no tension to hold the disc),
-            // crespo2015 (its artificial viscosity pairs particles: closest 0.143 dx) and
+            // crespo2015 (its artificial viscosity pairs particles: closest 0.205 dx, 12 bodies) and
             // sun2017 (its own shifting, blind to the surface, replaces the runtime's).
             let expected = match (s.name, aware.is_some()) {
                 ("monaghan2000", _) => true,
@@ -129,6 +129,47 @@ fn free_disc_for_every_scheme() {
         }
     }
     assert!(wrong.is_empty(), "{wrong:#?}");
+}
+
+/// The dam break with surface-aware shifting for every library scheme (`scenes/dam_break.toml`
+/// at a/dx = 20, to T = t sqrt(g/a) = 2.5), against the same scheme without shifting: the
+/// surge front, the fluid volume and the spacing at the surface, as in
+/// `free_surface_dam_break` (a/dx = 40). At a/dx = 20 one particle is 1.1% of the front, so
+/// the bound on the front is two particles, 2.2%. Measured: 1.37–2.19% for all but
+/// `antuono2010` (3.50%: its renormalised diffusion moves the front by three particles) and
+/// `becker2007` (2.47%, its volume off by 0.89% with or without shifting: the summation
+/// density at the surface), which have bounds of their own; volume as without shifting
+/// (0.10% but those two: 0.19% for `edac`), surface spacing 0.98–1.00 dx. `sun2017`'s own
+/// shifting is off here (the scene switches on none), so it runs as `mueller2024`.
+#[test]
+fn dam_break_with_shifting_for_every_scheme() {
+    use crate::free_surface_dam_break::{front_deviation, run_spec};
+    let mut wrong = Vec::new();
+    for s in sph::schemes::registry::library() {
+        let mut spec = sph::scenes::variant::with_scheme(&common::scene("dam_break"), &s);
+        spec.discretisation.resolution = 20;
+        let none = run_spec(spec.clone(), None);
+        let aware = run_spec(spec, Some(true));
+        let front = front_deviation(&aware, &none);
+        println!(
+            "dam break a/dx = 20, {}: surface-aware shifting front vs none {:.2}%, volume {:.3}% (none {:.3}%), surface spacing {:.3} dx (none {:.3} dx)",
+            s.name,
+            100.0 * front,
+            100.0 * aware.volume,
+            100.0 * none.volume,
+            aware.surface_spacing,
+            none.surface_spacing
+        );
+        let (front_bound, volume_bound) = match s.name {
+            "antuono2010" => (0.036, 0.005),
+            "becker2007" => (0.026, 0.01),
+            _ => (0.022, 0.005),
+        };
+        if front > front_bound || aware.volume > volume_bound || aware.surface_spacing > 1.2 {
+            wrong.push(s.name);
+        }
+    }
+    assert!(wrong.is_empty(), "{wrong:?}");
 }
 
 /// Mach 0.3 at the CFL limit. Taylor–Green (32², Re = 100, c0 = U / 0.3) with the fixed step
