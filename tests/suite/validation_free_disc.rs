@@ -49,14 +49,24 @@ pub struct DiscFigures {
     pub stopped: Option<f64>,
 }
 
-/// Angular momentum about the centre of mass and the second-moment radius.
-fn moments(p: &sph_runtime::Particles<2>) -> (f64, f64) {
+/// How many bodies the fluid is in, fluid pairs closer than 1.5 dx joined.
+fn bodies(sim: &sph_runtime::Simulation<2>, dx: f64) -> usize {
+    sph_runtime::connectivity::fluid_bodies(&sim.particles, &sim.pairs, &sim.domain, 1.5 * dx).len()
+}
+
+/// The fluid's mass and centre of mass.
+fn mass_and_centre(p: &sph_runtime::Particles<2>) -> (f64, sph_runtime::Vector2) {
     let m: f64 = p.fluid().map(|i| p.m[i]).sum();
     let c = p
         .fluid()
         .map(|i| p.x[i] * p.m[i])
-        .sum::<sph_runtime::Vector2>()
-        / m;
+        .sum::<sph_runtime::Vector2>();
+    (m, c / m)
+}
+
+/// Angular momentum about the centre of mass and the second-moment radius.
+fn moments(p: &sph_runtime::Particles<2>) -> (f64, f64) {
+    let (m, c) = mass_and_centre(p);
     let (mut l, mut r2) = (0.0, 0.0);
     for i in p.fluid() {
         let d = p.x[i] - c;
@@ -70,12 +80,7 @@ fn moments(p: &sph_runtime::Particles<2>) -> (f64, f64) {
 /// (`z = x + i y`): zero for a disc on the lattice (four-fold symmetric), `2 |B| / R` for a
 /// surface displacement `Re(B e^{2 i theta})`.
 fn m2_anisotropy(p: &sph_runtime::Particles<2>) -> f64 {
-    let m: f64 = p.fluid().map(|i| p.m[i]).sum();
-    let c = p
-        .fluid()
-        .map(|i| p.x[i] * p.m[i])
-        .sum::<sph_runtime::Vector2>()
-        / m;
+    let (_, c) = mass_and_centre(p);
     let (mut re, mut im, mut r2) = (0.0, 0.0, 0.0);
     for i in p.fluid() {
         let d = p.x[i] - c;
@@ -142,14 +147,7 @@ pub fn run_spec(
         f.closest_pair = f
             .closest_pair
             .min(common::min_fluid_pair_distance(&scene.sim) / dx);
-        let sim = &scene.sim;
-        let bodies = sph_runtime::connectivity::fluid_bodies(
-            &sim.particles,
-            &sim.pairs,
-            &sim.domain,
-            1.5 * dx,
-        );
-        f.bodies = f.bodies.max(bodies.len());
+        f.bodies = f.bodies.max(bodies(&scene.sim, dx));
         if let Err(report) = done {
             println!("{report}");
             f.stopped = Some(scene.sim.time());
@@ -336,16 +334,10 @@ fn tensile_instability_control_keeps_the_negative_pressure_disc_one_body() {
         for k in 1..=7 {
             scene.sim.run_to(0.5 * k as f64).unwrap();
             let sim = &scene.sim;
-            let bodies = sph_runtime::connectivity::fluid_bodies(
-                &sim.particles,
-                &sim.pairs,
-                &sim.domain,
-                1.5 * dx,
-            );
             out.push((
                 sim.time(),
                 common::min_fluid_pair_distance(sim) / dx,
-                bodies.len(),
+                bodies(sim, dx),
             ));
         }
         out

@@ -71,15 +71,17 @@ pub(crate) fn pair_breakdown<const D: usize>(
         })
         .collect();
     // A NaN pull counts as the strongest (it is the one that blew up); stable otherwise.
-    let key = |t: &Term| {
-        if t.magnitude.is_nan() {
-            f64::INFINITY
-        } else {
-            t.magnitude
-        }
-    };
-    terms.sort_by(|a, b| key(b).total_cmp(&key(a)));
+    terms.sort_by(|a, b| nan_largest(b).total_cmp(&nan_largest(a)));
     Terms::Closing(terms)
+}
+
+/// A term's magnitude for ranking, a NaN as the largest (the term that blew up).
+fn nan_largest(t: &Term) -> f64 {
+    if t.magnitude.is_nan() {
+        f64::INFINITY
+    } else {
+        t.magnitude
+    }
 }
 
 /// Contributions as terms, grouped by field in the order of `first` (other fields after,
@@ -94,13 +96,6 @@ pub(crate) fn sorted(list: Vec<crate::scheme::Contribution>, first: &[&str]) -> 
             value: c.value,
         })
         .collect();
-    let size = |t: &Term| {
-        if t.magnitude.is_nan() {
-            f64::INFINITY
-        } else {
-            t.magnitude
-        }
-    };
     // Stable: terms of equal magnitude keep the scheme's declaration order.
     let rank = |t: &Term| {
         first
@@ -112,7 +107,7 @@ pub(crate) fn sorted(list: Vec<crate::scheme::Contribution>, first: &[&str]) -> 
         rank(a)
             .cmp(&rank(b))
             .then(a.field.cmp(b.field))
-            .then(size(b).total_cmp(&size(a)))
+            .then(nan_largest(b).total_cmp(&nan_largest(a)))
     });
     terms
 }
