@@ -32,11 +32,9 @@
 //! and folds the second into its own pass, so that the field it uses and the one written to
 //! frames are one implementation.
 
-use crate::domain::Domain;
-use crate::kernel::{Kernel, SmoothingKernel};
+use crate::kernel::SmoothingKernel;
 use crate::linalg::{inverse_or_identity, min_symmetric_eigenvalue, Matrix};
-use crate::neighbours::PairList;
-use crate::pair_pass::{for_each_row, Execution};
+use crate::pair_pass::{for_each_row, Neighbourhood};
 use crate::particles::Particles;
 use crate::vector::Vector;
 
@@ -212,16 +210,14 @@ impl FreeSurface {
     pub fn points<const D: usize>(
         &self,
         p: &Particles<D>,
-        pairs: &PairList,
-        domain: &Domain<D>,
-        kernel: &Kernel,
-        exec: Execution,
+        around: &Neighbourhood<'_, D>,
     ) -> Vec<SurfacePoint<D>> {
+        let (domain, kernel) = (around.domain, around.kernel);
         let nf = p.n_fluid();
         let mut sums = vec![SurfaceSums::<D>::default(); nf];
         for_each_row(
-            exec,
-            pairs,
+            around.exec,
+            around.pairs,
             0..nf,
             &mut sums,
             |_| SurfaceSums::default(),
@@ -238,18 +234,16 @@ impl FreeSurface {
     pub fn detect<const D: usize>(
         &self,
         p: &Particles<D>,
-        pairs: &PairList,
-        domain: &Domain<D>,
-        kernel: &Kernel,
-        exec: Execution,
+        around: &Neighbourhood<'_, D>,
     ) -> SurfaceField<D> {
-        let first = self.points(p, pairs, domain, kernel, exec);
+        let first = self.points(p, around);
+        let (domain, kernel) = (around.domain, around.kernel);
         let nf = p.n_fluid();
         let support2 = kernel.support().powi(2);
         let mut near = vec![false; nf];
         for_each_row(
-            exec,
-            pairs,
+            around.exec,
+            around.pairs,
             0..nf,
             &mut near,
             |_| false,
@@ -272,7 +266,8 @@ impl FreeSurface {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::kernel::KernelKind;
+    use crate::domain::Domain;
+    use crate::kernel::{Kernel, KernelKind};
     use crate::lattice::block;
     use crate::neighbours::brute_force;
     use crate::particles::Particle;
@@ -304,7 +299,13 @@ mod tests {
         let kernel = Kernel::new(KernelKind::WendlandC2, 1.3 * dx, 2);
         let domain = Domain::new(Vector2::new(-5.0, -5.0), Vector2::new(25.0, 15.0));
         let pairs = brute_force(&p.x, &domain, kernel.support());
-        let field = FreeSurface::default().detect(&p, &pairs, &domain, &kernel, Execution::Serial);
+        let around = Neighbourhood {
+            pairs: &pairs,
+            domain: &domain,
+            kernel: &kernel,
+            exec: crate::pair_pass::Execution::Serial,
+        };
+        let field = FreeSurface::default().detect(&p, &around);
         (p, field)
     }
 

@@ -23,6 +23,16 @@ pub enum Execution {
     Parallel,
 }
 
+/// What a runtime pair pass sums over: the pair list, the box it wraps in, the kernel and how
+/// the rows run (the free-surface detection and the shifting passes take one).
+#[derive(Clone, Copy)]
+pub struct Neighbourhood<'a, const D: usize> {
+    pub pairs: &'a crate::neighbours::PairList,
+    pub domain: &'a crate::domain::Domain<D>,
+    pub kernel: &'a crate::kernel::Kernel,
+    pub exec: Execution,
+}
+
 /// Rows per parallel work item; fixed so the split never depends on the thread count.
 const ROW_CHUNK: usize = 256;
 

@@ -202,10 +202,12 @@ impl<const D: usize> Simulation<D> {
             .unwrap_or_default();
         fs.detect(
             &self.particles,
-            &self.pairs,
-            &self.domain,
-            &self.kernel,
-            self.config.exec,
+            &crate::pair_pass::Neighbourhood {
+                pairs: &self.pairs,
+                domain: &self.domain,
+                kernel: &self.kernel,
+                exec: self.config.exec,
+            },
         )
     }
 

@@ -28,10 +28,12 @@ fn surface_spacing(sim: &sph_runtime::Simulation<2>, dx: f64) -> f64 {
     let p = &sim.particles;
     let field = FreeSurface::default().detect(
         p,
-        &sim.pairs,
-        &sim.domain,
-        sim.kernel(),
-        sph_runtime::pair_pass::Execution::Serial,
+        &sph_runtime::pair_pass::Neighbourhood {
+            pairs: &sim.pairs,
+            domain: &sim.domain,
+            kernel: sim.kernel(),
+            exec: sph_runtime::pair_pass::Execution::Serial,
+        },
     );
     let nf = p.n_fluid();
     let (mut sum, mut n) = (0.0, 0usize);

@@ -323,20 +323,23 @@ impl<const D: usize> Monitor<D> {
             .candidates
             .iter()
             .filter(|c| c.index < p.len())
-            .map(|c| Offender {
-                index: c.index,
-                id: p.id[c.index],
-                kind: p.kind(c.index),
-                position: p.x[c.index].iter().copied().collect(),
-                field: c.field,
-                value: c.value,
-                partner: c.partner.filter(|&j| j < p.len()).map(|j| p.id[j]),
-                terms: match c.partner.filter(|&j| j < p.len()) {
-                    Some(j) if f.check == Check::PairDistance => {
-                        terms::pair_breakdown(input.scheme, &input.ctx, c.index, j, c.field)
-                    }
-                    _ => terms::breakdown(input.scheme, &input.ctx, c.index, c.field),
-                },
+            .map(|c| {
+                let partner = c.partner.filter(|&j| j < p.len());
+                Offender {
+                    index: c.index,
+                    id: p.id[c.index],
+                    kind: p.kind(c.index),
+                    position: p.x[c.index].iter().copied().collect(),
+                    field: c.field,
+                    value: c.value,
+                    partner: partner.map(|j| p.id[j]),
+                    terms: match partner {
+                        Some(j) if f.check == Check::PairDistance => {
+                            terms::pair_breakdown(input.scheme, &input.ctx, c.index, j, c.field)
+                        }
+                        _ => terms::breakdown(input.scheme, &input.ctx, c.index, c.field),
+                    },
+                }
             })
             .collect();
         MonitorReport {

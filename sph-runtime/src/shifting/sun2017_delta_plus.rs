@@ -60,7 +60,7 @@ use crate::domain::Domain;
 use crate::free_surface::{FreeSurface, SurfaceClass, SurfaceSums};
 use crate::kernel::{Kernel, SmoothingKernel};
 use crate::neighbours::PairList;
-use crate::pair_pass::{for_each_row, Execution};
+use crate::pair_pass::{for_each_row, Execution, Neighbourhood};
 use crate::particles::Particles;
 use crate::vector::Vector;
 
@@ -123,7 +123,7 @@ impl Shifting {
         surface: &mut Vec<SurfaceClass>,
     ) {
         let nf = p.n_fluid();
-        let around = Around {
+        let around = Neighbourhood {
             pairs,
             domain,
             kernel,
@@ -161,17 +161,12 @@ impl Shifting {
     fn displacements<const D: usize>(
         &self,
         p: &Particles<D>,
-        around: &Around<'_, D>,
+        around: &Neighbourhood<'_, D>,
         spacing: f64,
         dt: f64,
         previous: &mut Vec<SurfaceClass>,
     ) -> Vec<Vector<D>> {
-        let Around {
-            pairs,
-            domain,
-            kernel,
-            exec,
-        } = *around;
+        let kernel = around.kernel;
         let h = kernel.h();
         let u_scale = self.velocity_scale.unwrap_or_else(|| p.max_speed());
         let w_dp = kernel.w(spacing * spacing);
@@ -179,9 +174,7 @@ impl Shifting {
         if let Some(fs) = self.free_surface {
             if previous.len() != nf {
                 // The first call: the classes from a pass of their own.
-                *previous = (fs.points(p, pairs, domain, kernel, exec).iter())
-                    .map(|pt| pt.class)
-                    .collect();
+                *previous = (fs.points(p, around).iter()).map(|pt| pt.class).collect();
             }
         }
         // The volumes once per particle rather than a division per pair, and the kernel's
@@ -245,7 +238,7 @@ impl Shifting {
     fn sums_with_power<const D: usize, K: SmoothingKernel>(
         &self,
         rows: &Rows<'_, D>,
-        around: &Around<'_, D>,
+        around: &Neighbourhood<'_, D>,
         k: &K,
     ) -> Vec<Sums<D>> {
         match self.anti_clumping_n {
@@ -258,7 +251,7 @@ impl Shifting {
     fn sums<const D: usize, K: SmoothingKernel>(
         &self,
         rows: &Rows<'_, D>,
-        around: &Around<'_, D>,
+        around: &Neighbourhood<'_, D>,
         k: &K,
         power: impl Fn(f64) -> f64 + Sync,
     ) -> Vec<Sums<D>> {
@@ -304,15 +297,6 @@ impl Shifting {
         );
         sums
     }
-}
-
-/// The neighbourhood the shifting passes sum over.
-#[derive(Clone, Copy)]
-struct Around<'a, const D: usize> {
-    pairs: &'a PairList,
-    domain: &'a Domain<D>,
-    kernel: &'a Kernel,
-    exec: Execution,
 }
 
 /// What the shifting pass reads of the particles.
