@@ -2,18 +2,24 @@
 //! R = 1, k = 1, rho0 = 1): a position-dependent body force (`fluid.force`). The equilibrium
 //! is `u = 0`, `p = rho0 k (R^2 - r^2) / 2`.
 //!
-//! Measured at t sqrt(k) = 20: the largest speed over `sqrt(k) R` (bound 1%: met), and the
-//! RMS of the pressure error over `rho0 k R^2 / 2` at the particles deeper than the kernel's
-//! reach (2h) below the surface (bound 2%: **not met**, 2.26%: a slow breathing of the drop
-//! that the viscosity damps only slowly; a limitation stated in the README, asserted as
-//! measured here).
+//! Measured at t sqrt(k) = 20, the scene's R/dx = 40: the largest speed over `sqrt(k) R`
+//! (0.544%, bound 1%: met), and the RMS of the pressure error over `rho0 k R^2 / 2` at the
+//! particles deeper than the kernel's reach (2h) below the surface (1.015%, bound 2%: met).
+//! The error is mostly a bias: the interior pressure drifts low after t sqrt(k) ≈ 10, as
+//! Molteni–Colagrossi diffusion acts on the equilibrium's density gradient (the drop's
+//! hydrostatic `rho`, which that diffusion does not know). The drift is proportional to the
+//! diffusion's `delta h c0`, so it halves with `h`: at R/dx = 20 the same run ends 2.26% off
+//! (above the bound), which the test also measures.
 
 use crate::common;
 use sph_runtime::kernel::SmoothingKernel;
 
-#[test]
-fn a_drop_in_a_central_force_stays_at_rest() {
-    let mut scene = common::scene("central_force_drop").build().unwrap();
+/// The drop at `resolution`, run to the scene's end: (max |u| over `sqrt(k) R`, the interior
+/// pressure's RMS error over `rho0 k R^2 / 2`), printed.
+fn drop_at_rest(resolution: usize) -> (f64, f64) {
+    let mut spec = common::scene("central_force_drop");
+    spec.discretisation.resolution = resolution;
+    let mut scene = spec.build().unwrap();
     let end = scene.spec.run.end_time;
     scene.sim.run_to(end).unwrap();
     let p = &scene.sim.particles;
@@ -29,15 +35,34 @@ fn a_drop_in_a_central_force_stays_at_rest() {
         / 0.5;
     let u_max = p.fluid().map(|i| p.u[i].norm()).fold(0.0, f64::max);
     println!(
-        "central-force drop, R/dx = 20, t sqrt(k) = 20: max |u| {:.3}% of sqrt(k) R, interior pressure RMS {:.3}% of rho k R^2 / 2",
+        "central-force drop, R/dx = {resolution}, t sqrt(k) = {end}: max |u| {:.3}% of sqrt(k) R, interior pressure RMS {:.3}% of rho k R^2 / 2",
         100.0 * u_max,
         100.0 * rms
     );
-    assert!(u_max < 0.01, "max |u| {u_max}");
-    // Measured 2.26% (the issue asks for 2%): see the module docs.
-    assert!(rms < 0.025, "interior pressure RMS {:.3}%", 100.0 * rms);
     // The force holds the drop together: no particle has moved out of it.
     assert!(p.fluid().all(|i| p.x[i].norm() < 1.0));
+    (u_max, rms)
+}
+
+#[test]
+fn a_drop_in_a_central_force_stays_at_rest() {
+    let resolution = common::scene("central_force_drop")
+        .discretisation
+        .resolution;
+    let (u_max, rms) = drop_at_rest(resolution);
+    // Measured 0.544% and 1.015% at the scene's R/dx = 40.
+    assert!(u_max < 0.01, "max |u| {u_max}");
+    assert!(rms < 0.02, "interior pressure RMS {:.3}%", 100.0 * rms);
+    // At half the resolution the diffusion's drift is twice as large: measured 0.127%,
+    // 2.26% (above the issue's 2%).
+    let (u_coarse, rms_coarse) = drop_at_rest(resolution / 2);
+    assert!(u_coarse < 0.01, "max |u| {u_coarse}");
+    assert!(
+        (0.02..0.025).contains(&rms_coarse),
+        "interior pressure RMS at R/dx = {}: {:.3}%",
+        resolution / 2,
+        100.0 * rms_coarse
+    );
 }
 
 /// The drop released from rest at zero pressure (not in equilibrium) falls in, overshoots and
@@ -48,6 +73,8 @@ fn a_drop_in_a_central_force_stays_at_rest() {
 #[test]
 fn the_central_forces_potential_closes_the_energy_balance() {
     let mut spec = common::scene("central_force_drop");
+    // The energy balance, not the resolution, is under test: the coarse drop suffices.
+    spec.discretisation.resolution = 20;
     spec.geometry.bodies[0].pressure = None;
     let mut scene = spec.build().unwrap();
     let e0 = scene.sim.energy().expect("the field has a potential");
