@@ -1003,6 +1003,9 @@ pub fn check(def: &SchemeDef, diag: &mut Diagnostics) -> Option<Checked> {
     let mut rates = Vec::new();
     let mut after_step = Vec::new();
     let mut defined: BTreeMap<Storage, Span> = BTreeMap::new();
+    // The fields each effect already adds a term to: an effect may act on several fields, but
+    // a second term of one effect on the same rate is refused (it would silently double it).
+    let mut effect_terms: Vec<(String, String)> = Vec::new();
     let mut drift = false;
     for item in &def.items {
         match item {
@@ -1082,6 +1085,11 @@ pub fn check(def: &SchemeDef, diag: &mut Diagnostics) -> Option<Checked> {
                     );
                     continue;
                 }
+                if let Some(e) = effect {
+                    if !once_per_rate(&mut c, &mut effect_terms, e, &format!("d({s})/dt")) {
+                        continue;
+                    }
+                }
                 match defined.get(&f.storage) {
                     Some(_) if equations.iter().any(|e: &Equation| e.target == f.storage) => {
                         c.diag.error(
@@ -1117,6 +1125,11 @@ pub fn check(def: &SchemeDef, diag: &mut Diagnostics) -> Option<Checked> {
                         "only positions are updated after a step: write `after_step x += ...;`",
                     );
                     continue;
+                }
+                if let Some(e) = effect {
+                    if !once_per_rate(&mut c, &mut effect_terms, e, "the position update") {
+                        continue;
+                    }
                 }
                 if let Some(t) = c.expr(expr, Context::AfterStep, false) {
                     if expect(
@@ -1187,6 +1200,28 @@ pub fn check(def: &SchemeDef, diag: &mut Diagnostics) -> Option<Checked> {
         after_step,
         effects,
     })
+}
+
+/// Records that effect `effect` adds a term to `rate`; a second term of the same effect on the
+/// same rate is an error on the effect's name (false: the term is dropped).
+fn once_per_rate(
+    c: &mut Checker<'_>,
+    seen: &mut Vec<(String, String)>,
+    effect: &Ident,
+    rate: &str,
+) -> bool {
+    let key = (effect.to_string(), rate.to_owned());
+    if seen.contains(&key) {
+        c.diag.error(
+            effect.span(),
+            format!(
+                "effect `{effect}` already adds a term to {rate}: a second would be summed with it (write the effect's terms as one, or give this one its own name)"
+            ),
+        );
+        return false;
+    }
+    seen.push(key);
+    true
 }
 
 /// Collects the effects of the rate terms and checks `always`, `exclusive` and `specialise`.
