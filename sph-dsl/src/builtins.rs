@@ -230,9 +230,18 @@ pub enum Func {
     Norm,
     Sqrt,
     Exp,
+    /// Natural logarithm.
+    Ln,
+    Tanh,
+    /// `sign(x)`: 1, -1, or 0 at 0 (unlike `f64::signum`).
+    Sign,
+    /// `clamp(x, lo, hi)` = `min(max(x, lo), hi)`.
+    Clamp,
     Abs,
     Min,
     Max,
+    /// `pow(x, n)`: an integer literal `n` in -16..=16 is exact repeated multiplication
+    /// (`Node::Pow`); any other exponent is `powf`, a `Call(Pow, [x, n])` node.
     Pow,
     Select,
     SumJ,
@@ -241,11 +250,15 @@ pub enum Func {
 }
 
 impl Func {
-    pub const ALL: [(&'static str, Func, usize); 12] = [
+    pub const ALL: [(&'static str, Func, usize); 16] = [
         ("dot", Func::Dot, 2),
         ("norm", Func::Norm, 1),
         ("sqrt", Func::Sqrt, 1),
         ("exp", Func::Exp, 1),
+        ("ln", Func::Ln, 1),
+        ("tanh", Func::Tanh, 1),
+        ("sign", Func::Sign, 1),
+        ("clamp", Func::Clamp, 3),
         ("abs", Func::Abs, 1),
         ("min", Func::Min, 2),
         ("max", Func::Max, 2),

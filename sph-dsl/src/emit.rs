@@ -200,10 +200,32 @@ impl Emitter<'_> {
                         let x = &a[0];
                         quote!(#x.norm())
                     }
-                    Func::Sqrt | Func::Exp | Func::Abs => {
+                    Func::Sqrt | Func::Exp | Func::Ln | Func::Tanh | Func::Abs => {
                         let x = &a[0];
                         let m = format_ident!("{}", f.name());
                         quote!(#x.#m())
+                    }
+                    Func::Sign => {
+                        let x = &a[0];
+                        quote!({
+                            let __s: f64 = #x;
+                            if __s > 0.0 {
+                                1.0
+                            } else if __s < 0.0 {
+                                -1.0
+                            } else {
+                                __s
+                            }
+                        })
+                    }
+                    Func::Clamp => {
+                        // max then min: no panic on crossed bounds, unlike `f64::clamp`.
+                        let (x, lo, hi) = (&a[0], &a[1], &a[2]);
+                        quote!(#x.max(#lo).min(#hi))
+                    }
+                    Func::Pow => {
+                        let (x, y) = (&a[0], &a[1]);
+                        quote!(#x.powf(#y))
                     }
                     Func::Min | Func::Max => {
                         let (x, y) = (&a[0], &a[1]);
@@ -222,7 +244,7 @@ impl Emitter<'_> {
                         let x = &a[0];
                         quote!(::sph::__private::runtime::linalg::inverse_or_identity(&#x))
                     }
-                    Func::Pow | Func::SumJ => unreachable!("lowered to Pow and Sum nodes"),
+                    Func::SumJ => unreachable!("lowered to Sum nodes"),
                 }
             }
             Node::Pow(a, n) => {

@@ -182,8 +182,12 @@ impl Graph {
         )
     }
 
-    /// A function call (not `sum_j`).
+    /// A function call (not `sum_j`); a scalar function of literals is folded.
     pub fn call(&mut self, f: Func, args: Vec<NodeId>, shape: Shape) -> NodeId {
+        let lits: Option<Vec<f64>> = args.iter().map(|&a| self.num(a)).collect();
+        if let Some(v) = lits.and_then(|v| fold_call(f, &v)) {
+            return self.lit(v);
+        }
         let loc = args
             .iter()
             .fold(Locality::Const, |l, a| l.join(self.info(*a).loc));
@@ -323,6 +327,36 @@ impl Graph {
                 let da = self.derivative_rho(args[0])?;
                 self.bin(BinOp::Mul, id, da)
             }
+            Node::Call(Func::Ln, args) => {
+                let da = self.derivative_rho(args[0])?;
+                self.bin(BinOp::Div, da, args[0])
+            }
+            Node::Call(Func::Tanh, args) => {
+                // (1 - tanh^2) da
+                let da = self.derivative_rho(args[0])?;
+                let one = self.lit(1.0);
+                let t2 = self.pow(id, 2);
+                let s = self.bin(BinOp::Sub, one, t2);
+                self.bin(BinOp::Mul, s, da)
+            }
+            Node::Call(Func::Pow, args) => {
+                // d(a^b) = b a^(b-1) da + a^b ln(a) db
+                let (a, b) = (args[0], args[1]);
+                let (da, db) = (self.derivative_rho(a)?, self.derivative_rho(b)?);
+                let one = self.lit(1.0);
+                let b1 = self.bin(BinOp::Sub, b, one);
+                let p = self.call(Func::Pow, vec![a, b1], Shape::Scalar);
+                let bp = self.bin(BinOp::Mul, b, p);
+                let first = self.bin(BinOp::Mul, bp, da);
+                if self.num(db) == Some(0.0) {
+                    first
+                } else {
+                    let ln = self.call(Func::Ln, vec![a], Shape::Scalar);
+                    let lndb = self.bin(BinOp::Mul, ln, db);
+                    let second = self.bin(BinOp::Mul, id, lndb);
+                    self.bin(BinOp::Add, first, second)
+                }
+            }
             Node::Call(Func::Sqrt, args) => {
                 let da = self.derivative_rho(args[0])?;
                 let two = self.lit(2.0);
@@ -407,10 +441,19 @@ impl Graph {
             }
             TKind::Call(Func::Pow, args) => {
                 let a = self.lower(&args[0], checked);
-                let TKind::Num(n) = args[1].kind else {
-                    unreachable!("checked: integer power")
-                };
-                self.pow(a, n as i32)
+                match args[1].kind {
+                    // The check hands an integer power over as one literal.
+                    TKind::Num(n)
+                        if n.fract() == 0.0
+                            && n.abs() <= crate::check::MAX_INTEGER_POWER as f64 =>
+                    {
+                        self.pow(a, n as i32)
+                    }
+                    _ => {
+                        let b = self.lower(&args[1], checked);
+                        self.call(Func::Pow, vec![a, b], Shape::Scalar)
+                    }
+                }
             }
             TKind::Call(f, args) => {
                 let args = args.iter().map(|a| self.lower(a, checked)).collect();
@@ -464,6 +507,35 @@ impl Graph {
             Node::Pow(a, n) => format!("pow(%{}, {n})", a.0),
             Node::Sum(a) => format!("sum_j(%{})", a.0),
         }
+    }
+}
+
+/// The value of the scalar function `f` at literal arguments (`None` for the functions of
+/// vectors and matrices, and for `select`, whose condition is not a literal).
+fn fold_call(f: Func, v: &[f64]) -> Option<f64> {
+    Some(match (f, v) {
+        (Func::Sqrt, [x]) => x.sqrt(),
+        (Func::Exp, [x]) => x.exp(),
+        (Func::Ln, [x]) => x.ln(),
+        (Func::Tanh, [x]) => x.tanh(),
+        (Func::Abs, [x]) => x.abs(),
+        (Func::Sign, [x]) => sign(*x),
+        (Func::Min, [x, y]) => x.min(*y),
+        (Func::Max, [x, y]) => x.max(*y),
+        (Func::Clamp, [x, lo, hi]) => x.max(*lo).min(*hi),
+        (Func::Pow, [x, y]) => x.powf(*y),
+        _ => return None,
+    })
+}
+
+/// `sign(x)` as the language defines it: 1 above zero, -1 below, 0 at zero (and NaN stays NaN).
+pub fn sign(x: f64) -> f64 {
+    if x > 0.0 {
+        1.0
+    } else if x < 0.0 {
+        -1.0
+    } else {
+        x
     }
 }
 

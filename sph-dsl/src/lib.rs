@@ -48,6 +48,11 @@ pub fn compile(input: TokenStream) -> Result<Compiled, (Diagnostics, Option<syn:
         }
     };
     let name = Some(syntax.name.clone());
+    for b in &syntax.broken {
+        for err in b.error.clone() {
+            diag.error(err.span(), err.to_string());
+        }
+    }
     let Some(checked) = check::check(&syntax, &mut diag) else {
         return Err((diag, name));
     };

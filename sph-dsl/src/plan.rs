@@ -291,7 +291,7 @@ fn equation_of_state(
         diag.error_range(
             eq.expr.span,
             eq.expr.last,
-            "cannot differentiate this equation of state (use + - * /, pow, exp, sqrt)",
+            "cannot differentiate this equation of state (use + - * /, pow, exp, ln, tanh, sqrt)",
         );
         return None;
     };

@@ -14,7 +14,7 @@
 //! set       := "[" [Ident ("," Ident)*] "]"
 //! kernel    := "gaussian" "(" number ")" | "wendland_c2" | "cubic_spline"
 //! decl      := Ident ":" ["vec"] unit
-//! unit      := "1" | factor (("*" | "/") factor)*      factor := Ident ["^" ["-"] Int]
+//! unit      := "1" | ["1" "/"] factor (("*" | "/") factor)*      factor := Ident ["^" ["-"] Int]
 //! expr      := a Rust expression of numbers, names, + - * /, unary -, calls, comparisons
 //! ```
 
@@ -31,6 +31,35 @@ pub struct SchemeDef {
     pub vis: Visibility,
     pub name: Ident,
     pub items: Vec<Item>,
+    /// Items that did not parse, each with its error; the rest are checked all the same,
+    /// so a syntax error does not hide the other items' errors.
+    pub broken: Vec<BrokenItem>,
+}
+
+/// An item that did not parse: its error, its first word and every name in it, so that the
+/// check can stay silent about what the item would have declared or defined.
+#[derive(Clone)]
+pub struct BrokenItem {
+    pub error: syn::Error,
+    /// `kernel`, `param`, `field`, `pair`, `d`, `effect`, ... or an equation's target.
+    pub head: String,
+    pub names: Vec<String>,
+}
+
+impl SchemeDef {
+    /// True when an item that did not parse names `name`, with its first word in `heads`
+    /// (any first word when `heads` is empty).
+    pub fn broken_mentions(&self, name: &str, heads: &[&str]) -> bool {
+        self.broken.iter().any(|b| {
+            (heads.is_empty() || heads.contains(&b.head.as_str()))
+                && b.names.iter().any(|n| n == name)
+        })
+    }
+
+    /// True when an item with first word `head` did not parse.
+    pub fn broken_head(&self, head: &str) -> bool {
+        self.broken.iter().any(|b| b.head == head)
+    }
 }
 
 /// The kernel a scheme names.
@@ -173,6 +202,20 @@ impl Expr {
         }
     }
 
+    /// Calls `f` on every name the expression reads (not on function names), in source order.
+    pub fn for_each_name(&self, f: &mut impl FnMut(&Ident)) {
+        match self {
+            Expr::Num(..) => {}
+            Expr::Name(i) => f(i),
+            Expr::Neg(a, _) => a.for_each_name(f),
+            Expr::Bin(_, a, b, _) => {
+                a.for_each_name(f);
+                b.for_each_name(f);
+            }
+            Expr::Call(_, args, _) => args.iter().for_each(|a| a.for_each_name(f)),
+        }
+    }
+
     /// Widens a compound expression's range to the parentheses written around it.
     fn parenthesized(mut self, open: Span, close: Span) -> Expr {
         if let Expr::Neg(_, r) | Expr::Bin(_, _, _, r) | Expr::Call(_, _, r) = &mut self {
@@ -182,7 +225,7 @@ impl Expr {
     }
 
     /// Converts a `syn` expression, refusing constructs the language does not have.
-    fn from_syn(e: &syn::Expr) -> syn::Result<Expr> {
+    pub(crate) fn from_syn(e: &syn::Expr) -> syn::Result<Expr> {
         use syn::Expr as E;
         Ok(match e {
             E::Lit(l) => {
@@ -298,13 +341,18 @@ fn parse_unit(input: ParseStream) -> syn::Result<UnitExpr> {
                 "a unit is `1` or a product of symbols such as `kg/m^3`",
             ));
         }
-        return Ok(UnitExpr {
-            factors,
-            text: "1".into(),
-            span: one.span(),
-        });
+        if !input.peek(Token![/]) {
+            return Ok(UnitExpr {
+                factors,
+                text: "1".into(),
+                span: one.span(),
+            });
+        }
+        // The reciprocal form: `1/s` is `s^-1`, `1/s^2` is `s^-2`.
+        input.parse::<Token![/]>()?;
+        text.push_str("1/");
     }
-    let mut sign = 1;
+    let mut sign = if text.is_empty() { 1 } else { -1 };
     loop {
         let sym: Ident = input.parse()?;
         let mut power = 1i32;
@@ -598,9 +646,9 @@ impl Parse for SchemeDef {
         let body;
         braced!(body in input);
         let mut items = Vec::new();
-        // A bad item is reported and skipped up to its `;`, so that every item's syntax
-        // error is reported at once.
-        let mut errors: Option<syn::Error> = None;
+        // A bad item is recorded and skipped up to its `;`, so that every item's syntax
+        // error is reported at once and the other items are still checked.
+        let mut broken = Vec::new();
         while !body.is_empty() {
             // Parsed on a fork, so that a failed item is skipped from its first token (it may
             // have consumed its `;` before failing).
@@ -610,38 +658,57 @@ impl Parse for SchemeDef {
                     body.advance_to(&fork);
                     items.push(item);
                 }
-                Err(e) => {
-                    match &mut errors {
-                        Some(all) => all.combine(e),
-                        None => errors = Some(e),
-                    }
-                    while !body.is_empty() {
+                Err(error) => {
+                    let mut names = Vec::new();
+                    collect_names(&mut names, &body, |body| {
                         if body.peek(Token![;]) {
                             body.parse::<Token![;]>()?;
-                            break;
+                            return Ok(true);
                         }
-                        body.parse::<proc_macro2::TokenTree>()?;
-                    }
+                        Ok(false)
+                    })?;
+                    let head = names.first().cloned().unwrap_or_default();
+                    broken.push(BrokenItem { error, head, names });
                 }
             }
         }
         if !input.is_empty() {
-            let e = input.error("one scheme per `sph_scheme!` block");
-            match &mut errors {
-                Some(all) => all.combine(e),
-                None => errors = Some(e),
-            }
-        }
-        if let Some(e) = errors {
-            return Err(e);
+            return Err(input.error("one scheme per `sph_scheme!` block"));
         }
         Ok(SchemeDef {
             attrs,
             vis,
             name,
             items,
+            broken,
         })
     }
+}
+
+/// Consumes tokens of `input` until `stop` says so (or the end), recording every identifier,
+/// those inside groups included.
+fn collect_names(
+    names: &mut Vec<String>,
+    input: ParseStream,
+    mut stop: impl FnMut(ParseStream) -> syn::Result<bool>,
+) -> syn::Result<()> {
+    fn walk(names: &mut Vec<String>, tokens: proc_macro2::TokenStream) {
+        for t in tokens {
+            match t {
+                proc_macro2::TokenTree::Ident(i) => names.push(i.to_string()),
+                proc_macro2::TokenTree::Group(g) => walk(names, g.stream()),
+                _ => {}
+            }
+        }
+    }
+    while !input.is_empty() {
+        if stop(input)? {
+            break;
+        }
+        let t: proc_macro2::TokenTree = input.parse()?;
+        walk(names, t.into());
+    }
+    Ok(())
 }
 
 impl fmt::Display for Expr {

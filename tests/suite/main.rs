@@ -39,6 +39,8 @@ mod variants;
 /// depends on `sph` like a user's, and runs as a test.
 mod ui_pass {
     mod corrected_diffusion;
+    mod fourtakas_tait_diffusion;
+    mod maths_functions;
     mod minimal;
     mod paper_scheme_in_user_crate;
     mod pow_negative_power;

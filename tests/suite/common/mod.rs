@@ -97,19 +97,17 @@ pub fn effect_sets(
         .collect()
 }
 
-/// Fields by summation, the equation of state (`ug = u`, no wall model), then all rates of
-/// `scheme` with body force `g`, as a step would compute them (particle spacing `dx`).
-pub fn step_rates(
+/// The pair list of `p`, its fields by summation and the equation of state (`ug = u`, no
+/// wall model): the state a step computes its rates at.
+fn prepare(
     scheme: &dyn sph_runtime::Scheme<2>,
     p: &mut sph_runtime::Particles<2>,
     domain: &sph_runtime::Domain<2>,
-    g: sph_runtime::Vector2,
-    dx: f64,
-) -> sph_runtime::Rates<2> {
+) -> sph_runtime::neighbours::PairList {
     use sph_runtime::kernel::SmoothingKernel;
     use sph_runtime::neighbours::{CellListRebuild, NeighbourSearch, PairList};
     use sph_runtime::pair_pass::Execution;
-    use sph_runtime::{FieldContext, RateContext, RateSet, Rates};
+    use sph_runtime::FieldContext;
     let mut pairs = PairList::default();
     CellListRebuild::new(scheme.kernel().support()).update(&p.x, domain, &mut pairs);
     scheme.update_fields(&mut FieldContext {
@@ -122,21 +120,56 @@ pub fn step_rates(
         p.p[i] = scheme.pressure(p.rho[i]);
         p.ug[i] = p.u[i];
     }
-    let mut out = Rates::zeros(p.len());
-    scheme.rates(
-        &RateContext {
-            particles: p,
-            pairs: &pairs,
-            domain,
-            body_force: g,
-            wall_density_rates: false,
-            set: RateSet::All,
-            exec: Execution::Serial,
-            spacing: dx,
-        },
-        &mut out,
-    );
+    pairs
+}
+
+/// What `scheme` sees at `p` with body force `g` and particle spacing `dx`.
+fn rate_context<'a>(
+    p: &'a sph_runtime::Particles<2>,
+    pairs: &'a sph_runtime::neighbours::PairList,
+    domain: &'a sph_runtime::Domain<2>,
+    g: sph_runtime::Vector2,
+    dx: f64,
+) -> sph_runtime::RateContext<'a, 2> {
+    sph_runtime::RateContext {
+        particles: p,
+        pairs,
+        domain,
+        body_force: g,
+        wall_density_rates: false,
+        set: sph_runtime::RateSet::All,
+        exec: sph_runtime::pair_pass::Execution::Serial,
+        spacing: dx,
+    }
+}
+
+/// Fields by summation, the equation of state (`ug = u`, no wall model), then all rates of
+/// `scheme` with body force `g`, as a step would compute them (particle spacing `dx`).
+pub fn step_rates(
+    scheme: &dyn sph_runtime::Scheme<2>,
+    p: &mut sph_runtime::Particles<2>,
+    domain: &sph_runtime::Domain<2>,
+    g: sph_runtime::Vector2,
+    dx: f64,
+) -> sph_runtime::Rates<2> {
+    let pairs = prepare(scheme, p, domain);
+    let mut out = sph_runtime::Rates::zeros(p.len());
+    scheme.rates(&rate_context(p, &pairs, domain, g, dx), &mut out);
     out
+}
+
+/// As [`step_rates`], but each fluid particle's rates term by term (`Scheme::contributions`:
+/// one entry per active term, named by its effect).
+pub fn step_terms(
+    scheme: &dyn sph_runtime::Scheme<2>,
+    p: &mut sph_runtime::Particles<2>,
+    domain: &sph_runtime::Domain<2>,
+    g: sph_runtime::Vector2,
+    dx: f64,
+) -> Vec<Vec<sph_runtime::Contribution>> {
+    let pairs = prepare(scheme, p, domain);
+    let ctx = rate_context(p, &pairs, domain, g, dx);
+    p.fluid().map(|i| scheme.contributions(&ctx, i)).collect()
 }
 
 /// Parameter values for the edge-case and perturbed-lattice tests (viscosities large enough to

@@ -13,9 +13,11 @@
 use crate::builtins::{Func, Global, Locality, PairTerm, Shape, Storage};
 use crate::diagnostics::{did_you_mean, Diagnostics};
 use crate::syntax::{BinOp, Decl, Expr, Item, KernelSpec, SchemeDef, SpanRange};
+
+mod pair_order;
 use crate::units::Unit;
 use proc_macro2::Span;
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, BTreeSet};
 use std::fmt;
 use syn::{Attribute, Ident, Visibility};
 
@@ -49,9 +51,21 @@ impl Typed {
                 }
             }
             TKind::Call(Func::Pow, args) => match args[1].kind {
-                TKind::Num(n) => args[0].constant().map(|v| v.powi(n as i32)),
-                _ => None,
+                TKind::Num(n) if n.fract() == 0.0 && n.abs() <= MAX_INTEGER_POWER as f64 => {
+                    args[0].constant().map(|v| v.powi(n as i32))
+                }
+                _ => Some(args[0].constant()?.powf(args[1].constant()?)),
             },
+            TKind::Call(f @ (Func::Exp | Func::Ln | Func::Tanh | Func::Sqrt | Func::Abs), args) => {
+                let v = args[0].constant()?;
+                Some(match f {
+                    Func::Exp => v.exp(),
+                    Func::Ln => v.ln(),
+                    Func::Tanh => v.tanh(),
+                    Func::Sqrt => v.sqrt(),
+                    _ => v.abs(),
+                })
+            }
             _ => None,
         }
     }
@@ -81,6 +95,10 @@ fn unit_div(a: Unit, b: Unit) -> Option<Unit> {
 fn unit_pow(a: Unit, n: i32) -> Option<Unit> {
     unit_from([0, 1, 2].map(|k| (a.0[k] as i32).saturating_mul(n)))
 }
+
+/// The largest integer power `pow` computes by repeated multiplication (exact, any unit);
+/// other exponents go through `powf` and need a dimensionless base.
+pub const MAX_INTEGER_POWER: i32 = 16;
 
 const UNIT_OVERFLOW: &str = "unit out of range: an exponent of `m`, `kg` or `s` exceeds 127";
 
@@ -206,6 +224,9 @@ struct Checker<'a> {
     pairs: Vec<(Ident, Typed)>,
     /// First span at which each declared field is read.
     reads: BTreeMap<Storage, Span>,
+    /// Names whose definition had an error (already reported): their uses fail silently,
+    /// so one mistake gives one error.
+    poisoned: BTreeSet<String>,
 }
 
 impl Checker<'_> {
@@ -221,6 +242,7 @@ impl Checker<'_> {
         for f in field_names {
             n.push(format!("{f}_i"));
             n.push(format!("{f}_j"));
+            n.push(format!("{f}_ij"));
             n.push(f);
         }
         n.extend(PairTerm::registry().iter().map(|p| p.0.to_string()));
@@ -323,7 +345,36 @@ impl Checker<'_> {
                 }
                 return t(kind, shape, Locality::Pair, unit);
             }
-            let _ = base;
+            // The paper's difference notation: `f_ij = f_i - f_j` for any field `f`, and
+            // `x_ij = x_i - x_j = -dx_ij` (minimum image, so periodic axes are right).
+            if let Some((storage, shape, unit)) = self.field(base) {
+                if !inside {
+                    self.diag.error(
+                        span,
+                        format!("`{s}` is a pair value ({base}_i - {base}_j): it can only appear inside `sum_j(...)`"),
+                    );
+                    return None;
+                }
+                let leaf = |kind, loc| Typed {
+                    kind,
+                    shape,
+                    loc,
+                    unit,
+                    span,
+                    last: span,
+                };
+                let kind = if storage == Storage::X {
+                    TKind::Neg(Box::new(leaf(TKind::Pair(PairTerm::Dx), Locality::Pair)))
+                } else {
+                    self.reads.entry(storage).or_insert(span);
+                    TKind::Bin(
+                        BinOp::Sub,
+                        Box::new(leaf(TKind::Field(storage, Locality::I), Locality::I)),
+                        Box::new(leaf(TKind::Field(storage, Locality::J), Locality::J)),
+                    )
+                };
+                return t(kind, shape, Locality::Pair, unit);
+            }
         }
         for (suffix, loc) in [("_i", Locality::I), ("_j", Locality::J)] {
             if let Some(base) = s.strip_suffix(suffix) {
@@ -350,6 +401,9 @@ impl Checker<'_> {
             }
             self.reads.entry(storage).or_insert(span);
             return t(TKind::Field(storage, Locality::I), shape, Locality::I, unit);
+        }
+        if self.poisoned.contains(&s) {
+            return None;
         }
         let names = self.all_names();
         let hint = did_you_mean(&s, names.iter().map(|n| n.as_str()));
@@ -561,6 +615,19 @@ impl Checker<'_> {
 
     /// Records an error unless `t` is a scalar; `what` names the place (`the argument of
     /// `sqrt``).
+    /// True when `t` has no unit (or an unknown one); an error on `t` otherwise.
+    fn dimensionless(&mut self, t: &Typed, what: &str) -> bool {
+        if let Some(u) = t.unit.filter(|u| !u.is_one()) {
+            self.diag.error_range(
+                t.span,
+                t.last,
+                format!("{what} must be dimensionless, found `{u}`"),
+            );
+            return false;
+        }
+        true
+    }
+
     fn scalar(&mut self, t: &Typed, what: &str) -> bool {
         if t.shape != Shape::Scalar {
             self.diag.error_range(
@@ -741,19 +808,54 @@ impl Checker<'_> {
                 };
                 (Shape::Scalar, unit)
             }
-            Func::Exp => {
-                if !self.scalar(&typed[0], "the argument of `exp`") {
-                    return None;
-                }
-                if let Some(u) = typed[0].unit.filter(|u| !u.is_one()) {
-                    self.diag.error_range(
-                        typed[0].span,
-                        typed[0].last,
-                        format!("the argument of `exp` must be dimensionless, found `{u}`"),
-                    );
+            Func::Exp | Func::Ln | Func::Tanh => {
+                if !self.scalar(&typed[0], &format!("the argument of `{s}`"))
+                    || !self.dimensionless(&typed[0], &format!("the argument of `{s}`"))
+                {
                     return None;
                 }
                 (Shape::Scalar, Some(Unit::ONE))
+            }
+            Func::Sign => {
+                if !self.scalar(&typed[0], "the argument of `sign`") {
+                    return None;
+                }
+                (Shape::Scalar, Some(Unit::ONE))
+            }
+            Func::Clamp => {
+                let what = "each argument of `clamp`";
+                if !typed.iter().all(|t| t.shape == Shape::Scalar) {
+                    let t = typed.iter().find(|t| t.shape != Shape::Scalar).unwrap();
+                    let (span, last, shape) = (t.span, t.last, t.shape);
+                    self.diag.error_range(
+                        span,
+                        last,
+                        format!(
+                            "expected a scalar, found {}: {what} must be a scalar",
+                            shape.name()
+                        ),
+                    );
+                    return None;
+                }
+                for k in [1, 2] {
+                    if !self.same_unit(typed[0].unit, typed[k].unit, typed[k].span, typed[k].last, |a, b| {
+                        format!("unit mismatch: `clamp` of `{a}` between bounds in `{b}`: the value and its bounds must have the same unit")
+                    }) {
+                        return None;
+                    }
+                }
+                if let (Some(lo), Some(hi)) = (typed[1].constant(), typed[2].constant()) {
+                    if lo > hi {
+                        self.diag.error_range(
+                            typed[1].span,
+                            typed[2].last,
+                            format!("the bounds of `clamp` are in the wrong order: {lo} > {hi}"),
+                        );
+                        return None;
+                    }
+                }
+                let unit = typed.iter().find_map(|t| t.unit);
+                (Shape::Scalar, unit)
             }
             Func::Abs => {
                 if !self.scalar(&typed[0], "the argument of `abs`") {
@@ -774,34 +876,50 @@ impl Checker<'_> {
                 (Shape::Scalar, typed[0].unit.or(typed[1].unit))
             }
             Func::Pow => {
-                if !self.scalar(&typed[0], "the base of `pow`") {
+                if !self.scalar(&typed[0], "the base of `pow`")
+                    || !self.scalar(&typed[1], "the power of `pow`")
+                {
                     return None;
                 }
-                // `-2` arrives as a negation of `2`: any literal-only integer will do, and
-                // the graph is handed it as one literal.
-                let n = match typed[1].constant() {
-                    Some(v) if v.fract() == 0.0 && v.abs() <= 16.0 => v as i32,
-                    _ => {
-                        self.diag.error_range(
-                            typed[1].span,
-                            typed[1].last,
-                            "the power of `pow` must be an integer literal between -16 and 16",
-                        );
-                        return None;
+                // An integer constant (`-2` arrives as a negation of `2`) is exact repeated
+                // multiplication and keeps any unit; the graph is handed it as one literal.
+                match typed[1].constant() {
+                    Some(v) if v.fract() == 0.0 && v.abs() <= MAX_INTEGER_POWER as f64 => {
+                        let n = v as i32;
+                        typed[1].kind = TKind::Num(n as f64);
+                        let unit = match typed[0].unit {
+                            Some(u) => match unit_pow(u, n) {
+                                Some(u) => Some(u),
+                                None => {
+                                    self.diag.error_range(first, last, UNIT_OVERFLOW);
+                                    return None;
+                                }
+                            },
+                            None => None,
+                        };
+                        (Shape::Scalar, unit)
                     }
-                };
-                typed[1].kind = TKind::Num(n as f64);
-                let unit = match typed[0].unit {
-                    Some(u) => match unit_pow(u, n) {
-                        Some(u) => Some(u),
-                        None => {
-                            self.diag.error_range(first, last, UNIT_OVERFLOW);
+                    power => {
+                        // A real power: `powf`, which needs a dimensionless base (the unit
+                        // `m^0.5` does not exist) and a dimensionless power.
+                        let why = match power {
+                            Some(v) => format!("the power {v} is not an integer between -{MAX_INTEGER_POWER} and {MAX_INTEGER_POWER}"),
+                            None => "the power is not a constant integer".to_string(),
+                        };
+                        if let Some(u) = typed[0].unit.filter(|u| !u.is_one()) {
+                            self.diag.error_range(
+                                typed[0].span,
+                                typed[0].last,
+                                format!("the base of `pow` has unit `{u}`, but {why}: a real power needs a dimensionless base (divide by a reference value, as in `pow(rho / rho0, 1 / gamma)`)"),
+                            );
                             return None;
                         }
-                    },
-                    None => None,
-                };
-                (Shape::Scalar, unit)
+                        if !self.dimensionless(&typed[1], "the power of `pow`") {
+                            return None;
+                        }
+                        (Shape::Scalar, Some(Unit::ONE))
+                    }
+                }
             }
             Func::Outer => {
                 if !self.vectors(&typed, "outer") {
@@ -878,6 +996,22 @@ pub fn check(def: &SchemeDef, diag: &mut Diagnostics) -> Option<Checked> {
         fields: Vec::new(),
         pairs: Vec::new(),
         reads: BTreeMap::new(),
+        // What a declaration that did not parse would have declared (`c0` of a broken
+        // `param` item, `rho` and `rho_i` of a broken `field` item): already reported.
+        poisoned: def
+            .broken
+            .iter()
+            .filter(|b| ["param", "field", "pair"].contains(&b.head.as_str()))
+            .flat_map(|b| b.names.iter())
+            .flat_map(|n| {
+                [
+                    n.clone(),
+                    format!("{n}_i"),
+                    format!("{n}_j"),
+                    format!("{n}_ij"),
+                ]
+            })
+            .collect(),
     };
     let mut kernel: Option<KernelSpec> = None;
     // Each declared name, and whether it is a field.
@@ -968,7 +1102,9 @@ pub fn check(def: &SchemeDef, diag: &mut Diagnostics) -> Option<Checked> {
         .map(|p| (p.name.clone(), p.shape == Shape::Vector))
         .collect();
     c.diag.stub_companions(&def.name, &stub_params);
-    // Pair definitions, in order (a definition may use earlier ones).
+    // Pair definitions, each after those it reads (any order in the block); a cycle is
+    // reported as recursion, and a definition with an error is poisoned: its uses are silent.
+    let mut pair_defs: Vec<(&Ident, &Expr)> = Vec::new();
     for item in &def.items {
         if let Item::Pair { name, expr } = item {
             let s = name.to_string();
@@ -979,22 +1115,57 @@ pub fn check(def: &SchemeDef, diag: &mut Diagnostics) -> Option<Checked> {
                 );
                 continue;
             }
-            if PairTerm::registry().iter().any(|p| p.0 == s) {
+            let base = &s[..s.len() - 3];
+            if PairTerm::registry().iter().any(|p| p.0 == s) || c.field(base).is_some() {
+                let what = if c.field(base).is_some() {
+                    format!(" (`{base}_i - {base}_j`)")
+                } else {
+                    String::new()
+                };
                 c.diag.error(
                     name.span(),
-                    format!("`{s}` is built in and cannot be redefined"),
+                    format!("`{s}` is built in{what} and cannot be redefined"),
                 );
+                c.poisoned.insert(s);
                 continue;
             }
-            if c.pairs.iter().any(|p| p.0 == s) {
+            if pair_defs.iter().any(|p| *p.0 == s) {
                 c.diag.error(
                     name.span(),
                     format!("duplicate definition: `{s}` is already defined"),
                 );
                 continue;
             }
-            if let Some(t) = c.expr(expr, Context::PairDef, false) {
-                c.pairs.push((name.clone(), t));
+            pair_defs.push((name, expr));
+        }
+    }
+    let names: Vec<String> = pair_defs.iter().map(|p| p.0.to_string()).collect();
+    let exprs: Vec<&Expr> = pair_defs.iter().map(|p| p.1).collect();
+    let ordered = pair_order::pair_order(&names, &exprs);
+    for cycle in &ordered.cycles {
+        let chain: Vec<String> = cycle
+            .iter()
+            .chain(cycle.first())
+            .map(|&k| format!("`{}`", names[k]))
+            .collect();
+        let first = pair_defs[cycle[0]].0;
+        let message = if cycle.len() == 1 {
+            format!("recursive pair definition: `{first}` is defined through itself")
+        } else {
+            format!(
+                "recursive pair definitions: {} (each is defined through the next)",
+                chain.join(" -> ")
+            )
+        };
+        c.diag.error(first.span(), message);
+        c.poisoned.extend(cycle.iter().map(|&k| names[k].clone()));
+    }
+    for &k in &ordered.order {
+        let (name, expr) = pair_defs[k];
+        match c.expr(expr, Context::PairDef, false) {
+            Some(t) => c.pairs.push((name.clone(), t)),
+            None => {
+                c.poisoned.insert(name.to_string());
             }
         }
     }
@@ -1012,6 +1183,9 @@ pub fn check(def: &SchemeDef, diag: &mut Diagnostics) -> Option<Checked> {
             Item::Equation { target, expr } => {
                 let s = target.to_string();
                 let Some(f) = c.fields.iter().find(|f| f.name == s).cloned() else {
+                    if c.poisoned.contains(&s) {
+                        continue;
+                    }
                     if c.params.iter().any(|p| p.name == s) {
                         c.diag.error(target.span(), format!("`{s}` is a parameter: it is set when the scheme is built and cannot be assigned"));
                     } else if builtin_names.contains(&s.as_str()) {
@@ -1059,6 +1233,9 @@ pub fn check(def: &SchemeDef, diag: &mut Diagnostics) -> Option<Checked> {
                     continue;
                 }
                 let Some(f) = c.fields.iter().find(|f| f.name == s).cloned() else {
+                    if c.poisoned.contains(&s) {
+                        continue;
+                    }
                     let names: Vec<String> = c.fields.iter().map(|f| f.name.to_string()).collect();
                     let hint = did_you_mean(&s, names.iter().map(|n| n.as_str()));
                     let msg = if c.params.iter().any(|p| p.name == s) {
@@ -1161,19 +1338,19 @@ pub fn check(def: &SchemeDef, diag: &mut Diagnostics) -> Option<Checked> {
             _ => {}
         }
     }
-    if kernel.is_none() {
+    if kernel.is_none() && !def.broken_head("kernel") {
         c.diag.error(
             def.name.span(),
             "no kernel: add `kernel: wendland_c2;` (or `gaussian(3.0)`, `cubic_spline`)",
         );
     }
-    if !drift {
+    if !drift && !def.broken_mentions("x", &["d"]) {
         c.diag.error(def.name.span(), "missing `d(x)/dt = u;`");
     }
     for (storage, span) in &c.reads {
         let declared_field = c.fields.iter().find(|f| f.storage == *storage);
         if let Some(f) = declared_field {
-            if !defined.contains_key(storage) {
+            if !defined.contains_key(storage) && !def.broken_mentions(&f.name.to_string(), &[]) {
                 let s = f.name.to_string();
                 c.diag.error(
                     *span,
@@ -1182,8 +1359,7 @@ pub fn check(def: &SchemeDef, diag: &mut Diagnostics) -> Option<Checked> {
             }
         }
     }
-    let tagged: Vec<RateTerm> = rates.iter().chain(&after_step).cloned().collect();
-    let effects = check_effects(&mut c, def, &tagged);
+    let effects = check_effects(&mut c, def);
     if !c.diag.is_empty() {
         return None;
     }
@@ -1224,17 +1400,26 @@ fn once_per_rate(
     true
 }
 
-/// Collects the effects of the rate terms and checks `always`, `exclusive` and `specialise`.
-fn check_effects(c: &mut Checker<'_>, def: &SchemeDef, rates: &[RateTerm]) -> Effects {
+/// Collects the effects the block names on its terms (rate terms first, then `after_step`
+/// updates) and checks `always`, `exclusive` and `specialise`. An effect whose term has an
+/// error still exists, so naming it elsewhere adds no error of its own.
+fn check_effects(c: &mut Checker<'_>, def: &SchemeDef) -> Effects {
     let mut effects = Effects::default();
-    for r in rates {
-        if let Some(e) = &r.effect {
-            if effects.index(e).is_none() {
-                effects.decls.push(EffectDecl {
-                    name: e.clone(),
-                    always: false,
-                });
-            }
+    let rate_effects = def.items.iter().filter_map(|item| match item {
+        Item::Rate { effect, .. } => effect.as_ref(),
+        _ => None,
+    });
+    let update_effects = def.items.iter().filter_map(|item| match item {
+        Item::AfterStep { effect, .. } => effect.as_ref(),
+        _ => None,
+    });
+    for e in rate_effects.chain(update_effects) {
+        let e = e.to_string();
+        if effects.index(&e).is_none() {
+            effects.decls.push(EffectDecl {
+                name: e,
+                always: false,
+            });
         }
     }
     if effects.decls.len() > 64 {
@@ -1246,7 +1431,7 @@ fn check_effects(c: &mut Checker<'_>, def: &SchemeDef, rates: &[RateTerm]) -> Ef
     let lookup = |c: &mut Checker<'_>, id: &Ident| -> Option<usize> {
         let s = id.to_string();
         let k = names.iter().position(|n| *n == s);
-        if k.is_none() {
+        if k.is_none() && !def.broken_mentions(&s, &["effect"]) {
             let hint = did_you_mean(&s, names.iter().map(|n| n.as_str()));
             let list = if names.is_empty() {
                 "this scheme has no effects: tag a term with `effect NAME: d(...)/dt += ...`"

@@ -1,0 +1,17 @@
+// A power that is not a small integer goes through powf, which needs a dimensionless base:
+// the error is on the base and says how to make it dimensionless.
+use sph::sph_scheme;
+
+sph_scheme! {
+    pub scheme Bad {
+        kernel: wendland_c2;
+        param c0: m/s, rho0: kg/m^3;
+        field rho: kg/m^3, p: Pa, u: vec m/s;
+        p = c0 * c0 * rho0 * (pow(rho, 1 / 7) - 1);
+        d(rho)/dt += -rho_i * sum_j(dot(u_j - u_i, gradW_ij) * V_j);
+        d(u)/dt += body_force;
+        d(x)/dt = u;
+    }
+}
+
+fn main() {}
