@@ -1,7 +1,9 @@
-//! `sph check SCHEME`: compares a library scheme's rates with its hand-written reference on
-//! seeded random particle sets and prints the largest difference per field.
+//! `sph check SCHEME`: on seeded random particle sets, compares a library scheme's rates with
+//! its hand-written reference (where one exists), checks the properties every correct scheme
+//! has (`crate::check::properties`), and compares it effect by effect with its nearest
+//! relative in the library (body force: gravity).
 
-use crate::check::{compare, DEFAULT_SETS};
+use crate::check::{compare, compare_terms, properties, DEFAULT_SETS, GRAVITY};
 use crate::schemes::catalog::{catalog, find, CHECK_DX};
 use clap::Args;
 use std::process::ExitCode;
@@ -34,24 +36,43 @@ pub fn check(args: &CheckArgs) -> ExitCode {
     };
     let mut ok = true;
     for e in entries {
-        let Some(reference) = e.reference else {
-            println!("{}: no hand-written reference to check against", e.name);
-            continue;
-        };
-        let (scheme, reference) = ((e.make)(), reference());
-        let report = compare(scheme.as_ref(), reference.as_ref(), &DEFAULT_SETS, CHECK_DX);
-        let verdict = if report.worst() <= args.tolerance {
-            "ok"
-        } else {
-            "DIFFERS"
-        };
-        ok &= report.worst() <= args.tolerance;
+        let scheme = (e.make)();
+        if let Some(reference) = e.reference {
+            let reference = reference();
+            let report = compare(scheme.as_ref(), reference.as_ref(), &DEFAULT_SETS, CHECK_DX);
+            let verdict = if report.worst() <= args.tolerance {
+                "ok"
+            } else {
+                "DIFFERS"
+            };
+            ok &= report.worst() <= args.tolerance;
+            println!(
+                "{} vs {}: {verdict} (tolerance {:e})\n{report}\n",
+                e.name,
+                reference.name(),
+                args.tolerance
+            );
+        }
+        let props = properties(scheme.as_ref(), CHECK_DX);
+        let verdict = if props.holds() { "ok" } else { "FAILS" };
+        ok &= props.holds();
         println!(
-            "{} vs {}: {verdict} (tolerance {:e})\n{report}\n",
-            e.name,
-            reference.name(),
-            args.tolerance
+            "{}: properties of every correct scheme: {verdict}\n{props}",
+            e.name
         );
+        if let Some(relative) = e.relative.and_then(find) {
+            let table = compare_terms(
+                scheme.as_ref(),
+                (relative.make)().as_ref(),
+                &DEFAULT_SETS,
+                CHECK_DX,
+                GRAVITY,
+            );
+            println!(
+                "{} vs {}, effect by effect:\n{table}",
+                e.name, relative.name
+            );
+        }
     }
     if ok {
         ExitCode::SUCCESS

@@ -20,6 +20,8 @@ pub struct Entry {
     pub make: fn() -> Box<dyn Scheme<2>>,
     /// The hand-written reference with the same parameters and terms, if any.
     pub reference: Option<fn() -> Box<dyn Scheme<2>>>,
+    /// The library entry it is compared with effect by effect (its nearest relative).
+    pub relative: Option<&'static str>,
 }
 
 impl Entry {
@@ -83,6 +85,7 @@ pub fn catalog() -> Vec<Entry> {
             name: "mueller2024",
             summary: "the paper's scheme: diffusion (walls included), viscosity, gravity (Wendland C2)",
             make: || Box::new(paper_block(KernelKind::WendlandC2, &["diffusion", "viscosity", "gravity"])),
+            relative: None,
             reference: Some(|| {
                 Box::new(LoopReference::new(paper(KernelKind::WendlandC2, true, Viscosity::Paper { nu: 1e-3 })))
             }),
@@ -91,6 +94,7 @@ pub fn catalog() -> Vec<Entry> {
             name: "mueller2024_fluid_diffusion",
             summary: "the paper's scheme with diffusion over fluid neighbours only (effect diffusion_fluid)",
             make: || Box::new(paper_block(KernelKind::WendlandC2, &["diffusion_fluid", "viscosity", "gravity"])),
+            relative: Some("mueller2024"),
             reference: Some(|| {
                 Box::new(LoopReference::new(paper(KernelKind::WendlandC2, false, Viscosity::Paper { nu: 1e-3 })))
             }),
@@ -101,6 +105,7 @@ pub fn catalog() -> Vec<Entry> {
             make: || {
                 Box::new(paper_block(KernelKind::Gaussian { cutoff: 3.0 }, &["diffusion", "viscosity_morris", "gravity"]))
             },
+            relative: Some("mueller2024"),
             reference: Some(|| {
                 Box::new(LoopReference::new(paper(KernelKind::Gaussian { cutoff: 3.0 }, true, Viscosity::Morris { nu: 1e-3 })))
             }),
@@ -111,6 +116,7 @@ pub fn catalog() -> Vec<Entry> {
             make: || {
                 Box::new(Mueller2024AsPrinted::new(CHECK_H, Mueller2024AsPrintedParams::from_fn(value).unwrap()))
             },
+            relative: Some("mueller2024"),
             reference: Some(|| {
                 let mut p = paper(KernelKind::Gaussian { cutoff: 2.0 }, true, Viscosity::Paper { nu: 1e-3 });
                 p.diffusion = Diffusion::PaperPrinted;
@@ -121,6 +127,7 @@ pub fn catalog() -> Vec<Entry> {
             name: "antuono2010",
             summary: "δ-SPH (Antuono et al. 2010): diffusion with the renormalised density gradient",
             make: || Box::new(Antuono2010::new(CHECK_H, Antuono2010Params::from_fn(value).unwrap())),
+            relative: Some("mueller2024"),
             reference: None,
         },
         Entry {
@@ -129,6 +136,7 @@ pub fn catalog() -> Vec<Entry> {
             make: || {
                 Box::new(Becker2007::new(CHECK_H, Becker2007Params::from_fn(value).unwrap()))
             },
+            relative: Some("mueller2024"),
             reference: None,
         },
         Entry {
@@ -137,6 +145,7 @@ pub fn catalog() -> Vec<Entry> {
             make: || {
                 Box::new(Crespo2015::new(CHECK_H, Crespo2015Params::from_fn(value).unwrap()))
             },
+            relative: Some("mueller2024"),
             reference: None,
         },
         Entry {
@@ -145,6 +154,7 @@ pub fn catalog() -> Vec<Entry> {
             make: || {
                 Box::new(Fourtakas2019::new(CHECK_H, Fourtakas2019Params::from_fn(value).unwrap()))
             },
+            relative: Some("mueller2024"),
             reference: None,
         },
         Entry {
@@ -153,12 +163,14 @@ pub fn catalog() -> Vec<Entry> {
             make: || {
                 Box::new(Ramachandran2019::new(CHECK_H, Ramachandran2019Params::from_fn(value).unwrap()))
             },
+            relative: Some("mueller2024"),
             reference: None,
         },
         Entry {
             name: "sun2017",
             summary: "the paper's scheme with δ⁺-SPH shifting (Sun et al. 2017) as an after-step effect",
             make: || Box::new(Sun2017::new(CHECK_H, Sun2017Params::from_fn(value).unwrap())),
+            relative: Some("mueller2024"),
             reference: None,
         },
         Entry {
@@ -167,6 +179,7 @@ pub fn catalog() -> Vec<Entry> {
             make: || {
                 Box::new(Monaghan2000::new(CHECK_H, Monaghan2000Params::from_fn(value).unwrap()))
             },
+            relative: Some("mueller2024"),
             reference: None,
         },
     ]

@@ -18,6 +18,7 @@ mod monitor;
 mod neighbours_dam_break;
 mod readme_findings;
 mod reference_agreement;
+mod scheme_checks;
 mod stability;
 mod stability_guard;
 mod stability_long;

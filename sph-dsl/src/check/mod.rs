@@ -224,6 +224,8 @@ struct Checker<'a> {
     pairs: Vec<(Ident, Typed)>,
     /// First span at which each declared field is read.
     reads: BTreeMap<Storage, Span>,
+    /// The parameters some expression reads (by index).
+    param_reads: BTreeSet<usize>,
     /// Names whose definition had an error (already reported): their uses fail silently,
     /// so one mistake gives one error.
     poisoned: BTreeSet<String>,
@@ -274,6 +276,7 @@ impl Checker<'_> {
             })
         };
         if let Some(k) = self.params.iter().position(|p| p.name == s) {
+            self.param_reads.insert(k);
             let p = &self.params[k];
             return t(TKind::Param(k), p.shape, Locality::Const, p.unit);
         }
@@ -996,6 +999,7 @@ pub fn check(def: &SchemeDef, diag: &mut Diagnostics) -> Option<Checked> {
         fields: Vec::new(),
         pairs: Vec::new(),
         reads: BTreeMap::new(),
+        param_reads: BTreeSet::new(),
         // What a declaration that did not parse would have declared (`c0` of a broken
         // `param` item, `rho` and `rho_i` of a broken `field` item): already reported.
         poisoned: def
@@ -1360,6 +1364,19 @@ pub fn check(def: &SchemeDef, diag: &mut Diagnostics) -> Option<Checked> {
         }
     }
     let effects = check_effects(&mut c, def);
+    // A parameter nothing reads is a mistake (a term that was meant to use it, or a leftover);
+    // `c0` and `rho0` are read by the runtime (sound speed, reference density) in any case.
+    // Only a block without other errors is asked: a term dropped for an error reads nothing.
+    let clean = c.diag.is_empty();
+    for (k, p) in c.params.iter().enumerate().filter(|_| clean) {
+        let name = p.name.to_string();
+        if !c.param_reads.contains(&k) && name != "c0" && name != "rho0" {
+            c.diag.error(
+                p.name.span(),
+                format!("parameter `{name}` is never read: use it in a term, or remove it"),
+            );
+        }
+    }
     if !c.diag.is_empty() {
         return None;
     }

@@ -191,3 +191,13 @@ fn in_a_tait_hydrostatic_column_the_tait_consistent_term_leaves_a_smaller_residu
         "{ratio}"
     );
 }
+
+#[test]
+fn the_tait_variant_passes_the_checks_of_every_correct_scheme() {
+    let report = sph::check::properties(&tait(7.0), DX);
+    println!("{report}");
+    assert!(report.holds(), "{report}");
+    for effect in ["pressure", "viscosity"] {
+        assert!(report.momentum(effect).unwrap() < 1e-12, "{report}");
+    }
+}

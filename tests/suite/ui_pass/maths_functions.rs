@@ -3,11 +3,10 @@
 //! `u_ij = u_i - u_j`, `x_ij = x_i - x_j = -dx_ij`. Each effect's contribution is compared with
 //! the same sum written out by hand, and the equation of state's derivative (taken through
 //! `powf`) with the closed form.
+use crate::common;
 use sph::sph_scheme;
 use sph_runtime::kernel::{Kernel, KernelKind, SmoothingKernel};
-use sph_runtime::neighbours::brute_force;
-use sph_runtime::pair_pass::Execution;
-use sph_runtime::{Domain, Particle, Particles, RateContext, RateSet, Scheme, Vector2};
+use sph_runtime::{Domain, Particle, Particles, Scheme, Vector2};
 
 sph_scheme! {
     pub scheme Maths {
@@ -56,22 +55,9 @@ fn real_powers_logs_signs_clamps_and_the_papers_differences_match_the_sums_by_ha
         ],
         &[],
     );
-    for i in 0..p.len() {
-        p.p[i] = scheme.pressure(p.rho[i]);
-    }
     let domain = Domain::new(Vector2::zeros(), Vector2::new(1.0, 1.0));
     let kernel = Kernel::new(KernelKind::WendlandC2, h, 2);
-    let pairs = brute_force(&p.x, &domain, kernel.support());
-    let ctx = RateContext {
-        particles: &p,
-        pairs: &pairs,
-        domain: &domain,
-        body_force: Vector2::zeros(),
-        wall_density_rates: false,
-        set: RateSet::All,
-        exec: Execution::Serial,
-        spacing: dp,
-    };
+    let all_terms = common::step_terms(&scheme, &mut p, &domain, Vector2::zeros(), dp);
     let sign = |x: f64| {
         if x > 0.0 {
             1.0
@@ -81,7 +67,7 @@ fn real_powers_logs_signs_clamps_and_the_papers_differences_match_the_sums_by_ha
             0.0
         }
     };
-    for i in 0..p.len() {
+    for (i, terms) in all_terms.iter().enumerate() {
         let (mut notation, mut logs, mut clamped) = (0.0, 0.0, Vector2::zeros());
         for j in 0..p.len() {
             let dx = p.x[j] - p.x[i];
@@ -103,7 +89,6 @@ fn real_powers_logs_signs_clamps_and_the_papers_differences_match_the_sums_by_ha
             let c = (u_ij.dot(&x_ij) / (10.0 * h)).clamp(-0.5, 0.5);
             clamped += 9.0 * c * x_ij * w * v;
         }
-        let terms = scheme.contributions(&ctx, i);
         let term = |name: &str| {
             terms
                 .iter()
@@ -126,6 +111,6 @@ fn real_powers_logs_signs_clamps_and_the_papers_differences_match_the_sums_by_ha
     }
     // The paper's continuity with `u_ij` is minus the project's `(u_j - u_i)` form: the sum
     // is not trivially zero here (the particles converge).
-    let t = scheme.contributions(&ctx, 0);
+    let t = &all_terms[0];
     assert!(t[0].value[0].abs() > 1.0, "{t:?}");
 }

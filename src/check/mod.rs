@@ -1,4 +1,6 @@
-//! Comparing a scheme's rates with a reference, on seeded random particle sets.
+//! Checking a scheme on seeded random particle sets: against a reference's rates (here),
+//! for the properties every correct scheme has ([`properties`]), and against another scheme
+//! effect by effect ([`terms`]).
 //!
 //! Each set is a jittered lattice of fluid particles with random velocities and densities,
 //! either in a periodic box or above two layers of wall particles (whose ghost velocities are
@@ -12,6 +14,12 @@ use sph_runtime::neighbours::{CellListRebuild, NeighbourSearch, PairList};
 use sph_runtime::pair_pass::Execution;
 use sph_runtime::{Domain, Particle, Particles, RateContext, RateSet, Rates, Scheme, Vector2};
 use std::fmt;
+
+pub mod properties;
+pub mod terms;
+
+pub use properties::{properties, PropertyReport};
+pub use terms::{compare_terms, TermTable};
 
 /// One random particle set.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -96,7 +104,52 @@ pub fn random_set(set: RandomSet, dx: f64, rho0: f64) -> (Particles<2>, Domain<2
     (p, domain)
 }
 
-/// All rates of `scheme` for a state of particle spacing `dx`.
+/// The state a step computes its rates at: the pair list of `p`, its fields by summation,
+/// and pressures from `scheme`'s equation of state.
+pub(crate) fn prepare(
+    scheme: &dyn Scheme<2>,
+    p: &mut Particles<2>,
+    domain: &Domain<2>,
+) -> PairList {
+    let mut pairs = PairList::default();
+    CellListRebuild::new(scheme.kernel().support()).update(&p.x, domain, &mut pairs);
+    scheme.update_fields(&mut sph_runtime::FieldContext {
+        particles: p,
+        pairs: &pairs,
+        domain,
+        exec: Execution::Serial,
+    });
+    for i in 0..p.len() {
+        p.p[i] = scheme.pressure(p.rho[i]);
+    }
+    pairs
+}
+
+/// What a scheme sees at `p` with body force `g` (serial, every rate).
+pub(crate) fn context<'a>(
+    p: &'a Particles<2>,
+    pairs: &'a PairList,
+    domain: &'a Domain<2>,
+    g: Vector2,
+    walls_evolve: bool,
+    dx: f64,
+) -> RateContext<'a, 2> {
+    RateContext {
+        particles: p,
+        pairs,
+        domain,
+        body_force: g,
+        wall_density_rates: walls_evolve,
+        set: RateSet::All,
+        exec: Execution::Serial,
+        spacing: dx,
+    }
+}
+
+/// The body force of [`rates`], [`compare`] and [`against_library`]: gravity, `(0, -9.81)`.
+pub const GRAVITY: Vector2 = Vector2::new(0.0, -9.81);
+
+/// All rates of `scheme` for a state of particle spacing `dx`, with body force [`GRAVITY`].
 pub fn rates(
     scheme: &dyn Scheme<2>,
     p: &Particles<2>,
@@ -107,14 +160,8 @@ pub fn rates(
 ) -> Rates<2> {
     let mut out = Rates::zeros(p.len());
     let ctx = RateContext {
-        particles: p,
-        pairs,
-        domain,
-        body_force: Vector2::new(0.0, -9.81),
-        wall_density_rates: walls_evolve,
-        set: RateSet::All,
         exec: Execution::Parallel,
-        spacing: dx,
+        ..context(p, pairs, domain, GRAVITY, walls_evolve, dx)
     };
     scheme.rates(&ctx, &mut out);
     out
@@ -164,7 +211,8 @@ impl fmt::Display for CheckReport {
 }
 
 /// Compares `scheme` with `reference` on `sets` at spacing `dx` (the kernel is the scheme's),
-/// with walls that evolve their density (so wall rows are compared too).
+/// with walls that evolve their density (so wall rows are compared too) and body force
+/// [`GRAVITY`].
 pub fn compare(
     scheme: &dyn Scheme<2>,
     reference: &dyn Scheme<2>,

@@ -1,0 +1,340 @@
+//! Properties every correct scheme has, checked on any scheme — a library block or a user's —
+//! on seeded random particle sets ([`super::random_set`]), with no reference to compare with.
+//!
+//! | property | state | what is measured |
+//! |---|---|---|
+//! | renumbering | random set (walls, periodic) | rates of a permuted set, permuted back: `max |a - b| / max |a|` |
+//! | translation | random set with walls | rates after moving every particle and the domain by a vector |
+//! | rotation | random set with walls; free fluid | rates after a quarter turn (exact in floating point), and after 0.3 rad, rotated back |
+//! | rest | regular periodic lattice at `1.01 rho0`, `u = 0`, no body force | `max |drho| / (rho0 c0 / h)` and `max |du| / (c0^2 / h)` |
+//! | momentum, per effect | random periodic set, no body force | `|sum_i m_i a_i| / sum_i |m_i a_i|` for each effect's `d(u)/dt` |
+//!
+//! The first four hold for every correct scheme (to round-off: the sums run in another order)
+//! and decide [`PropertyReport::holds`]. Momentum holds for the terms written in a pairwise
+//! antisymmetric form (`m_i a_ij = -m_j a_ji`: the paper's pressure and viscosity) and not for
+//! others (a body force, a renormalised or shifting term), so it is reported per effect, and a
+//! caller that knows which effects should conserve it asserts that (`sph check` prints it).
+
+use super::{context, prepare, random_set, RandomSet};
+use sph_runtime::kernel::SmoothingKernel;
+use sph_runtime::{Domain, Particle, Particles, Rates, Scheme, Vector2};
+use std::fmt;
+
+/// Round-off bound of the invariance checks (relative).
+pub const ROUND_OFF: f64 = 1e-10;
+
+/// One measured property.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Property {
+    pub name: String,
+    pub value: f64,
+    /// `None` for a property reported without a verdict (momentum per effect).
+    pub bound: Option<f64>,
+}
+
+impl Property {
+    /// True when it has a bound and meets it.
+    pub fn holds(&self) -> bool {
+        self.bound.is_none_or(|b| self.value <= b)
+    }
+}
+
+/// What [`properties`] measured.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct PropertyReport {
+    pub rows: Vec<Property>,
+}
+
+impl PropertyReport {
+    /// True when every property with a bound meets it.
+    pub fn holds(&self) -> bool {
+        self.rows.iter().all(Property::holds)
+    }
+
+    /// The momentum residual of effect `effect`'s `d(u)/dt` terms, if it has any.
+    pub fn momentum(&self, effect: &str) -> Option<f64> {
+        let name = format!("momentum: {effect}");
+        self.rows.iter().find(|r| r.name == name).map(|r| r.value)
+    }
+
+    /// The effects whose `d(u)/dt` terms conserve momentum to `tolerance`.
+    pub fn conserving(&self, tolerance: f64) -> Vec<&str> {
+        self.rows
+            .iter()
+            .filter_map(|r| {
+                r.name
+                    .strip_prefix("momentum: ")
+                    .filter(|_| r.value <= tolerance)
+            })
+            .collect()
+    }
+}
+
+impl fmt::Display for PropertyReport {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        for r in &self.rows {
+            let verdict = match r.bound {
+                Some(b) if r.value <= b => format!("ok (bound {b:.0e})"),
+                Some(b) => format!("FAILS (bound {b:.0e})"),
+                None if r.value <= ROUND_OFF => "conserved".into(),
+                None => "not conserved (not a pairwise antisymmetric form)".into(),
+            };
+            writeln!(f, "  {:<28} {:.3e}  {verdict}", r.name, r.value)?;
+        }
+        Ok(())
+    }
+}
+
+/// A set's particles as lists (fluid, walls) with the walls' ghost velocities, to rebuild it
+/// transformed.
+struct Lists {
+    fluid: Vec<Particle<2>>,
+    walls: Vec<(Particle<2>, Vector2)>,
+}
+
+fn lists(p: &Particles<2>) -> Lists {
+    let at = |i: usize| Particle {
+        x: p.x[i],
+        u: p.u[i],
+        rho: p.rho[i],
+        p: p.p[i],
+        m: p.m[i],
+    };
+    Lists {
+        fluid: p.fluid().map(at).collect(),
+        walls: p.walls().map(|i| (at(i), p.ug[i])).collect(),
+    }
+}
+
+fn rebuild(l: &Lists) -> Particles<2> {
+    let walls: Vec<Particle<2>> = l.walls.iter().map(|w| w.0).collect();
+    let mut p = Particles::new(&l.fluid, &walls);
+    for (k, w) in p.walls().zip(&l.walls) {
+        p.ug[k] = w.1;
+    }
+    p
+}
+
+/// Every rate of `scheme` at `p`, walls evolving their density when there are walls.
+fn all_rates(
+    scheme: &dyn Scheme<2>,
+    mut p: Particles<2>,
+    domain: &Domain<2>,
+    g: Vector2,
+    dx: f64,
+) -> Rates<2> {
+    let pairs = prepare(scheme, &mut p, domain);
+    let mut out = Rates::zeros(p.len());
+    let walls_evolve = p.n_fluid() < p.len();
+    scheme.rates(&context(&p, &pairs, domain, g, walls_evolve, dx), &mut out);
+    out
+}
+
+/// `max_i |a_i - b_i| / max_i |a_i|` over the rates of rows `rows` (both fields, every
+/// component), with `b` indexed through `map` and its vectors turned back by `back`.
+fn difference(
+    a: &Rates<2>,
+    b: &Rates<2>,
+    rows: std::ops::Range<usize>,
+    map: impl Fn(usize) -> usize,
+    back: impl Fn(Vector2) -> Vector2,
+) -> f64 {
+    let (mut drho, mut drho_scale, mut du, mut du_scale) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
+    for i in rows {
+        let k = map(i);
+        drho = drho.max((a.drho[i] - b.drho[k]).abs());
+        drho_scale = drho_scale.max(a.drho[i].abs());
+        du = du.max((a.du[i] - back(b.du[k])).norm());
+        du_scale = du_scale.max(a.du[i].norm());
+    }
+    let rel = |d: f64, s: f64| if s > 0.0 { d / s } else { d };
+    rel(drho, drho_scale).max(rel(du, du_scale))
+}
+
+/// A seeded permutation of `0..n`.
+fn permutation(n: usize, seed: u64) -> Vec<usize> {
+    use rand::seq::SliceRandom;
+    use rand::SeedableRng;
+    let mut v: Vec<usize> = (0..n).collect();
+    v.shuffle(&mut rand_chacha::ChaCha8Rng::seed_from_u64(seed));
+    v
+}
+
+/// `l` with every position, velocity and ghost velocity mapped by `f` (a rigid motion's
+/// linear part is applied to velocities by `turn`).
+fn moved(l: &Lists, at: impl Fn(Vector2) -> Vector2, turn: impl Fn(Vector2) -> Vector2) -> Lists {
+    let m = |q: &Particle<2>| Particle {
+        x: at(q.x),
+        u: turn(q.u),
+        ..*q
+    };
+    Lists {
+        fluid: l.fluid.iter().map(m).collect(),
+        walls: l.walls.iter().map(|(q, ug)| (m(q), turn(*ug))).collect(),
+    }
+}
+
+/// Renumbering, translation, rotation and rest, then momentum per effect (see the module docs),
+/// for `scheme` at particle spacing `dx` (its kernel's `h` is its own).
+pub fn properties(scheme: &dyn Scheme<2>, dx: f64) -> PropertyReport {
+    let rho0 = scheme.rho0();
+    let g = Vector2::new(0.0, -9.81);
+    let walls = RandomSet {
+        seed: 11,
+        n: 14,
+        periodic: false,
+    };
+    let periodic = RandomSet {
+        seed: 12,
+        n: 14,
+        periodic: true,
+    };
+    let mut rows = Vec::new();
+    let bounded = |name: &str, value: f64| Property {
+        name: name.into(),
+        value,
+        bound: Some(ROUND_OFF),
+    };
+
+    // Renumbering: the fluid rows and the wall rows each in a seeded random order.
+    let mut worst = 0.0f64;
+    for set in [walls, periodic] {
+        let (p, domain) = random_set(set, dx, rho0);
+        let l = lists(&p);
+        let (nf, nw) = (l.fluid.len(), l.walls.len());
+        let (pf, pw) = (permutation(nf, set.seed), permutation(nw, set.seed + 1));
+        let shuffled = Lists {
+            fluid: pf.iter().map(|&k| l.fluid[k]).collect(),
+            walls: pw.iter().map(|&k| l.walls[k]).collect(),
+        };
+        // Where row i of the original went.
+        let mut to = vec![0; nf + nw];
+        for (new, &old) in pf.iter().enumerate() {
+            to[old] = new;
+        }
+        for (new, &old) in pw.iter().enumerate() {
+            to[nf + old] = nf + new;
+        }
+        let a = all_rates(scheme, rebuild(&l), &domain, g, dx);
+        let b = all_rates(scheme, rebuild(&shuffled), &domain, g, dx);
+        worst = worst.max(difference(&a, &b, 0..nf + nw, |i| to[i], |v| v));
+    }
+    rows.push(bounded("renumbering", worst));
+
+    // Translation of the set with walls (and its domain).
+    let (p, domain) = random_set(walls, dx, rho0);
+    let l = lists(&p);
+    let a = all_rates(scheme, rebuild(&l), &domain, g, dx);
+    let shift = Vector2::new(3.37, -1.61) * dx;
+    let shifted_domain =
+        Domain::new(domain.min + shift, domain.max + shift).with_periodic(domain.periodic);
+    let b = all_rates(
+        scheme,
+        rebuild(&moved(&l, |x| x + shift, |v| v)),
+        &shifted_domain,
+        g,
+        dx,
+    );
+    rows.push(bounded(
+        "translation",
+        difference(&a, &b, 0..p.len(), |i| i, |v| v),
+    ));
+
+    // A quarter turn (exact in floating point) of the set with walls, gravity and domain
+    // turned with it.
+    let quarter = |v: Vector2| Vector2::new(-v.y, v.x);
+    let back = |v: Vector2| Vector2::new(v.y, -v.x);
+    let turned_domain = Domain::new(
+        Vector2::new(-domain.max.y, domain.min.x),
+        Vector2::new(-domain.min.y, domain.max.x),
+    )
+    .with_periodic([domain.periodic[1], domain.periodic[0]]);
+    let b = all_rates(
+        scheme,
+        rebuild(&moved(&l, quarter, quarter)),
+        &turned_domain,
+        quarter(g),
+        dx,
+    );
+    let mut worst = difference(&a, &b, 0..p.len(), |i| i, back);
+    // Any angle, for a free patch of fluid (no walls, whose lattice would not turn with it).
+    let free = Lists {
+        fluid: l.fluid.clone(),
+        walls: Vec::new(),
+    };
+    let size = domain.lengths().norm();
+    let far = Domain::new(
+        Vector2::new(-2.0, -2.0) * size,
+        Vector2::new(2.0, 2.0) * size,
+    );
+    let (c, s) = (0.3f64.cos(), 0.3f64.sin());
+    let turn = |v: Vector2| Vector2::new(c * v.x - s * v.y, s * v.x + c * v.y);
+    let unturn = |v: Vector2| Vector2::new(c * v.x + s * v.y, -s * v.x + c * v.y);
+    let a = all_rates(scheme, rebuild(&free), &far, g, dx);
+    let b = all_rates(
+        scheme,
+        rebuild(&moved(&free, turn, turn)),
+        &far,
+        turn(g),
+        dx,
+    );
+    worst = worst.max(difference(&a, &b, 0..free.fluid.len(), |i| i, unturn));
+    rows.push(bounded("rotation", worst));
+
+    // Rest: a regular periodic lattice, uniformly compressed by 1% (so that the pressure is
+    // not zero and its sum must cancel), no flow, no body force.
+    let n = 16;
+    let lattice: Vec<Particle<2>> = (0..n * n)
+        .map(|k| Particle {
+            x: Vector2::new((k % n) as f64 + 0.5, (k / n) as f64 + 0.5) * dx,
+            u: Vector2::zeros(),
+            rho: 1.01 * rho0,
+            p: 0.0,
+            m: rho0 * dx * dx,
+        })
+        .collect();
+    let l_box = n as f64 * dx;
+    let box_domain =
+        Domain::new(Vector2::zeros(), Vector2::new(l_box, l_box)).with_periodic([true, true]);
+    let r = all_rates(
+        scheme,
+        Particles::new(&lattice, &[]),
+        &box_domain,
+        Vector2::zeros(),
+        dx,
+    );
+    let (c0, h) = (scheme.sound_speed(), scheme.kernel().h());
+    let drho = r.drho.iter().fold(0.0f64, |m, v| m.max(v.abs())) / (rho0 * c0 / h);
+    let du = r.du.iter().fold(0.0f64, |m, v| m.max(v.norm())) / (c0 * c0 / h);
+    rows.push(bounded("rest", drho.max(du)));
+
+    // Momentum per effect, on the periodic set without body force.
+    let (mut p, domain) = random_set(periodic, dx, rho0);
+    let pairs = prepare(scheme, &mut p, &domain);
+    let ctx = context(&p, &pairs, &domain, Vector2::zeros(), false, dx);
+    let mut sums: Vec<(String, Vector2, f64)> = Vec::new();
+    for i in p.fluid() {
+        for t in scheme.contributions(&ctx, i) {
+            if t.field != "u" {
+                continue;
+            }
+            let v = Vector2::new(t.value[0], t.value[1]) * p.m[i];
+            match sums.iter_mut().find(|s| s.0 == t.effect) {
+                Some(s) => {
+                    s.1 += v;
+                    s.2 += v.norm();
+                }
+                None => sums.push((t.effect.clone(), v, v.norm())),
+            }
+        }
+    }
+    // (An effect with no force at this state, such as gravity here, is left out.)
+    for (effect, total, magnitude) in sums.into_iter().filter(|s| s.2 > 0.0) {
+        rows.push(Property {
+            name: format!("momentum: {effect}"),
+            value: total.norm() / magnitude,
+            bound: None,
+        });
+    }
+    PropertyReport { rows }
+}

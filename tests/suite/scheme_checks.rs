@@ -1,0 +1,127 @@
+//! The checks `sph check` runs on any scheme (`sph::check::properties`, `compare_terms`):
+//! every library scheme has the properties of a correct scheme and conserves momentum in the
+//! terms written in antisymmetric form; blocks with a known defect fail the property that
+//! defect breaks (so the checks can fail); the effect-by-effect table finds exactly the effect
+//! a variant changes.
+
+use sph::check::{compare_terms, properties, DEFAULT_SETS, GRAVITY};
+use sph::schemes::catalog::{catalog, find, CHECK_DX, CHECK_H};
+use sph::sph_scheme;
+
+#[test]
+fn every_library_scheme_has_the_properties_of_a_correct_scheme() {
+    for e in catalog() {
+        let report = properties((e.make)().as_ref(), CHECK_DX);
+        assert!(report.holds(), "{}:\n{report}", e.name);
+        // Every pressure and viscous term of the library is pairwise antisymmetric.
+        let conserving = report.conserving(1e-12);
+        for r in &report.rows {
+            if let Some(effect) = r.name.strip_prefix("momentum: ") {
+                assert!(
+                    conserving.contains(&effect),
+                    "{}: {effect}\n{report}",
+                    e.name
+                );
+            }
+        }
+        assert!(report.momentum("pressure").is_some(), "{}", e.name);
+    }
+}
+
+sph_scheme! {
+    /// Defects a check must catch: a force that depends on where the particle is (breaks
+    /// translation), a density source with no flow (breaks rest), a pressure gradient in
+    /// the non-conservative `p_j` form (breaks momentum).
+    pub scheme Defective {
+        kernel: wendland_c2;
+        param c0: m/s, rho0: kg/m^3, omega: 1/s;
+        field rho: kg/m^3, p: Pa, u: vec m/s;
+        p = c0 * c0 * (rho - rho0);
+        effect continuity: d(rho)/dt += -rho_i * sum_j(dot(u_j - u_i, gradW_ij) * V_j);
+        effect source: d(rho)/dt += rho0 * omega;
+        effect pressure: d(u)/dt += -1 / rho_i * sum_j(p_j * gradW_ij * V_j);
+        effect anchored: d(u)/dt += -omega * omega * x;
+        d(x)/dt = u;
+    }
+}
+
+fn defective(effects: &[&str]) -> Defective {
+    Defective::new(
+        CHECK_H,
+        DefectiveParams {
+            c0: 20.0,
+            rho0: 1000.0,
+            omega: 2.0,
+        },
+    )
+    .with_effects(effects)
+    .unwrap()
+}
+
+fn row(report: &sph::check::PropertyReport, name: &str) -> f64 {
+    report
+        .rows
+        .iter()
+        .find(|r| r.name == name)
+        .unwrap_or_else(|| panic!("no row {name}"))
+        .value
+}
+
+#[test]
+fn each_defect_fails_the_property_it_breaks_and_only_that() {
+    let clean = properties(&defective(&["continuity"]), CHECK_DX);
+    assert!(clean.holds(), "{clean}");
+    let anchored = properties(&defective(&["anchored"]), CHECK_DX);
+    assert!(row(&anchored, "translation") > 1e-3, "{anchored}");
+    assert!(row(&anchored, "renumbering") < 1e-10, "{anchored}");
+    let source = properties(&defective(&["source"]), CHECK_DX);
+    assert!(row(&source, "rest") > 1e-3, "{source}");
+    assert!(row(&source, "translation") < 1e-10, "{source}");
+    let pressure = properties(&defective(&["pressure"]), CHECK_DX);
+    assert!(pressure.holds(), "{pressure}");
+    let residual = pressure.momentum("pressure").unwrap();
+    assert!(
+        residual > 1e-3,
+        "the p_j form conserves momentum? {residual}"
+    );
+}
+
+#[test]
+fn the_effect_table_finds_the_one_effect_a_variant_changes() {
+    // fourtakas2019 is the paper's scheme with another diffusion term.
+    let (a, b) = (find("fourtakas2019").unwrap(), find("mueller2024").unwrap());
+    let table = compare_terms(
+        (a.make)().as_ref(),
+        (b.make)().as_ref(),
+        &DEFAULT_SETS,
+        CHECK_DX,
+        GRAVITY,
+    );
+    println!("fourtakas2019 vs mueller2024:\n{table}");
+    assert!(table.kernels.is_none());
+    for (effect, field) in [
+        ("continuity", "rho"),
+        ("pressure", "u"),
+        ("viscosity", "u"),
+        ("gravity", "u"),
+    ] {
+        assert_eq!(
+            table.difference(effect, field),
+            Some(0.0),
+            "{effect}\n{table}"
+        );
+    }
+    // The hydrostatic correction rho0 g.dx / c0^2 against random 2% density noise.
+    let d = table.difference("diffusion", "rho").unwrap();
+    assert!((1e-3..0.5).contains(&d), "{d}\n{table}");
+    assert!(table.only_first.is_empty() && table.only_second.is_empty());
+    // Without gravity the correction vanishes: the same table is zero throughout.
+    let still = compare_terms(
+        (a.make)().as_ref(),
+        (b.make)().as_ref(),
+        &DEFAULT_SETS,
+        CHECK_DX,
+        sph_runtime::Vector2::zeros(),
+    );
+    assert!(still.rows.iter().all(|r| r.difference == 0.0), "{still}");
+}
