@@ -3,7 +3,8 @@
 //! [`expand`] runs the whole pipeline, one stage per module, each producing a value with a
 //! `Display` that can be printed or snapshot-tested:
 //!
-//! 1. [`syntax`]: `syn` parses the block into a spanned AST;
+//! 1. [`syntax`]: `syn` parses the block into a spanned AST, and [`extend`] merges in the
+//!    library block it `extends` ([`library`]);
 //! 2. [`check`]: names, shapes, localities and units;
 //! 3. [`graph`]: a hash-consed DAG with constant folding and `i`-factors hoisted out of sums;
 //! 4. [`plan`]: equation of state, fused pair passes, rate assembly, access modes;
@@ -18,7 +19,9 @@ pub mod check;
 pub mod cost;
 pub mod diagnostics;
 pub mod emit;
+pub mod extend;
 pub mod graph;
+pub mod library;
 pub mod plan;
 pub mod syntax;
 pub mod units;
@@ -53,6 +56,9 @@ pub fn compile(input: TokenStream) -> Result<Compiled, (Diagnostics, Option<syn:
             diag.error(err.span(), err.to_string());
         }
     }
+    let Some(syntax) = extend::resolve(syntax, &mut diag) else {
+        return Err((diag, name));
+    };
     let Some(checked) = check::check(&syntax, &mut diag) else {
         return Err((diag, name));
     };

@@ -1,7 +1,7 @@
 //! Stage 1, syntax: the `sph_scheme!` block parsed into a spanned AST.
 //!
 //! ```text
-//! block     := attr* vis "scheme" Ident "{" item* "}"
+//! block     := attr* vis "scheme" Ident ["extends" Ident] "{" item* "}"
 //! item      := "kernel" ":" kernel ";"
 //!            | "param" decl ("," decl)* ";"     | "field" decl ("," decl)* ";"
 //!            | "pair" Ident "=" expr ";"        | Ident "=" expr ";"            (particle equation)
@@ -11,6 +11,7 @@
 //!            | "always" ":" Ident ("," Ident)* ";"          (effects that cannot be switched off)
 //!            | "exclusive" ":" Ident ("," Ident)+ ";"       (alternatives: at most one on)
 //!            | "specialise" ":" set ("," set)* ";"          (effect sets to compile, see plan)
+//!            | "remove" ":" Ident ("," Ident)* ";"          (with `extends`: what to leave out)
 //! set       := "[" [Ident ("," Ident)*] "]"
 //! kernel    := "gaussian" "(" number ")" | "wendland_c2" | "cubic_spline"
 //! decl      := Ident ":" ["vec"] unit
@@ -30,6 +31,12 @@ pub struct SchemeDef {
     pub attrs: Vec<Attribute>,
     pub vis: Visibility,
     pub name: Ident,
+    /// `scheme B extends A { ... }`: the library scheme `A` the block builds on (see
+    /// [`crate::extend`]); `None` once resolved, and for a block of its own.
+    pub parent: Option<Ident>,
+    /// After `extends` is resolved: the parent's name (as the block wrote it) and the
+    /// parameters the block inherited without declaring them, for errors that concern them.
+    pub inherited: Option<(Ident, Vec<String>)>,
     pub items: Vec<Item>,
     /// Items that did not parse, each with its error; the rest are checked all the same,
     /// so a syntax error does not hide the other items' errors.
@@ -88,6 +95,7 @@ pub struct UnitExpr {
 }
 
 /// One statement of the block.
+#[derive(Clone)]
 pub enum Item {
     Kernel {
         spec: KernelSpec,
@@ -125,6 +133,9 @@ pub enum Item {
     Exclusive(Vec<Ident>),
     /// `specialise: [a, b], [a];` with the span of each set's brackets.
     Specialise(Vec<(Vec<Ident>, Span)>),
+    /// `remove: a, b;` in a block that `extends` another: effects, parameters, fields or pair
+    /// values of the parent to leave out.
+    Remove(Vec<Ident>),
 }
 
 /// Binary operators.
@@ -541,6 +552,16 @@ fn parse_effect_item(input: ParseStream, head: &str) -> syn::Result<Item> {
             |s: ParseStream| parse_names(s, 2, "`exclusive`"),
             rest,
         )?)),
+        "remove" => Ok(Item::Remove(syn::parse::Parser::parse2(
+            |s: ParseStream| {
+                let names = syn::punctuated::Punctuated::<Ident, Token![,]>::parse_terminated(s)?;
+                if names.is_empty() {
+                    return Err(s.error("`remove` needs at least one name"));
+                }
+                Ok(names.into_iter().collect())
+            },
+            rest,
+        )?)),
         _ => {
             let sets = syn::parse::Parser::parse2(
                 |s: ParseStream| {
@@ -603,7 +624,7 @@ fn parse_item(input: ParseStream) -> syn::Result<Item> {
             input.parse::<Token![;]>()?;
             Ok(Item::Pair { name, expr })
         }
-        "always" | "exclusive" | "specialise" if input.peek2(Token![:]) => {
+        "always" | "exclusive" | "specialise" | "remove" if input.peek2(Token![:]) => {
             parse_effect_item(input, head.to_string().as_str())
         }
         "effect" if !input.peek2(Token![=]) => {
@@ -643,6 +664,18 @@ impl Parse for SchemeDef {
             return Err(syn::Error::new(kw.span(), "expected `scheme Name { ... }`"));
         }
         let name: Ident = input.parse()?;
+        let parent = if input.peek(Ident) {
+            let kw: Ident = input.parse()?;
+            if kw != "extends" {
+                return Err(syn::Error::new(
+                    kw.span(),
+                    "expected `{` or `extends LIBRARY_SCHEME {` after the scheme's name",
+                ));
+            }
+            Some(input.parse::<Ident>()?)
+        } else {
+            None
+        };
         let body;
         braced!(body in input);
         let mut items = Vec::new();
@@ -679,6 +712,8 @@ impl Parse for SchemeDef {
             attrs,
             vis,
             name,
+            parent,
+            inherited: None,
             items,
             broken,
         })
@@ -749,7 +784,10 @@ impl fmt::Display for SchemeDef {
                 None => format!("{}{}", d.name, if d.vector { ": vec" } else { "" }),
             }
         };
-        writeln!(f, "scheme {} {{", self.name)?;
+        match &self.parent {
+            Some(parent) => writeln!(f, "scheme {} extends {parent} {{", self.name)?,
+            None => writeln!(f, "scheme {} {{", self.name)?,
+        }
         for item in &self.items {
             match item {
                 Item::Kernel { spec, .. } => writeln!(f, "    kernel: {spec:?};")?,
@@ -783,6 +821,7 @@ impl fmt::Display for SchemeDef {
                     None => writeln!(f, "    after_step {field} += {expr};")?,
                 },
                 Item::Always(names) => writeln!(f, "    always: {};", join(names))?,
+                Item::Remove(names) => writeln!(f, "    remove: {};", join(names))?,
                 Item::Exclusive(names) => writeln!(f, "    exclusive: {};", join(names))?,
                 Item::Specialise(sets) => writeln!(
                     f,

@@ -30,22 +30,10 @@ use sph_macros::sph_scheme;
 
 sph_scheme! {
     /// The paper's scheme with Antuono et al.'s δ-SPH diffusion (renormalised gradient).
-    pub scheme Antuono2010 {
-        kernel: wendland_c2;
-        param c0: m/s, rho0: kg/m^3, nu: m^2/s, delta: 1;
-        field rho: kg/m^3, p: Pa, u: vec m/s;
+    pub scheme Antuono2010 extends mueller2024 {
+        remove: diffusion_fluid;
         field grad_rho: vec kg/m^4;
-        pair pi_ij = 8 * dot(ug_j - u_i, dx_ij) / (r2_ij + 0.01 * h * h);
         grad_rho = inverse(sum_j(outer(gradW_ij, dx_ij) * V_j)) * sum_j((rho_j - rho_i) * gradW_ij * V_j);
-        p = c0 * c0 * (rho - rho0);
-        effect continuity: d(rho)/dt += -rho_i * sum_j(dot(u_j - u_i, gradW_ij) * V_j);
         effect diffusion: d(rho)/dt += delta * h * c0 * sum_j(2 * (rho_j - rho_i - 0.5 * dot(grad_rho_i + fluid_j * grad_rho_j + (1 - fluid_j) * grad_rho_i, dx_ij)) * dot(dx_ij, gradW_ij) / (r2_ij + 0.01 * h * h) * V_j);
-        effect pressure: d(u)/dt += -1 / rho_i * sum_j((p_j + p_i) * gradW_ij * V_j);
-        effect viscosity: d(u)/dt += nu * rho0 / rho_i * sum_j(pi_ij * gradW_ij * V_j);
-        effect viscosity_morris: d(u)/dt += nu / rho_i * sum_j((rho_i + rho_j) * dot(dx_ij, gradW_ij) / (r2_ij + 0.01 * h * h) * (ug_j - u_i) * V_j);
-        effect gravity: d(u)/dt += body_force;
-        d(x)/dt = u;
-        always: continuity, pressure;
-        exclusive: viscosity, viscosity_morris;
     }
 }

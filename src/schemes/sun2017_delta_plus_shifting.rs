@@ -19,21 +19,8 @@ use sph_macros::sph_scheme;
 
 sph_scheme! {
     /// The paper's scheme with δ⁺ shifting as an `after_step` effect.
-    pub scheme Sun2017 {
-        kernel: wendland_c2;
-        param c0: m/s, rho0: kg/m^3, nu: m^2/s, delta: 1;
-        field rho: kg/m^3, p: Pa, u: vec m/s;
-        pair pi_ij = 8 * dot(ug_j - u_i, dx_ij) / (r2_ij + 0.01 * h * h);
-        p = c0 * c0 * (rho - rho0);
-        effect continuity: d(rho)/dt += -rho_i * sum_j(dot(u_j - u_i, gradW_ij) * V_j);
-        effect diffusion: d(rho)/dt += delta * h * c0 * sum_j(2 * (rho_j - rho_i) * dot(dx_ij, gradW_ij) / (r2_ij + 0.01 * h * h) * V_j);
-        effect pressure: d(u)/dt += -1 / rho_i * sum_j((p_j + p_i) * gradW_ij * V_j);
-        effect viscosity: d(u)/dt += nu * rho0 / rho_i * sum_j(pi_ij * gradW_ij * V_j);
-        effect viscosity_morris: d(u)/dt += nu / rho_i * sum_j((rho_i + rho_j) * dot(dx_ij, gradW_ij) / (r2_ij + 0.01 * h * h) * (ug_j - u_i) * V_j);
-        effect gravity: d(u)/dt += body_force;
+    pub scheme Sun2017 extends mueller2024 {
+        remove: diffusion_fluid;
         effect shifting: after_step x += -4 * h * u_max * dt * sum_j((1 + 0.2 * pow(W_ij / W_dp, 4)) * gradW_ij * V_j) * min(1, 0.2 * dp / (4 * h * u_max * dt * norm(sum_j((1 + 0.2 * pow(W_ij / W_dp, 4)) * gradW_ij * V_j))));
-        d(x)/dt = u;
-        always: continuity, pressure;
-        exclusive: viscosity, viscosity_morris;
     }
 }

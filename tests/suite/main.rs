@@ -40,6 +40,7 @@ mod variants;
 /// depends on `sph` like a user's, and runs as a test.
 mod ui_pass {
     mod corrected_diffusion;
+    mod extends_mueller2024;
     mod fourtakas_tait_diffusion;
     mod maths_functions;
     mod minimal;

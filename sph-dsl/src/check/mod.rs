@@ -1371,10 +1371,16 @@ pub fn check(def: &SchemeDef, diag: &mut Diagnostics) -> Option<Checked> {
     for (k, p) in c.params.iter().enumerate().filter(|_| clean) {
         let name = p.name.to_string();
         if !c.param_reads.contains(&k) && name != "c0" && name != "rho0" {
-            c.diag.error(
-                p.name.span(),
-                format!("parameter `{name}` is never read: use it in a term, or remove it"),
-            );
+            match def.inherited.as_ref().filter(|(_, names)| names.contains(&name)) {
+                Some((parent, _)) => c.diag.error(
+                    parent.span(),
+                    format!("parameter `{name}`, inherited from `{parent}`, is never read: add it to `remove:`"),
+                ),
+                None => c.diag.error(
+                    p.name.span(),
+                    format!("parameter `{name}` is never read: use it in a term, or remove it"),
+                ),
+            }
         }
     }
     if !c.diag.is_empty() {

@@ -1,0 +1,73 @@
+//! `extends` by expansion: a block that extends the library's `mueller2024` expands to the
+//! same tokens as the block written out in full (`sph_dsl::extend` documents the rules).
+
+use quote::quote;
+
+fn expanded(tokens: proc_macro2::TokenStream) -> String {
+    let c = sph_dsl::compile(tokens).unwrap_or_else(|(d, _)| panic!("{:?}", d.messages()));
+    c.tokens.to_string()
+}
+
+#[test]
+fn replacing_one_effect_equals_the_block_written_out() {
+    let extended = quote! {
+        /// The paper's scheme with Fourtakas et al.'s hydrostatic-corrected diffusion.
+        pub scheme Fourtakas2019 extends mueller2024 {
+            remove: diffusion_fluid, viscosity_morris;
+            effect diffusion: d(rho)/dt += delta * h * c0 * sum_j(2 * (rho_j - rho_i - rho0 * dot(body_force, dx_ij) / (c0 * c0)) * dot(dx_ij, gradW_ij) / (r2_ij + 0.01 * h * h) * V_j);
+        }
+    };
+    let written_out = quote! {
+        /// The paper's scheme with Fourtakas et al.'s hydrostatic-corrected diffusion.
+        pub scheme Fourtakas2019 {
+            kernel: wendland_c2;
+            param c0: m/s, rho0: kg/m^3, nu: m^2/s, delta: 1;
+            field rho: kg/m^3, p: Pa, u: vec m/s;
+            pair pi_ij = 8 * dot(ug_j - u_i, dx_ij) / (r2_ij + 0.01 * h * h);
+            p = c0 * c0 * (rho - rho0);
+            effect continuity: d(rho)/dt += -rho_i * sum_j(dot(u_j - u_i, gradW_ij) * V_j);
+            effect diffusion: d(rho)/dt += delta * h * c0 * sum_j(2 * (rho_j - rho_i - rho0 * dot(body_force, dx_ij) / (c0 * c0)) * dot(dx_ij, gradW_ij) / (r2_ij + 0.01 * h * h) * V_j);
+            effect pressure: d(u)/dt += -1 / rho_i * sum_j((p_j + p_i) * gradW_ij * V_j);
+            effect viscosity: d(u)/dt += nu * rho0 / rho_i * sum_j(pi_ij * gradW_ij * V_j);
+            effect gravity: d(u)/dt += body_force;
+            d(x)/dt = u;
+            always: continuity, pressure;
+        }
+    };
+    assert_eq!(expanded(extended), expanded(written_out));
+}
+
+#[test]
+fn additions_follow_the_parents_items_and_redefinitions_stay_in_place() {
+    let extended = quote! {
+        pub scheme Stressed extends mueller2024 {
+            kernel: cubic_spline;
+            param nu: m^2/s, eps: 1;
+            remove: diffusion_fluid;
+            effect artificial_stress: d(u)/dt += -eps / rho_i * sum_j((max(-p_i, 0) + max(-p_j, 0)) * pow(W_ij / W_dp, 4) * gradW_ij * V_j);
+            exclusive: artificial_stress, viscosity_morris;
+        }
+    };
+    let written_out = quote! {
+        pub scheme Stressed {
+            kernel: cubic_spline;
+            param c0: m/s, rho0: kg/m^3, nu: m^2/s, delta: 1;
+            field rho: kg/m^3, p: Pa, u: vec m/s;
+            pair pi_ij = 8 * dot(ug_j - u_i, dx_ij) / (r2_ij + 0.01 * h * h);
+            p = c0 * c0 * (rho - rho0);
+            effect continuity: d(rho)/dt += -rho_i * sum_j(dot(u_j - u_i, gradW_ij) * V_j);
+            effect diffusion: d(rho)/dt += delta * h * c0 * sum_j(2 * (rho_j - rho_i) * dot(dx_ij, gradW_ij) / (r2_ij + 0.01 * h * h) * V_j);
+            effect pressure: d(u)/dt += -1 / rho_i * sum_j((p_j + p_i) * gradW_ij * V_j);
+            effect viscosity: d(u)/dt += nu * rho0 / rho_i * sum_j(pi_ij * gradW_ij * V_j);
+            effect viscosity_morris: d(u)/dt += nu / rho_i * sum_j((rho_i + rho_j) * dot(dx_ij, gradW_ij) / (r2_ij + 0.01 * h * h) * (ug_j - u_i) * V_j);
+            effect gravity: d(u)/dt += body_force;
+            d(x)/dt = u;
+            always: continuity, pressure;
+            exclusive: viscosity, viscosity_morris;
+            param eps: 1;
+            effect artificial_stress: d(u)/dt += -eps / rho_i * sum_j((max(-p_i, 0) + max(-p_j, 0)) * pow(W_ij / W_dp, 4) * gradW_ij * V_j);
+            exclusive: artificial_stress, viscosity_morris;
+        }
+    };
+    assert_eq!(expanded(extended), expanded(written_out));
+}

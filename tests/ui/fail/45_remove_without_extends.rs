@@ -1,0 +1,17 @@
+// `remove:` only means something in a block that extends another.
+use sph::sph_scheme;
+
+sph_scheme! {
+    pub scheme Mine {
+        kernel: wendland_c2;
+        param c0: m/s, rho0: kg/m^3;
+        field rho: kg/m^3, p: Pa, u: vec m/s;
+        p = c0 * c0 * (rho - rho0);
+        remove: viscosity;
+        d(rho)/dt += -rho_i * sum_j(dot(u_j - u_i, gradW_ij) * V_j);
+        d(u)/dt += body_force;
+        d(x)/dt = u;
+    }
+}
+
+fn main() {}
