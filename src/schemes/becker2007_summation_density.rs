@@ -20,19 +20,9 @@ use sph_macros::sph_scheme;
 sph_scheme! {
     /// The paper's scheme with the density summed over neighbours (clamped below at
     /// `rho_floor`, Becker & Teschner 2007).
-    pub scheme Becker2007 {
-        kernel: wendland_c2;
-        param c0: m/s, rho0: kg/m^3, nu: m^2/s, rho_floor: kg/m^3;
-        field rho: kg/m^3, p: Pa, u: vec m/s;
-        pair pi_ij = 8 * dot(ug_j - u_i, dx_ij) / (r2_ij + 0.01 * h * h);
+    pub scheme Becker2007 extends mueller2024 {
+        remove: continuity, diffusion, diffusion_fluid, delta;
+        param rho_floor: kg/m^3;
         rho = max(rho_floor, m_i * W0 + sum_j(m_j * W_ij));
-        p = c0 * c0 * (rho - rho0);
-        effect pressure: d(u)/dt += -1 / rho_i * sum_j((p_j + p_i) * gradW_ij * V_j);
-        effect viscosity: d(u)/dt += nu * rho0 / rho_i * sum_j(pi_ij * gradW_ij * V_j);
-        effect viscosity_morris: d(u)/dt += nu / rho_i * sum_j((rho_i + rho_j) * dot(dx_ij, gradW_ij) / (r2_ij + 0.01 * h * h) * (ug_j - u_i) * V_j);
-        effect gravity: d(u)/dt += body_force;
-        d(x)/dt = u;
-        always: pressure;
-        exclusive: viscosity, viscosity_morris;
     }
 }

@@ -53,6 +53,7 @@ fn taylor_green_at_re_1e4() {
 /// particles pair (min distance 0.36 dx for mueller2024 and fourtakas2019, 0.21 dx for
 /// crespo2015), with shifting they do not (0.58 dx).
 #[test]
+#[ignore = "long tier: Taylor-Green at 32^2 to t = 2 for every scheme, twice (about 2.5 minutes)"]
 fn tensile_instability_trigger() {
     for s in sph::schemes::registry::library() {
         for shifting in [false, true] {
@@ -142,6 +143,7 @@ fn free_disc_for_every_scheme() {
 /// (0.10% but those two: 0.19% for `edac`), surface spacing 0.98–1.00 dx. `sun2017`'s own
 /// shifting is off here (the scene switches on none), so it runs as `mueller2024`.
 #[test]
+#[ignore = "long tier: the dam break with shifting for every scheme (about 2 minutes)"]
 fn dam_break_with_shifting_for_every_scheme() {
     use crate::free_surface_dam_break::{front_deviation, run_spec};
     let mut wrong = Vec::new();

@@ -45,7 +45,8 @@ fn drop_at_rest(resolution: usize) -> (f64, f64) {
 }
 
 #[test]
-fn a_drop_in_a_central_force_stays_at_rest() {
+#[ignore = "long tier: the drop at R/dx = 40 to t sqrt(k) = 20 (about 3 minutes)"]
+fn at_the_scenes_resolution_the_drop_meets_the_bounds() {
     let resolution = common::scene("central_force_drop")
         .discretisation
         .resolution;
@@ -53,8 +54,16 @@ fn a_drop_in_a_central_force_stays_at_rest() {
     // Measured 0.544% and 1.015% at the scene's R/dx = 40.
     assert!(u_max < 0.01, "max |u| {u_max}");
     assert!(rms < 0.02, "interior pressure RMS {:.3}%", 100.0 * rms);
-    // At half the resolution the diffusion's drift is twice as large: measured 0.127%,
-    // 2.26% (above the 2%).
+}
+
+#[test]
+fn a_drop_in_a_central_force_stays_at_rest() {
+    // The fast tier's version, at half the scene's resolution, where the diffusion's drift
+    // is twice as large: measured 0.127% and 2.26% (above the 2%, which the scene's
+    // R/dx = 40 meets: the long tier's test above).
+    let resolution = common::scene("central_force_drop")
+        .discretisation
+        .resolution;
     let (u_coarse, rms_coarse) = drop_at_rest(resolution / 2);
     assert!(u_coarse < 0.01, "max |u| {u_coarse}");
     assert!(
