@@ -773,12 +773,17 @@ impl Checker<'_> {
         let mut typed: Vec<Typed> = typed.into_iter().collect::<Option<_>>()?;
         let loc = typed.iter().fold(Locality::Const, |l, t| l.join(t.loc));
         let (shape, unit) = match func {
-            Func::Dot => {
-                if !self.vectors(&typed, "dot") {
+            Func::Dot | Func::Outer => {
+                if !self.vectors(&typed, func.name()) {
                     return None;
                 }
                 let unit = self.combine(typed[0].unit, typed[1].unit, unit_mul, first, last)?;
-                (Shape::Scalar, unit)
+                let shape = if func == Func::Dot {
+                    Shape::Scalar
+                } else {
+                    Shape::Matrix
+                };
+                (shape, unit)
             }
             Func::Norm => {
                 if typed[0].shape != Shape::Vector {
@@ -923,13 +928,6 @@ impl Checker<'_> {
                         (Shape::Scalar, Some(Unit::ONE))
                     }
                 }
-            }
-            Func::Outer => {
-                if !self.vectors(&typed, "outer") {
-                    return None;
-                }
-                let unit = self.combine(typed[0].unit, typed[1].unit, unit_mul, first, last)?;
-                (Shape::Matrix, unit)
             }
             Func::Inverse => {
                 if typed[0].shape != Shape::Matrix {
