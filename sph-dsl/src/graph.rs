@@ -443,10 +443,7 @@ impl Graph {
                 let a = self.lower(&args[0], checked);
                 match args[1].kind {
                     // The check hands an integer power over as one literal.
-                    TKind::Num(n)
-                        if n.fract() == 0.0
-                            && n.abs() <= crate::check::MAX_INTEGER_POWER as f64 =>
-                    {
+                    TKind::Num(n) if crate::check::integer_power(n).is_some() => {
                         self.pow(a, n as i32)
                     }
                     _ => {

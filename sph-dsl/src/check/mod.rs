@@ -51,7 +51,7 @@ impl Typed {
                 }
             }
             TKind::Call(Func::Pow, args) => match args[1].kind {
-                TKind::Num(n) if n.fract() == 0.0 && n.abs() <= MAX_INTEGER_POWER as f64 => {
+                TKind::Num(n) if integer_power(n).is_some() => {
                     args[0].constant().map(|v| v.powi(n as i32))
                 }
                 _ => Some(args[0].constant()?.powf(args[1].constant()?)),
@@ -99,6 +99,11 @@ fn unit_pow(a: Unit, n: i32) -> Option<Unit> {
 /// The largest integer power `pow` computes by repeated multiplication (exact, any unit);
 /// other exponents go through `powf` and need a dimensionless base.
 pub const MAX_INTEGER_POWER: i32 = 16;
+
+/// The exponent `v` as an integer power `pow` multiplies out, if it is one.
+pub fn integer_power(v: f64) -> Option<i32> {
+    (v.fract() == 0.0 && v.abs() <= MAX_INTEGER_POWER as f64).then_some(v as i32)
+}
 
 const UNIT_OVERFLOW: &str = "unit out of range: an exponent of `m`, `kg` or `s` exceeds 127";
 
@@ -576,6 +581,27 @@ impl Checker<'_> {
         }
     }
 
+    /// `a^n` of a known unit (unknown if it is), or an error on `first..last` when an exponent
+    /// overflows.
+    fn power_unit(
+        &mut self,
+        a: Option<Unit>,
+        n: i32,
+        first: Span,
+        last: Span,
+    ) -> Option<Option<Unit>> {
+        match a {
+            Some(u) => match unit_pow(u, n) {
+                Some(u) => Some(Some(u)),
+                None => {
+                    self.diag.error_range(first, last, UNIT_OVERFLOW);
+                    None
+                }
+            },
+            None => Some(None),
+        }
+    }
+
     /// `op(a, b)` of two known units (unknown if either is), or an error on `first..last` when
     /// an exponent overflows.
     fn combine(
@@ -832,17 +858,8 @@ impl Checker<'_> {
             }
             Func::Clamp => {
                 let what = "each argument of `clamp`";
-                if !typed.iter().all(|t| t.shape == Shape::Scalar) {
-                    let t = typed.iter().find(|t| t.shape != Shape::Scalar).unwrap();
-                    let (span, last, shape) = (t.span, t.last, t.shape);
-                    self.diag.error_range(
-                        span,
-                        last,
-                        format!(
-                            "expected a scalar, found {}: {what} must be a scalar",
-                            shape.name()
-                        ),
-                    );
+                if let Some(t) = typed.iter().find(|t| t.shape != Shape::Scalar) {
+                    self.scalar(t, what);
                     return None;
                 }
                 for k in [1, 2] {
@@ -892,19 +909,10 @@ impl Checker<'_> {
                 // An integer constant (`-2` arrives as a negation of `2`) is exact repeated
                 // multiplication and keeps any unit; the graph is handed it as one literal.
                 match typed[1].constant() {
-                    Some(v) if v.fract() == 0.0 && v.abs() <= MAX_INTEGER_POWER as f64 => {
+                    Some(v) if integer_power(v).is_some() => {
                         let n = v as i32;
                         typed[1].kind = TKind::Num(n as f64);
-                        let unit = match typed[0].unit {
-                            Some(u) => match unit_pow(u, n) {
-                                Some(u) => Some(u),
-                                None => {
-                                    self.diag.error_range(first, last, UNIT_OVERFLOW);
-                                    return None;
-                                }
-                            },
-                            None => None,
-                        };
+                        let unit = self.power_unit(typed[0].unit, n, first, last)?;
                         (Shape::Scalar, unit)
                     }
                     power => {
@@ -938,16 +946,7 @@ impl Checker<'_> {
                     );
                     return None;
                 }
-                let unit = match typed[0].unit {
-                    Some(u) => match unit_pow(u, -1) {
-                        Some(u) => Some(u),
-                        None => {
-                            self.diag.error_range(first, last, UNIT_OVERFLOW);
-                            return None;
-                        }
-                    },
-                    None => None,
-                };
+                let unit = self.power_unit(typed[0].unit, -1, first, last)?;
                 (Shape::Matrix, unit)
             }
             Func::Select | Func::SumJ => unreachable!("handled above"),
