@@ -7,7 +7,7 @@
 
 use sph::reference::{Diffusion, LoopReference, PaperWcsph, Viscosity};
 use sph::scenes::taylor_green::TaylorGreen;
-use sph_runtime::kernel::{Kernel, KernelKind};
+use sph_runtime::kernel::{Kernel, KernelChoice};
 use sph_runtime::lattice::block;
 use sph_runtime::shifting::Shifting;
 use sph_runtime::{Domain, Particle, Particles, Simulation, SimulationConfig, Vector2};
@@ -17,7 +17,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let (length, n) = (1.0, 30);
     let dx = length / n as f64;
     let params = PaperWcsph {
-        kernel: Kernel::new(KernelKind::Gaussian { cutoff: 3.0 }, 1.3 * dx, 2),
+        kernel: Kernel::new(
+            KernelChoice {
+                def: &sph::kernels::GAUSSIAN,
+                support: 3.0,
+            },
+            1.3 * dx,
+            2,
+        ),
         rho0: 1.0,
         c0: 10.0,
         diffusion: Diffusion::MolteniColagrossi { delta: 0.1 },

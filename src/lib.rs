@@ -21,6 +21,7 @@ pub mod cli;
 pub mod data;
 pub mod expr;
 pub mod format;
+pub mod kernels;
 pub mod plot;
 pub mod reference;
 pub mod scenes;

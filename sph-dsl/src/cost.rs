@@ -6,7 +6,7 @@
 //! geometry costs `D` (the difference `x_j - x_i`, the periodic correction not counted) and
 //! `2D - 1` for `r^2`. The kernel evaluation is not in [`Cost::flops`]: it depends on the
 //! kernel the scheme runs with, which may differ from the one the block names, so the runtime
-//! adds it (`KernelKind::flops`) for the parts the pass reads, [`Cost::reads_w`] and
+//! adds it (`KernelChoice::flops`) for the parts the pass reads, [`Cost::reads_w`] and
 //! [`Cost::reads_f`]. Constants hoisted before the loop cost nothing.
 //!
 //! Bytes are what one pair reads from arrays indexed by `j`: the column index (4 bytes) and

@@ -63,7 +63,7 @@ impl Diagnostics {
             #[allow(dead_code, unused_variables, clippy::all)]
             impl<const D: usize> #name<D> {
                 pub const PLAN: &'static str = "";
-                pub const KERNEL: #rt::kernel::KernelKind = #rt::kernel::KernelKind::WendlandC2;
+                pub const KERNEL: #rt::kernel::KernelChoice = #rt::kernel::KernelChoice::of(&::sph::kernels::WENDLAND_C2);
                 pub fn new(h: f64, params: #params_ty<D>) -> Self { #never }
                 pub fn with_kernel(kernel: #rt::kernel::Kernel, params: #params_ty<D>) -> Self { #never }
                 pub fn dp_drho(&self, rho: f64) -> f64 { #never }

@@ -23,7 +23,7 @@ use crate::check::Checked;
 use crate::cost::pass_cost;
 use crate::graph::{Node, NodeId};
 use crate::plan::{PairPass, PassKind, Plan};
-use crate::syntax::{BinOp, KernelSpec};
+use crate::syntax::BinOp;
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 use std::collections::{BTreeMap, BTreeSet};
@@ -323,8 +323,22 @@ impl Emitter<'_> {
         if terms.contains(&PairTerm::R2) {
             per_pair.extend(quote!(let __r2 = __dx.norm_squared();));
         }
-        if terms.contains(&PairTerm::W) || terms.contains(&PairTerm::F) {
-            per_pair.extend(quote!(let __wf = #rt::kernel::SmoothingKernel::w_f(kernel, __r2);));
+        // The block's own kernel inline (its coefficients as literals); another kernel a
+        // scene chose through its descriptor's compiled evaluation.
+        let reads_kernel = terms.contains(&PairTerm::W) || terms.contains(&PairTerm::F);
+        if reads_kernel {
+            let inline = crate::kernel::emit::evaluation(
+                &self.checked.kernel.lowered,
+                quote!(&__scales),
+                quote!(__r2),
+            );
+            per_pair.extend(quote!(
+                let __wf = if __own_kernel {
+                    #inline
+                } else {
+                    #rt::kernel::SmoothingKernel::w_f(kernel, __r2)
+                };
+            ));
         }
         // Constants are computed once before the loop, everything else per pair.
         let (constants, pair_nodes): (Vec<NodeId>, Vec<NodeId>) = pair_nodes
@@ -342,7 +356,15 @@ impl Emitter<'_> {
             let pos = syn::Index::from(k);
             per_pair.extend(quote!(if j != i && __r2 < a.#pos { a.#pos = __r2; }));
         }
-        (self.bindings(&constants, Env::Pair), per_pair)
+        let mut before = self.bindings(&constants, Env::Pair);
+        if reads_kernel {
+            let path = &self.checked.kernel.path;
+            before.extend(quote!(
+                let __own_kernel = kernel.is(&#path);
+                let __scales = *kernel.scales();
+            ));
+        }
+        (before, per_pair)
     }
 
     /// The accumulator tuple's type and zero for `slots`, numbering them in order; with
@@ -895,13 +917,19 @@ pub fn emit(checked: &Checked, plan: &Plan) -> TokenStream {
             _ => quote!(#n: return ::core::result::Result::Err(#s),),
         }
     });
-    let kernel_kind = match checked.kernel {
-        KernelSpec::Gaussian { cutoff } => {
-            quote!(#rt::kernel::KernelKind::Gaussian { cutoff: #cutoff })
-        }
-        KernelSpec::WendlandC2 => quote!(#rt::kernel::KernelKind::WendlandC2),
-        KernelSpec::CubicSpline => quote!(#rt::kernel::KernelKind::CubicSpline),
+    let kernel_choice = {
+        let path = &checked.kernel.path;
+        let support = proc_macro2::Literal::f64_suffixed(checked.kernel.support);
+        quote!(#rt::kernel::KernelChoice { def: &#path, support: #support })
     };
+    // A kernel the block defines: its descriptor, beside the scheme.
+    let own_kernel = checked.kernel.item.as_ref().map(|item| {
+        crate::kernel::emit::descriptor(
+            item,
+            &checked.kernel.lowered,
+            crate::kernel::emit::Placement::InBlock,
+        )
+    });
     let g = &plan.graph;
     let eos_nodes = g.reachable(&[plan.eos.0], false);
     let eos_b = e.bindings(&eos_nodes, Env::Eos);
@@ -1039,6 +1067,8 @@ pub fn emit(checked: &Checked, plan: &Plan) -> TokenStream {
     );
 
     quote! {
+        #own_kernel
+
         #[doc = concat!("Parameters of [`", #name_str, "`].")]
         #[derive(Clone, Copy, Debug, PartialEq)]
         #vis struct #params_ty<const D: usize = 2> {
@@ -1076,7 +1106,7 @@ pub fn emit(checked: &Checked, plan: &Plan) -> TokenStream {
             #[doc = #doc_plan]
             pub const PLAN: &'static str = #plan_text;
             /// The kernel the scheme names.
-            pub const KERNEL: #rt::kernel::KernelKind = #kernel_kind;
+            pub const KERNEL: #rt::kernel::KernelChoice = #kernel_choice;
 
             /// The scheme's effects and which of them exclude each other.
             pub const EFFECTS: #rt::effects::EffectTable = #rt::effects::EffectTable {
@@ -1231,7 +1261,7 @@ pub fn emit(checked: &Checked, plan: &Plan) -> TokenStream {
             fn plan(&self) -> ::core::option::Option<#rt::plan_info::PlanInfo> {
                 ::core::option::Option::Some(#rt::plan_info::PlanInfo {
                     scheme: #name_str,
-                    kernel: self.kernel.kind(),
+                    kernel: self.kernel.choice(),
                     effects: self.effects.names(&Self::EFFECTS),
                     specialised: self.is_specialised(),
                     variants: Self::VARIANTS.len(),

@@ -105,6 +105,7 @@ fn same_definition(a: &Item, b: &Item) -> bool {
             true
         }
         (Item::Pair { name: x, .. }, Item::Pair { name: y, .. }) => x == y,
+        (Item::KernelItem(x), Item::KernelItem(y)) => x.name == y.name,
         (Item::Equation { target: x, .. }, Item::Equation { target: y, .. }) => x == y,
         _ => false,
     }

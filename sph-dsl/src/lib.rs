@@ -21,6 +21,7 @@ pub mod diagnostics;
 pub mod emit;
 pub mod extend;
 pub mod graph;
+pub mod kernel;
 pub mod library;
 pub mod plan;
 pub mod syntax;

@@ -4,8 +4,65 @@
 //!
 //! Only the blocks others extend are listed (today the paper's, `mueller2024`): a change to
 //! one of these files rebuilds the compiler as well as the library.
+//!
+//! The library's kernels are read the same way, from `src/kernels/`, so that a block can
+//! name one (`kernel: wendland_c4;`) and the compiler knows its support and form.
 
+use crate::kernel::KernelItem;
 use crate::syntax::SchemeDef;
+
+/// `(name, the text of the file that holds its `sph_kernel!` item)`.
+pub const KERNEL_SOURCES: [(&str, &str); 6] = [
+    ("gaussian", include_str!("../../src/kernels/gaussian.rs")),
+    (
+        "wendland_c2",
+        include_str!("../../src/kernels/wendland_c2.rs"),
+    ),
+    (
+        "wendland_c4",
+        include_str!("../../src/kernels/wendland_c4.rs"),
+    ),
+    (
+        "wendland_c6",
+        include_str!("../../src/kernels/wendland_c6.rs"),
+    ),
+    (
+        "cubic_spline",
+        include_str!("../../src/kernels/cubic_spline.rs"),
+    ),
+    (
+        "quintic_spline",
+        include_str!("../../src/kernels/quintic_spline.rs"),
+    ),
+];
+
+/// The names of the library's kernels.
+pub fn kernel_names() -> impl Iterator<Item = &'static str> {
+    KERNEL_SOURCES.iter().map(|s| s.0)
+}
+
+/// The library kernel `name`, parsed (`None` for a name not in the library).
+pub fn kernel(name: &str) -> Option<Result<KernelItem, String>> {
+    let (_, text) = KERNEL_SOURCES.iter().find(|s| s.0 == name)?;
+    Some(
+        find_macro(text, "sph_kernel")
+            .and_then(|tokens| syn::parse2::<KernelItem>(tokens).map_err(|e| e.to_string())),
+    )
+}
+
+/// The tokens of the first `NAME! { ... }` item in a file's text.
+fn find_macro(text: &str, name: &str) -> Result<proc_macro2::TokenStream, String> {
+    let file = syn::parse_file(text).map_err(|e| e.to_string())?;
+    file.items
+        .iter()
+        .find_map(|item| match item {
+            syn::Item::Macro(m) if m.mac.path.segments.last().is_some_and(|s| s.ident == name) => {
+                Some(m.mac.tokens.clone())
+            }
+            _ => None,
+        })
+        .ok_or_else(|| format!("no `{name}!` item in the file"))
+}
 
 /// `(name, the text of the file that holds its block)`.
 const SOURCES: [(&str, &str); 1] = [(
@@ -26,24 +83,8 @@ pub fn block(name: &str) -> Option<Result<SchemeDef, String>> {
 }
 
 fn parse(text: &str) -> Result<SchemeDef, String> {
-    let file = syn::parse_file(text).map_err(|e| e.to_string())?;
-    let mac = file
-        .items
-        .iter()
-        .find_map(|item| match item {
-            syn::Item::Macro(m)
-                if m.mac
-                    .path
-                    .segments
-                    .last()
-                    .is_some_and(|s| s.ident == "sph_scheme") =>
-            {
-                Some(&m.mac)
-            }
-            _ => None,
-        })
-        .ok_or("no `sph_scheme!` block in the file")?;
-    let def: SchemeDef = syn::parse2(mac.tokens.clone()).map_err(|e| e.to_string())?;
+    let tokens = find_macro(text, "sph_scheme")?;
+    let def: SchemeDef = syn::parse2(tokens).map_err(|e| e.to_string())?;
     if let Some(b) = def.broken.first() {
         return Err(b.error.to_string());
     }
@@ -64,5 +105,20 @@ mod tests {
             assert!(!def.items.is_empty());
         }
         assert!(block("no_such_scheme").is_none());
+    }
+
+    /// Every library kernel parses, is named as its file says, and passes its own checks.
+    #[test]
+    fn every_library_kernel_lowers() {
+        for name in kernel_names() {
+            let item = kernel(name)
+                .unwrap()
+                .unwrap_or_else(|e| panic!("{name}: {e}"));
+            assert_eq!(item.name, name);
+            let mut diag = crate::diagnostics::Diagnostics::default();
+            let k = crate::kernel::lower::lower(&item, &mut diag);
+            assert!(k.is_some(), "{name}: {:?}", diag.messages());
+        }
+        assert!(kernel("no_such_kernel").is_none());
     }
 }

@@ -2,7 +2,7 @@
 //!
 //! ```text
 //! block     := attr* vis "scheme" Ident ["extends" Ident] "{" item* "}"
-//! item      := "kernel" ":" kernel ";"
+//! item      := "kernel" ":" kernel ";"              | kernel_item  (see `crate::kernel`)
 //!            | "param" decl ("," decl)* ";"     | "field" decl ("," decl)* ";"
 //!            | "pair" Ident "=" expr ";"        | Ident "=" expr ";"            (particle equation)
 //!            | ["effect" Ident ":"] "d" "(" Ident ")" "/" "dt" "+=" expr ";"    (rate term)
@@ -13,7 +13,8 @@
 //!            | "specialise" ":" set ("," set)* ";"          (effect sets to compile, see plan)
 //!            | "remove" ":" Ident ("," Ident)* ";"          (with `extends`: what to leave out)
 //! set       := "[" [Ident ("," Ident)*] "]"
-//! kernel    := "gaussian" "(" number ")" | "wendland_c2" | "cubic_spline"
+//! kernel    := Ident ["(" number ")"]     (a library kernel or one the block defines; the
+//!                                         number sets a support parameter: `gaussian(3)`)
 //! decl      := Ident ":" ["vec"] unit
 //! unit      := "1" | ["1" "/"] factor (("*" | "/") factor)*      factor := Ident ["^" ["-"] Int]
 //! expr      := a Rust expression of numbers, names, + - * /, unary -, calls, comparisons
@@ -69,12 +70,11 @@ impl SchemeDef {
     }
 }
 
-/// The kernel a scheme names.
-#[derive(Clone, Debug, PartialEq)]
-pub enum KernelSpec {
-    Gaussian { cutoff: f64 },
-    WendlandC2,
-    CubicSpline,
+/// The kernel a scheme names: `wendland_c2`, or `gaussian(3)` with its support parameter.
+#[derive(Clone, Debug)]
+pub struct KernelSpec {
+    pub name: Ident,
+    pub support: Option<(f64, Span)>,
 }
 
 /// A parameter or field declaration.
@@ -101,6 +101,8 @@ pub enum Item {
         spec: KernelSpec,
         span: Span,
     },
+    /// `kernel name { ... }`: a kernel defined in the block.
+    KernelItem(Box<crate::kernel::KernelItem>),
     Params(Vec<Decl>),
     Fields(Vec<Decl>),
     Pair {
@@ -487,34 +489,27 @@ fn parse_after_step(input: ParseStream, effect: Option<Ident>) -> syn::Result<It
 
 fn parse_kernel(input: ParseStream) -> syn::Result<KernelSpec> {
     let name: Ident = input.parse()?;
-    Ok(match name.to_string().as_str() {
-        "gaussian" => {
-            let inner;
-            parenthesized!(inner in input);
-            let (c, span) = if inner.peek(LitFloat) {
-                let l = inner.parse::<LitFloat>()?;
-                (l.base10_parse()?, l.span())
-            } else {
-                let l = inner.parse::<LitInt>()?;
-                (l.base10_parse::<f64>()?, l.span())
-            };
-            if !(c.is_finite() && c > 0.0) {
-                return Err(syn::Error::new(
-                    span,
-                    format!("the cutoff of `gaussian` is a positive multiple of `h`, such as `gaussian(3.0)`; found `{c}`"),
-                ));
-            }
-            KernelSpec::Gaussian { cutoff: c }
-        }
-        "wendland_c2" => KernelSpec::WendlandC2,
-        "cubic_spline" => KernelSpec::CubicSpline,
-        other => {
+    let support = if input.peek(syn::token::Paren) {
+        let inner;
+        parenthesized!(inner in input);
+        let (c, span) = if inner.peek(LitFloat) {
+            let l = inner.parse::<LitFloat>()?;
+            (l.base10_parse()?, l.span())
+        } else {
+            let l = inner.parse::<LitInt>()?;
+            (l.base10_parse::<f64>()?, l.span())
+        };
+        if !(c.is_finite() && c > 0.0) {
             return Err(syn::Error::new(
-                name.span(),
-                format!("unknown kernel `{other}`: expected `gaussian(cutoff)`, `wendland_c2` or `cubic_spline`"),
-            ))
+                span,
+                format!("a kernel's support is a positive multiple of `h`, such as `{name}(3.0)`; found `{c}`"),
+            ));
         }
-    })
+        Some((c, span))
+    } else {
+        None
+    };
+    Ok(KernelSpec { name, support })
 }
 
 /// `a, b, c` up to (not including) the end of `input`, at least `min` names.
@@ -608,6 +603,16 @@ fn parse_item(input: ParseStream) -> syn::Result<Item> {
             input.parse::<Token![;]>()?;
             Ok(Item::Kernel { spec, span })
         }
+        "kernel" if input.peek2(Ident) => {
+            input.parse::<Ident>()?;
+            Ok(Item::KernelItem(Box::new(
+                crate::kernel::KernelItem::parse_after_keyword(
+                    input,
+                    Vec::new(),
+                    Visibility::Inherited,
+                )?,
+            )))
+        }
         "param" if !input.peek2(Token![=]) => {
             input.parse::<Ident>()?;
             Ok(Item::Params(parse_decls(input)?))
@@ -693,7 +698,16 @@ impl Parse for SchemeDef {
                 }
                 Err(error) => {
                     let mut names = Vec::new();
+                    // A kernel item `kernel name { ... }` ends at its braces, not at a `;`.
+                    let kernel_item = {
+                        let f = body.fork();
+                        f.parse::<Ident>().is_ok_and(|i| i == "kernel") && f.peek(Ident)
+                    };
                     collect_names(&mut names, &body, |body| {
+                        if kernel_item && body.peek(syn::token::Brace) {
+                            body.parse::<proc_macro2::TokenTree>()?;
+                            return Ok(true);
+                        }
                         if body.peek(Token![;]) {
                             body.parse::<Token![;]>()?;
                             return Ok(true);
@@ -790,7 +804,11 @@ impl fmt::Display for SchemeDef {
         }
         for item in &self.items {
             match item {
-                Item::Kernel { spec, .. } => writeln!(f, "    kernel: {spec:?};")?,
+                Item::Kernel { spec, .. } => match spec.support {
+                    Some((s, _)) => writeln!(f, "    kernel: {}({s});", spec.name)?,
+                    None => writeln!(f, "    kernel: {};", spec.name)?,
+                },
+                Item::KernelItem(k) => writeln!(f, "    kernel {} {{ {} }}", k.name, k.text)?,
                 Item::Params(ds) => writeln!(
                     f,
                     "    param {};",

@@ -10,3 +10,11 @@ use proc_macro::TokenStream;
 pub fn sph_scheme(input: TokenStream) -> TokenStream {
     sph_dsl::expand(input.into()).into()
 }
+
+/// A smoothing kernel written as `w(q)`: the compiler derives its gradient, checks its
+/// normalisation and writes the runtime's descriptor as a `static` named after the kernel in
+/// capitals (see `sph_dsl::kernel` for the item's grammar).
+#[proc_macro]
+pub fn sph_kernel(input: TokenStream) -> TokenStream {
+    sph_dsl::kernel::expand(input.into()).into()
+}

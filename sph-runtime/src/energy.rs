@@ -187,7 +187,7 @@ mod tests {
             "linear-eos".into()
         }
         fn kernel(&self) -> crate::kernel::Kernel {
-            crate::kernel::Kernel::new(crate::kernel::KernelKind::WendlandC2, 1.0, 2)
+            crate::kernel::Kernel::new(crate::kernel::test_kernel::wendland_c2(), 1.0, 2)
         }
         fn rho0(&self) -> f64 {
             1000.0

@@ -267,7 +267,7 @@ impl FreeSurface {
 mod tests {
     use super::*;
     use crate::domain::Domain;
-    use crate::kernel::{Kernel, KernelKind};
+    use crate::kernel::{test_kernel, Kernel};
     use crate::lattice::block;
     use crate::neighbours::brute_force;
     use crate::particles::Particle;
@@ -296,7 +296,7 @@ mod tests {
             Vec::new()
         };
         let p = Particles::new(&fluid, &wall);
-        let kernel = Kernel::new(KernelKind::WendlandC2, 1.3 * dx, 2);
+        let kernel = Kernel::new(test_kernel::wendland_c2(), 1.3 * dx, 2);
         let domain = Domain::new(Vector2::new(-5.0, -5.0), Vector2::new(25.0, 15.0));
         let pairs = brute_force(&p.x, &domain, kernel.support());
         let around = Neighbourhood {

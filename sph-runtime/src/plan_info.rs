@@ -2,7 +2,7 @@
 //! the pair list, what each evaluates and gathers per pair, and an estimate of its cost.
 //! `sph plan SCENE` prints it.
 
-use crate::kernel::KernelKind;
+use crate::kernel::KernelChoice;
 use std::fmt;
 
 /// One loop over the pair list.
@@ -34,7 +34,7 @@ pub struct PassInfo {
 pub struct PlanInfo {
     pub scheme: &'static str,
     /// The kernel the scheme runs with.
-    pub kernel: KernelKind,
+    pub kernel: KernelChoice,
     /// The effects switched on.
     pub effects: Vec<&'static str>,
     /// False when the set runs the generic variant (every pair term computed).
@@ -65,8 +65,8 @@ impl fmt::Display for PlanInfo {
         writeln!(f, "active effects: {}", self.effects.join(", "))?;
         writeln!(
             f,
-            "kernel: {:?}; code: {} ({} effect sets compiled)",
-            self.kernel,
+            "kernel: {}; code: {} ({} effect sets compiled)",
+            self.kernel.label(),
             if self.specialised {
                 "specialised for this effect set"
             } else {

@@ -88,9 +88,9 @@ pub fn compare_terms(
     body_force: Vector2,
 ) -> TermTable {
     let mut table = TermTable::default();
-    let (ka, kb) = (a.kernel().kind(), b.kernel().kind());
+    let (ka, kb) = (a.kernel().choice(), b.kernel().choice());
     if ka != kb {
-        table.kernels = Some((format!("{ka:?}"), format!("{kb:?}")));
+        table.kernels = Some((ka.label(), kb.label()));
     }
     // (effect, field) -> (largest difference, largest magnitude)
     let mut acc: Vec<(String, &'static str, f64, f64)> = Vec::new();

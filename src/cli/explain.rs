@@ -1,4 +1,6 @@
-//! `sph explain SCHEME`: prints the plan a library scheme compiled into.
+//! `sph explain SCHEME`: prints the plan a library scheme compiled into; `sph explain
+//! --kernel NAME` a library kernel as written and as compiled (its pieces and derived
+//! gradient).
 
 use crate::schemes::catalog::{catalog, find};
 use clap::Args;
@@ -12,6 +14,9 @@ pub struct ExplainArgs {
     /// List the library's schemes.
     #[arg(long)]
     pub list: bool,
+    /// Show a library kernel (`--kernel list` names them).
+    #[arg(long, value_name = "NAME")]
+    pub kernel: Option<String>,
 }
 
 /// Prints the list of schemes, one per line.
@@ -23,6 +28,27 @@ pub fn print_list() {
 
 /// Runs `sph explain`.
 pub fn explain(args: &ExplainArgs) -> ExitCode {
+    if let Some(k) = &args.kernel {
+        return match crate::kernels::by_name(k) {
+            Some(def) => {
+                println!("{}", crate::kernels::describe(def));
+                ExitCode::SUCCESS
+            }
+            None if k == "list" => {
+                for def in crate::kernels::LIBRARY {
+                    println!("{:<16} {}", def.name, def.summary);
+                }
+                ExitCode::SUCCESS
+            }
+            None => {
+                eprintln!(
+                    "unknown kernel `{k}`; the library has: {}",
+                    crate::kernels::names().join(", ")
+                );
+                ExitCode::from(2)
+            }
+        };
+    }
     let Some(name) = args.scheme.as_deref().filter(|_| !args.list) else {
         print_list();
         return ExitCode::SUCCESS;

@@ -36,7 +36,7 @@ use spec::*;
 use sph_runtime::body_force::BodyForce;
 use sph_runtime::boundary::WallModel;
 use sph_runtime::integrator::Integrator;
-use sph_runtime::kernel::{Kernel, KernelKind, SmoothingKernel};
+use sph_runtime::kernel::{Kernel, KernelChoice, SmoothingKernel};
 use sph_runtime::monitor::{Action, DomainCheck, MonitorConfig};
 use sph_runtime::neighbours::SearchKind;
 use sph_runtime::pair_pass::Execution;
@@ -199,20 +199,39 @@ impl SceneSpec {
             ));
         }
         let h = positive("discretisation.h_over_dx", d.h_over_dx)? * self.dx();
-        let kind = match (d.kernel, d.cutoff) {
-            (KernelName::Gaussian, c) => KernelKind::Gaussian {
-                cutoff: positive("discretisation.cutoff", c.unwrap_or(3.0))?,
-            },
-            (_, Some(_)) => {
+        let def = crate::kernels::by_name(&d.kernel).ok_or_else(|| {
+            SceneError::new(
+                "discretisation.kernel",
+                format!(
+                    "unknown kernel `{}`; the library has {}",
+                    d.kernel,
+                    crate::kernels::names().join(", ")
+                ),
+            )
+        })?;
+        let choice = match (def.support_param, d.cutoff) {
+            (_, None) => KernelChoice::of(def),
+            (Some(_), Some(c)) => {
+                KernelChoice::with_support(def, positive("discretisation.cutoff", c)?)
+                    .map_err(|e| SceneError::new("discretisation.cutoff", e))?
+            }
+            (None, Some(_)) => {
                 return Err(SceneError::new(
                     "discretisation.cutoff",
-                    "only the Gaussian kernel takes a cut-off (compact kernels end at 2h)",
+                    format!(
+                        "`{}` has a fixed support ({} h) and takes no cut-off",
+                        def.name, def.support
+                    ),
                 ))
             }
-            (KernelName::WendlandC2, None) => KernelKind::WendlandC2,
-            (KernelName::CubicSpline, None) => KernelKind::CubicSpline,
         };
-        Ok(Kernel::new(kind, h, 2))
+        if def.sigma[1] <= 0.0 {
+            return Err(SceneError::new(
+                "discretisation.kernel",
+                format!("the kernel `{}` is not normalised in 2D", def.name),
+            ));
+        }
+        Ok(Kernel::new(choice, h, 2))
     }
 
     /// The scene's effects and parameters, checked (see [`effects`]).

@@ -223,8 +223,10 @@ pub struct Discretisation {
     pub resolution: usize,
     /// Smoothing length over particle spacing.
     pub h_over_dx: f64,
-    pub kernel: KernelName,
-    /// Cut-off radius in units of `h` (Gaussian only).
+    /// A library kernel's name (`sph::kernels`: `wendland_c2`, `wendland_c4`, `gaussian`, ...).
+    pub kernel: String,
+    /// The support radius in units of `h`, for a kernel whose support is a parameter (the
+    /// Gaussian's cut-off).
     #[serde(default)]
     pub cutoff: Option<f64>,
     #[serde(default)]
@@ -232,15 +234,6 @@ pub struct Discretisation {
     /// Verlet skin, in particle spacings.
     #[serde(default)]
     pub verlet_skin: Option<f64>,
-}
-
-/// Kernel names.
-#[derive(Clone, Copy, Debug, Deserialize, PartialEq, Eq)]
-#[serde(rename_all = "snake_case")]
-pub enum KernelName {
-    Gaussian,
-    WendlandC2,
-    CubicSpline,
 }
 
 /// Neighbour search names.

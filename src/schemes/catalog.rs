@@ -4,7 +4,7 @@
 
 use super::*;
 use crate::reference::{Diffusion, LoopReference, PaperWcsph, Viscosity};
-use sph_runtime::kernel::{Kernel, KernelKind};
+use sph_runtime::kernel::{Kernel, KernelChoice};
 use sph_runtime::Scheme;
 
 /// Smoothing length and spacing of the check's random sets.
@@ -36,7 +36,7 @@ impl Entry {
 
 /// The hand-written scheme's parameters matching the catalog's (`c0 = 20`, `rho0 = 1000`,
 /// Molteni–Colagrossi `delta = 0.1`, `h = CHECK_H`).
-pub fn paper(kernel: KernelKind, with_walls: bool, viscosity: Viscosity) -> PaperWcsph {
+pub fn paper(kernel: KernelChoice, with_walls: bool, viscosity: Viscosity) -> PaperWcsph {
     PaperWcsph {
         kernel: Kernel::new(kernel, CHECK_H, 2),
         rho0: 1000.0,
@@ -72,7 +72,7 @@ pub const PAPER_PARAMS: Mueller2024Params = Mueller2024Params {
 };
 
 /// The paper's block with `kernel` at `CHECK_H` and the named effects.
-pub fn paper_block(kernel: KernelKind, effects: &[&str]) -> Mueller2024 {
+pub fn paper_block(kernel: KernelChoice, effects: &[&str]) -> Mueller2024 {
     Mueller2024::with_kernel(Kernel::new(kernel, CHECK_H, 2), PAPER_PARAMS)
         .with_effects(effects)
         .expect("the catalog's effect sets are valid")
@@ -84,30 +84,30 @@ pub fn catalog() -> Vec<Entry> {
         Entry {
             name: "mueller2024",
             summary: "the paper's scheme: diffusion (walls included), viscosity, gravity (Wendland C2)",
-            make: || Box::new(paper_block(KernelKind::WendlandC2, &["diffusion", "viscosity", "gravity"])),
+            make: || Box::new(paper_block(KernelChoice::of(&crate::kernels::WENDLAND_C2), &["diffusion", "viscosity", "gravity"])),
             relative: None,
             reference: Some(|| {
-                Box::new(LoopReference::new(paper(KernelKind::WendlandC2, true, Viscosity::Paper { nu: 1e-3 })))
+                Box::new(LoopReference::new(paper(KernelChoice::of(&crate::kernels::WENDLAND_C2), true, Viscosity::Paper { nu: 1e-3 })))
             }),
         },
         Entry {
             name: "mueller2024_fluid_diffusion",
             summary: "the paper's scheme with diffusion over fluid neighbours only (effect diffusion_fluid)",
-            make: || Box::new(paper_block(KernelKind::WendlandC2, &["diffusion_fluid", "viscosity", "gravity"])),
+            make: || Box::new(paper_block(KernelChoice::of(&crate::kernels::WENDLAND_C2), &["diffusion_fluid", "viscosity", "gravity"])),
             relative: Some("mueller2024"),
             reference: Some(|| {
-                Box::new(LoopReference::new(paper(KernelKind::WendlandC2, false, Viscosity::Paper { nu: 1e-3 })))
+                Box::new(LoopReference::new(paper(KernelChoice::of(&crate::kernels::WENDLAND_C2), false, Viscosity::Paper { nu: 1e-3 })))
             }),
         },
         Entry {
             name: "mueller2024_morris",
             summary: "the paper's scheme with the Morris et al. (1997) viscous operator (effect viscosity_morris; Gaussian, cut-off 3h)",
             make: || {
-                Box::new(paper_block(KernelKind::Gaussian { cutoff: 3.0 }, &["diffusion", "viscosity_morris", "gravity"]))
+                Box::new(paper_block(KernelChoice { def: &crate::kernels::GAUSSIAN, support: 3.0 }, &["diffusion", "viscosity_morris", "gravity"]))
             },
             relative: Some("mueller2024"),
             reference: Some(|| {
-                Box::new(LoopReference::new(paper(KernelKind::Gaussian { cutoff: 3.0 }, true, Viscosity::Morris { nu: 1e-3 })))
+                Box::new(LoopReference::new(paper(KernelChoice { def: &crate::kernels::GAUSSIAN, support: 3.0 }, true, Viscosity::Morris { nu: 1e-3 })))
             }),
         },
         Entry {
@@ -118,7 +118,7 @@ pub fn catalog() -> Vec<Entry> {
             },
             relative: Some("mueller2024"),
             reference: Some(|| {
-                let mut p = paper(KernelKind::Gaussian { cutoff: 2.0 }, true, Viscosity::Paper { nu: 1e-3 });
+                let mut p = paper(KernelChoice { def: &crate::kernels::GAUSSIAN, support: 2.0 }, true, Viscosity::Paper { nu: 1e-3 });
                 p.diffusion = Diffusion::PaperPrinted;
                 Box::new(LoopReference::new(p))
             }),

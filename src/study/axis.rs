@@ -14,7 +14,7 @@
 //! Resolution is not an axis: every configuration runs at each of its case's levels.
 
 use crate::scenes::spec::{
-    IntegratorName, KernelName, SceneSpec, SearchName, ShiftingSpec, WallModelName, Walls,
+    IntegratorName, SceneSpec, SearchName, ShiftingSpec, WallModelName, Walls,
 };
 use crate::scenes::variant::with_scheme;
 use crate::schemes::registry::{find_scheme, scheme_names};
@@ -219,28 +219,36 @@ fn first_on(s: &SceneSpec, effects: &[&str]) -> String {
         .map_or("off".into(), |e| e.to_string())
 }
 
+/// `wendland_c2`, or `gaussian_3h` for a kernel with a support parameter.
 fn read_kernel(s: &SceneSpec) -> String {
     let d = &s.discretisation;
-    match d.kernel {
-        KernelName::Gaussian => format!("gaussian_{}h", d.cutoff.unwrap_or(3.0)),
-        KernelName::WendlandC2 => "wendland_c2".into(),
-        KernelName::CubicSpline => "cubic_spline".into(),
+    match crate::kernels::by_name(&d.kernel) {
+        Some(def) if def.support_param.is_some() => {
+            format!("{}_{}h", d.kernel, d.cutoff.unwrap_or(def.support))
+        }
+        _ => d.kernel.clone(),
     }
 }
 
 fn apply_kernel(s: &mut SceneSpec, v: &str) -> Result<(), String> {
     let d = &mut s.discretisation;
-    (d.kernel, d.cutoff) = match v {
-        "wendland_c2" => (KernelName::WendlandC2, None),
-        "cubic_spline" => (KernelName::CubicSpline, None),
-        _ => {
-            let cut = v
-                .strip_prefix("gaussian_")
-                .and_then(|c| c.strip_suffix('h'))
-                .ok_or_else(|| format!("no kernel `{v}`"))?;
-            (KernelName::Gaussian, Some(positive(cut)?))
-        }
+    if crate::kernels::by_name(v).is_some() {
+        (d.kernel, d.cutoff) = (v.to_string(), None);
+        return Ok(());
+    }
+    // `gaussian_2h`: a kernel with its support parameter.
+    let parameterised = v.rsplit_once('_').and_then(|(name, support)| {
+        let def = crate::kernels::by_name(name)?;
+        def.support_param?;
+        Some((name, support.strip_suffix('h')?))
+    });
+    let Some((name, support)) = parameterised else {
+        return Err(format!(
+            "no kernel `{v}`; the library has {} (a support parameter as `gaussian_2h`)",
+            crate::kernels::names().join(", ")
+        ));
     };
+    (d.kernel, d.cutoff) = (name.to_string(), Some(positive(support)?));
     Ok(())
 }
 

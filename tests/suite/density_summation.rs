@@ -4,7 +4,7 @@
 
 use sph::check::{random_set, RandomSet};
 use sph::reference::{Diffusion, LoopReference, PaperWcsph, Viscosity};
-use sph::runtime::kernel::{KernelKind, SmoothingKernel};
+use sph::runtime::kernel::{KernelChoice, SmoothingKernel};
 use sph::runtime::neighbours::{CellListRebuild, NeighbourSearch, PairList};
 use sph::runtime::pair_pass::Execution;
 use sph::runtime::{FieldContext, RateContext, RateSet, Rates, Scheme, Vector2};
@@ -86,7 +86,11 @@ fn summed_density_feeds_the_momentum_pass() {
             p.p[i] = scheme.pressure(p.rho[i]);
         }
         let reference = LoopReference::new(PaperWcsph {
-            kernel: sph::runtime::kernel::Kernel::new(KernelKind::WendlandC2, h, 2),
+            kernel: sph::runtime::kernel::Kernel::new(
+                KernelChoice::of(&sph::kernels::WENDLAND_C2),
+                h,
+                2,
+            ),
             rho0,
             c0: 20.0,
             diffusion: Diffusion::None,

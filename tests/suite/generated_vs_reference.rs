@@ -8,7 +8,7 @@ use sph::check::{compare, DEFAULT_SETS};
 use sph::reference::{Diffusion, LoopReference, MatrixReference, PaperWcsph, Viscosity};
 use sph::schemes::catalog::{paper, paper_block, CHECK_H};
 use sph::schemes::{Mueller2024AsPrinted, Mueller2024AsPrintedParams};
-use sph_runtime::kernel::{Kernel, KernelKind};
+use sph_runtime::kernel::{Kernel, KernelChoice};
 use sph_runtime::Scheme;
 
 const DX: f64 = 0.1;
@@ -17,9 +17,15 @@ const DX: f64 = 0.1;
 fn cases() -> Vec<(Box<dyn Scheme<2>>, PaperWcsph)> {
     let visc = Viscosity::Paper { nu: 1e-3 };
     let morris = Viscosity::Morris { nu: 1e-3 };
-    let wendland = KernelKind::WendlandC2;
-    let gaussian = KernelKind::Gaussian { cutoff: 3.0 };
-    let gaussian2 = KernelKind::Gaussian { cutoff: 2.0 };
+    let wendland = KernelChoice::of(&sph::kernels::WENDLAND_C2);
+    let gaussian = KernelChoice {
+        def: &sph::kernels::GAUSSIAN,
+        support: 3.0,
+    };
+    let gaussian2 = KernelChoice {
+        def: &sph::kernels::GAUSSIAN,
+        support: 2.0,
+    };
     let none = |p: PaperWcsph| PaperWcsph {
         diffusion: Diffusion::None,
         ..p
@@ -112,9 +118,12 @@ fn generated_rates_equal_both_references() {
 #[test]
 fn a_mismatched_reference_is_detected() {
     // Negative control: diffusion with walls against a fluid-only reference must differ.
-    let generated = paper_block(KernelKind::WendlandC2, &["diffusion", "viscosity"]);
+    let generated = paper_block(
+        KernelChoice::of(&sph::kernels::WENDLAND_C2),
+        &["diffusion", "viscosity"],
+    );
     let wrong = LoopReference::new(paper(
-        KernelKind::WendlandC2,
+        KernelChoice::of(&sph::kernels::WENDLAND_C2),
         false,
         Viscosity::Paper { nu: 1e-3 },
     ));

@@ -14,6 +14,7 @@ mod delta_sph;
 mod density_summation;
 mod effects;
 mod generated_vs_reference;
+mod kernels;
 mod monitor;
 mod neighbours_dam_break;
 mod readme_findings;
@@ -48,6 +49,7 @@ mod ui_pass {
     mod pow_negative_power;
     mod run_constants_in_rate_terms;
     mod specialised_and_generic_effect_sets;
+    mod wendland_c4_kernel;
 }
 mod free_surface_dam_break;
 mod validation_free_disc;

@@ -4,7 +4,7 @@
 
 use sph::check::{random_set, rates, RandomSet};
 use sph::reference::{Diffusion, LoopReference, MatrixReference, PaperWcsph, Viscosity};
-use sph_runtime::kernel::{Kernel, KernelKind};
+use sph_runtime::kernel::{Kernel, KernelChoice};
 use sph_runtime::neighbours::{CellListRebuild, NeighbourSearch, PairList};
 use sph_runtime::pair_pass::Execution;
 use sph_runtime::{RateContext, RateSet, Rates, Scheme, Vector2};
@@ -21,7 +21,13 @@ fn loop_and_matrix_references_agree() {
     for set in sph::check::DEFAULT_SETS {
         let seed = set.seed;
         let (mut p, domain) = random_set(set, 0.1, 1000.0);
-        for kernel_kind in [KernelKind::Gaussian { cutoff: 3.0 }, KernelKind::WendlandC2] {
+        for kernel_kind in [
+            KernelChoice {
+                def: &sph::kernels::GAUSSIAN,
+                support: 3.0,
+            },
+            KernelChoice::of(&sph::kernels::WENDLAND_C2),
+        ] {
             let kernel = Kernel::new(kernel_kind, 0.13, 2);
             let mut pairs = PairList::default();
             CellListRebuild::new(sph_runtime::kernel::SmoothingKernel::support(&kernel))
@@ -99,7 +105,7 @@ fn split_passes_equal_the_fused_pass() {
         0.1,
         1000.0,
     );
-    let kernel = Kernel::new(KernelKind::WendlandC2, 0.13, 2);
+    let kernel = Kernel::new(KernelChoice::of(&sph::kernels::WENDLAND_C2), 0.13, 2);
     let params = PaperWcsph {
         kernel,
         rho0: 1000.0,

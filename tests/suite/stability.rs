@@ -6,7 +6,6 @@
 use crate::common;
 
 use common::stability::*;
-use sph::scenes::spec::KernelName;
 
 fn timed<T>(f: impl FnOnce() -> T) -> (T, f64) {
     let start = std::time::Instant::now();
@@ -33,10 +32,10 @@ fn taylor_green_at_re_1e4() {
     // the README states with its measured value, 0.486 dx at t = 0.14 against the bound of
     // 0.5 dx (above 0.5 dx after t = 1). What is measured is asserted, so a change that
     // makes it worse fails here.
-    for (kernel, n) in [(KernelName::WendlandC2, 32), (KernelName::Gaussian, 24)] {
+    for (kernel, n) in [("wendland_c2", 32), ("gaussian", 24)] {
         let f = run_taylor_green_re_1e4(kernel, n);
-        assert_taylor_green(&f, kernel == KernelName::WendlandC2);
-        if kernel == KernelName::Gaussian {
+        assert_taylor_green(&f, kernel == "wendland_c2");
+        if kernel == "gaussian" {
             assert!(
                 (0.48..0.5).contains(&f.min_pair_distance),
                 "Gaussian early pair distance {} dx (measured 0.486; a value above 0.5 \
@@ -57,7 +56,7 @@ fn taylor_green_at_re_1e4() {
 fn tensile_instability_trigger() {
     for s in sph::schemes::registry::library() {
         for shifting in [false, true] {
-            let f = run_tensile(&s, KernelName::CubicSpline, 1.3, 32, shifting);
+            let f = run_tensile(&s, "cubic_spline", 1.3, 32, shifting);
             assert!(f.stopped.is_none(), "{}: {:?}", s.name, f.stopped);
             if shifting {
                 assert!(
@@ -298,7 +297,7 @@ mod edge_cases {
     use super::common;
     use rand::{Rng, SeedableRng};
     use rand_chacha::ChaCha8Rng;
-    use sph_runtime::kernel::{Kernel, KernelKind, SmoothingKernel};
+    use sph_runtime::kernel::{Kernel, KernelChoice, SmoothingKernel};
     use sph_runtime::{Domain, Particle, Particles, Rates, Vector2};
 
     /// Dyadic lengths, so that a distance of exactly the kernel support is representable:
@@ -310,9 +309,16 @@ mod edge_cases {
 
     fn kernels() -> [Kernel; 3] {
         [
-            Kernel::new(KernelKind::WendlandC2, H, 2),
-            Kernel::new(KernelKind::CubicSpline, H, 2),
-            Kernel::new(KernelKind::Gaussian { cutoff: 3.0 }, H, 2),
+            Kernel::new(KernelChoice::of(&sph::kernels::WENDLAND_C2), H, 2),
+            Kernel::new(KernelChoice::of(&sph::kernels::CUBIC_SPLINE), H, 2),
+            Kernel::new(
+                KernelChoice {
+                    def: &sph::kernels::GAUSSIAN,
+                    support: 3.0,
+                },
+                H,
+                2,
+            ),
         ]
     }
 
@@ -484,7 +490,7 @@ mod edge_cases {
                 })
                 .max_by_key(|s| s.0.count_ones())
                 .unwrap();
-            let kernel = Kernel::new(KernelKind::WendlandC2, 1.3 * DX, 2);
+            let kernel = Kernel::new(KernelChoice::of(&sph::kernels::WENDLAND_C2), 1.3 * DX, 2);
             let scheme = (s.build)(kernel, &common::test_param, set).unwrap();
             // A density by summation sees the jitter as compression and accelerates the
             // particles; for such a scheme the lattice is regular, where the summed density

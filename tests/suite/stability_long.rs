@@ -6,7 +6,6 @@
 use crate::common;
 
 use common::stability::*;
-use sph::scenes::spec::KernelName;
 
 /// Dam break as in the fast tier at a/dx = 40. Measured: |rho/rho0 - 1| ≤ 3.6%, E never above
 /// E(0) (0.32 E(0) at the end), far wall reached at T = 2.59, eight particles' centres up to
@@ -104,7 +103,7 @@ fn hydrostatic_tank_with_hydrostatic_diffusion_stays_at_rest_to_t100() {
 #[test]
 #[ignore = "long: Taylor-Green Re 1e4 50² to t = 5, about 4 minutes"]
 fn taylor_green_at_re_1e4_50() {
-    let f = run_taylor_green_re_1e4(KernelName::Gaussian, 50);
+    let f = run_taylor_green_re_1e4("gaussian", 50);
     assert_taylor_green(&f, false);
 }
 
@@ -114,10 +113,7 @@ fn taylor_green_at_re_1e4_50() {
 #[ignore = "long: tensile trigger, Gaussian h/dx = 2 and cubic spline 50², about 2 minutes"]
 fn tensile_instability_trigger_long() {
     for s in sph::schemes::registry::library() {
-        for (kernel, hdx, n) in [
-            (KernelName::Gaussian, 2.0, 32),
-            (KernelName::CubicSpline, 1.3, 50),
-        ] {
+        for (kernel, hdx, n) in [("gaussian", 2.0, 32), ("cubic_spline", 1.3, 50)] {
             let f = run_tensile(&s, kernel, hdx, n, false);
             assert!(f.stopped.is_none(), "{}: {:?}", s.name, f.stopped);
             assert!(

@@ -8,12 +8,11 @@ use rand::seq::SliceRandom;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use sph::check::{random_set, RandomSet};
-use sph::scenes::spec::KernelName;
 use sph::scenes::spec::SceneSpec;
 use sph::scenes::variant::with_scheme;
 use sph::schemes::registry::{find_scheme, library, LibraryScheme};
 use sph_runtime::effects::EffectSet;
-use sph_runtime::kernel::{Kernel, KernelKind, SmoothingKernel};
+use sph_runtime::kernel::{Kernel, KernelChoice, SmoothingKernel};
 use sph_runtime::neighbours::{CellListRebuild, NeighbourSearch, PairList};
 use sph_runtime::pair_pass::Execution;
 use sph_runtime::{Domain, Particles, RateContext, RateSet, Rates, Scheme, Vector2};
@@ -37,7 +36,7 @@ fn build_set(s: &LibraryScheme) -> EffectSet {
 /// The scheme with [`build_set`].
 fn build(s: &LibraryScheme) -> Box<dyn Scheme<2>> {
     (s.build)(
-        Kernel::new(KernelKind::WendlandC2, H, 2),
+        Kernel::new(KernelChoice::of(&sph::kernels::WENDLAND_C2), H, 2),
         &common::test_param,
         build_set(s),
     )
@@ -199,7 +198,7 @@ fn variant_scene(scene: &str, row: &Row, resolution: Option<usize>) -> SceneSpec
         spec.discretisation.resolution = n;
     }
     if let Some(cutoff) = row.gaussian {
-        spec.discretisation.kernel = KernelName::Gaussian;
+        spec.discretisation.kernel = "gaussian".into();
         spec.discretisation.cutoff = Some(cutoff);
     }
     spec
@@ -409,7 +408,7 @@ fn every_effect_set_runs_code_for_exactly_its_effects() {
     for s in library() {
         for set in common::effect_sets(s.effects, true) {
             let scheme = (s.build)(
-                Kernel::new(KernelKind::WendlandC2, H, 2),
+                Kernel::new(KernelChoice::of(&sph::kernels::WENDLAND_C2), H, 2),
                 &common::test_param,
                 set,
             )

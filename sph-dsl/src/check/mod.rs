@@ -14,6 +14,7 @@ use crate::builtins::{Func, Global, Locality, PairTerm, Shape, Storage};
 use crate::diagnostics::{did_you_mean, Diagnostics};
 use crate::syntax::{BinOp, Decl, Expr, Item, KernelSpec, SchemeDef, SpanRange};
 
+pub mod kernel;
 mod pair_order;
 use crate::units::Unit;
 use proc_macro2::Span;
@@ -198,7 +199,7 @@ pub struct Checked {
     pub attrs: Vec<Attribute>,
     pub vis: Visibility,
     pub name: Ident,
-    pub kernel: KernelSpec,
+    pub kernel: kernel::CheckedKernel,
     pub params: Vec<ParamInfo>,
     pub fields: Vec<FieldInfo>,
     pub pairs: Vec<(Ident, Typed)>,
@@ -1028,6 +1029,7 @@ pub fn check(def: &SchemeDef, diag: &mut Diagnostics) -> Option<Checked> {
                 }
                 kernel = Some(spec.clone());
             }
+            Item::KernelItem(_) => {}
             Item::Params(decls) | Item::Fields(decls) => {
                 let is_field = matches!(item, Item::Fields(_));
                 for d in decls {
@@ -1339,12 +1341,7 @@ pub fn check(def: &SchemeDef, diag: &mut Diagnostics) -> Option<Checked> {
             _ => {}
         }
     }
-    if kernel.is_none() && !def.broken_head("kernel") {
-        c.diag.error(
-            def.name.span(),
-            "no kernel: add `kernel: wendland_c2;` (or `gaussian(3.0)`, `cubic_spline`)",
-        );
-    }
+    let kernel = kernel::resolve(def, kernel.as_ref(), c.diag);
     if !drift && !def.broken_mentions("x", &["d"]) {
         c.diag.error(def.name.span(), "missing `d(x)/dt = u;`");
     }
@@ -1582,7 +1579,7 @@ fn describe(t: &Typed) -> String {
 
 impl fmt::Display for Checked {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        writeln!(f, "scheme {} (kernel {:?})", self.name, self.kernel)?;
+        writeln!(f, "scheme {} (kernel {})", self.name, self.kernel.label())?;
         for (k, p) in self.params.iter().enumerate() {
             let unit = p.unit.map(|u| u.to_string()).unwrap_or_else(|| "?".into());
             writeln!(f, "  param#{k} {}: {:?} [{unit}]", p.name, p.shape)?;

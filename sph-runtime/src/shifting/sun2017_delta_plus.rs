@@ -177,8 +177,8 @@ impl Shifting {
                 *previous = (fs.points(p, around).iter()).map(|pt| pt.class).collect();
             }
         }
-        // The volumes once per particle rather than a division per pair, and the kernel's
-        // kind matched once outside the pair loop (measured by `cargo bench --bench shifting`).
+        // The volumes once per particle rather than a division per pair (measured by
+        // `cargo bench --bench shifting`).
         let volumes: Vec<f64> = (0..p.len()).map(|j| p.volume(j)).collect();
         let rows = Rows {
             p,
@@ -187,11 +187,7 @@ impl Shifting {
             w_dp,
             nf,
         };
-        let sums = match kernel {
-            Kernel::Gaussian(k) => self.sums_with_power(&rows, around, k),
-            Kernel::WendlandC2(k) => self.sums_with_power(&rows, around, k),
-            Kernel::CubicSpline(k) => self.sums_with_power(&rows, around, k),
-        };
+        let sums = self.sums_with_power(&rows, around, kernel);
         let coef = self.beta * h * u_scale * dt;
         let cap = self.max_shift * spacing;
         let reach2 = (self.wall_reach * spacing).powi(2);

@@ -4,7 +4,7 @@
 
 use sph::scenes::measures::MeasureSpec;
 use sph::scenes::shapes::Shape;
-use sph::scenes::spec::{KernelName, SceneSpec};
+use sph::scenes::spec::SceneSpec;
 use sph_runtime::Simulation;
 
 /// Mechanical energy (kinetic + potential + elastic) of the fluid at the simulation's state.
@@ -448,10 +448,10 @@ pub fn assert_dam_break(f: &DamBreakFigures, band: f64) {
 }
 
 /// Taylor–Green at Re = 10⁴ with `kernel` at `n`² to t = 5, kinetic energy sampled every 0.05.
-pub fn run_taylor_green_re_1e4(kernel: KernelName, n: usize) -> BoxFigures {
+pub fn run_taylor_green_re_1e4(kernel: &str, n: usize) -> BoxFigures {
     let mut spec = taylor_green(n, 1e4);
-    spec.discretisation.kernel = kernel;
-    if kernel != KernelName::Gaussian {
+    spec.discretisation.kernel = kernel.to_string();
+    if kernel != "gaussian" {
         spec.discretisation.cutoff = None;
     }
     let start = std::time::Instant::now();
@@ -498,7 +498,7 @@ pub fn assert_taylor_green(f: &BoxFigures, whole_run: bool) {
 /// t = 2) with `kernel` at `h_over_dx`, with or without δ⁺ shifting, for library scheme `s`.
 pub fn run_tensile(
     s: &sph::schemes::registry::LibraryScheme,
-    kernel: KernelName,
+    kernel: &str,
     h_over_dx: f64,
     n: usize,
     shifting: bool,
@@ -507,9 +507,9 @@ pub fn run_tensile(
     if !shifting {
         spec.shifting = None;
     }
-    spec.discretisation.kernel = kernel;
+    spec.discretisation.kernel = kernel.to_string();
     spec.discretisation.h_over_dx = h_over_dx;
-    if kernel != KernelName::Gaussian {
+    if kernel != "gaussian" {
         spec.discretisation.cutoff = None;
     }
     let spec = sph::scenes::variant::with_scheme(&spec, s);
@@ -576,7 +576,7 @@ pub fn run_perturbed(
                 _ => None,
             };
             let build =
-                || (s.build)(Kernel::new(kernel.kind(), kernel.h(), 2), &value, set).unwrap();
+                || (s.build)(Kernel::new(kernel.choice(), kernel.h(), 2), &value, set).unwrap();
             let mut sc = perturbed(&base, build, 0.2, 7);
             let mut f = PerturbedFigures::default();
             for _ in 0..steps {

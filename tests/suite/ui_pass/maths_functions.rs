@@ -5,7 +5,7 @@
 //! `powf`) with the closed form.
 use crate::common;
 use sph::sph_scheme;
-use sph_runtime::kernel::{Kernel, KernelKind, SmoothingKernel};
+use sph_runtime::kernel::{Kernel, KernelChoice, SmoothingKernel};
 use sph_runtime::{Domain, Particle, Particles, Scheme, Vector2};
 
 sph_scheme! {
@@ -56,7 +56,7 @@ fn real_powers_logs_signs_clamps_and_the_papers_differences_match_the_sums_by_ha
         &[],
     );
     let domain = Domain::new(Vector2::zeros(), Vector2::new(1.0, 1.0));
-    let kernel = Kernel::new(KernelKind::WendlandC2, h, 2);
+    let kernel = Kernel::new(KernelChoice::of(&sph::kernels::WENDLAND_C2), h, 2);
     let all_terms = common::step_terms(&scheme, &mut p, &domain, Vector2::zeros(), dp);
     let sign = |x: f64| {
         if x > 0.0 {

@@ -2,7 +2,7 @@
 //! `W_dp = W(dp)`: here a repulsion that grows as a pair closes in below one spacing, the
 //! shape of Monaghan's (2000) artificial stress, `-c0^2 (dp/h) sum_j (W_ij / W_dp)^4 gradW_ij V_j`.
 use sph::sph_scheme;
-use sph_runtime::kernel::{Kernel, KernelKind, SmoothingKernel};
+use sph_runtime::kernel::{Kernel, KernelChoice, SmoothingKernel};
 use sph_runtime::neighbours::brute_force;
 use sph_runtime::pair_pass::Execution;
 use sph_runtime::{Domain, Particle, Particles, RateContext, RateSet, Rates, Scheme, Vector2};
@@ -39,7 +39,7 @@ fn a_rate_term_reads_the_spacing_and_the_kernel_there() {
     };
     let p = Particles::new(&[at(0.5), at(0.5 + 0.5 * dp)], &[]);
     let domain = Domain::new(Vector2::zeros(), Vector2::new(1.0, 1.0));
-    let kernel = Kernel::new(KernelKind::WendlandC2, h, 2);
+    let kernel = Kernel::new(KernelChoice::of(&sph::kernels::WENDLAND_C2), h, 2);
     let pairs = brute_force(&p.x, &domain, kernel.support());
     let mut out = Rates::zeros(p.len());
     let ctx = RateContext {

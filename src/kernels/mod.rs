@@ -1,0 +1,125 @@
+//! The library's smoothing kernels, each written once as a kernel item in its own file and
+//! found by name ([`by_name`]) by scenes, the study and `sph explain`; a scheme block names
+//! one with `kernel: NAME;` (the compiler reads the same files).
+//!
+//! | kernel | file | support | source |
+//! | --- | --- | --- | --- |
+//! | Gaussian, truncated at `cutoff h` | [`gaussian`] | `cutoff h` (default 3) | the paper, §1 |
+//! | Wendland C2 | [`wendland_c2`] | `2h` | Wendland (1995); Dehnen & Aly (2012) |
+//! | Wendland C4 | [`wendland_c4`] | `2h` | Wendland (1995); Dehnen & Aly (2012) |
+//! | Wendland C6 | [`wendland_c6`] | `2h` | Wendland (1995); Dehnen & Aly (2012) |
+//! | cubic B-spline | [`cubic_spline`] | `2h` | Monaghan & Lattanzio (1985) |
+//! | quintic B-spline | [`quintic_spline`] | `3h` | Morris, Fox & Zhu (1997) |
+//!
+//! Adding one: a file here with its `sph_kernel!` item, a line in [`LIBRARY`], and its file
+//! in the compiler's list (`sph_dsl::library::KERNEL_SOURCES`) so blocks can name it.
+
+pub mod cubic_spline;
+pub mod gaussian;
+pub mod quintic_spline;
+pub mod wendland_c2;
+pub mod wendland_c4;
+pub mod wendland_c6;
+
+pub use cubic_spline::CUBIC_SPLINE;
+pub use gaussian::GAUSSIAN;
+pub use quintic_spline::QUINTIC_SPLINE;
+pub use wendland_c2::WENDLAND_C2;
+pub use wendland_c4::WENDLAND_C4;
+pub use wendland_c6::WENDLAND_C6;
+
+use sph_runtime::kernel::{KernelChoice, KernelDef};
+
+/// Every library kernel.
+pub static LIBRARY: [&KernelDef; 6] = [
+    &GAUSSIAN,
+    &WENDLAND_C2,
+    &WENDLAND_C4,
+    &WENDLAND_C6,
+    &CUBIC_SPLINE,
+    &QUINTIC_SPLINE,
+];
+
+/// The library kernel called `name`.
+pub fn by_name(name: &str) -> Option<&'static KernelDef> {
+    LIBRARY.iter().copied().find(|k| k.name == name)
+}
+
+/// The library's names, for error messages.
+pub fn names() -> Vec<&'static str> {
+    LIBRARY.iter().map(|k| k.name).collect()
+}
+
+/// The library kernel called `name` with its support parameter (if it has one) set to
+/// `support` (in units of `h`); an error names what is wrong.
+pub fn choose(name: &str, support: Option<f64>) -> Result<KernelChoice, String> {
+    let def = by_name(name).ok_or_else(|| {
+        format!(
+            "unknown kernel `{name}`; the library has {}",
+            names().join(", ")
+        )
+    })?;
+    match support {
+        None => Ok(KernelChoice::of(def)),
+        Some(s) => KernelChoice::with_support(def, s),
+    }
+}
+
+/// The kernel as written and as compiled, for `sph explain --kernel NAME`.
+pub fn describe(def: &KernelDef) -> String {
+    use std::fmt::Write;
+    let mut s = String::new();
+    let _ = writeln!(s, "kernel `{}`: {}", def.name, def.summary);
+    let _ = writeln!(s, "as written: {}", def.source);
+    let support = match def.support_param {
+        Some(p) => format!("{p} h (default {})", def.support),
+        None => format!("{} h", def.support),
+    };
+    let _ = writeln!(
+        s,
+        "support: {support}{}",
+        if def.truncated { ", truncated" } else { "" }
+    );
+    for (d, sigma) in def.sigma.iter().enumerate().filter(|(_, s)| **s > 0.0) {
+        let _ = writeln!(s, "sigma_{}: {sigma:.15}", d + 1);
+    }
+    let x = if def.even { "s = q^2" } else { "q" };
+    let _ = writeln!(
+        s,
+        "compiled, in {x} (W = sigma_d/h^d w, F = -(1/r) dW/dr = sigma_d/h^(d+2) f):"
+    );
+    let poly = |f: &sph_runtime::kernel::Factored| {
+        let c: Vec<String> = f.c.iter().map(|c| format!("{c:.6e}")).collect();
+        let r = format!("[{}]", c.join(", "));
+        if f.power == 0 {
+            r
+        } else {
+            format!("({} - x)^{} {r}", f.root, f.power)
+        }
+    };
+    for p in def.pieces {
+        let end = if p.end.is_infinite() {
+            "the support".to_string()
+        } else {
+            format!("x = {}", p.end)
+        };
+        let exp = if p.exp.is_empty() {
+            String::new()
+        } else {
+            format!(" exp({:?})", p.exp)
+        };
+        let over_q = if p.f_over_q { " / q" } else { "" };
+        let _ = writeln!(
+            s,
+            "  up to {end}: w = {}{exp}, f = {}{exp}{over_q}",
+            poly(&p.w),
+            poly(&p.f)
+        );
+    }
+    let _ = write!(
+        s,
+        "flops: W {}, F {}, both {}",
+        def.flops[0], def.flops[1], def.flops[2]
+    );
+    s
+}

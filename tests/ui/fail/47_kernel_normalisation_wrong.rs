@@ -1,0 +1,22 @@
+// A kernel item's normalisation is checked when the block compiles (int W dV = 1 to 1e-6
+// in each dimension it gives a sigma for); the error says the sigma that would be right.
+use sph::sph_scheme;
+
+sph_scheme! {
+    pub scheme Bad {
+        kernel my_c2 {
+            support: 2;
+            sigma_2: 7 / (4 * pi);
+            sigma_3: 21 / (8 * pi);
+            w(q) = pow(1 - q / 2, 4) * (2 * q + 1);
+        }
+        param c0: m/s, rho0: kg/m^3;
+        field rho: kg/m^3, p: Pa, u: vec m/s;
+        p = c0 * c0 * (rho - rho0);
+        d(rho)/dt += -rho_i * sum_j(dot(u_j - u_i, gradW_ij) * V_j);
+        d(u)/dt += body_force;
+        d(x)/dt = u;
+    }
+}
+
+fn main() {}

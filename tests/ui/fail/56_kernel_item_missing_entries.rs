@@ -1,0 +1,19 @@
+// A kernel item names what it lacks: its support and its normalisation; an unknown entry
+// lists the ones there are.
+use sph::sph_scheme;
+
+sph_scheme! {
+    pub scheme Bad {
+        kernel bare {
+            w(q) = pow(1 - q / 2, 4) * (2 * q + 1);
+        }
+        param c0: m/s, rho0: kg/m^3;
+        field rho: kg/m^3, p: Pa, u: vec m/s;
+        p = c0 * c0 * (rho - rho0);
+        d(rho)/dt += -rho_i * sum_j(dot(u_j - u_i, gradW_ij) * V_j);
+        d(u)/dt += body_force;
+        d(x)/dt = u;
+    }
+}
+
+fn main() {}
