@@ -25,7 +25,7 @@ use std::fmt;
 use syn::parse::discouraged::Speculative;
 use syn::parse::{Parse, ParseStream};
 use syn::spanned::Spanned;
-use syn::{braced, parenthesized, Attribute, Ident, LitFloat, LitInt, Token, Visibility};
+use syn::{braced, parenthesized, Attribute, Ident, LitInt, Token, Visibility};
 
 /// A whole `sph_scheme!` block.
 pub struct SchemeDef {
@@ -492,13 +492,7 @@ fn parse_kernel(input: ParseStream) -> syn::Result<KernelSpec> {
     let support = if input.peek(syn::token::Paren) {
         let inner;
         parenthesized!(inner in input);
-        let (c, span) = if inner.peek(LitFloat) {
-            let l = inner.parse::<LitFloat>()?;
-            (l.base10_parse()?, l.span())
-        } else {
-            let l = inner.parse::<LitInt>()?;
-            (l.base10_parse::<f64>()?, l.span())
-        };
+        let (c, span) = crate::kernel::number(&inner)?;
         if !(c.is_finite() && c > 0.0) {
             return Err(syn::Error::new(
                 span,

@@ -68,7 +68,8 @@ pub enum SupportExpr {
     Param(Ident),
 }
 
-fn number(input: ParseStream) -> syn::Result<(f64, Span)> {
+/// A number literal, integer or float, with its span.
+pub(crate) fn number(input: ParseStream) -> syn::Result<(f64, Span)> {
     if input.peek(LitFloat) {
         let l: LitFloat = input.parse()?;
         Ok((l.base10_parse()?, l.span()))
