@@ -279,7 +279,7 @@ pub fn lower(item: &KernelItem, diag: &mut Diagnostics) -> Option<Lowered> {
         support
     };
     for d in 0..3 {
-        let Some((key, e)) = &item.sigma[d] else {
+        let Some((key, _)) = &item.sigma[d] else {
             continue;
         };
         if k.sigma[d] == 0.0 {
@@ -289,7 +289,6 @@ pub fn lower(item: &KernelItem, diag: &mut Diagnostics) -> Option<Lowered> {
         let integral = k.sigma[d] * moment;
         k.integrals[d] = integral;
         if (integral - 1.0).abs() > NORMALISATION_TOLERANCE {
-            let _ = e;
             diag.error(
                 key.span(),
                 format!(
@@ -552,21 +551,11 @@ fn form(e: &Expr, diag: &mut Diagnostics) -> Option<Form> {
                 _ => {
                     return err(
                         diag,
-                        f.span().into_range(),
+                        SpanRange::single(f.span()),
                         format!("`{name}` with {} argument(s) is not a kernel function: use numbers, `q`, `pi`, + - * /, `pow(e, n)`, `exp`, `sqrt` and `ln` of constants, `select(q < c, ...)`", args.len()),
                     )
                 }
             }
         }
     })
-}
-
-trait IntoRange {
-    fn into_range(self) -> SpanRange;
-}
-
-impl IntoRange for proc_macro2::Span {
-    fn into_range(self) -> SpanRange {
-        SpanRange::single(self)
-    }
 }
