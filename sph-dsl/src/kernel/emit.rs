@@ -1,6 +1,7 @@
 //! A lowered kernel as the runtime's `KernelDef` static.
 
 use super::lower::Lowered;
+use super::poly::Factored;
 use super::KernelItem;
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
@@ -36,13 +37,14 @@ pub fn flops(k: &Lowered) -> [u32; 3] {
         } else {
             horner(p.w.e.0.len()) + 1
         };
-        let factored = |(_, m, r): &(f64, u32, crate::kernel::poly::Poly)| {
-            let chain = if *m == 0 {
+        let factored = |f: &Factored| {
+            let m = f.power;
+            let chain = if m == 0 {
                 0
             } else {
                 1 + 2 * (31 - m.leading_zeros()) + 1
             };
-            horner(r.0.len()) + chain
+            horner(f.rest.0.len()) + chain
         };
         let w = factored(&p.w_factored) + 1 + u32::from(e > 0);
         let f = factored(&p.f_factored) + 1 + u32::from(e > 0) + u32::from(p.f_over_q);
@@ -70,12 +72,13 @@ fn horner(c: &[f64], x: &TokenStream) -> TokenStream {
 }
 
 /// `(root - x)^m R(x)` with the power by the runtime's `pow_chain` order.
-fn factored((root, m, r): &(f64, u32, crate::kernel::poly::Poly), x: &TokenStream) -> TokenStream {
-    let r = horner(&r.0, x);
-    if *m == 0 {
+fn factored(f: &Factored, x: &TokenStream) -> TokenStream {
+    let r = horner(&f.rest.0, x);
+    let m = f.power;
+    if m == 0 {
         return r;
     }
-    let root = Literal::f64_suffixed(*root);
+    let root = Literal::f64_suffixed(f.root);
     let mut steps = vec![quote!(let __p = __t;)];
     for bit in (0..(31 - m.leading_zeros())).rev() {
         steps.push(quote!(let __p = __p * __p;));
@@ -153,9 +156,8 @@ pub fn descriptor(item: &KernelItem, k: &Lowered, placement: Placement) -> Token
             let e = Literal::f64_suffixed(p.end);
             quote!(#e)
         };
-        let runtime_factored = |(root, m, r): &(f64, u32, crate::kernel::poly::Poly)| {
-            let root = Literal::f64_suffixed(*root);
-            let c = floats(&r.0);
+        let runtime_factored = |f: &Factored| {
+            let (root, m, c) = (Literal::f64_suffixed(f.root), f.power, floats(&f.rest.0));
             quote!(#rt::kernel::Factored { root: #root, power: #m, c: #c })
         };
         let w = runtime_factored(&p.w_factored);

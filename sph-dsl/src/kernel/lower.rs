@@ -1,7 +1,7 @@
 //! A kernel item lowered into pieces of normal form, its gradient derived and its
 //! normalisation, continuity and flat top checked (the maths is in [`super`]).
 
-use super::poly::{Form, Poly};
+use super::poly::{Factored, Form, Poly};
 use super::{KernelItem, SupportExpr};
 use crate::diagnostics::Diagnostics;
 use crate::syntax::{BinOp, Expr, SpanRange};
@@ -18,8 +18,8 @@ pub struct Piece {
     pub f_over_q: bool,
     /// `P` and `G` as `(c - x)^m R(x)` with `c` the support (`m = 0` for an even kernel, or
     /// where the support is no root): what is emitted.
-    pub w_factored: (f64, u32, Poly),
-    pub f_factored: (f64, u32, Poly),
+    pub w_factored: Factored,
+    pub f_factored: Factored,
 }
 
 /// A kernel ready to emit.
@@ -49,7 +49,7 @@ impl Lowered {
     pub fn f(&self, q: f64) -> f64 {
         let x = if self.even { q * q } else { q };
         let p = self.piece(x);
-        let v = p.f.eval(x) * exp_of(&p.w.e, x);
+        let v = p.f.eval(x) * p.w.exp_factor(x);
         if p.f_over_q {
             v / q
         } else {
@@ -62,14 +62,6 @@ impl Lowered {
             .iter()
             .find(|p| x < p.end)
             .unwrap_or_else(|| self.pieces.last().unwrap())
-    }
-}
-
-fn exp_of(e: &Poly, x: f64) -> f64 {
-    if e.is_zero() {
-        1.0
-    } else {
-        e.eval(x).exp()
     }
 }
 
@@ -204,12 +196,16 @@ pub fn lower(item: &KernelItem, diag: &mut Diagnostics) -> Option<Lowered> {
                 (form.clone(), g, true)
             }
         };
+        // An even kernel (in q^2) has no root at the support in its variable to factor out.
         let factor = |p: &Poly| {
             if even {
-                (support, 0, p.clone())
+                Factored {
+                    root: support,
+                    power: 0,
+                    rest: p.clone(),
+                }
             } else {
-                let (m, r) = p.factor_root(support);
-                (support, m, r)
+                p.factored(support)
             }
         };
         let (w_factored, f_factored) = (factor(&w.p), factor(&f));

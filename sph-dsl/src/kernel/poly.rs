@@ -159,6 +159,23 @@ impl Poly {
     }
 }
 
+/// `(root - x)^power rest(x)`: a polynomial with a root factored out (see
+/// [`Poly::factored`]); what the compiler emits and the runtime's `Factored` holds.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Factored {
+    pub root: f64,
+    pub power: u32,
+    pub rest: Poly,
+}
+
+impl Poly {
+    /// [`Poly::factor_root`] as a [`Factored`].
+    pub fn factored(&self, root: f64) -> Factored {
+        let (power, rest) = self.factor_root(root);
+        Factored { root, power, rest }
+    }
+}
+
 /// `P(x) exp(E(x))`; `E` is the zero polynomial for a piece without an exponential.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Form {
@@ -183,11 +200,15 @@ impl Form {
     }
 
     pub fn eval(&self, x: f64) -> f64 {
-        let p = self.p.eval(x);
+        self.p.eval(x) * self.exp_factor(x)
+    }
+
+    /// `exp(E(x))`, exactly 1 without an exponential.
+    pub fn exp_factor(&self, x: f64) -> f64 {
         if self.e.is_zero() {
-            p
+            1.0
         } else {
-            p * self.e.eval(x).exp()
+            self.e.eval(x).exp()
         }
     }
 }
