@@ -140,7 +140,7 @@ pub(crate) fn print_warnings(scene: &Scene, text: &str, origin: &str) {
 }
 
 /// The text of the scene `arg` (a file, or else a built-in scene) and its name for errors.
-pub(crate) fn scene_source(arg: &str) -> Result<(String, String), String> {
+pub fn scene_source(arg: &str) -> Result<(String, String), String> {
     let path = Path::new(arg);
     if path.is_file() {
         let text = std::fs::read_to_string(path)
@@ -162,7 +162,7 @@ pub(crate) fn scene_source(arg: &str) -> Result<(String, String), String> {
 }
 
 /// `name` with anything but letters, digits, `-`, `_` and `.` replaced by `_`.
-fn file_name_safe(name: &str) -> String {
+pub fn file_name_safe(name: &str) -> String {
     let s: String = name
         .chars()
         .map(|c| {
@@ -597,23 +597,4 @@ fn summary(
             .file_name()
             .map_or(String::new(), |f| f.to_string_lossy().into_owned()),
     );
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn scene_names_become_safe_file_names() {
-        assert_eq!(file_name_safe("dam_break"), "dam_break");
-        assert_eq!(file_name_safe("a/b c"), "a_b_c");
-        assert_eq!(file_name_safe(""), "scene");
-    }
-
-    #[test]
-    fn unknown_scene_names_list_the_builtins() {
-        let e = scene_source("no_such_scene").unwrap_err();
-        assert!(e.contains("dam_break"), "{e}");
-        assert!(scene_source("taylor_green").is_ok());
-    }
 }

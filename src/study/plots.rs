@@ -33,7 +33,7 @@ pub fn by_case(rows: &[Row]) -> Vec<(&'static str, Vec<&Row>)> {
 }
 
 /// The axis a configuration varies (`baseline` for the baseline).
-fn family(config: &str) -> &str {
+pub fn family(config: &str) -> &str {
     config.split(['=', '+']).next().unwrap_or(config)
 }
 
@@ -328,16 +328,4 @@ pub fn status_counts(rows: &[Row]) -> BTreeMap<(String, String), usize> {
         *counts.entry((r.case.clone(), status)).or_insert(0) += 1;
     }
     counts
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn families_are_the_axis_varied() {
-        assert_eq!(family("baseline"), "baseline");
-        assert_eq!(family("kernel=wendland_c2"), "kernel");
-        assert_eq!(family("kernel=wendland_c2+h_over_dx=2.0"), "kernel");
-    }
 }

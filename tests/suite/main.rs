@@ -1,11 +1,14 @@
 //! The integration tests, in one binary so that the suite links the library once
 //! (`cargo test --release --test suite`; one file with `cargo test --release --test suite
-//! stability::`). Each module was a test file of its own and keeps its own docs.
+//! stability::`). Each module was a test file of its own and keeps its own docs; `unit/` holds
+//! the library's unit tests, one file per module of `src/` (the library itself builds no
+//! unit-test harness: that would compile it, with its generated schemes, a second time).
 //!
 //! The long tier is the `#[ignore]`d tests of `stability_long` and `variants`:
 //! `cargo test --release --test suite stability_long -- --ignored`.
 
 mod common;
+mod unit;
 
 mod after_step;
 mod bodies;

@@ -1,0 +1,284 @@
+//! Unit tests of `sph::scenes::load` (`src/scenes/load.rs`), here so that the library is compiled once.
+
+use sph::scenes::builtin::{builtin, BUILTIN};
+use sph::scenes::load::*;
+
+const SCENE: &str = r#"name = "tiny"
+
+[geometry]
+type = "bodies"
+reference_length = 1.0
+domain = { min = [0.0, 0.0], max = [1.0, 1.0], periodic = [true, true] }
+
+[[geometry.bodies]]
+name = "box"
+role = "fluid"
+shape = { type = "rectangle", min = [0.0, 0.0], max = [1.0, 1.0] }
+
+[discretisation]
+resolution = 10
+h_over_dx = 1.3
+kernel = "gaussian"
+
+[fluid]
+rho0 = 1.0
+c0 = 10.0
+
+[scheme]
+effects = ["viscosity"]
+params = { nu = 0.01 }
+
+[run]
+end_time = 0.1
+output_interval = 0.05
+"#;
+
+fn line_of(text: &str, needle: &str) -> usize {
+    text.lines()
+        .position(|l| l.contains(needle))
+        .expect("needle in text")
+        + 1
+}
+
+#[test]
+fn the_test_scene_builds() {
+    let scene = build_scene(SCENE, "tiny.toml").expect("valid scene");
+    assert_eq!(scene.spec.name, "tiny");
+}
+
+#[test]
+fn every_builtin_scene_parses() {
+    for (name, text) in BUILTIN {
+        let spec = parse_scene(text, name).unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(spec.name, name);
+    }
+    assert!(parse_scene(builtin("dam_break").unwrap(), "dam_break").is_ok());
+}
+
+#[test]
+fn unknown_key_is_named_with_its_line() {
+    let text = SCENE.replace("resolution = 10", "resolutoin = 10");
+    let e = parse_scene(&text, "x.toml").unwrap_err();
+    let line = line_of(&text, "resolutoin");
+    assert_eq!(e.location, Some((line, 1)), "{e}");
+    assert_eq!(e.key.as_deref(), Some("discretisation.resolutoin"));
+    let shown = e.to_string();
+    assert!(shown.starts_with(&format!("x.toml:{line}:1: ")), "{shown}");
+    assert!(shown.contains("resolutoin"), "{shown}");
+}
+
+#[test]
+fn unknown_key_in_the_geometry_is_found_inside_the_table() {
+    let text = SCENE.replace("reference_length = 1.0", "reference_lenght = 1.0");
+    let e = parse_scene(&text, "x.toml").unwrap_err();
+    assert_eq!(
+        e.location,
+        Some((line_of(&text, "reference_lenght"), 1)),
+        "{e}"
+    );
+    assert_eq!(e.key.as_deref(), Some("geometry.reference_lenght"), "{e}");
+}
+
+#[test]
+fn negative_c0_names_the_key_and_its_line() {
+    let text = SCENE.replace("c0 = 10.0", "c0 = -1");
+    let spec = parse_scene(&text, "x.toml").expect("parses");
+    let e = build_parsed(&spec, &text, "x.toml")
+        .err()
+        .expect("c0 < 0 is refused");
+    assert_eq!(e.key.as_deref(), Some("fluid.c0"));
+    assert_eq!(e.location, Some((line_of(&text, "c0 = -1"), 1)));
+    assert_eq!(
+        e.to_string(),
+        format!(
+            "x.toml:{}:1: key `fluid.c0`: must be a positive number, got -1",
+            line_of(&text, "c0 = -1")
+        )
+    );
+}
+
+#[test]
+fn a_key_in_an_inline_table_is_found() {
+    let text = SCENE.replace("nu = 0.01", "nu = -0.01");
+    let e = build_scene(&text, "x.toml")
+        .err()
+        .expect("nu < 0 is refused");
+    assert_eq!(e.key.as_deref(), Some("scheme.params.nu"));
+    let line = line_of(&text, "nu = -0.01");
+    let col = text.lines().nth(line - 1).unwrap().find("nu =").unwrap() + 1;
+    assert_eq!(e.location, Some((line, col)), "{e}");
+}
+
+#[test]
+fn a_missing_key_points_at_its_table_and_says_so() {
+    let text = SCENE.replace("[run]\n", "[integrator]\ncfl = 0.25\n\n[run]\n");
+    let mut spec = parse_scene(&text, "x.toml").expect("parses");
+    spec.integrator.force = 0.0;
+    let e = build_parsed(&spec, &text, "x.toml")
+        .err()
+        .expect("force = 0 is refused");
+    assert_eq!(e.key.as_deref(), Some("integrator.force"));
+    assert_eq!(e.location, Some((line_of(&text, "[integrator]"), 1)), "{e}");
+    assert!(e.message.contains("not in the file"), "{e}");
+}
+
+#[test]
+fn wrong_type_gives_the_line_and_key() {
+    let text = SCENE.replace("rho0 = 1.0", "rho0 = \"water\"");
+    let e = parse_scene(&text, "x.toml").unwrap_err();
+    let line = line_of(&text, "rho0 =");
+    assert_eq!(e.location.map(|l| l.0), Some(line), "{e}");
+    assert_eq!(e.key.as_deref(), Some("fluid.rho0"), "{e}");
+    assert!(e.to_string().starts_with(&format!("x.toml:{line}:")), "{e}");
+}
+
+#[test]
+fn wrong_type_in_the_geometry_gives_the_line_and_key() {
+    let text = SCENE.replace("reference_length = 1.0", "reference_length = \"one\"");
+    let e = parse_scene(&text, "x.toml").unwrap_err();
+    let line = line_of(&text, "reference_length =");
+    assert_eq!(e.location, Some((line, 20)), "{e}");
+    assert_eq!(e.key.as_deref(), Some("geometry.reference_length"), "{e}");
+}
+
+#[test]
+fn a_missing_geometry_key_is_named() {
+    let text = SCENE.replace("reference_length = 1.0\n", "");
+    let e = parse_scene(&text, "x.toml").unwrap_err();
+    assert_eq!(e.key.as_deref(), Some("geometry.reference_length"), "{e}");
+    assert_eq!(
+        e.location.map(|l| l.0),
+        Some(line_of(&text, "[geometry]")),
+        "{e}"
+    );
+    assert!(
+        e.message.contains("missing field `reference_length`"),
+        "{e}"
+    );
+}
+
+#[test]
+fn a_misspelt_geometry_type_is_found() {
+    // The built-in geometries of before are gone: their name is refused at its place.
+    let text = SCENE.replace("type = \"bodies\"", "type = \"taylor_green\"");
+    let e = parse_scene(&text, "x.toml").unwrap_err();
+    assert!(
+        e.message.contains("taylor_green") && e.message.contains("bodies"),
+        "{e}"
+    );
+    assert_eq!(e.location, Some((line_of(&text, "taylor_green"), 8)), "{e}");
+    assert_eq!(e.key.as_deref(), Some("geometry.type"), "{e}");
+}
+
+#[test]
+fn syntax_error_gives_the_line() {
+    let text = SCENE.replace("c0 = 10.0", "c0 = = 10.0");
+    let e = parse_scene(&text, "x.toml").unwrap_err();
+    assert_eq!(
+        e.location.map(|l| l.0),
+        Some(line_of(&text, "c0 = =")),
+        "{e}"
+    );
+    assert!(!e.to_string().contains('\n'), "{e}");
+}
+
+#[test]
+fn missing_table_is_named() {
+    let text = SCENE.replace("[run]\nend_time = 0.1\noutput_interval = 0.05\n", "");
+    let e = parse_scene(&text, "x.toml").unwrap_err();
+    assert!(e.to_string().contains("run"), "{e}");
+}
+
+#[test]
+fn an_unknown_effect_lists_the_valid_ones_and_suggests_a_near_miss() {
+    let text = SCENE.replace("effects = [\"viscosity\"]", "effects = [\"viscosty\"]");
+    let e = build_scene(&text, "x.toml").err().expect("refused");
+    assert_eq!(e.key.as_deref(), Some("scheme.effects"));
+    assert_eq!(e.location, Some((line_of(&text, "viscosty"), 1)), "{e}");
+    assert!(
+        e.message
+            .contains("unknown effect `viscosty`; did you mean `viscosity`?"),
+        "{e}"
+    );
+    assert!(
+        e.message.contains("continuity, diffusion, diffusion_fluid, pressure, viscosity, viscosity_morris, gravity"),
+        "{e}"
+    );
+}
+
+#[test]
+fn alternatives_of_one_term_contradict() {
+    let text = SCENE.replace(
+        "effects = [\"viscosity\"]",
+        "effects = [\"viscosity\", \"viscosity_morris\"]",
+    );
+    let e = build_scene(&text, "x.toml").err().expect("refused");
+    assert_eq!(e.key.as_deref(), Some("scheme.effects"));
+    assert!(
+        e.message
+            .contains("`viscosity` and `viscosity_morris` contradict each other"),
+        "{e}"
+    );
+}
+
+#[test]
+fn a_missing_parameter_names_it_and_its_effect() {
+    let text = SCENE.replace(
+        "effects = [\"viscosity\"]",
+        "effects = [\"viscosity\", \"diffusion\"]",
+    );
+    let e = build_scene(&text, "x.toml").err().expect("refused");
+    assert_eq!(e.key.as_deref(), Some("scheme.params"));
+    assert_eq!(e.location, Some((line_of(&text, "params ="), 1)), "{e}");
+    assert!(
+        e.message
+            .contains("the effect `diffusion` needs the parameter `delta`"),
+        "{e}"
+    );
+    let text = SCENE.replace("effects = [\"viscosity\"]", "effects = [\"gravity\"]");
+    let e = build_scene(&text, "x.toml").err().expect("refused");
+    assert!(e.message.contains("`gravity` needs a body force"), "{e}");
+}
+
+#[test]
+fn an_unknown_parameter_is_refused_with_a_suggestion() {
+    let text = SCENE.replace("nu = 0.01", "nuu = 0.01");
+    let e = build_scene(&text, "x.toml").err().expect("refused");
+    assert_eq!(e.key.as_deref(), Some("scheme.params.nuu"));
+    assert!(
+        e.message.contains("no parameter `nuu`; did you mean `nu`?"),
+        "{e}"
+    );
+}
+
+#[test]
+fn a_parameter_of_an_inactive_effect_is_a_warning_at_its_line() {
+    let text = SCENE
+        .replace("effects = [\"viscosity\"]", "effects = []")
+        .replace("c0 = 10.0", "c0 = 10.0\ngravity = [0.0, -1.0]");
+    let scene = build_scene(&text, "x.toml").expect("a warning does not stop the scene");
+    let w = located_warnings(&scene, &text, "x.toml");
+    assert_eq!(w.len(), 2, "{w:?}");
+    assert_eq!(w[0].key.as_deref(), Some("scheme.params.nu"));
+    assert_eq!(
+        w[0].location.map(|l| l.0),
+        Some(line_of(&text, "nu = 0.01"))
+    );
+    assert!(
+        w[0].message.contains("`nu` is read only by `viscosity`, `viscosity_morris`, which this scene does not switch on"),
+        "{}",
+        w[0]
+    );
+    assert_eq!(w[1].key.as_deref(), Some("fluid.gravity"));
+    assert!(w[1].message.contains("switch on `gravity`"), "{}", w[1]);
+    // The body force is not applied.
+    assert_eq!(scene.sim.config.body_force.g.norm(), 0.0);
+}
+
+#[test]
+fn line_column_counts_characters() {
+    let text = "a\nbé = 1\n";
+    assert_eq!(line_column(text, 0), (1, 1));
+    assert_eq!(line_column(text, 2), (2, 1));
+    assert_eq!(line_column(text, text.find('=').unwrap()), (2, 4));
+}
