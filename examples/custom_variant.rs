@@ -16,6 +16,8 @@ sph::sph_scheme! {
         effect viscosity: d(u)/dt += nu * rho0 / rho_i * sum_j(pi_ij * gradW_ij * V_j);
         effect gravity: d(u)/dt += body_force;
         d(x)/dt = u;
+        limit viscous: nu;
+        conserves: momentum;
     }
 }
 

@@ -150,6 +150,7 @@ impl Emitter<'_> {
                 quote!(self.params.#name)
             }
             Node::H => quote!(h),
+            Node::Dim => quote!((D as f64)),
             Node::BodyForce => quote!(ctx.body_force),
             Node::Global(k) => match k {
                 Global::Dt => quote!(ctx.dt),
@@ -937,29 +938,24 @@ pub fn emit(checked: &Checked, plan: &Plan) -> TokenStream {
     let deos_nodes = g.reachable(&[plan.eos.1], false);
     let deos_b = e.bindings(&deos_nodes, Env::Eos);
     let deos_out = node_ident(plan.eos.1);
-    // The viscous time-step limit reads the parameter `nu`, or an artificial viscosity
-    // `alpha` as nu = alpha h c0 / (2 (d + 2)) (Monaghan 2005), when an active effect uses it.
-    let scalar_param = |n: &str| {
-        checked
-            .params
-            .iter()
-            .any(|p| p.name == n && p.shape == Shape::Scalar)
+    // The viscous time-step limit: the block's `limit viscous: ...`, in force while one
+    // active effect reads every parameter it reads.
+    let nu = match &plan.viscous_limit {
+        Some((id, params)) => {
+            let nodes = g.reachable(&[*id], false);
+            let b = e.bindings(&nodes, Env::Eos);
+            let out = node_ident(*id);
+            quote!(if Self::EFFECTS.params_used_together(self.effects, &[#(#params),*]) {
+                let h = #rt::kernel::SmoothingKernel::h(&self.kernel);
+                #b
+                #out
+            } else {
+                0.0
+            })
+        }
+        None => quote!(0.0),
     };
-    let nu = if scalar_param("nu") {
-        quote!(if Self::EFFECTS.param_used(self.effects, "nu") {
-            self.params.nu
-        } else {
-            0.0
-        })
-    } else if scalar_param("alpha") {
-        quote!(if Self::EFFECTS.param_used(self.effects, "alpha") {
-            self.params.alpha * #rt::kernel::SmoothingKernel::h(&self.kernel) * #rt::Scheme::sound_speed(self) / (2.0 * (D as f64 + 2.0))
-        } else {
-            0.0
-        })
-    } else {
-        quote!(0.0)
-    };
+    let conserves: Vec<&str> = checked.conserves.iter().map(|q| q.name()).collect();
     let plan_text = plan.to_string();
     let evolves_p = plan.evolves_p;
     let fields_fn = e.fields_fn();
@@ -1108,6 +1104,10 @@ pub fn emit(checked: &Checked, plan: &Plan) -> TokenStream {
             /// The kernel the scheme names.
             pub const KERNEL: #rt::kernel::KernelChoice = #kernel_choice;
 
+            /// What the block says its rates conserve (`conserves: ...;`), which the generated
+            /// checks hold it to.
+            pub const CONSERVES: &'static [&'static str] = &[#(#conserves),*];
+
             /// The scheme's effects and which of them exclude each other.
             pub const EFFECTS: #rt::effects::EffectTable = #rt::effects::EffectTable {
                 effects: &[#(#effect_infos),*],
@@ -1194,6 +1194,7 @@ pub fn emit(checked: &Checked, plan: &Plan) -> TokenStream {
             fn sound_speed(&self) -> f64 {
                 self.dp_drho(self.density(0.0)).sqrt()
             }
+            #[allow(unused_variables, unused_parens, clippy::all)]
             fn kinematic_viscosity(&self) -> f64 {
                 #nu
             }
@@ -1257,6 +1258,9 @@ pub fn emit(checked: &Checked, plan: &Plan) -> TokenStream {
             }
             fn evolves_pressure(&self) -> bool {
                 #evolves_p
+            }
+            fn conserves(&self) -> &'static [&'static str] {
+                Self::CONSERVES
             }
             fn plan(&self) -> ::core::option::Option<#rt::plan_info::PlanInfo> {
                 ::core::option::Option::Some(#rt::plan_info::PlanInfo {

@@ -8,8 +8,11 @@
 //!    parameters, fields (with their equations) and pair values of those names, and the names
 //!    from `always`, `exclusive` and `specialise` (an `exclusive` left with one effect, an
 //!    `always` left empty, go). A name the parent does not have is an error on it.
+//!    A removed parameter that the parent's `limit` reads is an error unless the child gives
+//!    that limit anew.
 //! 2. An item that redefines one of the parent's — the kernel, a parameter or field
-//!    declaration, a pair value, an equation, the drift, the terms of an effect — takes its
+//!    declaration, a pair value, an equation, the drift, the terms of an effect, a `limit`
+//!    of the same kind, `conserves` — takes its
 //!    place: the child's first term of an effect replaces all of the parent's terms of that
 //!    effect (on any rate), and its further terms of the effect follow it.
 //! 3. Everything else is added after the parent's items, in the child's order; `always`,
@@ -107,6 +110,8 @@ fn same_definition(a: &Item, b: &Item) -> bool {
         (Item::Pair { name: x, .. }, Item::Pair { name: y, .. }) => x == y,
         (Item::KernelItem(x), Item::KernelItem(y)) => x.name == y.name,
         (Item::Equation { target: x, .. }, Item::Equation { target: y, .. }) => x == y,
+        (Item::Conserves(_), Item::Conserves(_)) => true,
+        (Item::Limit { kind: x, .. }, Item::Limit { kind: y, .. }) => x == y,
         _ => false,
     }
 }
@@ -179,6 +184,34 @@ fn merge(
                 format!("`remove: {s}`: `{parent}` has no effect, parameter, field or pair value `{s}`{hint}"),
             );
             ok = false;
+        }
+    }
+    // An inherited time-step limit must not read what was removed, unless the child gives
+    // its own.
+    for name in child
+        .iter()
+        .filter_map(|i| match i {
+            Item::Remove(names) => Some(names),
+            _ => None,
+        })
+        .flatten()
+    {
+        for item in &items {
+            let Item::Limit { kind, expr } = item else {
+                continue;
+            };
+            let mut reads = false;
+            expr.for_each_name(&mut |n| reads |= n == name);
+            let replaced = child
+                .iter()
+                .any(|c| matches!(c, Item::Limit { kind: k, .. } if k == kind));
+            if reads && !replaced {
+                diag.error(
+                    name.span(),
+                    format!("`{parent}`'s time-step limit `limit {kind}: {expr};` reads `{name}`: give this block its own `limit {kind}: ...;`"),
+                );
+                ok = false;
+            }
         }
     }
     items.retain(|item| match item {

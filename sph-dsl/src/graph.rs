@@ -27,6 +27,8 @@ pub enum Node {
     Num(u64),
     Param(usize),
     H,
+    /// The number of space dimensions.
+    Dim,
     /// The scene's body force per unit mass.
     BodyForce,
     /// The kernel at zero distance, `W(0)` (the self-contribution of a kernel sum).
@@ -289,6 +291,7 @@ impl Graph {
             Node::Num(_)
             | Node::Param(_)
             | Node::H
+            | Node::Dim
             | Node::BodyForce
             | Node::W0
             | Node::Global(_) => self.lit(0.0),
@@ -383,6 +386,13 @@ impl Graph {
             }
             TKind::H => self.leaf(
                 Node::H,
+                Info {
+                    shape: Shape::Scalar,
+                    loc: Locality::Const,
+                },
+            ),
+            TKind::Dim => self.leaf(
+                Node::Dim,
                 Info {
                     shape: Shape::Scalar,
                     loc: Locality::Const,
@@ -484,6 +494,7 @@ impl Graph {
                 .cloned()
                 .unwrap_or_else(|| format!("param#{k}")),
             Node::H => "h".into(),
+            Node::Dim => "dim".into(),
             Node::BodyForce => "body_force".into(),
             Node::W0 => "W0".into(),
             Node::Global(k) => k.name().into(),

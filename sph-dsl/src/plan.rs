@@ -140,6 +140,9 @@ pub struct Plan {
     pub eos: (NodeId, NodeId),
     /// True when `p` has a rate `d(p)/dt` instead of an equation of state.
     pub evolves_p: bool,
+    /// The block's `limit viscous: ...`: the kinematic viscosity's node, and the parameters
+    /// one active effect must read for the limit to be in force.
+    pub viscous_limit: Option<(NodeId, Vec<String>)>,
     pub sums: Vec<SumSlot>,
     /// Field passes first, then the density and momentum passes.
     pub passes: Vec<PairPass>,
@@ -218,6 +221,12 @@ pub fn plan(checked: &Checked, diag: &mut Diagnostics) -> Option<Plan> {
         None => acoustic_relation(&mut g, checked, diag)?,
     };
 
+    let viscous_limit = checked
+        .limits
+        .iter()
+        .find(|l| l.kind == crate::check::LimitKind::Viscous)
+        .map(|l| (g.lower(&l.expr, checked), l.params.clone()));
+
     // Rates, term by term (the after-step updates as the rate of `x`).
     let mut rates: Vec<PlannedRate> = Vec::new();
     for r in checked.rates.iter().chain(&checked.after_step) {
@@ -254,6 +263,7 @@ pub fn plan(checked: &Checked, diag: &mut Diagnostics) -> Option<Plan> {
         param_names,
         eos,
         evolves_p,
+        viscous_limit,
         sums,
         passes,
         fields,
@@ -615,6 +625,17 @@ impl fmt::Display for Plan {
         )?;
         for n in g.reachable(&[self.eos.0, self.eos.1], false) {
             writeln!(f, "    %{} = {}", n.0, d(n))?;
+        }
+        if let Some((nu, params)) = &self.viscous_limit {
+            let when = if params.is_empty() {
+                "always".to_string()
+            } else {
+                format!("while one active effect reads {}", params.join(" and "))
+            };
+            writeln!(f, "viscous limit: nu = %{} ({when})", nu.0)?;
+            for n in g.reachable(&[*nu], false) {
+                writeln!(f, "    %{} = {}", n.0, d(n))?;
+            }
         }
         for pass in &self.passes {
             let rows = match pass.kind {

@@ -12,6 +12,8 @@
 //!            | "exclusive" ":" Ident ("," Ident)+ ";"       (alternatives: at most one on)
 //!            | "specialise" ":" set ("," set)* ";"          (effect sets to compile, see plan)
 //!            | "remove" ":" Ident ("," Ident)* ";"          (with `extends`: what to leave out)
+//!            | "conserves" ":" Ident ("," Ident)* ";"       (what the rates conserve: `momentum`)
+//!            | "limit" Ident ":" expr ";"                   (a time-step limit: `limit viscous: nu;`)
 //! set       := "[" [Ident ("," Ident)*] "]"
 //! kernel    := Ident ["(" number ")"]     (a library kernel or one the block defines; the
 //!                                         number sets a support parameter: `gaussian(3)`)
@@ -138,6 +140,15 @@ pub enum Item {
     /// `remove: a, b;` in a block that `extends` another: effects, parameters, fields or pair
     /// values of the parent to leave out.
     Remove(Vec<Ident>),
+    /// `conserves: momentum;`: quantities the block's rates conserve, which the generated
+    /// checks then hold it to (`none` withdraws a parent's claim).
+    Conserves(Vec<Ident>),
+    /// `limit viscous: nu;`: the value a time-step limit reads (for `viscous`, the kinematic
+    /// viscosity in m^2/s), a run constant.
+    Limit {
+        kind: Ident,
+        expr: Expr,
+    },
 }
 
 /// Binary operators.
@@ -541,6 +552,18 @@ fn parse_effect_item(input: ParseStream, head: &str) -> syn::Result<Item> {
             |s: ParseStream| parse_names(s, 2, "`exclusive`"),
             rest,
         )?)),
+        "conserves" => Ok(Item::Conserves(syn::parse::Parser::parse2(
+            |s: ParseStream| {
+                let names = syn::punctuated::Punctuated::<Ident, Token![,]>::parse_terminated(s)?;
+                if names.is_empty() {
+                    return Err(
+                        s.error("`conserves` needs a quantity, such as `momentum` (or `none`)")
+                    );
+                }
+                Ok(names.into_iter().collect())
+            },
+            rest,
+        )?)),
         "remove" => Ok(Item::Remove(syn::parse::Parser::parse2(
             |s: ParseStream| {
                 let names = syn::punctuated::Punctuated::<Ident, Token![,]>::parse_terminated(s)?;
@@ -623,8 +646,18 @@ fn parse_item(input: ParseStream) -> syn::Result<Item> {
             input.parse::<Token![;]>()?;
             Ok(Item::Pair { name, expr })
         }
-        "always" | "exclusive" | "specialise" | "remove" if input.peek2(Token![:]) => {
+        "always" | "exclusive" | "specialise" | "remove" | "conserves"
+            if input.peek2(Token![:]) =>
+        {
             parse_effect_item(input, head.to_string().as_str())
+        }
+        "limit" if input.peek2(Ident) => {
+            input.parse::<Ident>()?;
+            let kind: Ident = input.parse()?;
+            input.parse::<Token![:]>()?;
+            let expr: Expr = input.parse()?;
+            input.parse::<Token![;]>()?;
+            Ok(Item::Limit { kind, expr })
         }
         "effect" if !input.peek2(Token![=]) => {
             input.parse::<Ident>()?;
@@ -834,6 +867,8 @@ impl fmt::Display for SchemeDef {
                 },
                 Item::Always(names) => writeln!(f, "    always: {};", join(names))?,
                 Item::Remove(names) => writeln!(f, "    remove: {};", join(names))?,
+                Item::Conserves(names) => writeln!(f, "    conserves: {};", join(names))?,
+                Item::Limit { kind, expr } => writeln!(f, "    limit {kind}: {expr};")?,
                 Item::Exclusive(names) => writeln!(f, "    exclusive: {};", join(names))?,
                 Item::Specialise(sets) => writeln!(
                     f,

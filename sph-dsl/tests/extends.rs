@@ -31,6 +31,8 @@ fn replacing_one_effect_equals_the_block_written_out() {
             effect viscosity: d(u)/dt += nu * rho0 / rho_i * sum_j(pi_ij * gradW_ij * V_j);
             effect gravity: d(u)/dt += body_force;
             d(x)/dt = u;
+            limit viscous: nu;
+            conserves: momentum;
             always: continuity, pressure;
         }
     };
@@ -62,6 +64,8 @@ fn additions_follow_the_parents_items_and_redefinitions_stay_in_place() {
             effect viscosity_morris: d(u)/dt += nu / rho_i * sum_j((rho_i + rho_j) * dot(dx_ij, gradW_ij) / (r2_ij + 0.01 * h * h) * (ug_j - u_i) * V_j);
             effect gravity: d(u)/dt += body_force;
             d(x)/dt = u;
+            limit viscous: nu;
+            conserves: momentum;
             always: continuity, pressure;
             exclusive: viscosity, viscosity_morris;
             param eps: 1;
@@ -93,6 +97,8 @@ fn removing_the_continuity_effect_and_a_parameter_trims_always_and_exclusive() {
             effect viscosity_morris: d(u)/dt += nu / rho_i * sum_j((rho_i + rho_j) * dot(dx_ij, gradW_ij) / (r2_ij + 0.01 * h * h) * (ug_j - u_i) * V_j);
             effect gravity: d(u)/dt += body_force;
             d(x)/dt = u;
+            limit viscous: nu;
+            conserves: momentum;
             always: pressure;
             exclusive: viscosity, viscosity_morris;
             param rho_floor: kg/m^3;
@@ -100,4 +106,30 @@ fn removing_the_continuity_effect_and_a_parameter_trims_always_and_exclusive() {
         }
     };
     assert_eq!(expanded(extended), expanded(written_out));
+}
+
+#[test]
+fn a_child_inherits_the_parents_claims_and_limits_and_may_withdraw_or_replace_them() {
+    let compile =
+        |tokens| sph_dsl::compile(tokens).unwrap_or_else(|(d, _)| panic!("{:?}", d.messages()));
+    let inherited = compile(quote! {
+        pub scheme Same extends mueller2024 {}
+    });
+    assert_eq!(
+        inherited.checked.conserves,
+        [sph_dsl::check::Conserved::Momentum]
+    );
+    assert_eq!(inherited.checked.limits.len(), 1);
+    assert_eq!(inherited.checked.limits[0].params, ["nu"]);
+    let changed = compile(quote! {
+        pub scheme Drag extends mueller2024 {
+            conserves: none;
+            limit viscous: 2 * nu;
+            param k: 1/s;
+            effect drag: d(u)/dt += -k * u;
+        }
+    });
+    assert!(changed.checked.conserves.is_empty());
+    assert_eq!(changed.checked.limits.len(), 1);
+    assert_eq!(changed.checked.limits[0].expr.to_string(), "(2 * param#2)");
 }

@@ -197,6 +197,15 @@ impl EffectTable {
             .any(|(k, e)| set.contains(k) && e.params.contains(&param))
     }
 
+    /// True when one effect of `set` reads every parameter of `params` (any effect, when
+    /// `params` is empty): a block's time-step limit (`limit viscous: nu;`) is in force then.
+    pub fn params_used_together(&self, set: EffectSet, params: &[&str]) -> bool {
+        self.effects
+            .iter()
+            .enumerate()
+            .any(|(k, e)| set.contains(k) && params.iter().all(|p| e.params.contains(p)))
+    }
+
     /// The effects (of any set) that read parameter `param`.
     pub fn users_of(&self, param: &str) -> Vec<&'static str> {
         self.effects
@@ -295,5 +304,16 @@ mod tests {
         assert!(TABLE.param_used(TABLE.default_set(), "nu"));
         assert!(!TABLE.param_used(TABLE.select(&["gravity"]).unwrap(), "nu"));
         assert_eq!(TABLE.users_of("nu"), ["viscosity", "viscosity_morris"]);
+    }
+
+    #[test]
+    fn a_limit_is_in_force_when_one_effect_reads_all_its_parameters() {
+        let on = TABLE.default_set();
+        assert!(TABLE.params_used_together(on, &["nu"]));
+        // `c0` and `nu` are each read, but by different effects.
+        assert!(!TABLE.params_used_together(on, &["c0", "nu"]));
+        assert!(TABLE.params_used_together(on, &[]));
+        let off = TABLE.select(&["gravity"]).unwrap();
+        assert!(!TABLE.params_used_together(off, &["nu"]));
     }
 }

@@ -177,6 +177,12 @@ pub trait Scheme<const D: usize>: Send + Sync {
         false
     }
 
+    /// What the scheme says its rates conserve (`conserves: momentum;` in a block): the
+    /// generated checks hold it to each (`sph check`). Hand-written schemes claim nothing.
+    fn conserves(&self) -> &'static [&'static str] {
+        &[]
+    }
+
     /// True when the rates read the ghost velocity `ug` of neighbours (a viscous term with
     /// no-slip walls); when false the wall model does not compute it.
     fn reads_ghost_velocity(&self) -> bool {

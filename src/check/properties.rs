@@ -12,8 +12,9 @@
 //! The first four hold for every correct scheme (to round-off: the sums run in another order)
 //! and decide [`PropertyReport::holds`]. Momentum holds for the terms written in a pairwise
 //! antisymmetric form (`m_i a_ij = -m_j a_ji`: the paper's pressure and viscosity) and not for
-//! others (a body force, a renormalised or shifting term), so it is reported per effect, and a
-//! caller that knows which effects should conserve it asserts that (`sph check` prints it).
+//! others (a body force, a renormalised or shifting term), so it is reported per effect, and
+//! judged (to [`ROUND_OFF`], every effect) only for a scheme that says it conserves momentum
+//! (`conserves: momentum;` in its block, [`Scheme::conserves`]).
 
 use super::{context, prepare, random_set, RandomSet};
 use sph_runtime::kernel::SmoothingKernel;
@@ -28,7 +29,8 @@ pub const ROUND_OFF: f64 = 1e-10;
 pub struct Property {
     pub name: String,
     pub value: f64,
-    /// `None` for a property reported without a verdict (momentum per effect).
+    /// `None` for a property reported without a verdict (momentum per effect, for a scheme
+    /// that does not say it conserves momentum).
     pub bound: Option<f64>,
 }
 
@@ -75,6 +77,9 @@ impl fmt::Display for PropertyReport {
         for r in &self.rows {
             let verdict = match r.bound {
                 Some(b) if r.value <= b => format!("ok (bound {b:.0e})"),
+                Some(b) if r.name.starts_with("momentum: ") => format!(
+                    "FAILS (bound {b:.0e}): the block says `conserves: momentum`, but this effect's d(u)/dt is not pairwise antisymmetric"
+                ),
                 Some(b) => format!("FAILS (bound {b:.0e})"),
                 None if r.value <= ROUND_OFF => "conserved".into(),
                 None => "not conserved (not a pairwise antisymmetric form)".into(),
@@ -328,12 +333,15 @@ pub fn properties(scheme: &dyn Scheme<2>, dx: f64) -> PropertyReport {
             }
         }
     }
-    // (An effect with no force at this state, such as gravity here, is left out.)
+    // (An effect with no force at this state, such as gravity here, is left out.) A scheme
+    // that says it conserves momentum is held to it for every effect, since any set of them
+    // may be switched on.
+    let claimed = scheme.conserves().contains(&"momentum");
     for (effect, total, magnitude) in sums.into_iter().filter(|s| s.2 > 0.0) {
         rows.push(Property {
             name: format!("momentum: {effect}"),
             value: total.norm() / magnitude,
-            bound: None,
+            bound: claimed.then_some(ROUND_OFF),
         });
     }
     PropertyReport { rows }

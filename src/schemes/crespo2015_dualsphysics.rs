@@ -29,6 +29,9 @@ sph_scheme! {
         effect viscosity: d(u)/dt += alpha * c0 * sum_j(m_j * select(mu_ij < 0, mu_ij, 0) * 2 / (rho_i + rho_j) * gradW_ij);
         effect gravity: d(u)/dt += body_force;
         d(x)/dt = u;
+        // Monaghan's (2005) equivalent kinematic viscosity of the artificial viscosity.
+        limit viscous: alpha * h * c0 / (2 * (dim + 2));
+        conserves: momentum;
         always: continuity, pressure;
     }
 }

@@ -38,6 +38,8 @@ sph_scheme! {
         effect viscosity: d(u)/dt += nu * rho0 / rho_i * sum_j(pi_ij * gradW_ij * V_j);
         effect gravity: d(u)/dt += body_force;
         d(x)/dt = u;
+        limit viscous: nu;
+        conserves: momentum;
         always: continuity, pressure;
     }
 }

@@ -42,6 +42,8 @@ sph_scheme! {
         effect viscosity_morris: d(u)/dt += nu / rho_i * sum_j((rho_i + rho_j) * dot(dx_ij, gradW_ij) / (r2_ij + 0.01 * h * h) * (ug_j - u_i) * V_j);
         effect gravity: d(u)/dt += body_force;
         d(x)/dt = u;
+        limit viscous: nu;
+        conserves: momentum;
         always: continuity, compressibility, pressure;
         exclusive: viscosity, viscosity_morris;
     }

@@ -11,7 +11,10 @@ use sph::sph_scheme;
 #[test]
 fn every_library_scheme_has_the_properties_of_a_correct_scheme() {
     for e in catalog() {
-        let report = properties((e.make)().as_ref(), CHECK_DX);
+        let scheme = (e.make)();
+        // Every library block says it conserves momentum, so `holds` judges it too.
+        assert_eq!(scheme.conserves(), ["momentum"], "{}", e.name);
+        let report = properties(scheme.as_ref(), CHECK_DX);
         assert!(report.holds(), "{}:\n{report}", e.name);
         // Every pressure and viscous term of the library is pairwise antisymmetric.
         let conserving = report.conserving(1e-12);
@@ -31,7 +34,7 @@ fn every_library_scheme_has_the_properties_of_a_correct_scheme() {
 sph_scheme! {
     /// Defects a check must catch: a force that depends on where the particle is (breaks
     /// translation), a density source with no flow (breaks rest), a pressure gradient in
-    /// the non-conservative `p_j` form (breaks momentum).
+    /// the non-conservative `p_j` form (breaks momentum, which the block claims).
     pub scheme Defective {
         kernel: wendland_c2;
         param c0: m/s, rho0: kg/m^3, omega: 1/s;
@@ -42,6 +45,7 @@ sph_scheme! {
         effect pressure: d(u)/dt += -1 / rho_i * sum_j(p_j * gradW_ij * V_j);
         effect anchored: d(u)/dt += -omega * omega * x;
         d(x)/dt = u;
+        conserves: momentum;
     }
 }
 
@@ -77,13 +81,22 @@ fn each_defect_fails_the_property_it_breaks_and_only_that() {
     let source = properties(&defective(&["source"]), CHECK_DX);
     assert!(row(&source, "rest") > 1e-3, "{source}");
     assert!(row(&source, "translation") < 1e-10, "{source}");
+    // The block claims momentum: the p_j form fails that row, and only that one.
     let pressure = properties(&defective(&["pressure"]), CHECK_DX);
-    assert!(pressure.holds(), "{pressure}");
+    assert!(!pressure.holds(), "{pressure}");
+    let failing: Vec<&str> = pressure
+        .rows
+        .iter()
+        .filter(|r| !r.holds())
+        .map(|r| r.name.as_str())
+        .collect();
+    assert_eq!(failing, ["momentum: pressure"], "{pressure}");
     let residual = pressure.momentum("pressure").unwrap();
     assert!(
         residual > 1e-3,
         "the p_j form conserves momentum? {residual}"
     );
+    assert!(pressure.to_string().contains("says `conserves: momentum`"));
 }
 
 #[test]
@@ -124,4 +137,33 @@ fn the_effect_table_finds_the_one_effect_a_variant_changes() {
         sph_runtime::Vector2::zeros(),
     );
     assert!(still.rows.iter().all(|r| r.difference == 0.0), "{still}");
+}
+
+#[test]
+fn the_viscous_limit_is_the_one_the_block_declares() {
+    use sph::runtime::Scheme;
+    use sph::schemes::{Crespo2015, Crespo2015Params, Mueller2024};
+    // `limit viscous: nu;`, in force while an effect reading `nu` is on.
+    let paper = Mueller2024::<2>::new(CHECK_H, sph::schemes::catalog::PAPER_PARAMS);
+    assert_eq!(
+        paper.kinematic_viscosity(),
+        sph::schemes::catalog::PAPER_PARAMS.nu
+    );
+    let inviscid = paper.with_effects(&["gravity"]).unwrap();
+    assert_eq!(inviscid.kinematic_viscosity(), 0.0);
+    // `limit viscous: alpha * h * c0 / (2 * (dim + 2));` (Monaghan 2005), in 2D and 3D.
+    let (alpha, c0, h) = (0.02, 20.0, 0.013);
+    let value = |n: &str| match n {
+        "alpha" => Some(alpha),
+        "c0" => Some(c0),
+        "rho0" => Some(1000.0),
+        "delta" => Some(0.1),
+        _ => None,
+    };
+    let in_2d = Crespo2015::<2>::new(h, Crespo2015Params::from_fn(value).unwrap());
+    let in_3d = Crespo2015::<3>::new(h, Crespo2015Params::from_fn(value).unwrap());
+    let monaghan = |d: f64| alpha * h * c0 / (2.0 * (d + 2.0));
+    assert!((in_2d.kinematic_viscosity() - monaghan(2.0)).abs() < 1e-18);
+    assert!((in_3d.kinematic_viscosity() - monaghan(3.0)).abs() < 1e-18);
+    assert_ne!(in_2d.kinematic_viscosity(), in_3d.kinematic_viscosity());
 }

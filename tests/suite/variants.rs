@@ -81,7 +81,7 @@ fn momentum_is_conserved_where_the_scheme_says_so() {
                 s.name, set.seed
             );
             assert!(scale > 0.0);
-            if s.conserves_momentum {
+            if s.conserves.contains(&"momentum") {
                 assert!(rel < 1e-12, "{}: momentum rate {rel:e}", s.name);
             }
         }

@@ -114,6 +114,8 @@ pub enum TKind {
     Num(f64),
     Param(usize),
     H,
+    /// The number of space dimensions, `dim` (2 or 3).
+    Dim,
     /// The scene's body force per unit mass (gravity, possibly ramped in).
     BodyForce,
     /// The kernel at zero distance, `W(0)`.
@@ -208,6 +210,69 @@ pub struct Checked {
     /// `after_step x += ...` terms (field `X`), in order.
     pub after_step: Vec<RateTerm>,
     pub effects: Effects,
+    /// What the block says its rates conserve (`conserves: momentum;`), which the generated
+    /// checks hold it to.
+    pub conserves: Vec<Conserved>,
+    /// The time-step limits the block sets (`limit viscous: nu;`).
+    pub limits: Vec<Limit>,
+}
+
+/// A quantity a block can say it conserves.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Conserved {
+    /// Linear momentum: every effect's `d(u)/dt` terms sum to zero over the particles (a
+    /// pairwise antisymmetric form), on a periodic set without body force.
+    Momentum,
+}
+
+impl Conserved {
+    pub const ALL: [(&'static str, Conserved); 1] = [("momentum", Conserved::Momentum)];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Conserved::Momentum => "momentum",
+        }
+    }
+}
+
+/// A time-step limit the block sets, and the value it reads.
+#[derive(Clone, Debug)]
+pub struct Limit {
+    pub kind: LimitKind,
+    /// A run constant (parameters, `h`, `dim`, numbers) in the kind's unit.
+    pub expr: Typed,
+    /// The parameters it reads: the limit is in force while one active effect reads them all.
+    pub params: Vec<String>,
+}
+
+/// The time-step limits a block can set.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LimitKind {
+    /// The kinematic viscosity of the viscous limit `dt <= C h^2 / nu`, in m^2/s.
+    Viscous,
+}
+
+impl LimitKind {
+    pub const ALL: [(&'static str, LimitKind); 1] = [("viscous", LimitKind::Viscous)];
+
+    /// The unit of the value the limit reads.
+    pub fn unit(self) -> Unit {
+        match self {
+            LimitKind::Viscous => Unit::LENGTH.powi(2) / Unit::TIME,
+        }
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            LimitKind::Viscous => "viscous",
+        }
+    }
+
+    fn what(self) -> &'static str {
+        match self {
+            LimitKind::Viscous => "the kinematic viscosity",
+        }
+    }
 }
 
 /// Where an expression appears.
@@ -240,7 +305,7 @@ struct Checker<'a> {
 impl Checker<'_> {
     fn all_names(&self) -> Vec<String> {
         let mut n: Vec<String> = self.params.iter().map(|p| p.name.to_string()).collect();
-        n.extend(["h", "pi", "body_force", "W0"].map(String::from));
+        n.extend(["h", "dim", "pi", "body_force", "W0"].map(String::from));
         let field_names = self
             .fields
             .iter()
@@ -288,6 +353,7 @@ impl Checker<'_> {
         }
         match s.as_str() {
             "h" => return t(TKind::H, Shape::Scalar, Locality::Const, Some(Unit::LENGTH)),
+            "dim" => return t(TKind::Dim, Shape::Scalar, Locality::Const, Some(Unit::ONE)),
             "body_force" => {
                 return t(
                     TKind::BodyForce,
@@ -1018,7 +1084,18 @@ pub fn check(def: &SchemeDef, diag: &mut Diagnostics) -> Option<Checked> {
     let mut kernel: Option<KernelSpec> = None;
     // Each declared name, and whether it is a field.
     let mut declared: BTreeMap<String, bool> = BTreeMap::new();
-    let builtin_names = ["x", "V", "m", "ug", "fluid", "h", "pi", "body_force", "W0"];
+    let builtin_names = [
+        "x",
+        "V",
+        "m",
+        "ug",
+        "fluid",
+        "h",
+        "dim",
+        "pi",
+        "body_force",
+        "W0",
+    ];
 
     // Declarations first, so that terms may use names declared below them.
     for item in &def.items {
@@ -1181,6 +1258,9 @@ pub fn check(def: &SchemeDef, diag: &mut Diagnostics) -> Option<Checked> {
     // a second term of one effect on the same rate is refused (it would silently double it).
     let mut effect_terms: Vec<(String, String)> = Vec::new();
     let mut drift = false;
+    let mut conserves: Vec<Conserved> = Vec::new();
+    let mut conserves_seen: Vec<String> = Vec::new();
+    let mut limits: Vec<Limit> = Vec::new();
     for item in &def.items {
         match item {
             Item::Equation { target, expr } => {
@@ -1327,6 +1407,89 @@ pub fn check(def: &SchemeDef, diag: &mut Diagnostics) -> Option<Checked> {
                     }
                 }
             }
+            Item::Conserves(names) => {
+                if !conserves_seen.is_empty() {
+                    c.diag.error(
+                        names[0].span(),
+                        "`conserves` is given twice: list every quantity in one item",
+                    );
+                    continue;
+                }
+                for n in names {
+                    let s = n.to_string();
+                    if s == "none" && names.len() == 1 {
+                        conserves_seen.push(s);
+                        continue;
+                    }
+                    match Conserved::ALL.iter().find(|q| q.0 == s) {
+                        Some(_) if conserves_seen.contains(&s) => {
+                            c.diag.error(n.span(), format!("`{s}` is listed twice"))
+                        }
+                        Some(&(_, q)) => {
+                            conserves_seen.push(s);
+                            conserves.push(q);
+                        }
+                        None => {
+                            let known = Conserved::ALL.map(|q| q.0);
+                            let hint = did_you_mean(&s, known.iter().copied());
+                            c.diag.error(
+                                n.span(),
+                                format!("no conserved quantity `{s}` (a block may say it conserves {}, or `none` alone){hint}", known.join(", ")),
+                            );
+                        }
+                    }
+                }
+            }
+            Item::Limit { kind, expr } => {
+                let s = kind.to_string();
+                let Some(&(_, k)) = LimitKind::ALL.iter().find(|l| l.0 == s) else {
+                    let known = LimitKind::ALL.map(|l| l.0);
+                    let hint = did_you_mean(&s, known.iter().copied());
+                    c.diag.error(
+                        kind.span(),
+                        format!(
+                            "no time-step limit `{s}` (a block may set: {}){hint}",
+                            known.join(", ")
+                        ),
+                    );
+                    continue;
+                };
+                if limits.iter().any(|l: &Limit| l.kind == k) {
+                    c.diag
+                        .error(kind.span(), format!("`limit {s}` is given twice"));
+                    continue;
+                }
+                let before = c.param_reads.clone();
+                let Some(t) = c.expr(expr, Context::Particle, false) else {
+                    continue;
+                };
+                if t.loc != Locality::Const {
+                    c.diag.error_range(
+                        t.span,
+                        t.last,
+                        format!("`limit {s}` is a constant of the run: it may read parameters, `h`, `dim` and numbers, not particle values"),
+                    );
+                    continue;
+                }
+                let what = format!("`limit {s}` ({})", k.what());
+                if !expect(&mut c, &t, Shape::Scalar, Some(k.unit()), &what) {
+                    continue;
+                }
+                let mut params = Vec::new();
+                expr.for_each_name(&mut |n| {
+                    let n = n.to_string();
+                    if c.params.iter().any(|p| p.name == n) && !params.contains(&n) {
+                        params.push(n);
+                    }
+                });
+                // Reading a parameter only in a limit does not make it used.
+                c.param_reads = before;
+                limits.push(Limit {
+                    kind: k,
+                    expr: t,
+                    params,
+                });
+            }
             Item::Drift { expr, .. } => {
                 drift = true;
                 if !matches!(expr, Expr::Name(n) if n == "u" || n == "u_i") {
@@ -1392,6 +1555,8 @@ pub fn check(def: &SchemeDef, diag: &mut Diagnostics) -> Option<Checked> {
         rates,
         after_step,
         effects,
+        conserves,
+        limits,
     })
 }
 
@@ -1542,6 +1707,7 @@ impl fmt::Display for Typed {
             TKind::Num(v) => write!(f, "{v}"),
             TKind::Param(k) => write!(f, "param#{k}"),
             TKind::H => write!(f, "h"),
+            TKind::Dim => write!(f, "dim"),
             TKind::BodyForce => write!(f, "body_force"),
             TKind::W0 => write!(f, "W0"),
             TKind::Global(g) => write!(f, "{}", g.name()),
@@ -1609,6 +1775,19 @@ impl fmt::Display for Checked {
                 r.expr,
                 describe(&r.expr)
             )?;
+        }
+        for l in &self.limits {
+            writeln!(
+                f,
+                "  limit {} = {}   : {}",
+                l.kind.name(),
+                l.expr,
+                describe(&l.expr)
+            )?;
+        }
+        if !self.conserves.is_empty() {
+            let names: Vec<&str> = self.conserves.iter().map(|q| q.name()).collect();
+            writeln!(f, "  conserves {}", names.join(", "))?;
         }
         Ok(())
     }
