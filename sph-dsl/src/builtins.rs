@@ -77,8 +77,48 @@ pub enum Storage {
     Fluid,
     /// A field the scheme declares beyond `rho`, `p`, `u`, defined by an equation with sums
     /// (a renormalised gradient) and stored per particle in the runtime's auxiliary columns.
-    /// The name is interned for the compiler's lifetime (a few bytes per block).
-    Aux(&'static str),
+    Aux(AuxName),
+}
+
+/// The name of an auxiliary field, held inline so that [`Storage`] stays `Copy` without
+/// leaking or interning strings (an editor expands a block on every keystroke).
+#[derive(Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct AuxName {
+    len: u8,
+    bytes: [u8; AuxName::MAX],
+}
+
+impl AuxName {
+    /// The longest name an auxiliary field may have, in bytes.
+    pub const MAX: usize = 47;
+
+    /// `name` held inline; `None` when it is longer than [`AuxName::MAX`].
+    pub fn new(name: &str) -> Option<AuxName> {
+        let mut bytes = [0u8; AuxName::MAX];
+        bytes
+            .get_mut(..name.len())?
+            .copy_from_slice(name.as_bytes());
+        Some(AuxName {
+            len: name.len() as u8,
+            bytes,
+        })
+    }
+
+    pub fn as_str(&self) -> &str {
+        std::str::from_utf8(&self.bytes[..self.len as usize]).expect("built from a str")
+    }
+}
+
+impl std::fmt::Debug for AuxName {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{:?}", self.as_str())
+    }
+}
+
+impl std::fmt::Display for AuxName {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.as_str())
+    }
 }
 
 impl Storage {
@@ -101,7 +141,7 @@ impl Storage {
         ]
     }
 
-    pub fn name(self) -> &'static str {
+    pub fn name(&self) -> &str {
         match self {
             Storage::Rho => "rho",
             Storage::P => "p",
@@ -111,7 +151,7 @@ impl Storage {
             Storage::M => "m",
             Storage::Ug => "ug",
             Storage::Fluid => "fluid",
-            Storage::Aux(name) => name,
+            Storage::Aux(name) => name.as_str(),
         }
     }
 }

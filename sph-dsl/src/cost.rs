@@ -96,9 +96,9 @@ pub fn pass_cost(plan: &Plan, pass: &PairPass, d: u32) -> Cost {
                 Storage::Fluid => {}
                 Storage::Aux(name) => {
                     if info.shape == Shape::Vector {
-                        j_vectors.insert(name);
+                        j_vectors.insert(name.as_str());
                     } else {
-                        j_scalars.insert(name);
+                        j_scalars.insert(name.as_str());
                     }
                 }
             }

@@ -18,7 +18,7 @@
 //! do not cover every valid set, one more *generic* function per rate set computes every
 //! term's pair values and adds only those of active effects.
 
-use crate::builtins::{Func, Global, Locality, PairTerm, Shape, Storage};
+use crate::builtins::{AuxName, Func, Global, Locality, PairTerm, Shape, Storage};
 use crate::check::Checked;
 use crate::cost::pass_cost;
 use crate::graph::{Node, NodeId};
@@ -99,7 +99,7 @@ impl Emitter<'_> {
     }
 
     /// Shape of the auxiliary field `name`.
-    fn aux_shape(&self, name: &str) -> Shape {
+    fn aux_shape(&self, name: AuxName) -> Shape {
         self.checked
             .fields
             .iter()
@@ -110,7 +110,7 @@ impl Emitter<'_> {
 
     /// The first auxiliary column of field `name`: scalars take one column, vectors `D`, in
     /// declaration order.
-    fn aux_column(&self, name: &str) -> TokenStream {
+    fn aux_column(&self, name: AuxName) -> TokenStream {
         let (mut scalars, mut vectors) = (0usize, 0usize);
         for f in &self.checked.fields {
             match f.storage {

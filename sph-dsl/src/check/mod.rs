@@ -10,7 +10,7 @@
 //! - each rate term of `d(F)/dt` has the shape of `F` and the unit of `F` per second;
 //! - every declared field that a term reads is defined by an equation or a rate.
 
-use crate::builtins::{Func, Global, Locality, PairTerm, Shape, Storage};
+use crate::builtins::{AuxName, Func, Global, Locality, PairTerm, Shape, Storage};
 use crate::diagnostics::{did_you_mean, Diagnostics};
 use crate::syntax::{BinOp, Decl, Expr, Item, KernelSpec, SchemeDef, SpanRange};
 
@@ -1157,12 +1157,21 @@ pub fn check(def: &SchemeDef, diag: &mut Diagnostics) -> Option<Checked> {
                             ),
                             // Any other field is auxiliary: defined by an equation, stored
                             // per particle in the runtime's auxiliary columns.
-                            None => c.fields.push(FieldInfo {
-                                name: d.name.clone(),
-                                storage: Storage::Aux(Box::leak(s.clone().into_boxed_str())),
-                                shape,
-                                unit,
-                            }),
+                            None => match AuxName::new(&s) {
+                                Some(name) => c.fields.push(FieldInfo {
+                                    name: d.name.clone(),
+                                    storage: Storage::Aux(name),
+                                    shape,
+                                    unit,
+                                }),
+                                None => c.diag.error(
+                                    d.name.span(),
+                                    format!(
+                                        "the name of an auxiliary field may have at most {} characters",
+                                        AuxName::MAX
+                                    ),
+                                ),
+                            },
                         }
                     } else {
                         c.params.push(ParamInfo {
