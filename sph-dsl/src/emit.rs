@@ -1262,6 +1262,9 @@ pub fn emit(checked: &Checked, plan: &Plan) -> TokenStream {
             fn conserves(&self) -> &'static [&'static str] {
                 Self::CONSERVES
             }
+            fn stages(&self) -> &'static [(&'static str, &'static str)] {
+                Self::STAGES
+            }
             fn plan(&self) -> ::core::option::Option<#rt::plan_info::PlanInfo> {
                 ::core::option::Option::Some(#rt::plan_info::PlanInfo {
                     scheme: #name_str,

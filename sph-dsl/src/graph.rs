@@ -11,10 +11,11 @@
 //! Ids are created children first, so increasing id order is a topological order.
 
 use crate::builtins::{Func, Global, Locality, PairTerm, Shape, Storage};
-use crate::check::{Checked, TKind, Typed};
+use crate::check::{TKind, Typed};
 use crate::syntax::BinOp;
 use std::collections::HashMap;
 use std::fmt;
+use syn::Ident;
 
 /// A node's index.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -370,20 +371,18 @@ impl Graph {
         })
     }
 
-    /// Lowers a checked expression, inlining user pair definitions.
-    pub fn lower(&mut self, t: &Typed, checked: &Checked) -> NodeId {
+    /// Lowers a checked expression, inlining the user pair definitions `pairs`
+    /// ([`crate::check::Checked::pairs`]).
+    pub fn lower(&mut self, t: &Typed, pairs: &[(Ident, Typed)]) -> NodeId {
         match &t.kind {
             TKind::Num(v) => self.lit(*v),
-            TKind::Param(k) => {
-                let shape = checked.params[*k].shape;
-                self.leaf(
-                    Node::Param(*k),
-                    Info {
-                        shape,
-                        loc: Locality::Const,
-                    },
-                )
-            }
+            TKind::Param(k) => self.leaf(
+                Node::Param(*k),
+                Info {
+                    shape: t.shape,
+                    loc: Locality::Const,
+                },
+            ),
             TKind::H => self.leaf(
                 Node::H,
                 Info {
@@ -436,34 +435,34 @@ impl Graph {
                 self.call(Func::Sqrt, vec![r2], Shape::Scalar)
             }
             TKind::Pair(p) => self.pair(*p),
-            TKind::UserPair(k) => self.lower(&checked.pairs[*k].1, checked),
+            TKind::UserPair(k) => self.lower(&pairs[*k].1, pairs),
             TKind::Neg(a) => {
-                let a = self.lower(a, checked);
+                let a = self.lower(a, pairs);
                 self.neg(a)
             }
             TKind::Bin(op, a, b) => {
-                let (a, b) = (self.lower(a, checked), self.lower(b, checked));
+                let (a, b) = (self.lower(a, pairs), self.lower(b, pairs));
                 self.bin(*op, a, b)
             }
             TKind::Call(Func::SumJ, args) => {
-                let body = self.lower(&args[0], checked);
+                let body = self.lower(&args[0], pairs);
                 self.sum(body)
             }
             TKind::Call(Func::Pow, args) => {
-                let a = self.lower(&args[0], checked);
+                let a = self.lower(&args[0], pairs);
                 match args[1].kind {
                     // The check hands an integer power over as one literal.
                     TKind::Num(n) if crate::check::integer_power(n).is_some() => {
                         self.pow(a, n as i32)
                     }
                     _ => {
-                        let b = self.lower(&args[1], checked);
+                        let b = self.lower(&args[1], pairs);
                         self.call(Func::Pow, vec![a, b], Shape::Scalar)
                     }
                 }
             }
             TKind::Call(f, args) => {
-                let args = args.iter().map(|a| self.lower(a, checked)).collect();
+                let args = args.iter().map(|a| self.lower(a, pairs)).collect();
                 self.call(*f, args, t.shape)
             }
         }

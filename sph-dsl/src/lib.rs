@@ -5,10 +5,16 @@
 //!
 //! 1. [`syntax`]: `syn` parses the block into a spanned AST, and [`extend`] merges in the
 //!    library block it `extends` ([`library`]);
-//! 2. [`check`]: names, shapes, localities and units;
-//! 3. [`graph`]: a hash-consed DAG with constant folding and `i`-factors hoisted out of sums;
-//! 4. [`plan`]: equation of state, fused pair passes, rate assembly, access modes;
+//! 2. [`check`]: names, shapes, localities and units, and everything the later stages rely
+//!    on (they raise no errors of their own, except the effect sets of [`plan`]);
+//! 3. [`lowering`]: the scheme as one hash-consed DAG ([`graph`]: constant folding, shared
+//!    subterms, `i`-factors hoisted out of sums) with its equation of state, field
+//!    equations, limits and rate terms as roots;
+//! 4. [`plan`]: fused pair passes, rate assembly, access modes, the effect sets to compile;
 //! 5. [`emit`]: `quote!` tokens calling the runtime through `::sph::__private::runtime`.
+//!
+//! [`Compiled`] keeps every stage's value; [`Compiled::stage`] prints one by name (`sph
+//! explain SCHEME --stage S` shows a library scheme's).
 //!
 //! Errors from every stage are collected in [`diagnostics::Diagnostics`] and returned as
 //! `compile_error!`s spanned to the offending tokens, followed by a stub type so that code
@@ -23,6 +29,7 @@ pub mod extend;
 pub mod graph;
 pub mod kernel;
 pub mod library;
+pub mod lowering;
 pub mod plan;
 pub mod syntax;
 pub mod units;
@@ -35,8 +42,50 @@ use quote::quote;
 pub struct Compiled {
     pub syntax: syntax::SchemeDef,
     pub checked: check::Checked,
+    pub graph: lowering::Lowered,
     pub plan: plan::Plan,
+    /// The emitted scheme; [`Compiled::expansion`] adds its `STAGES` constant.
     pub tokens: TokenStream,
+}
+
+/// The names of the stages [`Compiled::stage`] prints, in pipeline order.
+pub const STAGES: [&str; 5] = ["syntax", "checked", "graph", "plan", "emit"];
+
+impl Compiled {
+    /// Stage `name` of [`STAGES`] as text (`emit`: [`Compiled::tokens`] on one line).
+    pub fn stage(&self, name: &str) -> Option<String> {
+        Some(match name {
+            "syntax" => self.syntax.to_string(),
+            "checked" => self.checked.to_string(),
+            "graph" => self.graph.to_string(),
+            "plan" => self.plan.to_string(),
+            "emit" => self.tokens.to_string(),
+            _ => return None,
+        })
+    }
+
+    /// What the macro expands to: [`Compiled::tokens`] and the scheme's `STAGES` constant,
+    /// every stage's text for `sph explain --stage`.
+    pub fn expansion(&self) -> TokenStream {
+        let tokens = &self.tokens;
+        let stages = self.stages_const();
+        quote!(#tokens #stages)
+    }
+
+    fn stages_const(&self) -> TokenStream {
+        let name = &self.checked.name;
+        let names = STAGES;
+        let texts = names.map(|s| self.stage(s).expect("a stage of STAGES"));
+        quote! {
+            impl<const D: usize> #name<D> {
+                /// The compiler's stages for this block, by name: `syntax` (the block, any
+                /// `extends` resolved), `checked`, `graph`, `plan` and `emit` (the generated
+                /// code but this constant). `sph explain SCHEME --stage S` prints one.
+                pub const STAGES: &'static [(&'static str, &'static str)] =
+                    &[#((#names, #texts)),*];
+            }
+        }
+    }
 }
 
 /// Runs the pipeline; `Err` carries every error found.
@@ -63,13 +112,15 @@ pub fn compile(input: TokenStream) -> Result<Compiled, (Diagnostics, Option<syn:
     let Some(checked) = check::check(&syntax, &mut diag) else {
         return Err((diag, name));
     };
-    let Some(plan) = plan::plan(&checked, &mut diag) else {
+    let graph = lowering::lower(&checked);
+    let Some(plan) = plan::plan(&checked, &graph, &mut diag) else {
         return Err((diag, name));
     };
     let tokens = emit::emit(&checked, &plan);
     Ok(Compiled {
         syntax,
         checked,
+        graph,
         plan,
         tokens,
     })
@@ -93,7 +144,7 @@ fn scheme_name(input: TokenStream) -> Option<syn::Ident> {
 /// The macro's body: the generated code, or the errors plus a stub.
 pub fn expand(input: TokenStream) -> TokenStream {
     match compile(input) {
-        Ok(c) => c.tokens,
+        Ok(c) => c.expansion(),
         Err((diag, name)) => {
             let errors = diag.to_compile_errors();
             let stub = name.map(|n| quote!(#[allow(dead_code)] pub struct #n<const D: usize = 2>;));

@@ -35,8 +35,8 @@
 use crate::builtins::{Locality, PairTerm, Shape, Storage};
 use crate::check::{Checked, Effects};
 use crate::diagnostics::Diagnostics;
-use crate::graph::{Graph, Info, Node, NodeId};
-use crate::syntax::BinOp;
+use crate::graph::{Graph, Node, NodeId};
+use crate::lowering::Lowered;
 use std::fmt;
 
 /// How a planned value is written.
@@ -86,12 +86,8 @@ pub struct PairPass {
     pub gathers: Vec<(Storage, Locality)>,
 }
 
-/// One term of a rate, tagged with its effect.
-#[derive(Clone, Debug)]
-pub struct PlannedTerm {
-    pub effect: Option<String>,
-    pub expr: NodeId,
-}
+/// One term of a rate, tagged with its effect (as the graph stage lowered it).
+pub use crate::lowering::Term as PlannedTerm;
 
 /// A rate written per row: the sum of its terms, in order. The `after_step` updates are
 /// planned as the "rate" of `x` (field [`Storage::X`]): added to the positions once after the
@@ -173,97 +169,29 @@ impl Plan {
     }
 }
 
-/// Builds the plan of a checked scheme.
-pub fn plan(checked: &Checked, diag: &mut Diagnostics) -> Option<Plan> {
-    let mut g = Graph::default();
-    let param_names: Vec<String> = checked.params.iter().map(|p| p.name.to_string()).collect();
-
-    // Equation of state, or a pressure evolved by its own rate (EDAC).
-    let evolves_p = checked.rates.iter().any(|r| r.field == Storage::P);
-    let eq = checked.equations.iter().find(|e| e.target == Storage::P);
-    if eq.is_none() && !evolves_p {
-        diag.error(
-            checked.name.span(),
-            "no equation of state: add `p = ...` as a function of `rho` and parameters (or evolve the pressure with `d(p)/dt += ...`)",
-        );
-        return None;
-    }
-    let mut fields = Vec::new();
-    for e in checked.equations.iter().filter(|e| e.target != Storage::P) {
-        if !matches!(e.target, Storage::Rho | Storage::Aux(_)) {
-            diag.error_range(
-                e.expr.span,
-                e.expr.last,
-                format!(
-                    "`{}` evolves by its rate; only `rho`, `p` and auxiliary fields may be given by equations",
-                    e.target.name()
-                ),
-            );
-            continue;
-        }
-        let expr = g.lower(&e.expr, checked);
-        let reads_body_force = g
-            .reachable(&[expr], false)
-            .iter()
-            .any(|&n| matches!(g.node(n), Node::BodyForce));
-        if reads_body_force {
-            diag.error_range(
-                e.expr.span,
-                e.expr.last,
-                "`body_force` belongs in rate terms, not in a field equation",
-            );
-            continue;
-        }
-        fields.push((e.target, expr));
-    }
-    let eos = match eq {
-        Some(eq) => equation_of_state(&mut g, checked, eq, diag)?,
-        None => acoustic_relation(&mut g, checked, diag)?,
-    };
-
-    let viscous_limit = checked
-        .limits
+/// Builds the plan of a checked scheme from its graph.
+pub fn plan(checked: &Checked, lowered: &Lowered, diag: &mut Diagnostics) -> Option<Plan> {
+    let g = lowered.graph.clone();
+    let fields = lowered.fields.clone();
+    let rates: Vec<PlannedRate> = lowered
+        .rates
         .iter()
-        .find(|l| l.kind == crate::check::LimitKind::Viscous)
-        .map(|l| (g.lower(&l.expr, checked), l.params.clone()));
-
-    // Rates, term by term (the after-step updates as the rate of `x`).
-    let mut rates: Vec<PlannedRate> = Vec::new();
-    for r in checked.rates.iter().chain(&checked.after_step) {
-        let expr = g.lower(&r.expr, checked);
-        let term = PlannedTerm {
-            effect: r.effect.clone(),
-            expr,
-        };
-        match rates.iter_mut().find(|p| p.field == r.field) {
-            Some(p) => p.terms.push(term),
-            None => rates.push(PlannedRate {
-                field: r.field,
-                terms: vec![term],
-                access: Access::Write,
-            }),
-        }
-    }
-    if !rates.iter().any(|r| r.field == Storage::U) {
-        diag.error(
-            checked.name.span(),
-            "no momentum equation: add terms `d(u)/dt += ...`",
-        );
-    }
-    if !diag.is_empty() {
-        return None;
-    }
-
+        .map(|r| PlannedRate {
+            field: r.field,
+            terms: r.terms.clone(),
+            access: Access::Write,
+        })
+        .collect();
     let effects = effect_plans(&g, checked, &rates);
     let exclusive = checked.effects.exclusive.clone();
     let (variants, complete) = variants(&effects, &checked.effects, checked, diag)?;
     let (sums, passes) = schedule(&g, &fields, &rates);
     Some(Plan {
         graph: g,
-        param_names,
-        eos,
-        evolves_p,
-        viscous_limit,
+        param_names: lowered.param_names.clone(),
+        eos: lowered.eos,
+        evolves_p: lowered.evolves_p,
+        viscous_limit: lowered.viscous_limit.clone(),
         sums,
         passes,
         fields,
@@ -274,76 +202,6 @@ pub fn plan(checked: &Checked, diag: &mut Diagnostics) -> Option<Plan> {
         variants,
         complete,
     })
-}
-
-/// The lowered equation of state `p = f(rho)` and its derivative.
-fn equation_of_state(
-    g: &mut Graph,
-    checked: &Checked,
-    eq: &crate::check::Equation,
-    diag: &mut Diagnostics,
-) -> Option<(NodeId, NodeId)> {
-    let eos = g.lower(&eq.expr, checked);
-    let only_rho = g.reachable(&[eos], false).iter().all(|&n| match g.node(n) {
-        Node::Field(s, _) => *s == Storage::Rho,
-        Node::Sum(_) | Node::Pair(_) | Node::BodyForce => false,
-        _ => true,
-    });
-    if !only_rho {
-        diag.error_range(
-            eq.expr.span,
-            eq.expr.last,
-            "the equation of state may depend only on `rho` and parameters",
-        );
-        return None;
-    }
-    let Some(deos) = g.derivative_rho(eos) else {
-        diag.error_range(
-            eq.expr.span,
-            eq.expr.last,
-            "cannot differentiate this equation of state (use + - * /, pow, exp, ln, tanh, sqrt)",
-        );
-        return None;
-    };
-    Some((eos, deos))
-}
-
-/// `c0^2 (rho - rho0)` and its derivative `c0^2`, for a scheme that evolves `p`: the
-/// parameters `c0` and `rho0` must exist (the time step and the initial state need them).
-fn acoustic_relation(
-    g: &mut Graph,
-    checked: &Checked,
-    diag: &mut Diagnostics,
-) -> Option<(NodeId, NodeId)> {
-    let param = |name: &str| {
-        checked
-            .params
-            .iter()
-            .position(|p| p.name == name && p.shape == Shape::Scalar)
-    };
-    let (Some(c0), Some(rho0)) = (param("c0"), param("rho0")) else {
-        diag.error(
-            checked.name.span(),
-            "a scheme that evolves `p` by `d(p)/dt` needs scalar parameters `c0` (sound speed, for the time step) and `rho0` (reference density, for the initial state)",
-        );
-        return None;
-    };
-    let constant = Info {
-        shape: Shape::Scalar,
-        loc: Locality::Const,
-    };
-    let c0 = g.leaf(Node::Param(c0), constant);
-    let rho0 = g.leaf(Node::Param(rho0), constant);
-    let rho = g.leaf(
-        Node::Field(Storage::Rho, Locality::I),
-        Info {
-            shape: Shape::Scalar,
-            loc: Locality::I,
-        },
-    );
-    let c2 = g.bin(BinOp::Mul, c0, c0);
-    let excess = g.bin(BinOp::Sub, rho, rho0);
-    Some((g.bin(BinOp::Mul, c2, excess), c2))
 }
 
 /// What each effect's terms need.

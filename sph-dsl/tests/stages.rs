@@ -43,6 +43,28 @@ fn plan_snapshot() {
 }
 
 #[test]
+fn graph_snapshot() {
+    let c = compile(paper()).unwrap_or_else(|(d, _)| panic!("{:?}", d.messages()));
+    insta::assert_snapshot!("graph", c.graph.to_string());
+}
+
+#[test]
+fn every_stage_prints_and_the_expansion_carries_them() {
+    let c = compile(paper()).unwrap_or_else(|(d, _)| panic!("{:?}", d.messages()));
+    let expansion = c.expansion().to_string();
+    for s in sph_dsl::STAGES {
+        let text = c.stage(s).unwrap();
+        assert!(!text.is_empty(), "{s}");
+        // Each stage's text is a string literal of the expansion (`emit`: all but STAGES).
+        let literal = proc_macro2::Literal::string(&text).to_string();
+        assert!(expansion.contains(&literal), "{s}");
+    }
+    assert!(!c.stage("emit").unwrap().contains("pub const STAGES"));
+    assert!(expansion.contains("pub const STAGES"));
+    assert!(c.stage("typed").is_none());
+}
+
+#[test]
 fn expansion_snapshot() {
     let c = compile(paper()).unwrap_or_else(|(d, _)| panic!("{:?}", d.messages()));
     let file: syn::File = syn::parse2(c.tokens).expect("the expansion is valid Rust");

@@ -197,6 +197,12 @@ pub trait Scheme<const D: usize>: Send + Sync {
         Vec::new()
     }
 
+    /// The compiler's stages for a compiled scheme, by name (`syntax`, `checked`, `graph`,
+    /// `plan`, `emit`), as text; none for hand-written schemes.
+    fn stages(&self) -> &'static [(&'static str, &'static str)] {
+        &[]
+    }
+
     /// The compiled plan for the scheme's current effects; `None` for hand-written schemes.
     fn plan(&self) -> Option<crate::plan_info::PlanInfo> {
         None

@@ -1,6 +1,7 @@
-//! `sph explain SCHEME`: prints the plan a library scheme compiled into; `sph explain
-//! --kernel NAME` a library kernel as written and as compiled (its pieces and derived
-//! gradient).
+//! `sph explain SCHEME`: prints the plan a library scheme compiled into, or with `--stage S`
+//! any stage of its compilation (`syntax`: the block with `extends` resolved, `checked`,
+//! `graph`, `plan`, `emit`); `sph explain --kernel NAME` a library kernel as written and as
+//! compiled (its pieces and derived gradient).
 
 use crate::schemes::catalog::{catalog, find};
 use clap::Args;
@@ -17,6 +18,10 @@ pub struct ExplainArgs {
     /// Show a library kernel (`--kernel list` names them).
     #[arg(long, value_name = "NAME")]
     pub kernel: Option<String>,
+    /// Show one stage of the scheme's compilation: syntax (the block, `extends` resolved),
+    /// checked, graph, plan (every effect on) or emit (the generated code).
+    #[arg(long, value_name = "STAGE", value_parser = ["syntax", "checked", "graph", "plan", "emit"])]
+    pub stage: Option<String>,
 }
 
 /// Prints the list of schemes, one per line.
@@ -54,11 +59,26 @@ pub fn explain(args: &ExplainArgs) -> ExitCode {
         return ExitCode::SUCCESS;
     };
     match find(name) {
-        Some(e) => {
-            println!("scheme `{}`: {}\n", e.name, e.summary);
-            println!("{}", e.plan());
-            ExitCode::SUCCESS
-        }
+        Some(e) => match &args.stage {
+            Some(stage) => {
+                let scheme = (e.make)();
+                match scheme.stages().iter().find(|(s, _)| s == stage) {
+                    Some((_, text)) => {
+                        println!("{text}");
+                        ExitCode::SUCCESS
+                    }
+                    None => {
+                        eprintln!("`{}` is not a compiled scheme: it has no stages", e.name);
+                        ExitCode::from(2)
+                    }
+                }
+            }
+            None => {
+                println!("scheme `{}`: {}\n", e.name, e.summary);
+                println!("{}", e.plan());
+                ExitCode::SUCCESS
+            }
+        },
         None => {
             let names: Vec<&str> = catalog().iter().map(|e| e.name).collect();
             eprintln!(

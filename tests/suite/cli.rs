@@ -349,3 +349,24 @@ fn sph_new_writes_a_scene_that_plans_and_never_overwrites() {
     assert!(String::from_utf8_lossy(&unknown.stderr).contains("no built-in scene `nope`"));
     assert!(!dir.join("b.toml").exists());
 }
+
+#[test]
+fn explain_prints_each_stage_of_a_library_schemes_compilation() {
+    let stage = |s: &str| {
+        let out = sph(&["explain", "sun2017", "--stage", s]);
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        String::from_utf8(out.stdout).unwrap()
+    };
+    // `syntax` is the block with `extends mueller2024` resolved: the parent's items are in it.
+    let syntax = stage("syntax");
+    assert!(syntax.contains("scheme Sun2017 {"), "{syntax}");
+    assert!(syntax.contains("effect pressure:"), "{syntax}");
+    assert!(!syntax.contains("extends"), "{syntax}");
+    assert!(stage("checked").contains("limit viscous"));
+    assert!(stage("graph").contains("[shifting] after_step x +="));
+    assert!(stage("plan").contains("pair pass `Momentum`"));
+    assert!(stage("emit").contains("impl < const D : usize >"));
+    let bad = sph(&["explain", "sun2017", "--stage", "typed"]);
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("possible values"));
+}

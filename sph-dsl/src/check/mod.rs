@@ -36,6 +36,19 @@ pub struct Typed {
 }
 
 impl Typed {
+    /// True when `f` holds for this node or any node below it, the user pair definitions
+    /// `pairs` it reads included.
+    pub fn any(&self, pairs: &[(Ident, Typed)], f: &impl Fn(&TKind) -> bool) -> bool {
+        f(&self.kind)
+            || match &self.kind {
+                TKind::UserPair(k) => pairs[*k].1.any(pairs, f),
+                TKind::Neg(a) => a.any(pairs, f),
+                TKind::Bin(_, a, b) => a.any(pairs, f) || b.any(pairs, f),
+                TKind::Call(_, args) => args.iter().any(|a| a.any(pairs, f)),
+                _ => false,
+            }
+    }
+
     /// The value of a node made only of literals, as the graph will fold it.
     fn constant(&self) -> Option<f64> {
         match &self.kind {
@@ -1530,6 +1543,11 @@ pub fn check(def: &SchemeDef, diag: &mut Diagnostics) -> Option<Checked> {
         }
     }
     let effects = check_effects(&mut c, def);
+    // What the lowering relies on, asked only of a block without other errors (a term dropped
+    // for an error would otherwise look missing).
+    if c.diag.is_empty() {
+        check_lowering(&mut c, def, &equations, &rates);
+    }
     // A parameter nothing reads is a mistake (a term that was meant to use it, or a leftover);
     // `c0` and `rho0` are read by the runtime (sound speed, reference density) in any case.
     // Only a block without other errors is asked: a term dropped for an error reads nothing.
@@ -1567,6 +1585,87 @@ pub fn check(def: &SchemeDef, diag: &mut Diagnostics) -> Option<Checked> {
         conserves,
         limits,
     })
+}
+
+/// The equations and rates as the graph stage needs them: an equation of state of `rho` and
+/// parameters that can be differentiated (or an evolved pressure with `c0` and `rho0`),
+/// equations only for fields that are not evolved, no body force outside rate terms, and a
+/// momentum equation.
+fn check_lowering(
+    c: &mut Checker<'_>,
+    def: &SchemeDef,
+    equations: &[Equation],
+    rates: &[RateTerm],
+) {
+    let evolves_p = rates.iter().any(|r| r.field == Storage::P);
+    match equations.iter().find(|e| e.target == Storage::P) {
+        Some(eq) => {
+            let reads_more = eq.expr.any(&c.pairs, &|k| match k {
+                TKind::Field(s, _) => *s != Storage::Rho,
+                TKind::Pair(_) | TKind::UserPair(_) | TKind::BodyForce | TKind::Global(_) => true,
+                TKind::Call(f, _) => *f == Func::SumJ,
+                _ => false,
+            });
+            if reads_more {
+                c.diag.error_range(
+                    eq.expr.span,
+                    eq.expr.last,
+                    "the equation of state may depend only on `rho` and parameters",
+                );
+            } else {
+                let mut g = crate::graph::Graph::default();
+                let eos = g.lower(&eq.expr, &c.pairs);
+                if g.derivative_rho(eos).is_none() {
+                    c.diag.error_range(
+                        eq.expr.span,
+                        eq.expr.last,
+                        "cannot differentiate this equation of state (use + - * /, pow, exp, ln, tanh, sqrt)",
+                    );
+                }
+            }
+        }
+        None if evolves_p => {
+            let scalar = |name: &str| {
+                c.params
+                    .iter()
+                    .any(|p| p.name == name && p.shape == Shape::Scalar)
+            };
+            if !scalar("c0") || !scalar("rho0") {
+                c.diag.error(
+                    def.name.span(),
+                    "a scheme that evolves `p` by `d(p)/dt` needs scalar parameters `c0` (sound speed, for the time step) and `rho0` (reference density, for the initial state)",
+                );
+            }
+        }
+        None => c.diag.error(
+            def.name.span(),
+            "no equation of state: add `p = ...` as a function of `rho` and parameters (or evolve the pressure with `d(p)/dt += ...`)",
+        ),
+    }
+    for e in equations.iter().filter(|e| e.target != Storage::P) {
+        if !matches!(e.target, Storage::Rho | Storage::Aux(_)) {
+            c.diag.error_range(
+                e.expr.span,
+                e.expr.last,
+                format!(
+                    "`{}` evolves by its rate; only `rho`, `p` and auxiliary fields may be given by equations",
+                    e.target.name()
+                ),
+            );
+        } else if e.expr.any(&c.pairs, &|k| matches!(k, TKind::BodyForce)) {
+            c.diag.error_range(
+                e.expr.span,
+                e.expr.last,
+                "`body_force` belongs in rate terms, not in a field equation",
+            );
+        }
+    }
+    if !rates.iter().any(|r| r.field == Storage::U) {
+        c.diag.error(
+            def.name.span(),
+            "no momentum equation: add terms `d(u)/dt += ...`",
+        );
+    }
 }
 
 /// Records that effect `effect` adds a term to `rate`; a second term of the same effect on the
