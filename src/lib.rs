@@ -8,20 +8,23 @@
 //! - [`scenes`]: dam break, hydrostatic tank, Taylor–Green and Poiseuille, and any case built
 //!   from bodies (shapes, initial fields as [`expr`] expressions, probes), from TOML files;
 //! - [`study`]: what accuracy costs in time, measured on the scenes with a known answer;
-//! - [`plot`]: the pictures (frames, diagnostics, study plots);
+//! - `plot`: the pictures (frames, diagnostics, study plots; feature `plots`);
 //! - [`data`]: the reference data the scenes are compared with;
-//! - [`cli`]: the `sph` program.
+//! - `cli`: the `sph` program (feature `cli`, on by default: without it, `default-features =
+//!   false`, the library compiles neither clap, indicatif nor plotters).
 
 // Generated code names the runtime as `::sph::__private::runtime`; this makes that path
 // resolve inside this crate too.
 extern crate self as sph;
 
 pub mod check;
+#[cfg(feature = "cli")]
 pub mod cli;
 pub mod data;
 pub mod expr;
 pub mod format;
 pub mod kernels;
+#[cfg(feature = "plots")]
 pub mod plot;
 pub mod reference;
 pub mod scenes;

@@ -11,7 +11,7 @@ use crate::format::{percent, seconds};
 use crate::study::analysis::recommend;
 use crate::study::case::{case, case_names};
 use crate::study::plan::{Run, StudyPlan};
-use crate::study::plots::run_label;
+use crate::study::summary::run_label;
 use crate::study::record::{self, Row};
 use crate::study::report;
 use crate::study::runner::{run_plan, Progress};

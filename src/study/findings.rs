@@ -9,7 +9,7 @@
 
 use super::analysis::{recommend, Convergence};
 use super::case::case;
-use super::plots::{by_case, convergences};
+use super::summary::{by_case, convergences};
 use super::record::Row;
 use crate::format::{percent, seconds, sig3};
 use std::fmt::Write as _;

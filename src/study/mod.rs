@@ -8,7 +8,8 @@
 //! one thread and on all ([`runner`]), into `study.csv` ([`record`]; resumable: a rerun
 //! measures only what the file lacks for this code version). From the file come the Pareto
 //! front of error against time, convergence orders and the cheapest configuration reaching an
-//! error ([`analysis`]), the pictures ([`plots`]) and the README's findings ([`findings`]).
+//! error ([`analysis`], [`summary`]), the pictures (`plots`, feature `plots`) and the README's
+//! findings ([`findings`]).
 //!
 //! ```no_run
 //! use sph::study::{plan::StudyPlan, report, runner::{run_plan, Progress}};
@@ -31,16 +32,19 @@ pub mod case;
 pub mod findings;
 pub mod metric;
 pub mod plan;
+#[cfg(feature = "plots")]
 pub mod plots;
 pub mod record;
 pub mod runner;
-
-use record::Row;
-use std::path::{Path, PathBuf};
+pub mod summary;
 
 /// Draws every plot of `rows` and writes `pareto_front.md` and `findings.md` into `dir`;
-/// returns the files written.
-pub fn report(dir: &Path, rows: &[Row]) -> anyhow::Result<Vec<PathBuf>> {
+/// returns the files written (feature `plots`).
+#[cfg(feature = "plots")]
+pub fn report(
+    dir: &std::path::Path,
+    rows: &[record::Row],
+) -> anyhow::Result<Vec<std::path::PathBuf>> {
     let mut files = plots::draw_all(dir, rows)?;
     let path = dir.join("findings.md");
     std::fs::write(&path, findings::markdown(rows))?;

@@ -9,38 +9,18 @@
 //!   of particles, for every case, on one thread and on all;
 //! - `pareto_front.md`: the front of every case as a markdown table.
 
-use super::analysis::{pareto_front, Convergence};
+use super::analysis::pareto_front;
 use super::case::case;
 use super::metric::metric;
 use super::record::Row;
-use crate::format::{percent, seconds, tick};
+use super::summary::{by_case, convergences, family, front_markdown, run_label};
+use crate::format::tick;
 use crate::plot::{category_colour, log_axis, log_range, register_fonts, text};
 use anyhow::Result;
 use plotters::coord::combinators::WithKeyPoints;
 use plotters::coord::Shift;
 use plotters::prelude::*;
-use std::collections::BTreeMap;
-use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
-
-/// The rows of each case that has any, in the order of the cases' registry.
-pub fn by_case(rows: &[Row]) -> Vec<(&'static str, Vec<&Row>)> {
-    super::case::CASES
-        .iter()
-        .map(|c| (c.name, rows.iter().filter(|r| r.case == c.name).collect()))
-        .filter(|(_, r): &(_, Vec<&Row>)| !r.is_empty())
-        .collect()
-}
-
-/// The axis a configuration varies (`baseline` for the baseline).
-pub fn family(config: &str) -> &str {
-    config.split(['=', '+']).next().unwrap_or(config)
-}
-
-/// `config` at `n` (`n²` for the square Taylor–Green box).
-pub fn run_label(r: &Row) -> String {
-    format!("{} @ {}", r.config, r.resolution)
-}
 
 fn headline_label(case_name: &str) -> String {
     case(case_name)
@@ -174,24 +154,6 @@ fn draw_pareto(path: &Path, name: &str, rows: &[&Row]) -> Result<()> {
     Ok(())
 }
 
-/// The configurations of `rows` measured at two or more resolutions, in first-seen order.
-pub fn convergences(rows: &[&Row]) -> Vec<(String, Convergence)> {
-    let mut configs: Vec<String> = Vec::new();
-    for r in rows {
-        if !configs.contains(&r.config) {
-            configs.push(r.config.clone());
-        }
-    }
-    configs
-        .into_iter()
-        .map(|c| {
-            let of: Vec<&Row> = rows.iter().copied().filter(|r| r.config == c).collect();
-            (c, Convergence::of(&of))
-        })
-        .filter(|(_, conv)| conv.points.len() >= 2)
-        .collect()
-}
-
 fn draw_convergence(path: &Path, name: &str, rows: &[&Row]) -> Result<()> {
     let lines = convergences(rows);
     let root = BitMapBackend::new(path, (1200, 700)).into_drawing_area();
@@ -290,42 +252,3 @@ fn draw_cost(path: &Path, rows: &[Row]) -> Result<()> {
     Ok(())
 }
 
-/// The Pareto front of every case as markdown tables.
-pub fn front_markdown(rows: &[Row]) -> String {
-    let mut out = String::new();
-    for (name, rows) in by_case(rows) {
-        let front = pareto_front(&rows);
-        let headline = case(name).map_or("error", |c| c.headline);
-        let _ = writeln!(out, "**{name}** (error: `{headline}`)\n");
-        let _ = writeln!(
-            out,
-            "| configuration | resolution | particles | error | wall time, all threads | wall time, 1 thread |"
-        );
-        let _ = writeln!(out, "| --- | ---: | ---: | ---: | ---: | ---: |");
-        for k in front {
-            let r = rows[k];
-            let _ = writeln!(
-                out,
-                "| {} | {} | {} | {} | {} | {} |",
-                r.config,
-                r.resolution,
-                r.particles,
-                percent(r.error),
-                seconds(r.wall_s_all),
-                seconds(r.wall_s_1)
-            );
-        }
-        out.push('\n');
-    }
-    out
-}
-
-/// How many rows each case has of each status (`ok`, `stopped`, `invalid`).
-pub fn status_counts(rows: &[Row]) -> BTreeMap<(String, String), usize> {
-    let mut counts = BTreeMap::new();
-    for r in rows {
-        let status = r.status.split(':').next().unwrap_or("").to_string();
-        *counts.entry((r.case.clone(), status)).or_insert(0) += 1;
-    }
-    counts
-}

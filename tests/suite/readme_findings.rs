@@ -4,7 +4,7 @@
 //! there is typed by hand. After a new study, `sph study report --out docs/study` and paste
 //! `docs/study/findings.md` into the README.
 
-use sph::study::{findings, plots, record};
+use sph::study::{findings, record, summary};
 use std::path::Path;
 
 const ROOT: &str = env!("CARGO_MANIFEST_DIR");
@@ -33,7 +33,7 @@ fn the_readme_findings_are_read_from_the_committed_study() {
     let front = between(&readme, "<!-- front:begin -->", "<!-- front:end -->");
     assert_eq!(
         front,
-        plots::front_markdown(&rows).trim(),
+        summary::front_markdown(&rows).trim(),
         "the README's Pareto fronts differ from the committed study.csv"
     );
     for file in ["findings.md", "pareto_front.md"] {
@@ -42,7 +42,7 @@ fn the_readme_findings_are_read_from_the_committed_study() {
         let expected = if file == "findings.md" {
             findings::markdown(&rows)
         } else {
-            plots::front_markdown(&rows)
+            summary::front_markdown(&rows)
         };
         assert_eq!(
             written, expected,

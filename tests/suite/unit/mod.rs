@@ -13,6 +13,6 @@ mod study_axis;
 mod study_case;
 mod study_findings;
 mod study_plan;
-mod study_plots;
 mod study_record;
 mod study_runner;
+mod study_summary;

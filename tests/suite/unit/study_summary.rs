@@ -1,6 +1,6 @@
-//! Unit tests of `sph::study::plots` (`src/study/plots.rs`), here so that the library is compiled once.
+//! Unit tests of `sph::study::summary` (`src/study/summary.rs`), here so that the library is compiled once.
 
-use sph::study::plots::*;
+use sph::study::summary::*;
 
 #[test]
 fn families_are_the_axis_varied() {
