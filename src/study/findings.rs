@@ -9,8 +9,8 @@
 
 use super::analysis::{recommend, Convergence};
 use super::case::case;
-use super::summary::{by_case, convergences};
 use super::record::Row;
+use super::summary::{by_case, convergences};
 use crate::format::{percent, seconds, sig3};
 use std::fmt::Write as _;
 

@@ -251,4 +251,3 @@ fn draw_cost(path: &Path, rows: &[Row]) -> Result<()> {
     root.present()?;
     Ok(())
 }
-

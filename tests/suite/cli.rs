@@ -354,7 +354,11 @@ fn sph_new_writes_a_scene_that_plans_and_never_overwrites() {
 fn explain_prints_each_stage_of_a_library_schemes_compilation() {
     let stage = |s: &str| {
         let out = sph(&["explain", "sun2017", "--stage", s]);
-        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
         String::from_utf8(out.stdout).unwrap()
     };
     // `syntax` is the block with `extends mueller2024` resolved: the parent's items are in it.
