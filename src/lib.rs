@@ -1,7 +1,7 @@
 //! `sph`: a symbolic SPH scheme compiler — the scheme library, the scenes and the `sph` program.
 //!
 //! - [`sph_scheme!`]: write a WCSPH variant as equations; get a type implementing
-//!   [`runtime::Scheme`];
+//!   [`runtime::Scheme`]; the language is described in [`language`];
 //! - [`schemes`]: the library of variants written that way;
 //! - [`reference`]: the source paper's WCSPH scheme written by hand (loop and matrix forms);
 //! - [`check`]: compare any scheme's rates with a reference on random particle sets;
@@ -24,6 +24,8 @@ pub mod data;
 pub mod expr;
 pub mod format;
 pub mod kernels;
+#[doc = include_str!("language.md")]
+pub mod language {}
 #[cfg(feature = "plots")]
 pub mod plot;
 pub mod reference;

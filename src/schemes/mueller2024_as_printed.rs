@@ -15,7 +15,8 @@
 //! `h = 0.0016 m`, `delta = 310` and the run is stopped within a few steps
 //! (the test suite's `stability_guard`).
 //!
-//! Everything else is as printed too: `p = c0^2 (rho - rho0)`, the `(p_i + p_j)` pressure
+//! Everything else is [`super::Mueller2024`]'s (the block `extends mueller2024`), which is
+//! what the paper prints: `p = c0^2 (rho - rho0)`, the `(p_i + p_j)` pressure
 //! term, the paper's viscous term `nu rho0 / rho_i sum_j pi_ij gradW_ij V_j` with
 //! `pi_ij = 8 (u_j - u_i).dx_ij / |dx_ij|^2`. Both denominators carry the regulariser
 //! `eta^2 = 0.01 h^2` (the printed ones divide by zero for coincident particles); the kernel is
@@ -26,20 +27,10 @@ use sph_macros::sph_scheme;
 sph_scheme! {
     /// The paper's §1 scheme as printed (Gaussian kernel, printed diffusion in the unit of
     /// length `ell`).
-    pub scheme Mueller2024AsPrinted {
+    pub scheme Mueller2024AsPrinted extends mueller2024 {
         kernel: gaussian(2);
-        param c0: m/s, rho0: kg/m^3, nu: m^2/s, ell: m;
-        field rho: kg/m^3, p: Pa, u: vec m/s;
-        pair pi_ij = 8 * dot(ug_j - u_i, dx_ij) / (r2_ij + 0.01 * h * h);
-        p = c0 * c0 * (rho - rho0);
-        effect continuity: d(rho)/dt += -rho_i * sum_j(dot(u_j - u_i, gradW_ij) * V_j);
+        remove: diffusion_fluid, viscosity_morris, delta;
+        param ell: m;
         effect diffusion: d(rho)/dt += c0 * ell * sum_j((rho_j - rho_i) * dot(dx_ij, gradW_ij) / (r2_ij + 0.01 * h * h) * V_j);
-        effect pressure: d(u)/dt += -1 / rho_i * sum_j((p_j + p_i) * gradW_ij * V_j);
-        effect viscosity: d(u)/dt += nu * rho0 / rho_i * sum_j(pi_ij * gradW_ij * V_j);
-        effect gravity: d(u)/dt += body_force;
-        d(x)/dt = u;
-        limit viscous: nu;
-        conserves: momentum;
-        always: continuity, pressure;
     }
 }
