@@ -128,6 +128,12 @@ impl Graph {
         self.intern(node, info)
     }
 
+    /// `node` interned as it is, its operands in the given order and nothing folded: for a
+    /// pass that rebuilds a graph that was already folded ([`crate::passes::rebuild`]).
+    pub fn as_is(&mut self, node: Node, info: Info) -> NodeId {
+        self.intern(node, info)
+    }
+
     /// `-a`, folded.
     pub fn neg(&mut self, a: NodeId) -> NodeId {
         if let Some(v) = self.num(a) {
@@ -469,7 +475,7 @@ impl Graph {
     }
 
     /// A built-in pair term node.
-    fn pair(&mut self, p: PairTerm) -> NodeId {
+    pub fn pair(&mut self, p: PairTerm) -> NodeId {
         let shape = if p == PairTerm::Dx {
             Shape::Vector
         } else {

@@ -30,6 +30,7 @@ pub mod graph;
 pub mod kernel;
 pub mod library;
 pub mod lowering;
+pub mod passes;
 pub mod plan;
 pub mod syntax;
 pub mod units;
@@ -112,7 +113,8 @@ pub fn compile(input: TokenStream) -> Result<Compiled, (Diagnostics, Option<syn:
     let Some(checked) = check::check(&syntax, &mut diag) else {
         return Err((diag, name));
     };
-    let graph = lowering::lower(&checked);
+    let mut graph = lowering::lower(&checked);
+    passes::run_all(&mut graph);
     let Some(plan) = plan::plan(&checked, &graph, &mut diag) else {
         return Err((diag, name));
     };

@@ -185,10 +185,10 @@ mod tests {
     use crate::graph::Node;
     use quote::quote;
 
+    /// The block lowered, before any pass.
     fn lowered(tokens: proc_macro2::TokenStream) -> super::Lowered {
-        crate::compile(tokens)
-            .unwrap_or_else(|(d, _)| panic!("{:?}", d.messages()))
-            .graph
+        let c = crate::compile(tokens).unwrap_or_else(|(d, _)| panic!("{:?}", d.messages()));
+        super::lower(&c.checked)
     }
 
     #[test]
