@@ -9,7 +9,8 @@
 //!    on (they raise no errors of their own, except the effect sets of [`plan`]);
 //! 3. [`lowering`]: the scheme as one hash-consed DAG ([`graph`]: constant folding, shared
 //!    subterms, `i`-factors hoisted out of sums) with its equation of state, field
-//!    equations, limits and rate terms as roots;
+//!    equations, limits and rate terms as roots, then rewritten by the named optimisation
+//!    [`passes`] (strength reduction); [`Compiled::graph`] is the graph after them;
 //! 4. [`plan`]: fused pair passes, rate assembly, access modes, the effect sets to compile;
 //! 5. [`emit`]: `quote!` tokens calling the runtime through `::sph::__private::runtime`.
 //!
