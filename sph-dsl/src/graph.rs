@@ -291,6 +291,20 @@ impl Graph {
             .collect()
     }
 
+    /// One line `    %id = operation` per node `roots` reach, in node order: how the stages'
+    /// `Display`s list an expression.
+    pub fn write_nodes(
+        &self,
+        f: &mut impl fmt::Write,
+        roots: &[NodeId],
+        param_names: &[String],
+    ) -> fmt::Result {
+        for n in self.reachable(roots, false) {
+            writeln!(f, "    %{} = {}", n.0, self.describe(n, param_names))?;
+        }
+        Ok(())
+    }
+
     /// `d(id)/d(rho_i)`, for the equation of state; `None` for operations without a rule.
     pub fn derivative_rho(&mut self, id: NodeId) -> Option<NodeId> {
         let node = self.node(id).clone();

@@ -138,11 +138,8 @@ impl fmt::Display for Lowered {
     /// root that reads them, with the same number).
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let g = &self.graph;
-        let nodes = |f: &mut fmt::Formatter<'_>, roots: &[NodeId]| -> fmt::Result {
-            for n in g.reachable(roots, false) {
-                writeln!(f, "    %{} = {}", n.0, g.describe(n, &self.param_names))?;
-            }
-            Ok(())
+        let nodes = |f: &mut fmt::Formatter<'_>, roots: &[NodeId]| {
+            g.write_nodes(f, roots, &self.param_names)
         };
         writeln!(f, "graph: {} nodes", g.len())?;
         let what = if self.evolves_p {

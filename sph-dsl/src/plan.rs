@@ -481,9 +481,7 @@ impl fmt::Display for Plan {
             "{eos}: p = %{}   (dp/drho = %{})",
             self.eos.0 .0, self.eos.1 .0
         )?;
-        for n in g.reachable(&[self.eos.0, self.eos.1], false) {
-            writeln!(f, "    %{} = {}", n.0, d(n))?;
-        }
+        g.write_nodes(f, &[self.eos.0, self.eos.1], &self.param_names)?;
         if let Some((nu, params)) = &self.viscous_limit {
             let when = if params.is_empty() {
                 "always".to_string()
@@ -491,9 +489,7 @@ impl fmt::Display for Plan {
                 format!("while one active effect reads {}", params.join(" and "))
             };
             writeln!(f, "viscous limit: nu = %{} ({when})", nu.0)?;
-            for n in g.reachable(&[*nu], false) {
-                writeln!(f, "    %{} = {}", n.0, d(n))?;
-            }
+            g.write_nodes(f, &[*nu], &self.param_names)?;
         }
         for pass in &self.passes {
             let rows = match pass.kind {

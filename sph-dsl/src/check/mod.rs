@@ -241,10 +241,12 @@ pub enum Conserved {
 impl Conserved {
     pub const ALL: [(&'static str, Conserved); 1] = [("momentum", Conserved::Momentum)];
 
+    /// The name a block writes (from [`Conserved::ALL`]).
     pub fn name(self) -> &'static str {
-        match self {
-            Conserved::Momentum => "momentum",
-        }
+        Conserved::ALL
+            .iter()
+            .find(|q| q.1 == self)
+            .map_or("", |q| q.0)
     }
 }
 
@@ -275,10 +277,12 @@ impl LimitKind {
         }
     }
 
+    /// The name a block writes (from [`LimitKind::ALL`]).
     pub fn name(self) -> &'static str {
-        match self {
-            LimitKind::Viscous => "viscous",
-        }
+        LimitKind::ALL
+            .iter()
+            .find(|l| l.1 == self)
+            .map_or("", |l| l.0)
     }
 
     fn what(self) -> &'static str {
