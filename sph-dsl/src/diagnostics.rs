@@ -2,7 +2,7 @@
 //! `compile_error!` invocations at the end.
 
 use proc_macro2::{Delimiter, Group, Literal, Span, TokenStream};
-use quote::{format_ident, quote, quote_spanned};
+use quote::{quote, quote_spanned};
 use syn::Ident;
 
 /// All errors found so far.
@@ -10,9 +10,9 @@ use syn::Ident;
 pub struct Diagnostics {
     /// First token, last token, message.
     errors: Vec<(Span, Span, String)>,
-    /// Stand-ins for what a failed scheme would have defined besides its type, emitted after
-    /// the errors (see [`Diagnostics::stub_companions`]).
-    companions: TokenStream,
+    /// The parameters of the scheme being checked, for its stub (see
+    /// [`Diagnostics::stub_companions`]).
+    stub_params: Option<Vec<(Ident, bool)>>,
 }
 
 impl Diagnostics {
@@ -37,62 +37,20 @@ impl Diagnostics {
         self.errors.iter().map(|(_, _, m)| m.clone()).collect()
     }
 
-    /// Records the scheme's name and parameters (name, is a vector) so that, if the block
-    /// fails, the errors are followed by stand-ins for `NameParams`, `Name::new`,
-    /// `Name::with_kernel`, `Name::dp_drho`, `PLAN`, `KERNEL`, `Clone`, `Debug` and `Scheme`
-    /// (the API [`crate::emit`] generates; keep the two in step): the expansion
-    /// declares the stub `struct Name<const D: usize = 2>;` itself, and with these, code that
-    /// builds and uses the scheme adds no errors of its own to the block's.
-    pub fn stub_companions(&mut self, name: &Ident, params: &[(Ident, bool)]) {
-        let rt = quote!(::sph::__private::runtime);
-        let params_ty = format_ident!("{}Params", name);
-        let fields = params.iter().map(|(p, vector)| {
-            let ty = if *vector {
-                quote!(#rt::Vector<D>)
-            } else {
-                quote!(f64)
-            };
-            quote!(pub #p: #ty,)
-        });
-        let never = quote!(::core::unreachable!("this scheme did not compile"));
-        self.companions = quote! {
-            #[allow(dead_code)]
-            #[derive(Clone, Copy, Debug, PartialEq)]
-            pub struct #params_ty<const D: usize = 2> { #(#fields)* }
-
-            #[allow(dead_code, unused_variables, clippy::all)]
-            impl<const D: usize> #name<D> {
-                pub const PLAN: &'static str = "";
-                pub const KERNEL: #rt::kernel::KernelChoice = #rt::kernel::KernelChoice::of(&::sph::kernels::WENDLAND_C2);
-                pub fn new(h: f64, params: #params_ty<D>) -> Self { #never }
-                pub fn with_kernel(kernel: #rt::kernel::Kernel, params: #params_ty<D>) -> Self { #never }
-                pub fn dp_drho(&self, rho: f64) -> f64 { #never }
-            }
-
-            impl<const D: usize> ::core::clone::Clone for #name<D> {
-                fn clone(&self) -> Self { #never }
-            }
-
-            impl<const D: usize> ::core::fmt::Debug for #name<D> {
-                fn fmt(&self, f: &mut ::core::fmt::Formatter<'_>) -> ::core::fmt::Result { #never }
-            }
-
-            #[allow(unused_variables, clippy::all)]
-            impl<const D: usize> #rt::Scheme<D> for #name<D> {
-                fn name(&self) -> ::std::string::String { #never }
-                fn kernel(&self) -> #rt::kernel::Kernel { #never }
-                fn rho0(&self) -> f64 { #never }
-                fn sound_speed(&self) -> f64 { #never }
-                fn kinematic_viscosity(&self) -> f64 { #never }
-                fn pressure(&self, rho: f64) -> f64 { #never }
-                fn density(&self, p: f64) -> f64 { #never }
-                fn rates(&self, ctx: &#rt::RateContext<'_, D>, out: &mut #rt::Rates<D>) { #never }
-            }
-        };
+    /// Records the parameters (name, is a vector) of the scheme being checked, so that if it
+    /// fails the expansion ends with its stub API ([`crate::emit::surface::stub`], the
+    /// emitter's own items with empty constants and bodies that never run): code that builds
+    /// and uses the scheme then adds no errors of its own to the block's.
+    pub fn stub_companions(&mut self, _name: &Ident, params: &[(Ident, bool)]) {
+        self.stub_params = Some(params.to_vec());
     }
 
-    /// One `compile_error!` per error, each spanned to its tokens, then the stub's companions
-    /// (when [`Diagnostics::stub_companions`] was called).
+    /// The parameters [`Diagnostics::stub_companions`] recorded, if it was called.
+    pub fn stub_params(&self) -> Option<&[(Ident, bool)]> {
+        self.stub_params.as_deref()
+    }
+
+    /// One `compile_error!` per error, each spanned to its tokens.
     ///
     /// A span cannot be joined on stable Rust, so a range is made the way `syn::Error` makes
     /// one: the path `::core::compile_error!` carries the first token's span and the braces
@@ -107,7 +65,6 @@ impl Diagnostics {
                 body.set_span(*last);
                 quote_spanned! {*first=> ::core::compile_error! #body}
             })
-            .chain(std::iter::once(self.companions.clone()))
             .collect()
     }
 }

@@ -75,18 +75,11 @@ impl Compiled {
     }
 
     fn stages_const(&self) -> TokenStream {
-        let name = &self.checked.name;
-        let names = STAGES;
-        let texts = names.map(|s| self.stage(s).expect("a stage of STAGES"));
-        quote! {
-            impl<const D: usize> #name<D> {
-                /// The compiler's stages for this block, by name: `syntax` (the block, any
-                /// `extends` resolved), `checked`, `graph`, `plan` and `emit` (the generated
-                /// code but this constant). `sph explain SCHEME --stage S` prints one.
-                pub const STAGES: &'static [(&'static str, &'static str)] =
-                    &[#((#names, #texts)),*];
-            }
-        }
+        let texts: Vec<(&str, String)> = STAGES
+            .iter()
+            .map(|&s| (s, self.stage(s).expect("a stage of STAGES")))
+            .collect();
+        emit::surface::stages_const(&self.checked.name, &texts)
     }
 }
 
@@ -150,7 +143,10 @@ pub fn expand(input: TokenStream) -> TokenStream {
         Ok(c) => c.expansion(),
         Err((diag, name)) => {
             let errors = diag.to_compile_errors();
-            let stub = name.map(|n| quote!(#[allow(dead_code)] pub struct #n<const D: usize = 2>;));
+            let stub = name.map(|n| match diag.stub_params() {
+                Some(params) => emit::surface::stub(&n, params),
+                None => quote!(#[allow(dead_code)] pub struct #n<const D: usize = 2>;),
+            });
             quote!(#errors #stub)
         }
     }

@@ -1,0 +1,305 @@
+//! The rate functions: fused loops over the pair list accumulating a pass's sums, then the
+//! per-row assembly of `d(rho)/dt` and `d(u)/dt` from them.
+
+use super::{node_ident, Emitter, Env, Wanted};
+use crate::builtins::{Locality, PairTerm, Shape, Storage};
+use crate::graph::{Node, NodeId};
+use crate::plan::{PairPass, PassKind};
+use proc_macro2::TokenStream;
+use quote::{format_ident, quote};
+use std::collections::BTreeSet;
+
+impl Emitter<'_> {
+    /// The pieces of one loop over the pair list computing the sums of `passes`:
+    /// `(before the loop, per pair)`. `cond(k)` guards the accumulation of slot `k`. With
+    /// `min_r2`, the smallest `r2` to another particle is also folded into the accumulator's
+    /// element of that index (the monitor's closest pair, at no pass of its own).
+    pub(super) fn pair_loop(
+        &self,
+        passes: &[&PairPass],
+        cond: impl Fn(usize) -> TokenStream,
+        min_r2: Option<usize>,
+    ) -> (TokenStream, TokenStream) {
+        let g = &self.plan.graph;
+        let rt = quote!(::sph::__private::runtime);
+        let mut pair_nodes: BTreeSet<NodeId> = BTreeSet::new();
+        let mut terms: BTreeSet<PairTerm> = BTreeSet::new();
+        let mut slots: BTreeSet<usize> = BTreeSet::new();
+        for pass in passes {
+            pair_nodes.extend(pass.pair_nodes.iter().copied());
+            terms.extend(pass.pair_terms.iter().copied());
+            slots.extend(pass.sums.iter().copied());
+        }
+        if min_r2.is_some() {
+            terms.insert(PairTerm::R2);
+        }
+        // Close the pair terms over their inputs (gradW needs dx and F, F needs r2, ...).
+        let mut stack: Vec<PairTerm> = terms.iter().copied().collect();
+        while let Some(t) = stack.pop() {
+            for &d in t.inputs() {
+                if terms.insert(d) {
+                    stack.push(d);
+                }
+            }
+        }
+        let mut per_pair = TokenStream::new();
+        if terms.contains(&PairTerm::Dx) {
+            per_pair.extend(quote!(let __dx = domain.delta(&p.x[i], &p.x[j]);));
+        }
+        if terms.contains(&PairTerm::R2) {
+            per_pair.extend(quote!(let __r2 = __dx.norm_squared();));
+        }
+        // The block's own kernel inline (its coefficients as literals); another kernel a
+        // scene chose through its descriptor's compiled evaluation.
+        let reads_kernel = terms.contains(&PairTerm::W) || terms.contains(&PairTerm::F);
+        if reads_kernel {
+            let inline = crate::kernel::emit::evaluation(
+                &self.checked.kernel.lowered,
+                quote!(&__scales),
+                quote!(__r2),
+            );
+            per_pair.extend(quote!(
+                let __wf = if __own_kernel {
+                    #inline
+                } else {
+                    #rt::kernel::SmoothingKernel::w_f(kernel, __r2)
+                };
+            ));
+        }
+        // Constants are computed once before the loop, everything else per pair.
+        let (constants, pair_nodes): (Vec<NodeId>, Vec<NodeId>) = pair_nodes
+            .into_iter()
+            .filter(|n| !matches!(g.node(*n), Node::Sum(_)))
+            .partition(|n| g.info(*n).loc == Locality::Const);
+        per_pair.extend(self.bindings(&pair_nodes, Env::Pair));
+        for k in slots {
+            let pos = syn::Index::from(self.slot_pos[&k]);
+            let body = node_ident(self.plan.sums[k].body);
+            let c = cond(k);
+            per_pair.extend(quote!(if #c { a.#pos += #body; }));
+        }
+        if let Some(k) = min_r2 {
+            let pos = syn::Index::from(k);
+            per_pair.extend(quote!(if j != i && __r2 < a.#pos { a.#pos = __r2; }));
+        }
+        let mut before = self.bindings(&constants, Env::Pair);
+        if reads_kernel {
+            let path = &self.checked.kernel.path;
+            before.extend(quote!(
+                let __own_kernel = kernel.is(&#path);
+                let __scales = *kernel.scales();
+            ));
+        }
+        (before, per_pair)
+    }
+
+    /// The accumulator tuple's type and zero for `slots`, numbering them in order; with
+    /// `min_r2`, one more `f64` element after them, starting at infinity.
+    pub(super) fn accumulator(
+        &mut self,
+        slots: &BTreeSet<usize>,
+        min_r2: bool,
+    ) -> (TokenStream, TokenStream) {
+        let rt = quote!(::sph::__private::runtime);
+        self.slot_pos = slots.iter().enumerate().map(|(n, &k)| (k, n)).collect();
+        let (mut ty, mut zero) = (TokenStream::new(), TokenStream::new());
+        for &k in slots {
+            let shape = self.plan.sums[k].shape;
+            ty.extend(match shape {
+                Shape::Scalar => quote!(f64,),
+                Shape::Vector => quote!(#rt::Vector<D>,),
+                Shape::Matrix => quote!(#rt::linalg::Matrix<D>,),
+            });
+            let z = self.zero(shape);
+            zero.extend(quote!(#z,));
+        }
+        if min_r2 {
+            ty.extend(quote!(f64,));
+            zero.extend(quote!(f64::INFINITY,));
+        }
+        (quote!((#ty)), quote!((#zero)))
+    }
+
+    /// `self.effects.contains(k) || ...` for the effects of `names` (`-`: always true).
+    pub(super) fn effects_on(&self, names: &[&str]) -> TokenStream {
+        let mut any = Vec::new();
+        for name in names {
+            match self.plan.effects.iter().position(|e| e.name == *name) {
+                Some(k) if !self.plan.effects[k].always => {
+                    any.push(quote!(self.effects.contains(#k)))
+                }
+                _ => return quote!(true),
+            }
+        }
+        if any.is_empty() {
+            quote!(true)
+        } else {
+            quote!((#(#any)||*))
+        }
+    }
+
+    /// Per row: `out.<target>[i] = t0 + t1 + ...` over the rate's terms, a term of a
+    /// switched effect computed only when the effect is on. `guard_all` also switches
+    /// pair-level effects (the generic variant).
+    pub(super) fn rate_row(&self, field: Storage, guard_all: bool) -> Option<TokenStream> {
+        let r = self.plan.rate(field)?;
+        let g = &self.plan.graph;
+        let switched = |t: &crate::plan::PlannedTerm| -> Option<TokenStream> {
+            let k = self
+                .plan
+                .effects
+                .iter()
+                .position(|e| Some(e.name.as_str()) == t.effect.as_deref())?;
+            let e = &self.plan.effects[k];
+            (!e.always && (guard_all || !e.pair_level)).then(|| quote!(self.effects.contains(#k)))
+        };
+        let plain: Vec<NodeId> = r
+            .terms
+            .iter()
+            .filter(|t| switched(t).is_none())
+            .map(|t| t.expr)
+            .collect();
+        let bound: BTreeSet<NodeId> = g.reachable(&plain, true).into_iter().collect();
+        let mut body = self.bindings(&bound.iter().copied().collect::<Vec<_>>(), Env::Row);
+        let mut names = Vec::new();
+        for (n, t) in r.terms.iter().enumerate() {
+            let name = format_ident!("__t{}", n);
+            match switched(t) {
+                None => {
+                    let e = node_ident(t.expr);
+                    body.extend(quote!(let #name = #e;));
+                }
+                Some(on) => {
+                    let own: Vec<NodeId> = g
+                        .reachable(&[t.expr], true)
+                        .into_iter()
+                        .filter(|n| !bound.contains(n))
+                        .collect();
+                    let b = self.bindings(&own, Env::Row);
+                    let e = node_ident(t.expr);
+                    let z = self.zero(g.info(t.expr).shape);
+                    body.extend(quote!(let #name = if #on { #b #e } else { #z };));
+                }
+            }
+            names.push(name);
+        }
+        let target = match field {
+            Storage::Rho => quote!(out.drho[i]),
+            Storage::P => quote!(out.dp[i]),
+            Storage::X => quote!(__dr[i]),
+            _ => quote!(out.du[i]),
+        };
+        Some(quote!({ #body #target = #(#names)+*; }))
+    }
+
+    /// The body of one rates function for `wanted`; `generic` switches every effect at run
+    /// time instead of relying on the plan being restricted.
+    pub(super) fn rates_body(&mut self, wanted: Wanted, generic: bool) -> TokenStream {
+        let plan = self.plan;
+        let rt = quote!(::sph::__private::runtime);
+        let passes: Vec<&PairPass> = plan
+            .passes
+            .iter()
+            .filter(|p| match p.kind {
+                PassKind::Density => wanted.rho(),
+                PassKind::Momentum => wanted.u(),
+                PassKind::Field(_) | PassKind::AfterStep => false,
+            })
+            .collect();
+        let density: BTreeSet<usize> = plan
+            .pass(PassKind::Density)
+            .filter(|_| wanted.rho())
+            .map(|p| p.sums.iter().copied().collect())
+            .unwrap_or_default();
+        let slots: BTreeSet<usize> = passes.iter().flat_map(|p| p.sums.iter().copied()).collect();
+        // The momentum pass also finds each row's closest neighbour (`Rates::min_r2`).
+        let min_r2 = (wanted.u() && !slots.is_empty()).then_some(slots.len());
+        let (acc_ty, acc_zero) = self.accumulator(&slots, min_r2.is_some());
+        let rho_row = if wanted.rho() {
+            let rho = self.rate_row(Storage::Rho, generic);
+            let p = self.rate_row(Storage::P, generic);
+            Some(quote!(#rho #p))
+        } else {
+            None
+        };
+        let u_row = if wanted.u() {
+            self.rate_row(Storage::U, generic)
+        } else {
+            None
+        };
+        let u_row = u_row.map(|r| {
+            if wanted.rho() {
+                quote!(if i < nf #r)
+            } else {
+                r
+            }
+        });
+        let n_rows = if wanted.rho() {
+            quote!(if ctx.wall_density_rates {
+                p.owned().end
+            } else {
+                nf
+            })
+        } else {
+            quote!(nf)
+        };
+        let head = quote! {
+            let p = ctx.particles;
+            let domain = ctx.domain;
+            let kernel = &self.kernel;
+            let h = #rt::kernel::SmoothingKernel::h(kernel);
+            let nf = p.n_fluid();
+            let n_rows = #n_rows;
+        };
+        if slots.is_empty() {
+            return quote! {
+                #head
+                for i in 0..n_rows {
+                    #rho_row
+                    #u_row
+                }
+            };
+        }
+        let fused = wanted == Wanted::All;
+        let (before, per_pair) = self.pair_loop(
+            &passes,
+            |k| {
+                let mut c = if generic {
+                    self.effects_on(&plan.sum_effects(k))
+                } else {
+                    quote!(true)
+                };
+                if fused && !density.contains(&k) {
+                    c = quote!(#c && i < nf);
+                }
+                c
+            },
+            min_r2,
+        );
+        let store_min = min_r2.map(|k| {
+            let pos = syn::Index::from(k);
+            quote!(out.min_r2[i] = acc.#pos;)
+        });
+        let clear_min = min_r2.map(|_| {
+            quote! {
+                out.min_r2.clear();
+                out.min_r2.resize(p.len(), f64::INFINITY);
+            }
+        });
+        quote! {
+            #head
+            let zero: #acc_ty = #acc_zero;
+            let mut accs = ::std::vec![zero; n_rows];
+            #before
+            #rt::pair_pass::for_each_row(ctx.exec, ctx.pairs, 0..n_rows, &mut accs, |_| zero, |i, j, a| {
+                #per_pair
+            });
+            #clear_min
+            for (i, acc) in accs.iter().enumerate() {
+                #rho_row
+                #u_row
+                #store_min
+            }
+        }
+    }
+}
