@@ -5,6 +5,8 @@ use proc_macro2::{Delimiter, Group, Literal, Span, TokenStream};
 use quote::{quote, quote_spanned};
 use syn::Ident;
 
+pub use sph_names::{did_you_mean, suggest};
+
 /// All errors found so far.
 #[derive(Default)]
 pub struct Diagnostics {
@@ -67,21 +69,4 @@ impl Diagnostics {
             })
             .collect()
     }
-}
-
-/// The closest of `candidates` to `name`, if it is close enough to be a likely typo.
-pub fn suggest<'a>(name: &str, candidates: impl IntoIterator<Item = &'a str>) -> Option<&'a str> {
-    candidates
-        .into_iter()
-        .map(|c| (strsim::damerau_levenshtein(name, c), c))
-        .filter(|&(d, c)| d <= 2.max(name.len() / 4) && d < c.len().max(name.len()))
-        .min_by_key(|&(d, _)| d)
-        .map(|(_, c)| c)
-}
-
-/// `"; did you mean `x`?"` or nothing.
-pub fn did_you_mean<'a>(name: &str, candidates: impl IntoIterator<Item = &'a str>) -> String {
-    suggest(name, candidates)
-        .map(|s| format!("; did you mean `{s}`?"))
-        .unwrap_or_default()
 }

@@ -11,6 +11,7 @@
 //! scheme uses it to pick a pass specialised for the set, in which the pair terms, gathers and
 //! passes of inactive effects do not exist.
 
+pub use sph_names::suggest;
 use std::fmt;
 
 /// What a scheme says about one of its effects.
@@ -107,16 +108,6 @@ impl fmt::Display for EffectError {
 }
 
 impl std::error::Error for EffectError {}
-
-/// The closest of `candidates` to `name`, when close enough to be a likely typo.
-pub fn suggest<'a>(name: &str, candidates: impl IntoIterator<Item = &'a str>) -> Option<&'a str> {
-    candidates
-        .into_iter()
-        .map(|c| (strsim::damerau_levenshtein(name, c), c))
-        .filter(|&(d, c)| d <= 2.max(name.len() / 4) && d < c.len().max(name.len()))
-        .min_by_key(|&(d, _)| d)
-        .map(|(_, c)| c)
-}
 
 impl EffectTable {
     /// The index of the effect called `name`.
