@@ -5,6 +5,11 @@
 //! integer power. Symbols: `m`, `kg`, `s`, and the derived `Pa = kg m^-1 s^-2`,
 //! `N = kg m s^-2`, `J = kg m^2 s^-2`, `W = kg m^2 s^-3`. Units are checked for 2D, where a
 //! volume `V` is an area (`m^2`) and a kernel `W` is `m^-2`.
+//!
+//! An exponent is an `i8`. `*`, `/` and [`Unit::powi`] are for units known to stay in range
+//! (the built-in ones); a unit a block writes or computes goes through [`Unit::checked_mul`],
+//! [`Unit::checked_div`] and [`Unit::checked_powi`], which give `None` where an exponent would
+//! leave `-128..=127` (the check reports `UNIT_OVERFLOW`).
 
 use std::fmt;
 use std::ops::{Div, Mul};
@@ -50,6 +55,45 @@ impl Unit {
     pub fn is_one(self) -> bool {
         self == Unit::ONE
     }
+
+    /// `self * o`, `None` when an exponent overflows.
+    pub fn checked_mul(self, o: Unit) -> Option<Unit> {
+        Unit::from_exponents([0, 1, 2].map(|k| self.0[k] as i32 + o.0[k] as i32))
+    }
+
+    /// `self / o`, `None` when an exponent overflows.
+    pub fn checked_div(self, o: Unit) -> Option<Unit> {
+        Unit::from_exponents([0, 1, 2].map(|k| self.0[k] as i32 - o.0[k] as i32))
+    }
+
+    /// `self^n`, `None` when an exponent overflows.
+    pub fn checked_powi(self, n: i32) -> Option<Unit> {
+        Unit::from_exponents([0, 1, 2].map(|k| (self.0[k] as i32).saturating_mul(n)))
+    }
+
+    /// Exponents of (metre, kilogram, second) as computed, `None` when one leaves the range a
+    /// [`Unit`] can hold.
+    fn from_exponents(e: [i32; 3]) -> Option<Unit> {
+        let mut out = [0i8; 3];
+        for (o, v) in out.iter_mut().zip(e) {
+            *o = i8::try_from(v).ok()?;
+        }
+        Some(Unit(out))
+    }
+}
+
+/// The error for a unit that [`Unit::checked_mul`], [`Unit::checked_div`] or
+/// [`Unit::checked_powi`] could not hold.
+pub(crate) const UNIT_OVERFLOW: &str =
+    "unit out of range: an exponent of `m`, `kg` or `s` exceeds 127";
+
+/// The largest integer power `pow` computes by repeated multiplication (exact, any unit);
+/// other exponents go through `powf` and need a dimensionless base.
+pub const MAX_INTEGER_POWER: i32 = 16;
+
+/// The exponent `v` as an integer power `pow` multiplies out, if it is one.
+pub fn integer_power(v: f64) -> Option<i32> {
+    (v.fract() == 0.0 && v.abs() <= MAX_INTEGER_POWER as f64).then_some(v as i32)
 }
 
 impl Mul for Unit {
@@ -97,5 +141,16 @@ mod tests {
         assert_eq!((m.powi(2) / s).sqrt(), None);
         assert_eq!((m.powi(2) / s.powi(2)).sqrt(), Some(m / s));
         assert_eq!(Unit::ONE.to_string(), "1");
+    }
+
+    #[test]
+    fn checked_arithmetic_refuses_overflow() {
+        let m = Unit::LENGTH;
+        assert_eq!(m.checked_powi(127), Some(Unit([127, 0, 0])));
+        assert_eq!(m.checked_powi(128), None);
+        assert_eq!(m.checked_powi(i32::MAX), None);
+        assert_eq!(Unit([127, 0, 0]).checked_mul(m), None);
+        assert_eq!(Unit([-128, 0, 0]).checked_div(m), None);
+        assert_eq!(m.checked_div(Unit::TIME), Some(m / Unit::TIME));
     }
 }

@@ -16,7 +16,8 @@ use crate::syntax::{BinOp, Decl, Expr, Item, KernelSpec, SchemeDef, SpanRange};
 
 pub mod kernel;
 mod pair_order;
-use crate::units::Unit;
+pub use crate::units::{integer_power, MAX_INTEGER_POWER};
+use crate::units::{Unit, UNIT_OVERFLOW};
 use proc_macro2::Span;
 use std::collections::{BTreeMap, BTreeSet};
 use std::fmt;
@@ -84,42 +85,6 @@ impl Typed {
         }
     }
 }
-
-/// Exponents of (metre, kilogram, second) as computed, `None` when one leaves the range a
-/// [`Unit`] can hold.
-fn unit_from(e: [i32; 3]) -> Option<Unit> {
-    let mut out = [0i8; 3];
-    for (o, v) in out.iter_mut().zip(e) {
-        *o = i8::try_from(v).ok()?;
-    }
-    Some(Unit(out))
-}
-
-/// `a * b`, `None` on exponent overflow.
-fn unit_mul(a: Unit, b: Unit) -> Option<Unit> {
-    unit_from([0, 1, 2].map(|k| a.0[k] as i32 + b.0[k] as i32))
-}
-
-/// `a / b`, `None` on exponent overflow.
-fn unit_div(a: Unit, b: Unit) -> Option<Unit> {
-    unit_from([0, 1, 2].map(|k| a.0[k] as i32 - b.0[k] as i32))
-}
-
-/// `a^n`, `None` on exponent overflow.
-fn unit_pow(a: Unit, n: i32) -> Option<Unit> {
-    unit_from([0, 1, 2].map(|k| (a.0[k] as i32).saturating_mul(n)))
-}
-
-/// The largest integer power `pow` computes by repeated multiplication (exact, any unit);
-/// other exponents go through `powf` and need a dimensionless base.
-pub const MAX_INTEGER_POWER: i32 = 16;
-
-/// The exponent `v` as an integer power `pow` multiplies out, if it is one.
-pub fn integer_power(v: f64) -> Option<i32> {
-    (v.fract() == 0.0 && v.abs() <= MAX_INTEGER_POWER as f64).then_some(v as i32)
-}
-
-const UNIT_OVERFLOW: &str = "unit out of range: an exponent of `m`, `kg` or `s` exceeds 127";
 
 /// What a checked node is.
 #[derive(Clone, Debug)]
@@ -614,7 +579,7 @@ impl Checker<'_> {
                     (Shape::Scalar, other) | (other, Shape::Scalar) => other,
                     (Shape::Matrix, other) => other,
                 };
-                let unit = self.combine(a.unit, b.unit, unit_mul, first, last)?;
+                let unit = self.combine(a.unit, b.unit, Unit::checked_mul, first, last)?;
                 (shape, unit)
             }
             BinOp::Div => {
@@ -626,7 +591,7 @@ impl Checker<'_> {
                     );
                     return None;
                 }
-                let unit = self.combine(a.unit, b.unit, unit_div, first, last)?;
+                let unit = self.combine(a.unit, b.unit, Unit::checked_div, first, last)?;
                 (a.shape, unit)
             }
             _ => {
@@ -675,7 +640,7 @@ impl Checker<'_> {
         last: Span,
     ) -> Option<Option<Unit>> {
         match a {
-            Some(u) => match unit_pow(u, n) {
+            Some(u) => match u.checked_powi(n) {
                 Some(u) => Some(Some(u)),
                 None => {
                     self.diag.error_range(first, last, UNIT_OVERFLOW);
@@ -887,7 +852,8 @@ impl Checker<'_> {
                 if !self.vectors(&typed, func.name()) {
                     return None;
                 }
-                let unit = self.combine(typed[0].unit, typed[1].unit, unit_mul, first, last)?;
+                let unit =
+                    self.combine(typed[0].unit, typed[1].unit, Unit::checked_mul, first, last)?;
                 let shape = if func == Func::Dot {
                     Shape::Scalar
                 } else {
@@ -1052,7 +1018,7 @@ impl Checker<'_> {
         let mut unit = Unit::ONE;
         for (sym, power) in &u.factors {
             match Unit::symbol(&sym.to_string()) {
-                Some(s) => match unit_pow(s, *power).and_then(|p| unit_mul(unit, p)) {
+                Some(s) => match s.checked_powi(*power).and_then(|p| unit.checked_mul(p)) {
                     Some(u) => unit = u,
                     None => {
                         self.diag.error(sym.span(), UNIT_OVERFLOW);
@@ -1390,7 +1356,7 @@ pub fn check(def: &SchemeDef, diag: &mut Diagnostics) -> Option<Checked> {
                 }
                 if let Some(t) = c.expr(expr, Context::Rate, false) {
                     // A declared unit has exponents within +-127, so this only fails at -128.
-                    let unit = f.unit.and_then(|u| unit_div(u, Unit::TIME));
+                    let unit = f.unit.and_then(|u| u.checked_div(Unit::TIME));
                     if expect(&mut c, &t, f.shape, unit, &format!("a term of d({s})/dt")) {
                         rates.push(RateTerm {
                             effect: effect.as_ref().map(|e| e.to_string()),
