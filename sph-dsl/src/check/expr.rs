@@ -478,8 +478,6 @@ impl Checker<'_> {
         }
     }
 
-    /// Records an error unless `t` is a scalar; `what` names the place (`the argument of
-    /// `sqrt``).
     /// True when `t` has no unit (or an unknown one); an error on `t` otherwise.
     fn dimensionless(&mut self, t: &Typed, what: &str) -> bool {
         if let Some(u) = t.unit.filter(|u| !u.is_one()) {
@@ -493,6 +491,8 @@ impl Checker<'_> {
         true
     }
 
+    /// Records an error unless `t` is a scalar; `what` names the place (`the argument of
+    /// `sqrt``).
     fn scalar(&mut self, t: &Typed, what: &str) -> bool {
         if t.shape != Shape::Scalar {
             self.diag.error_range(
@@ -508,6 +508,8 @@ impl Checker<'_> {
         true
     }
 
+    /// A call `name(args)`: a known function with its number of arguments, checked by the
+    /// function's rule.
     fn call(
         &mut self,
         name: &Ident,
@@ -542,92 +544,130 @@ impl Checker<'_> {
             );
             return None;
         }
-        if func == Func::SumJ {
-            if in_sum {
-                self.diag.error(
-                    name.span(),
-                    "nested `sum_j`: a sum over neighbours cannot contain another",
-                );
-                return None;
-            }
-            if ctx == Context::PairDef {
-                self.diag.error(
-                    name.span(),
-                    "a pair definition is one pair's value: it cannot contain `sum_j`",
-                );
-                return None;
-            }
-            let a = self.expr(&args[0], ctx, true)?;
-            return Some(Typed {
-                shape: a.shape,
-                loc: Locality::I,
-                unit: a.unit,
-                span: first,
-                last,
-                kind: TKind::Call(func, vec![a]),
-            });
+        match func {
+            Func::SumJ => self.sum_j(name, &args[0], range, ctx, in_sum),
+            Func::Select => self.select(args, range, ctx, in_sum),
+            _ => self.function(func, &s, args, range, ctx, in_sum),
         }
-        if func == Func::Select {
-            let cond = match &args[0] {
-                Expr::Bin(op, a, b, crange) if op.is_comparison() => {
-                    let (a, b) = (self.expr(a, ctx, in_sum), self.expr(b, ctx, in_sum));
-                    let (a, b) = (a?, b?);
-                    let what = format!("each side of `{}`", op.symbol());
-                    if !self.scalar(&a, &what) || !self.scalar(&b, &what) {
-                        return None;
-                    }
-                    if !self.same_unit(a.unit, b.unit, crange.first, crange.last, |ua, ub| {
-                        format!("unit mismatch: cannot compare `{ua}` and `{ub}`")
-                    }) {
-                        return None;
-                    }
-                    let loc = a.loc.join(b.loc);
-                    Typed {
-                        kind: TKind::Bin(*op, Box::new(a), Box::new(b)),
-                        shape: Shape::Scalar,
-                        loc,
-                        unit: Some(Unit::ONE),
-                        span: crange.first,
-                        last: crange.last,
-                    }
-                }
-                other => {
-                    let r = other.range();
-                    self.diag.error_range(
-                        r.first,
-                        r.last,
-                        "the condition of `select` is a comparison such as `a < b`",
-                    );
+    }
+
+    /// `sum_j(arg)`: a sum over the neighbours, an `i` value; sums do not nest, and a pair
+    /// definition has none.
+    fn sum_j(
+        &mut self,
+        name: &Ident,
+        arg: &Expr,
+        range: SpanRange,
+        ctx: Context,
+        in_sum: bool,
+    ) -> Option<Typed> {
+        let (first, last) = (range.first, range.last);
+        if in_sum {
+            self.diag.error(
+                name.span(),
+                "nested `sum_j`: a sum over neighbours cannot contain another",
+            );
+            return None;
+        }
+        if ctx == Context::PairDef {
+            self.diag.error(
+                name.span(),
+                "a pair definition is one pair's value: it cannot contain `sum_j`",
+            );
+            return None;
+        }
+        let a = self.expr(arg, ctx, true)?;
+        Some(Typed {
+            shape: a.shape,
+            loc: Locality::I,
+            unit: a.unit,
+            span: first,
+            last,
+            kind: TKind::Call(Func::SumJ, vec![a]),
+        })
+    }
+
+    /// `select(a < b, x, y)`: a comparison of two scalars of one unit, and two branches of one
+    /// shape and unit.
+    fn select(
+        &mut self,
+        args: &[Expr],
+        range: SpanRange,
+        ctx: Context,
+        in_sum: bool,
+    ) -> Option<Typed> {
+        let (first, last) = (range.first, range.last);
+        let cond = match &args[0] {
+            Expr::Bin(op, a, b, crange) if op.is_comparison() => {
+                let (a, b) = (self.expr(a, ctx, in_sum), self.expr(b, ctx, in_sum));
+                let (a, b) = (a?, b?);
+                let what = format!("each side of `{}`", op.symbol());
+                if !self.scalar(&a, &what) || !self.scalar(&b, &what) {
                     return None;
                 }
-            };
-            let (a, b) = (
-                self.expr(&args[1], ctx, in_sum),
-                self.expr(&args[2], ctx, in_sum),
-            );
-            let (a, b) = (a?, b?);
-            if !self.same_shape(a.shape, b.shape, first, last, |x, y| {
-                format!(
-                    "the two branches of `select` are {x} and {y}: they must have the same shape"
-                )
-            }) {
+                if !self.same_unit(a.unit, b.unit, crange.first, crange.last, |ua, ub| {
+                    format!("unit mismatch: cannot compare `{ua}` and `{ub}`")
+                }) {
+                    return None;
+                }
+                let loc = a.loc.join(b.loc);
+                Typed {
+                    kind: TKind::Bin(*op, Box::new(a), Box::new(b)),
+                    shape: Shape::Scalar,
+                    loc,
+                    unit: Some(Unit::ONE),
+                    span: crange.first,
+                    last: crange.last,
+                }
+            }
+            other => {
+                let r = other.range();
+                self.diag.error_range(
+                    r.first,
+                    r.last,
+                    "the condition of `select` is a comparison such as `a < b`",
+                );
                 return None;
             }
-            if !self.same_unit(a.unit, b.unit, first, last, |ua, ub| {
-                format!("unit mismatch: the branches of `select` have `{ua}` and `{ub}`")
-            }) {
-                return None;
-            }
-            let loc = cond.loc.join(a.loc).join(b.loc);
-            return Some(Typed {
-                shape: a.shape,
-                loc,
-                unit: a.unit.or(b.unit),
-                span: first,
-                last,
-                kind: TKind::Call(func, vec![cond, a, b]),
-            });
+        };
+        let (a, b) = (
+            self.expr(&args[1], ctx, in_sum),
+            self.expr(&args[2], ctx, in_sum),
+        );
+        let (a, b) = (a?, b?);
+        if !self.same_shape(a.shape, b.shape, first, last, |x, y| {
+            format!("the two branches of `select` are {x} and {y}: they must have the same shape")
+        }) {
+            return None;
         }
+        if !self.same_unit(a.unit, b.unit, first, last, |ua, ub| {
+            format!("unit mismatch: the branches of `select` have `{ua}` and `{ub}`")
+        }) {
+            return None;
+        }
+        let loc = cond.loc.join(a.loc).join(b.loc);
+        Some(Typed {
+            shape: a.shape,
+            loc,
+            unit: a.unit.or(b.unit),
+            span: first,
+            last,
+            kind: TKind::Call(Func::Select, vec![cond, a, b]),
+        })
+    }
+
+    /// Any other function: its arguments checked first, then the function's rule for their
+    /// shapes and units. `s` is the function's name as written.
+    fn function(
+        &mut self,
+        func: Func,
+        s: &str,
+        args: &[Expr],
+        range: SpanRange,
+        ctx: Context,
+        in_sum: bool,
+    ) -> Option<Typed> {
+        let (first, last) = (range.first, range.last);
         let mut typed = Vec::new();
         for a in args {
             typed.push(self.expr(a, ctx, in_sum));
@@ -693,32 +733,7 @@ impl Checker<'_> {
                 }
                 (Shape::Scalar, Some(Unit::ONE))
             }
-            Func::Clamp => {
-                let what = "each argument of `clamp`";
-                if let Some(t) = typed.iter().find(|t| t.shape != Shape::Scalar) {
-                    self.scalar(t, what);
-                    return None;
-                }
-                for k in [1, 2] {
-                    if !self.same_unit(typed[0].unit, typed[k].unit, typed[k].span, typed[k].last, |a, b| {
-                        format!("unit mismatch: `clamp` of `{a}` between bounds in `{b}`: the value and its bounds must have the same unit")
-                    }) {
-                        return None;
-                    }
-                }
-                if let (Some(lo), Some(hi)) = (typed[1].constant(), typed[2].constant()) {
-                    if lo > hi {
-                        self.diag.error_range(
-                            typed[1].span,
-                            typed[2].last,
-                            format!("the bounds of `clamp` are in the wrong order: {lo} > {hi}"),
-                        );
-                        return None;
-                    }
-                }
-                let unit = typed.iter().find_map(|t| t.unit);
-                (Shape::Scalar, unit)
-            }
+            Func::Clamp => self.clamp(&typed)?,
             Func::Abs => {
                 if !self.scalar(&typed[0], "the argument of `abs`") {
                     return None;
@@ -737,43 +752,7 @@ impl Checker<'_> {
                 }
                 (Shape::Scalar, typed[0].unit.or(typed[1].unit))
             }
-            Func::Pow => {
-                if !self.scalar(&typed[0], "the base of `pow`")
-                    || !self.scalar(&typed[1], "the power of `pow`")
-                {
-                    return None;
-                }
-                // An integer constant (`-2` arrives as a negation of `2`) is exact repeated
-                // multiplication and keeps any unit; the graph is handed it as one literal.
-                match typed[1].constant() {
-                    Some(v) if integer_power(v).is_some() => {
-                        let n = v as i32;
-                        typed[1].kind = TKind::Num(n as f64);
-                        let unit = self.power_unit(typed[0].unit, n, first, last)?;
-                        (Shape::Scalar, unit)
-                    }
-                    power => {
-                        // A real power: `powf`, which needs a dimensionless base (the unit
-                        // `m^0.5` does not exist) and a dimensionless power.
-                        let why = match power {
-                            Some(v) => format!("the power {v} is not an integer between -{MAX_INTEGER_POWER} and {MAX_INTEGER_POWER}"),
-                            None => "the power is not a constant integer".to_string(),
-                        };
-                        if let Some(u) = typed[0].unit.filter(|u| !u.is_one()) {
-                            self.diag.error_range(
-                                typed[0].span,
-                                typed[0].last,
-                                format!("the base of `pow` has unit `{u}`, but {why}: a real power needs a dimensionless base (divide by a reference value, as in `pow(rho / rho0, 1 / gamma)`)"),
-                            );
-                            return None;
-                        }
-                        if !self.dimensionless(&typed[1], "the power of `pow`") {
-                            return None;
-                        }
-                        (Shape::Scalar, Some(Unit::ONE))
-                    }
-                }
-            }
+            Func::Pow => self.pow(&mut typed, first, last)?,
             Func::Inverse => {
                 if typed[0].shape != Shape::Matrix {
                     self.diag.error_range(
@@ -786,7 +765,7 @@ impl Checker<'_> {
                 let unit = self.power_unit(typed[0].unit, -1, first, last)?;
                 (Shape::Matrix, unit)
             }
-            Func::Select | Func::SumJ => unreachable!("handled above"),
+            Func::Select | Func::SumJ => unreachable!("handled by `call`"),
         };
         let t = Typed {
             kind: TKind::Call(func, typed),
@@ -797,6 +776,81 @@ impl Checker<'_> {
             last,
         };
         self.finite(t)
+    }
+
+    /// The shape and unit of `clamp(x, lo, hi)`: three scalars of one unit, and bounds in order
+    /// where both are constants.
+    fn clamp(&mut self, typed: &[Typed]) -> Option<(Shape, Option<Unit>)> {
+        let what = "each argument of `clamp`";
+        if let Some(t) = typed.iter().find(|t| t.shape != Shape::Scalar) {
+            self.scalar(t, what);
+            return None;
+        }
+        for k in [1, 2] {
+            if !self.same_unit(typed[0].unit, typed[k].unit, typed[k].span, typed[k].last, |a, b| {
+                format!("unit mismatch: `clamp` of `{a}` between bounds in `{b}`: the value and its bounds must have the same unit")
+            }) {
+                return None;
+            }
+        }
+        if let (Some(lo), Some(hi)) = (typed[1].constant(), typed[2].constant()) {
+            if lo > hi {
+                self.diag.error_range(
+                    typed[1].span,
+                    typed[2].last,
+                    format!("the bounds of `clamp` are in the wrong order: {lo} > {hi}"),
+                );
+                return None;
+            }
+        }
+        let unit = typed.iter().find_map(|t| t.unit);
+        Some((Shape::Scalar, unit))
+    }
+
+    /// The shape and unit of `pow(base, power)`: a scalar base and power; an integer constant
+    /// power (rewritten in `typed` as one literal) raises the base's unit to it, any other
+    /// needs a dimensionless base and power.
+    fn pow(
+        &mut self,
+        typed: &mut [Typed],
+        first: Span,
+        last: Span,
+    ) -> Option<(Shape, Option<Unit>)> {
+        if !self.scalar(&typed[0], "the base of `pow`")
+            || !self.scalar(&typed[1], "the power of `pow`")
+        {
+            return None;
+        }
+        // An integer constant (`-2` arrives as a negation of `2`) is exact repeated
+        // multiplication and keeps any unit; the graph is handed it as one literal.
+        match typed[1].constant() {
+            Some(v) if integer_power(v).is_some() => {
+                let n = v as i32;
+                typed[1].kind = TKind::Num(n as f64);
+                let unit = self.power_unit(typed[0].unit, n, first, last)?;
+                Some((Shape::Scalar, unit))
+            }
+            power => {
+                // A real power: `powf`, which needs a dimensionless base (the unit
+                // `m^0.5` does not exist) and a dimensionless power.
+                let why = match power {
+                    Some(v) => format!("the power {v} is not an integer between -{MAX_INTEGER_POWER} and {MAX_INTEGER_POWER}"),
+                    None => "the power is not a constant integer".to_string(),
+                };
+                if let Some(u) = typed[0].unit.filter(|u| !u.is_one()) {
+                    self.diag.error_range(
+                        typed[0].span,
+                        typed[0].last,
+                        format!("the base of `pow` has unit `{u}`, but {why}: a real power needs a dimensionless base (divide by a reference value, as in `pow(rho / rho0, 1 / gamma)`)"),
+                    );
+                    return None;
+                }
+                if !self.dimensionless(&typed[1], "the power of `pow`") {
+                    return None;
+                }
+                Some((Shape::Scalar, Some(Unit::ONE)))
+            }
+        }
     }
 
     /// Resolves a written unit.
