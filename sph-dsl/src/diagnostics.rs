@@ -43,7 +43,7 @@ impl Diagnostics {
     /// fails the expansion ends with its stub API ([`crate::emit::surface::stub`], the
     /// emitter's own items with empty constants and bodies that never run): code that builds
     /// and uses the scheme then adds no errors of its own to the block's.
-    pub fn stub_companions(&mut self, _name: &Ident, params: &[(Ident, bool)]) {
+    pub fn stub_companions(&mut self, params: &[(Ident, bool)]) {
         self.stub_params = Some(params.to_vec());
     }
 

@@ -6,13 +6,14 @@
 //!
 //! 1. `remove: a, b;` drops the parent's effects (every term tagged with the name),
 //!    parameters, fields (with their equations) and pair values of those names, and the names
-//!    from `always`, `exclusive` and `specialise` (an `exclusive` left with one effect, an
-//!    `always` left empty, go). A name the parent does not have is an error on it.
+//!    from `always`, `exclusive`, `specialise` and `reproduces` (an `exclusive` left with one
+//!    effect, an `always` or `reproduces` left empty, a `reproduces` of a removed field, go).
+//!    A name the parent does not have is an error on it.
 //!    A removed parameter that the parent's `limit` reads is an error unless the child gives
 //!    that limit anew.
 //! 2. An item that redefines one of the parent's — the kernel, a parameter or field
 //!    declaration, a pair value, an equation, the drift, the terms of an effect, a `limit`
-//!    of the same kind, `conserves` — takes its
+//!    of the same kind, `conserves`, a `reproduces` of the same order and field — takes its
 //!    place: the child's first term of an effect replaces all of the parent's terms of that
 //!    effect (on any rate), and its further terms of the effect follow it.
 //! 3. Everything else is added after the parent's items, in the child's order; `always`,
@@ -112,6 +113,18 @@ fn same_definition(a: &Item, b: &Item) -> bool {
         (Item::Equation { target: x, .. }, Item::Equation { target: y, .. }) => x == y,
         (Item::Conserves(_), Item::Conserves(_)) => true,
         (Item::Limit { kind: x, .. }, Item::Limit { kind: y, .. }) => x == y,
+        (
+            Item::Reproduces {
+                order: o1,
+                field: f1,
+                ..
+            },
+            Item::Reproduces {
+                order: o2,
+                field: f2,
+                ..
+            },
+        ) => o1 == o2 && f1 == f2,
         _ => false,
     }
 }
@@ -163,6 +176,12 @@ fn merge(
                 for set in sets.iter_mut() {
                     set.0.retain(|n| *n != s);
                 }
+                true
+            }
+            // A claim about a removed field goes; a removed effect leaves its list.
+            Item::Reproduces { field, .. } if *field == s => false,
+            Item::Reproduces { effects, .. } => {
+                effects.retain(|n| *n != s);
                 true
             }
             _ => true,
@@ -217,10 +236,12 @@ fn merge(
     items.retain(|item| match item {
         Item::Always(names) => !names.is_empty(),
         Item::Exclusive(names) => names.len() >= 2,
+        Item::Reproduces { effects, .. } => !effects.is_empty(),
         _ => true,
     });
     // 2 and 3. Replacements in place, additions at the end.
     let mut replaced: Vec<String> = Vec::new();
+    let mut given: Vec<Item> = Vec::new();
     for item in child {
         match &item {
             Item::Remove(_) => {}
@@ -270,9 +291,13 @@ fn merge(
                     items.push(item);
                     continue;
                 }
+                // A definition the child gives twice replaces the parent's once; the second
+                // is added, for the check to report as given twice.
+                let again = given.iter().any(|g| same_definition(g, &item));
+                given.push(item.clone());
                 match items.iter().position(|p| same_definition(p, &item)) {
-                    Some(k) => items[k] = item,
-                    None => items.push(item),
+                    Some(k) if !again => items[k] = item,
+                    _ => items.push(item),
                 }
             }
         }

@@ -14,6 +14,8 @@
 //!            | "remove" ":" Ident ("," Ident)* ";"          (with `extends`: what to leave out)
 //!            | "conserves" ":" Ident ("," Ident)* ";"       (what the rates conserve: `momentum`)
 //!            | "limit" Ident ":" expr ";"                   (a time-step limit: `limit viscous: nu;`)
+//!            | "reproduces" ":" Ident "(" Ident ")" "in" Ident ("," Ident)* ";"
+//!                                       (consistency: `reproduces: constant(u) in continuity;`)
 //! set       := "[" [Ident ("," Ident)*] "]"
 //! kernel    := Ident ["(" number ")"]     (a library kernel or one the block defines; the
 //!                                         number sets a support parameter: `gaussian(3)`)
@@ -143,6 +145,14 @@ pub enum Item {
     /// `conserves: momentum;`: quantities the block's rates conserve, which the generated
     /// checks then hold it to (`none` withdraws a parent's claim).
     Conserves(Vec<Ident>),
+    /// `reproduces: linear(rho) in diffusion;`: the named effects are exact for any field
+    /// `field` of that order (`constant` or `linear` in space), which the generated checks
+    /// then hold them to.
+    Reproduces {
+        order: Ident,
+        field: Ident,
+        effects: Vec<Ident>,
+    },
     /// `limit viscous: nu;`: the value a time-step limit reads (for `viscous`, the kinematic
     /// viscosity in m^2/s), a run constant.
     Limit {
@@ -564,6 +574,32 @@ fn parse_effect_item(input: ParseStream, head: &str) -> syn::Result<Item> {
             },
             rest,
         )?)),
+        "reproduces" => syn::parse::Parser::parse2(
+            |s: ParseStream| {
+                let order: Ident = s.parse().map_err(|e| {
+                    syn::Error::new(
+                        e.span(),
+                        "`reproduces` needs an order and a field, such as `constant(u) in continuity`",
+                    )
+                })?;
+                let inner;
+                parenthesized!(inner in s);
+                let field: Ident = inner.parse()?;
+                if !inner.is_empty() {
+                    return Err(inner.error("one field: `constant(u)`"));
+                }
+                s.parse::<Token![in]>().map_err(|e| {
+                    syn::Error::new(e.span(), "expected `in` and the effects that reproduce it")
+                })?;
+                let effects = parse_names(s, 1, "`reproduces`")?;
+                Ok(Item::Reproduces {
+                    order,
+                    field,
+                    effects,
+                })
+            },
+            rest,
+        ),
         "remove" => Ok(Item::Remove(syn::parse::Parser::parse2(
             |s: ParseStream| {
                 let names = syn::punctuated::Punctuated::<Ident, Token![,]>::parse_terminated(s)?;
@@ -646,7 +682,7 @@ fn parse_item(input: ParseStream) -> syn::Result<Item> {
             input.parse::<Token![;]>()?;
             Ok(Item::Pair { name, expr })
         }
-        "always" | "exclusive" | "specialise" | "remove" | "conserves"
+        "always" | "exclusive" | "specialise" | "remove" | "conserves" | "reproduces"
             if input.peek2(Token![:]) =>
         {
             parse_effect_item(input, head.to_string().as_str())
@@ -869,6 +905,11 @@ impl fmt::Display for SchemeDef {
                 Item::Remove(names) => writeln!(f, "    remove: {};", join(names))?,
                 Item::Conserves(names) => writeln!(f, "    conserves: {};", join(names))?,
                 Item::Limit { kind, expr } => writeln!(f, "    limit {kind}: {expr};")?,
+                Item::Reproduces {
+                    order,
+                    field,
+                    effects,
+                } => writeln!(f, "    reproduces: {order}({field}) in {};", join(effects))?,
                 Item::Exclusive(names) => writeln!(f, "    exclusive: {};", join(names))?,
                 Item::Specialise(sets) => writeln!(
                     f,

@@ -33,6 +33,8 @@ fn replacing_one_effect_equals_the_block_written_out() {
             d(x)/dt = u;
             limit viscous: nu;
             conserves: momentum;
+            reproduces: constant(u) in continuity, viscosity;
+            reproduces: constant(rho) in diffusion;
             always: continuity, pressure;
         }
     };
@@ -66,6 +68,8 @@ fn additions_follow_the_parents_items_and_redefinitions_stay_in_place() {
             d(x)/dt = u;
             limit viscous: nu;
             conserves: momentum;
+            reproduces: constant(u) in continuity, viscosity, viscosity_morris;
+            reproduces: constant(rho) in diffusion;
             always: continuity, pressure;
             exclusive: viscosity, viscosity_morris;
             param eps: 1;
@@ -99,6 +103,8 @@ fn removing_the_continuity_effect_and_a_parameter_trims_always_and_exclusive() {
             d(x)/dt = u;
             limit viscous: nu;
             conserves: momentum;
+            // The claim on `rho` lost all its effects and went.
+            reproduces: constant(u) in viscosity, viscosity_morris;
             always: pressure;
             exclusive: viscosity, viscosity_morris;
             param rho_floor: kg/m^3;

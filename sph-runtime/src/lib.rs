@@ -45,7 +45,8 @@ pub mod wall_motion;
 pub use domain::Domain;
 pub use particles::{Kind, Particle, Particles};
 pub use scheme::{
-    AfterStepContext, Contribution, FieldContext, RateContext, RateSet, Rates, Scheme,
+    AfterStepContext, Consistency, Contribution, FieldContext, FieldOrder, RateContext, RateSet,
+    Rates, Scheme,
 };
 pub use simulation::{Simulation, SimulationConfig};
 pub use vector::{Vector, Vector2};

@@ -96,6 +96,38 @@ pub struct RateContext<'a, const D: usize> {
     pub spacing: f64,
 }
 
+/// The spatial order of a field a block says some effects reproduce exactly
+/// ([`Consistency`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FieldOrder {
+    /// The field has one value everywhere: an exact term is zero.
+    Constant,
+    /// The field is `a + G x`: an exact term has the same value at every particle with a
+    /// full neighbourhood (zero for a second-derivative term).
+    Linear,
+}
+
+impl FieldOrder {
+    /// The name a block writes (`constant`, `linear`).
+    pub fn name(self) -> &'static str {
+        match self {
+            FieldOrder::Constant => "constant",
+            FieldOrder::Linear => "linear",
+        }
+    }
+}
+
+/// A block's claim `reproduces: ORDER(FIELD) in EFFECTS;`: each listed effect's terms are
+/// exact, on any particle arrangement, when `field` is of that order in space and the other
+/// fields are uniform (velocity zero unless it is the field).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Consistency {
+    pub order: FieldOrder,
+    /// `rho`, `u`, or `p` where the scheme evolves it.
+    pub field: &'static str,
+    pub effects: &'static [&'static str],
+}
+
 /// One rate term's contribution to one particle's rate: what a run-time report shows to say
 /// which physics drove a particle out of bounds.
 #[derive(Clone, Debug, PartialEq)]
@@ -180,6 +212,12 @@ pub trait Scheme<const D: usize>: Send + Sync {
     /// What the scheme says its rates conserve (`conserves: momentum;` in a block): the
     /// generated checks hold it to each (`sph check`). Hand-written schemes claim nothing.
     fn conserves(&self) -> &'static [&'static str] {
+        &[]
+    }
+
+    /// The fields the scheme says some effects reproduce exactly (`reproduces: ...;` in a
+    /// block): the generated checks hold those effects to it (`sph check`).
+    fn reproduces(&self) -> &'static [Consistency] {
         &[]
     }
 

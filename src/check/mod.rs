@@ -15,6 +15,7 @@ use sph_runtime::pair_pass::Execution;
 use sph_runtime::{Domain, Particle, Particles, RateContext, RateSet, Rates, Scheme, Vector2};
 use std::fmt;
 
+pub mod consistency;
 pub mod properties;
 pub mod terms;
 

@@ -7,6 +7,7 @@
 //! | translation | random set with walls | rates after moving every particle and the domain by a vector |
 //! | rotation | random set with walls; free fluid | rates after a quarter turn (exact in floating point), and after 0.3 rad, rotated back |
 //! | rest | regular periodic lattice at `1.01 rho0`, `u = 0`, no body force | `max |drho| / (rho0 c0 / h)` and `max |du| / (c0^2 / h)` |
+//! | reproduces, per claim and effect | the claimed field constant or linear, see [`super::consistency`] | the term's deviation from exact, relative to its size for random fields |
 //! | momentum, per effect | random periodic set, no body force | `|sum_i m_i a_i| / sum_i |m_i a_i|` for each effect's `d(u)/dt` |
 //!
 //! The first four hold for every correct scheme (to round-off: the sums run in another order)
@@ -14,7 +15,9 @@
 //! antisymmetric form (`m_i a_ij = -m_j a_ji`: the paper's pressure and viscosity) and not for
 //! others (a body force, a renormalised or shifting term), so it is reported per effect, and
 //! judged (to [`ROUND_OFF`], every effect) only for a scheme that says it conserves momentum
-//! (`conserves: momentum;` in its block, [`Scheme::conserves`]).
+//! (`conserves: momentum;` in its block, [`Scheme::conserves`]). Consistency is a property
+//! of particular forms too, so only what the block claims (`reproduces: ...;`,
+//! [`Scheme::reproduces`]) is checked, and judged to [`ROUND_OFF`].
 
 use super::{context, prepare, random_set, RandomSet};
 use sph_runtime::kernel::SmoothingKernel;
@@ -80,11 +83,14 @@ impl fmt::Display for PropertyReport {
                 Some(b) if r.name.starts_with("momentum: ") => format!(
                     "FAILS (bound {b:.0e}): the block says `conserves: momentum`, but this effect's d(u)/dt is not pairwise antisymmetric"
                 ),
+                Some(b) if r.name.starts_with("reproduces ") => format!(
+                    "FAILS (bound {b:.0e}): the block says `reproduces`, but this effect is not exact for such a field"
+                ),
                 Some(b) => format!("FAILS (bound {b:.0e})"),
                 None if r.value <= ROUND_OFF => "conserved".into(),
                 None => "not conserved (not a pairwise antisymmetric form)".into(),
             };
-            writeln!(f, "  {:<28} {:.3e}  {verdict}", r.name, r.value)?;
+            writeln!(f, "  {:<38} {:.3e}  {verdict}", r.name, r.value)?;
         }
         Ok(())
     }
@@ -92,12 +98,12 @@ impl fmt::Display for PropertyReport {
 
 /// A set's particles as lists (fluid, walls) with the walls' ghost velocities, to rebuild it
 /// transformed.
-struct Lists {
-    fluid: Vec<Particle<2>>,
-    walls: Vec<(Particle<2>, Vector2)>,
+pub(super) struct Lists {
+    pub(super) fluid: Vec<Particle<2>>,
+    pub(super) walls: Vec<(Particle<2>, Vector2)>,
 }
 
-fn lists(p: &Particles<2>) -> Lists {
+pub(super) fn lists(p: &Particles<2>) -> Lists {
     let at = |i: usize| Particle {
         x: p.x[i],
         u: p.u[i],
@@ -111,7 +117,7 @@ fn lists(p: &Particles<2>) -> Lists {
     }
 }
 
-fn rebuild(l: &Lists) -> Particles<2> {
+pub(super) fn rebuild(l: &Lists) -> Particles<2> {
     let walls: Vec<Particle<2>> = l.walls.iter().map(|w| w.0).collect();
     let mut p = Particles::new(&l.fluid, &walls);
     for (k, w) in p.walls().zip(&l.walls) {
@@ -312,6 +318,9 @@ pub fn properties(scheme: &dyn Scheme<2>, dx: f64) -> PropertyReport {
     let drho = r.drho.iter().fold(0.0f64, |m, v| m.max(v.abs())) / (rho0 * c0 / h);
     let du = r.du.iter().fold(0.0f64, |m, v| m.max(v.norm())) / (c0 * c0 / h);
     rows.push(bounded("rest", drho.max(du)));
+
+    // The consistency the block claims.
+    rows.extend(super::consistency::rows(scheme, dx));
 
     // Momentum per effect, on the periodic set without body force.
     let (mut p, domain) = random_set(periodic, dx, rho0);

@@ -35,5 +35,7 @@ sph_scheme! {
         field grad_rho: vec kg/m^4;
         grad_rho = inverse(sum_j(outer(gradW_ij, dx_ij) * V_j)) * sum_j((rho_j - rho_i) * gradW_ij * V_j);
         effect diffusion: d(rho)/dt += delta * h * c0 * sum_j(2 * (rho_j - rho_i - 0.5 * dot(grad_rho_i + fluid_j * grad_rho_j + (1 - fluid_j) * grad_rho_i, dx_ij)) * dot(dx_ij, gradW_ij) / (r2_ij + 0.01 * h * h) * V_j);
+        // What the renormalised correction is for: no diffusion of a linear (hydrostatic) density.
+        reproduces: linear(rho) in diffusion;
     }
 }

@@ -32,6 +32,8 @@ sph_scheme! {
         // Monaghan's (2005) equivalent kinematic viscosity of the artificial viscosity.
         limit viscous: alpha * h * c0 / (2 * (dim + 2));
         conserves: momentum;
+        reproduces: constant(u) in continuity, viscosity;
+        reproduces: constant(rho) in diffusion;
         always: continuity, pressure;
     }
 }

@@ -40,6 +40,8 @@ sph_scheme! {
         d(x)/dt = u;
         limit viscous: nu;
         conserves: momentum;
+        reproduces: constant(u) in continuity, viscosity, viscosity_morris;
+        reproduces: constant(rho) in diffusion, diffusion_fluid;
         always: continuity, pressure;
         exclusive: diffusion, diffusion_fluid;
         exclusive: viscosity, viscosity_morris;

@@ -44,6 +44,8 @@ sph_scheme! {
         d(x)/dt = u;
         limit viscous: nu;
         conserves: momentum;
+        reproduces: constant(u) in continuity, compressibility, viscosity, viscosity_morris;
+        reproduces: constant(p) in damping;
         always: continuity, compressibility, pressure;
         exclusive: viscosity, viscosity_morris;
     }

@@ -167,3 +167,74 @@ fn the_viscous_limit_is_the_one_the_block_declares() {
     assert!((in_3d.kinematic_viscosity() - monaghan(3.0)).abs() < 1e-18);
     assert_ne!(in_2d.kinematic_viscosity(), in_3d.kinematic_viscosity());
 }
+
+sph_scheme! {
+    /// Claims a check must refuse: the Molteni–Colagrossi diffusion `(rho_j - rho_i)` is exact
+    /// for a constant density but not for a linear one; the `(p_i + p_j)` pressure is not exact
+    /// even for a constant one (`sum_j gradW_ij V_j` vanishes only on a regular lattice).
+    pub scheme Overclaimed extends mueller2024 {
+        reproduces: linear(rho) in diffusion;
+        reproduces: constant(rho) in diffusion, pressure;
+    }
+}
+
+#[test]
+fn consistency_claims_hold_where_the_form_is_exact_and_fail_where_it_is_not() {
+    // δ-SPH's renormalised correction: no diffusion of a linear density, to round-off.
+    let delta = find("antuono2010").expect("in the catalog");
+    let report = properties((delta.make)().as_ref(), CHECK_DX);
+    let exact = row(&report, "reproduces linear(rho): diffusion");
+    assert!(exact < 1e-12, "{report}");
+    // The paper's claims hold (the catalog test checks `holds` for every scheme).
+    let paper = properties((find("mueller2024").unwrap().make)().as_ref(), CHECK_DX);
+    for name in [
+        "reproduces constant(u): continuity",
+        "reproduces constant(u): viscosity",
+        "reproduces constant(rho): diffusion",
+    ] {
+        assert!(row(&paper, name) < 1e-12, "{name}\n{paper}");
+    }
+    // The overclaimed block fails exactly its two false rows, far above round-off.
+    let scheme = Overclaimed::new(
+        CHECK_H,
+        OverclaimedParams {
+            c0: 20.0,
+            rho0: 1000.0,
+            nu: 1e-6,
+            delta: 0.1,
+        },
+    );
+    assert_eq!(
+        Overclaimed::<2>::REPRODUCES.len(),
+        3,
+        "the parent's constant(u) claim is kept, its constant(rho) one replaced"
+    );
+    let report = properties(&scheme, CHECK_DX);
+    let failing: Vec<&str> = report
+        .rows
+        .iter()
+        .filter(|r| !r.holds())
+        .map(|r| r.name.as_str())
+        .collect();
+    assert_eq!(
+        failing,
+        [
+            "reproduces constant(rho): pressure",
+            "reproduces linear(rho): diffusion"
+        ],
+        "{report}"
+    );
+    assert!(
+        row(&report, "reproduces linear(rho): diffusion") > 1e-3,
+        "{report}"
+    );
+    assert!(
+        row(&report, "reproduces constant(rho): pressure") > 1e-3,
+        "{report}"
+    );
+    assert!(
+        row(&report, "reproduces constant(rho): diffusion") < 1e-12,
+        "{report}"
+    );
+    assert!(report.to_string().contains("says `reproduces`"), "{report}");
+}

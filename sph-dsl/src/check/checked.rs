@@ -93,6 +93,8 @@ pub struct Checked {
     /// What the block says its rates conserve (`conserves: momentum;`), which the generated
     /// checks hold it to.
     pub conserves: Vec<Conserved>,
+    /// The consistency it claims for some effects (`reproduces: constant(u) in continuity;`).
+    pub reproduces: Vec<super::Reproduces>,
     /// The time-step limits the block sets (`limit viscous: nu;`).
     pub limits: Vec<Limit>,
 }
@@ -205,6 +207,15 @@ impl fmt::Display for Checked {
         if !self.conserves.is_empty() {
             let names: Vec<&str> = self.conserves.iter().map(|q| q.name()).collect();
             writeln!(f, "  conserves {}", names.join(", "))?;
+        }
+        for c in &self.reproduces {
+            writeln!(
+                f,
+                "  reproduces {}({}) in {}",
+                c.order.name(),
+                c.field,
+                c.effects.join(", ")
+            )?;
         }
         Ok(())
     }

@@ -14,7 +14,8 @@
 //! name declared below it: the declarations (`kernel:`, `param`, `field`), the pair
 //! definitions (each after those it reads, `pair_order.rs`), then the terms item by item
 //! (equations, rates, `after_step` updates, `d(x)/dt`, `conserves:`, `limit`), the kernel
-//! ([`kernel`]), the fields read but never defined, the effects (`effects.rs`), what the
+//! ([`kernel`]), the fields read but never defined, the effects (`effects.rs`), the
+//! consistency claims (`reproduces.rs`), what the
 //! graph stage relies on (`lowering.rs`) and the parameters nothing reads. The expression
 //! checker (`expr.rs`) turns each expression into a [`Typed`] tree (`typed.rs`); the result
 //! is a [`Checked`] scheme (`checked.rs`).
@@ -25,6 +26,7 @@ mod expr;
 pub mod kernel;
 mod lowering;
 mod pair_order;
+mod reproduces;
 mod typed;
 
 pub use crate::units::{integer_power, MAX_INTEGER_POWER};
@@ -32,6 +34,7 @@ pub use checked::{
     Checked, Conserved, EffectDecl, Effects, Equation, FieldInfo, Limit, LimitKind, ParamInfo,
     RateTerm,
 };
+pub use reproduces::{Order, Reproduces};
 pub use typed::{TKind, Typed};
 
 use crate::builtins::{AuxName, Locality, PairTerm, Shape, Storage};
@@ -69,7 +72,7 @@ pub fn check(def: &SchemeDef, diag: &mut Diagnostics) -> Option<Checked> {
         .iter()
         .map(|p| (p.name.clone(), p.shape == Shape::Vector))
         .collect();
-    c.diag.stub_companions(&def.name, &stub_params);
+    c.diag.stub_companions(&stub_params);
     pair_definitions(&mut c, def);
     let terms = terms(&mut c, def);
     let kernel = kernel::resolve(def, kernel.as_ref(), c.diag);
@@ -78,6 +81,14 @@ pub fn check(def: &SchemeDef, diag: &mut Diagnostics) -> Option<Checked> {
     }
     undefined_reads(&mut c, def, &terms.defined);
     let effects = check_effects(&mut c, def);
+    let reproduces = reproduces::claims(
+        &def.items,
+        &c.fields,
+        &terms.equations,
+        &terms.rates,
+        &effects,
+        c.diag,
+    );
     // What the lowering relies on, asked only of a block without other errors (a term dropped
     // for an error would otherwise look missing).
     if c.diag.is_empty() {
@@ -103,6 +114,7 @@ pub fn check(def: &SchemeDef, diag: &mut Diagnostics) -> Option<Checked> {
         after_step: terms.after_step,
         effects,
         conserves: terms.conserves,
+        reproduces,
         limits: terms.limits,
     })
 }

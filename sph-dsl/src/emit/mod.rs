@@ -183,6 +183,14 @@ pub fn emit(checked: &Checked, plan: &Plan) -> TokenStream {
         None => quote!(0.0),
     };
     let conserves: Vec<&str> = checked.conserves.iter().map(|q| q.name()).collect();
+    let reproduces = checked.reproduces.iter().map(|c| {
+        let order = match c.order {
+            crate::check::Order::Constant => quote!(#rt::FieldOrder::Constant),
+            crate::check::Order::Linear => quote!(#rt::FieldOrder::Linear),
+        };
+        let (field, effects) = (c.field, &c.effects);
+        quote!(#rt::Consistency { order: #order, field: #field, effects: &[#(#effects),*] })
+    });
     let plan_text = plan.to_string();
     let evolves_p = plan.evolves_p;
     let fields_fn = e.fields_fn();
@@ -254,6 +262,7 @@ pub fn emit(checked: &Checked, plan: &Plan) -> TokenStream {
             plan: quote!(#plan_text),
             kernel: kernel_choice,
             conserves: quote!(&[#(#conserves),*]),
+            reproduces: quote!(&[#(#reproduces),*]),
             effects: quote!(effects: &[#(#effect_infos),*], exclusive: &[#(#exclusive),*]),
             variants: quote!(&[#(#variant_masks),*]),
             fixed: quote!(#fixed),

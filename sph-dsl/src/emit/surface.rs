@@ -26,6 +26,8 @@ pub struct Consts {
     pub plan: TokenStream,
     pub kernel: TokenStream,
     pub conserves: TokenStream,
+    /// `&[Consistency { .. }, ..]`.
+    pub reproduces: TokenStream,
     /// The fields of the `EffectTable`: `effects: &[...], exclusive: &[...]`.
     pub effects: TokenStream,
     pub variants: TokenStream,
@@ -111,6 +113,7 @@ pub fn stub(name: &Ident, params: &[(Ident, bool)]) -> TokenStream {
                 &::sph::kernels::WENDLAND_C2
             )),
             conserves: empty(),
+            reproduces: empty(),
             effects: quote!(effects: &[], exclusive: &[]),
             variants: empty(),
             fixed: quote!(0),
@@ -167,6 +170,7 @@ pub fn write(s: &Surface<'_>) -> TokenStream {
         plan,
         kernel,
         conserves,
+        reproduces,
         effects,
         variants,
         fixed,
@@ -238,6 +242,10 @@ pub fn write(s: &Surface<'_>) -> TokenStream {
             /// What the block says its rates conserve (`conserves: ...;`), which the generated
             /// checks hold it to.
             pub const CONSERVES: &'static [&'static str] = #conserves;
+
+            /// The consistency the block claims (`reproduces: ...;`), which the generated
+            /// checks hold the named effects to.
+            pub const REPRODUCES: &'static [#rt::Consistency] = #reproduces;
 
             /// The scheme's effects and which of them exclude each other.
             pub const EFFECTS: #rt::effects::EffectTable = #rt::effects::EffectTable { #effects };
@@ -388,6 +396,9 @@ pub fn write(s: &Surface<'_>) -> TokenStream {
             }
             fn conserves(&self) -> &'static [&'static str] {
                 Self::CONSERVES
+            }
+            fn reproduces(&self) -> &'static [#rt::Consistency] {
+                Self::REPRODUCES
             }
             fn stages(&self) -> &'static [(&'static str, &'static str)] {
                 Self::STAGES
