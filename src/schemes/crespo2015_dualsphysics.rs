@@ -15,25 +15,18 @@
 use sph_macros::sph_scheme;
 
 sph_scheme! {
-    /// DualSPHysics-style WCSPH: Tait EOS, Monaghan artificial viscosity on approaching pairs,
-    /// Molteni–Colagrossi diffusion.
-    pub scheme Crespo2015 {
-        kernel: wendland_c2;
-        param c0: m/s, rho0: kg/m^3, alpha: 1, delta: 1;
-        field rho: kg/m^3, p: Pa, u: vec m/s;
+    /// DualSPHysics' default scheme (Crespo et al. 2015): the paper's block with the Tait
+    /// equation of state, the `m_j` continuity, the `p/rho^2` pressure form and Monaghan's
+    /// artificial viscosity on approaching pairs (diffusion and gravity are the paper's).
+    pub scheme Crespo2015 extends mueller2024 {
+        remove: nu, pi_ij, viscosity_morris, diffusion_fluid;
+        param alpha: 1;
         pair mu_ij = h * dot(u_j - u_i, dx_ij) / (r2_ij + 0.01 * h * h);
         p = c0 * c0 * rho0 / 7 * (pow(rho / rho0, 7) - 1);
         effect continuity: d(rho)/dt += sum_j(m_j * dot(u_i - u_j, gradW_ij));
-        effect diffusion: d(rho)/dt += delta * h * c0 * sum_j(2 * (rho_j - rho_i) * dot(dx_ij, gradW_ij) / (r2_ij + 0.01 * h * h) * V_j);
         effect pressure: d(u)/dt += -sum_j(m_j * (p_i / (rho_i * rho_i) + p_j / (rho_j * rho_j)) * gradW_ij);
         effect viscosity: d(u)/dt += alpha * c0 * sum_j(m_j * select(mu_ij < 0, mu_ij, 0) * 2 / (rho_i + rho_j) * gradW_ij);
-        effect gravity: d(u)/dt += body_force;
-        d(x)/dt = u;
         // Monaghan's (2005) equivalent kinematic viscosity of the artificial viscosity.
         limit viscous: alpha * h * c0 / (2 * (dim + 2));
-        conserves: momentum;
-        reproduces: constant(u) in continuity, viscosity;
-        reproduces: constant(rho) in diffusion;
-        always: continuity, pressure;
     }
 }

@@ -27,26 +27,19 @@
 use sph_macros::sph_scheme;
 
 sph_scheme! {
-    /// EDAC (Ramachandran & Puri 2019): pressure evolved with entropic damping, no equation of
-    /// state.
-    pub scheme Ramachandran2019 {
-        kernel: wendland_c2;
-        param c0: m/s, rho0: kg/m^3, nu: m^2/s, edac_alpha: 1;
-        field rho: kg/m^3, p: Pa, u: vec m/s;
-        pair pi_ij = 8 * dot(ug_j - u_i, dx_ij) / (r2_ij + 0.01 * h * h);
-        effect continuity: d(rho)/dt += -rho_i * sum_j(dot(u_j - u_i, gradW_ij) * V_j);
+    /// EDAC (Ramachandran & Puri 2019): the paper's block with the pressure evolved with
+    /// entropic damping instead of an equation of state (`remove: p` drops the field with its
+    /// equation; it comes back evolved), and EDAC's pressure gradient. Continuity, viscosity
+    /// and gravity are the paper's.
+    pub scheme Ramachandran2019 extends mueller2024 {
+        remove: p, delta, diffusion, diffusion_fluid;
+        param edac_alpha: 1;
+        field p: Pa;
         effect compressibility: d(p)/dt += rho_i * c0 * c0 * sum_j(m_j / rho_j * dot(u_i - u_j, gradW_ij));
         effect damping: d(p)/dt += edac_alpha * h * c0 / 8 * sum_j((V_i * V_i + V_j * V_j) / m_i * 2 * rho_i * rho_j / (rho_i + rho_j) * (p_j - p_i) * dot(dx_ij, gradW_ij) / (r2_ij + 0.01 * h * h));
         effect pressure: d(u)/dt += -1 / m_i * sum_j((V_i * V_i + V_j * V_j) * (rho_j * p_i + rho_i * p_j) / (rho_i + rho_j) * gradW_ij);
-        effect viscosity: d(u)/dt += nu * rho0 / rho_i * sum_j(pi_ij * gradW_ij * V_j);
-        effect viscosity_morris: d(u)/dt += nu / rho_i * sum_j((rho_i + rho_j) * dot(dx_ij, gradW_ij) / (r2_ij + 0.01 * h * h) * (ug_j - u_i) * V_j);
-        effect gravity: d(u)/dt += body_force;
-        d(x)/dt = u;
-        limit viscous: nu;
-        conserves: momentum;
+        always: compressibility;
         reproduces: constant(u) in continuity, compressibility, viscosity, viscosity_morris;
         reproduces: constant(p) in damping;
-        always: continuity, compressibility, pressure;
-        exclusive: viscosity, viscosity_morris;
     }
 }
