@@ -24,6 +24,8 @@ impl Emitter<'_> {
             Storage::U => quote!(p.u[#idx]),
             Storage::X => quote!(p.x[#idx]),
             Storage::M => quote!(p.m[#idx]),
+            // In a pair loop, from the volumes the loop computed before it (`pair_loop`).
+            Storage::V if env == Env::Pair => quote!(__vol(#idx)),
             Storage::V => quote!((p.m[#idx] / p.rho[#idx])),
             Storage::Ug => quote!(p.ug[#idx]),
             Storage::Fluid => quote!((if #idx < nf { 1.0f64 } else { 0.0f64 })),

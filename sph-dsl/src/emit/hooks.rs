@@ -2,6 +2,7 @@
 //! one row, for the per-effect tables), `after_step` (the after-step pass, e.g. shifting) and
 //! `update_fields` (fields defined by equations with sums, before the equation of state).
 
+use super::rates::Rows;
 use super::{node_ident, Emitter, Env};
 use crate::builtins::{Shape, Storage};
 use crate::graph::{Node, NodeId};
@@ -25,7 +26,7 @@ impl Emitter<'_> {
             .collect();
         let slots: BTreeSet<usize> = passes.iter().flat_map(|p| p.sums.iter().copied()).collect();
         let (acc_ty, acc_zero) = self.accumulator(&slots, false);
-        let (before, per_pair) = self.pair_loop(&passes, |_| quote!(true), None);
+        let (before, per_pair) = self.pair_loop(&passes, |_| quote!(true), None, Rows::One);
         let mut terms = TokenStream::new();
         for r in plan.rates.iter().filter(|r| r.field != Storage::X) {
             let field = r.field.name();
@@ -99,8 +100,12 @@ impl Emitter<'_> {
             .collect();
         let slots: BTreeSet<usize> = pass.iter().flat_map(|p| p.sums.iter().copied()).collect();
         let (acc_ty, acc_zero) = self.accumulator(&slots, false);
-        let (before, per_pair) =
-            self.pair_loop(&pass, |k| self.effects_on(&plan.sum_effects(k)), None);
+        let (before, per_pair) = self.pair_loop(
+            &pass,
+            |k| self.effects_on(&plan.sum_effects(k)),
+            None,
+            Rows::All,
+        );
         let row = self.rate_row(Storage::X, true);
         // Nothing to do, not even the pair loop, when every update's effect is off.
         let names: Vec<&str> = plan
@@ -193,7 +198,7 @@ impl Emitter<'_> {
                 .collect();
             let slots: BTreeSet<usize> = pass.iter().flat_map(|p| p.sums.iter().copied()).collect();
             let (acc_ty, acc_zero) = self.accumulator(&slots, false);
-            let (before, per_pair) = self.pair_loop(&pass, |_| quote!(true), None);
+            let (before, per_pair) = self.pair_loop(&pass, |_| quote!(true), None, Rows::All);
             let nodes = g.reachable(&[expr], true);
             let b = self.bindings(&nodes, Env::Row);
             let total = node_ident(expr);

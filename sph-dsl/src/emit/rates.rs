@@ -9,6 +9,14 @@ use proc_macro2::TokenStream;
 use quote::{format_ident, quote};
 use std::collections::BTreeSet;
 
+/// How many rows a pair loop runs over: every row (a pass), or one (`contributions`), which
+/// decides what is worth computing per particle before it.
+#[derive(Clone, Copy, PartialEq)]
+pub(super) enum Rows {
+    All,
+    One,
+}
+
 impl Emitter<'_> {
     /// The pieces of one loop over the pair list computing the sums of `passes`:
     /// `(before the loop, per pair)`. `cond(k)` guards the accumulation of slot `k`. With
@@ -19,6 +27,7 @@ impl Emitter<'_> {
         passes: &[&PairPass],
         cond: impl Fn(usize) -> TokenStream,
         min_r2: Option<usize>,
+        rows: Rows,
     ) -> (TokenStream, TokenStream) {
         let g = &self.plan.graph;
         let rt = quote!(::sph::__private::runtime);
@@ -66,6 +75,9 @@ impl Emitter<'_> {
                 };
             ));
         }
+        let reads_volume = pair_nodes
+            .iter()
+            .any(|n| matches!(g.node(*n), Node::Field(Storage::V, _)));
         // Constants are computed once before the loop, everything else per pair.
         let (constants, pair_nodes): (Vec<NodeId>, Vec<NodeId>) = pair_nodes
             .into_iter()
@@ -83,6 +95,18 @@ impl Emitter<'_> {
             per_pair.extend(quote!(if j != i && __r2 < a.#pos { a.#pos = __r2; }));
         }
         let mut before = self.bindings(&constants, Env::Pair);
+        if reads_volume {
+            // `V = m / rho` once per particle rather than a division per pair (the
+            // `precomputed volume` of the pass list; the same quotient, so the same bits).
+            before.extend(match rows {
+                Rows::All => quote!(
+                    let __vol_column: ::std::vec::Vec<f64> =
+                        p.m.iter().zip(&p.rho).map(|(m, rho)| m / rho).collect();
+                    let __vol = |k: usize| __vol_column[k];
+                ),
+                Rows::One => quote!(let __vol = |k: usize| p.m[k] / p.rho[k];),
+            });
+        }
         if reads_kernel {
             let path = &self.checked.kernel.path;
             before.extend(quote!(
@@ -275,6 +299,7 @@ impl Emitter<'_> {
                 c
             },
             min_r2,
+            Rows::All,
         );
         let store_min = min_r2.map(|k| {
             let pos = syn::Index::from(k);
@@ -301,5 +326,40 @@ impl Emitter<'_> {
                 #store_min
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use quote::quote;
+
+    /// The volume of a pair loop comes from a column computed before it, once per particle;
+    /// the one-row `contributions` divides in place (a column would cost a pass over every
+    /// particle for one row).
+    #[test]
+    fn pair_loops_read_the_volume_from_a_column() {
+        let c = crate::compile(quote! {
+            pub scheme Volumes {
+                kernel: wendland_c2;
+                param c0: m/s, rho0: kg/m^3;
+                field rho: kg/m^3, p: Pa, u: vec m/s;
+                p = c0 * c0 * (rho - rho0);
+                effect continuity: d(rho)/dt += -rho_i * sum_j(dot(u_j - u_i, gradW_ij) * V_j);
+                effect pressure: d(u)/dt += -1 / rho_i * sum_j((p_j + p_i) * gradW_ij * V_j);
+                d(x)/dt = u;
+            }
+        })
+        .unwrap_or_else(|(d, _)| panic!("{:?}", d.messages()));
+        let code = c.tokens.to_string();
+        let (rates, contributions) = code.split_once("fn contributions").expect("both");
+        assert!(rates.contains("__vol (j)"), "{rates}");
+        assert!(rates.contains("__vol_column"), "{rates}");
+        assert!(!rates.contains("p . m [j] / p . rho [j]"), "{rates}");
+        let contributions = contributions.split("fn rates").next().unwrap();
+        assert!(!contributions.contains("__vol_column"), "{contributions}");
+        assert!(
+            contributions.contains("let __vol = | k : usize | p . m [k] / p . rho [k]"),
+            "{contributions}"
+        );
     }
 }

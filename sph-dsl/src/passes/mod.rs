@@ -6,6 +6,11 @@
 //! | pass | rewrite |
 //! | --- | --- |
 //! | `strength_reduction` | scalar factors out of dot products, `dot(dx, dx) -> r2`: `dot(dx_ij, gradW_ij) = dot(dx, dx F) -> F r2` (one multiplication for `3D - 1` flops) |
+//!
+//! Where a value is read from rather than what is computed is the emitter's: a pair loop
+//! that reads the volume `V = m / rho` computes it once per particle before the loop and
+//! reads that column per pair (`emit/rates.rs`, `pair_loop`): N divisions instead of one or
+//! two per pair, the same quotient, so the same bits.
 
 pub(crate) mod rebuild;
 mod strength;
