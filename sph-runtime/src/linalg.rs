@@ -24,37 +24,38 @@ pub fn inverse_or_identity<const D: usize>(m: &Matrix<D>) -> Matrix<D> {
     if !(scale.is_finite() && scale > 0.0) {
         return Matrix::<D>::identity();
     }
-    let bound = 1e-6 * scale.powi(D as i32);
-    // nalgebra's inverse and determinant need the dimension as a type-level number: the
-    // closed forms for 1, 2 and 3, LU on a heap matrix beyond.
-    let inverse = match D {
-        1 => fixed_inverse::<D, 1>(m, bound),
-        2 => fixed_inverse::<D, 2>(m, bound),
-        3 => fixed_inverse::<D, 3>(m, bound),
-        _ => {
-            let a = nalgebra::DMatrix::from_fn(D, D, |r, c| m[(r, c)]);
-            (a.determinant().abs() > bound)
-                .then(|| a.try_inverse())
-                .flatten()
-                .map(|i| Matrix::<D>::from_fn(|r, c| i[(r, c)]))
+    // Gauss–Jordan elimination with partial pivoting on `[a | inv]`; `det` is the product of
+    // the pivots (up to sign).
+    let (mut a, mut inv) = (*m, Matrix::<D>::identity());
+    let mut det = 1.0f64;
+    for c in 0..D {
+        let pivot = (c..D)
+            .max_by(|&x, &y| a[(x, c)].abs().total_cmp(&a[(y, c)].abs()))
+            .unwrap_or(c);
+        if a[(pivot, c)] == 0.0 {
+            return Matrix::<D>::identity();
         }
-    };
-    inverse
-        .filter(|i| i.iter().all(|v| v.is_finite()))
-        .unwrap_or_else(Matrix::<D>::identity)
-}
-
-/// `m^-1` through nalgebra's `N x N` closed form (`N == D`), when `|det m| > bound`.
-fn fixed_inverse<const D: usize, const N: usize>(m: &Matrix<D>, bound: f64) -> Option<Matrix<D>>
-where
-    nalgebra::Const<N>: nalgebra::DimMin<nalgebra::Const<N>, Output = nalgebra::Const<N>>,
-{
-    let a = nalgebra::SMatrix::<f64, N, N>::from_fn(|r, c| m[(r, c)]);
-    if a.determinant().abs() <= bound {
-        return None;
+        a.swap_rows(c, pivot);
+        inv.swap_rows(c, pivot);
+        let d = a[(c, c)];
+        det *= d;
+        for k in 0..D {
+            a[(c, k)] /= d;
+            inv[(c, k)] /= d;
+        }
+        for r in (0..D).filter(|&r| r != c) {
+            let f = a[(r, c)];
+            for k in 0..D {
+                a[(r, k)] -= f * a[(c, k)];
+                inv[(r, k)] -= f * inv[(c, k)];
+            }
+        }
     }
-    a.try_inverse()
-        .map(|i| Matrix::<D>::from_fn(|r, c| i[(r, c)]))
+    if det.abs() > 1e-6 * scale.powi(D as i32) && inv.iter().all(|v| v.is_finite()) {
+        inv
+    } else {
+        Matrix::<D>::identity()
+    }
 }
 
 /// The smallest eigenvalue of the symmetric matrix `m` (its lower triangle is ignored), by
