@@ -23,8 +23,9 @@ use super::{context, prepare, random_set, RandomSet};
 use sph_runtime::kernel::SmoothingKernel;
 use sph_runtime::{Consistency, Domain, FieldOrder, Particles, Scheme, Vector2};
 
-/// Per effect named in `claims`, the value of each of its contributions at each row of `rows`,
-/// flattened (density and velocity components in order).
+/// Per effect of `effects`, the values of its contributions at each row of `rows`, flattened
+/// (density and velocity components in order), at the state `p` with its pair list, fields
+/// and pressures prepared (and `evolved_p` applied after).
 fn values(
     scheme: &dyn Scheme<2>,
     mut p: Particles<2>,
@@ -50,8 +51,9 @@ fn values(
     out
 }
 
-/// The field `claim.field` set to `value(x)` in `l` (the others uniform, see the module docs);
-/// a pressure is set after the equation of state by the returned closure.
+/// The fluid of `l` with `field` (`rho` or `u`) set from `scalar` or `vector` at each
+/// position and the other fields uniform (see the module docs). A claimed pressure is set
+/// after the equation of state, in [`rows`].
 fn state(
     l: &Lists,
     rho0: f64,
