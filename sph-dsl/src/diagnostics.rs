@@ -13,7 +13,7 @@ pub struct Diagnostics {
     /// First token, last token, message.
     errors: Vec<(Span, Span, String)>,
     /// The parameters of the scheme being checked, for its stub (see
-    /// [`Diagnostics::stub_companions`]).
+    /// [`Diagnostics::record_stub_params`]).
     stub_params: Option<Vec<(Ident, bool)>>,
 }
 
@@ -43,11 +43,11 @@ impl Diagnostics {
     /// fails the expansion ends with its stub API ([`crate::emit::surface::stub`], the
     /// emitter's own items with empty constants and bodies that never run): code that builds
     /// and uses the scheme then adds no errors of its own to the block's.
-    pub fn stub_companions(&mut self, params: &[(Ident, bool)]) {
+    pub fn record_stub_params(&mut self, params: &[(Ident, bool)]) {
         self.stub_params = Some(params.to_vec());
     }
 
-    /// The parameters [`Diagnostics::stub_companions`] recorded, if it was called.
+    /// The parameters [`Diagnostics::record_stub_params`] recorded, if it was called.
     pub fn stub_params(&self) -> Option<&[(Ident, bool)]> {
         self.stub_params.as_deref()
     }

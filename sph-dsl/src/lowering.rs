@@ -58,7 +58,7 @@ pub fn lower(checked: &Checked) -> Lowered {
     let mut g = Graph::default();
     let pairs = &checked.pairs;
     let param_names: Vec<String> = checked.params.iter().map(|p| p.name.to_string()).collect();
-    let evolves_p = checked.rates.iter().any(|r| r.field == Storage::P);
+    let evolves_p = crate::check::evolves_pressure(&checked.rates);
     let fields = checked
         .equations
         .iter()

@@ -44,6 +44,12 @@ pub struct RateTerm {
     pub expr: Typed,
 }
 
+/// True when some term evolves the pressure (`d(p)/dt += ...`, EDAC) instead of an equation
+/// of state giving it.
+pub fn evolves_pressure(rates: &[RateTerm]) -> bool {
+    rates.iter().any(|r| r.field == Storage::P)
+}
+
 /// One named effect: the rate terms tagged `effect NAME:`.
 #[derive(Clone, Debug)]
 pub struct EffectDecl {

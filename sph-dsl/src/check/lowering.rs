@@ -21,7 +21,7 @@ pub(super) fn check_lowering(
     equations: &[Equation],
     rates: &[RateTerm],
 ) {
-    let evolves_p = rates.iter().any(|r| r.field == Storage::P);
+    let evolves_p = super::checked::evolves_pressure(rates);
     match equations.iter().find(|e| e.target == Storage::P) {
         Some(eq) => {
             let reads_more = eq.expr.any(&c.pairs, &|k| match k {

@@ -31,8 +31,8 @@ mod typed;
 
 pub use crate::units::{integer_power, MAX_INTEGER_POWER};
 pub use checked::{
-    Checked, Conserved, EffectDecl, Effects, Equation, FieldInfo, Limit, LimitKind, ParamInfo,
-    RateTerm,
+    evolves_pressure, Checked, Conserved, EffectDecl, Effects, Equation, FieldInfo, Limit,
+    LimitKind, ParamInfo, RateTerm,
 };
 pub use reproduces::{Order, Reproduces};
 pub use typed::{TKind, Typed};
@@ -72,7 +72,7 @@ pub fn check(def: &SchemeDef, diag: &mut Diagnostics) -> Option<Checked> {
         .iter()
         .map(|p| (p.name.clone(), p.shape == Shape::Vector))
         .collect();
-    c.diag.stub_companions(&stub_params);
+    c.diag.record_stub_params(&stub_params);
     pair_definitions(&mut c, def);
     let terms = terms(&mut c, def);
     let kernel = kernel::resolve(def, kernel.as_ref(), c.diag);

@@ -51,7 +51,7 @@ pub fn claims(
     effects: &Effects,
     diag: &mut Diagnostics,
 ) -> Vec<Reproduces> {
-    let evolves_p = rates.iter().any(|r| r.field == Storage::P);
+    let evolves_p = super::checked::evolves_pressure(rates);
     let mut out: Vec<Reproduces> = Vec::new();
     for item in items {
         let Item::Reproduces {
