@@ -3,6 +3,12 @@
 //! `sph study` records it with every row and re-measures a configuration when it changes;
 //! edits to the README, tests, benchmarks or `Cargo.lock` leave it as it is (a dependency
 //! update that changes results needs the study's file removed by hand).
+//!
+//! Also writes `kernel_library.rs` for `src/kernels/mod.rs`: a module per file of
+//! `src/kernels/` (but `mod.rs`), each holding one `sph_kernel!` item named as its file, and
+//! [`LIBRARY`](crate::kernels::LIBRARY) listing them in the order of the file names: the
+//! compiler's listing of that folder (`sph_dsl::library::kernel_names`, made by
+//! `sph-dsl/build.rs`), so that a new kernel is one new file and both see the same list.
 
 use std::path::{Path, PathBuf};
 
@@ -37,7 +43,38 @@ fn fnv1a(hash: &mut u64, bytes: &[u8]) {
     }
 }
 
+/// The module declarations and the `LIBRARY` array of the kernels in `src/kernels/`, named by
+/// the compiler's listing of that folder.
+fn kernel_library() -> String {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("src/kernels");
+    let names: Vec<&str> = sph_dsl::library::kernel_names().collect();
+    let mut out = String::new();
+    for n in &names {
+        let path = dir.join(format!("{n}.rs")).display().to_string();
+        out.push_str(&format!(
+            "#[path = {path:?}]\npub mod {n};\npub use {n}::{};\n",
+            n.to_uppercase()
+        ));
+    }
+    out.push_str(&format!(
+        "\n/// Every library kernel, in the order of their files' names.\npub static LIBRARY: [&KernelDef; {}] = [{}];\n",
+        names.len(),
+        names
+            .iter()
+            .map(|n| format!("&{}", n.to_uppercase()))
+            .collect::<Vec<_>>()
+            .join(", ")
+    ));
+    out
+}
+
 fn main() {
+    let out_dir = std::env::var("OUT_DIR").expect("OUT_DIR");
+    std::fs::write(
+        Path::new(&out_dir).join("kernel_library.rs"),
+        kernel_library(),
+    )
+    .expect("writing the kernel listing");
     let mut all = Vec::new();
     for input in INPUTS {
         println!("cargo:rerun-if-changed={input}");

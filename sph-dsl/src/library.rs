@@ -6,35 +6,13 @@
 //! one of these files rebuilds the compiler as well as the library.
 //!
 //! The library's kernels are read the same way, from `src/kernels/`, so that a block can
-//! name one (`kernel: wendland_c4;`) and the compiler knows its support and form.
+//! name one (`kernel: wendland_c4;`) and the compiler knows its support and form: every file
+//! there but `mod.rs`, listed by this crate's build script (a new kernel is one new file).
 
 use crate::kernel::KernelItem;
 use crate::syntax::SchemeDef;
 
-/// `(name, the text of the file that holds its `sph_kernel!` item)`.
-pub const KERNEL_SOURCES: [(&str, &str); 6] = [
-    ("gaussian", include_str!("../../src/kernels/gaussian.rs")),
-    (
-        "wendland_c2",
-        include_str!("../../src/kernels/wendland_c2.rs"),
-    ),
-    (
-        "wendland_c4",
-        include_str!("../../src/kernels/wendland_c4.rs"),
-    ),
-    (
-        "wendland_c6",
-        include_str!("../../src/kernels/wendland_c6.rs"),
-    ),
-    (
-        "cubic_spline",
-        include_str!("../../src/kernels/cubic_spline.rs"),
-    ),
-    (
-        "quintic_spline",
-        include_str!("../../src/kernels/quintic_spline.rs"),
-    ),
-];
+include!(concat!(env!("OUT_DIR"), "/kernel_sources.rs"));
 
 /// The names of the library's kernels.
 pub fn kernel_names() -> impl Iterator<Item = &'static str> {

@@ -2,43 +2,14 @@
 //! found by name ([`by_name`]) by scenes, the study and `sph explain`; a scheme block names
 //! one with `kernel: NAME;` (the compiler reads the same files).
 //!
-//! | kernel | file | support | source |
-//! | --- | --- | --- | --- |
-//! | Gaussian, truncated at `cutoff h` | [`gaussian`] | `cutoff h` (default 3) | the paper, §1 |
-//! | Wendland C2 | [`wendland_c2`] | `2h` | Wendland (1995); Dehnen & Aly (2012) |
-//! | Wendland C4 | [`wendland_c4`] | `2h` | Wendland (1995); Dehnen & Aly (2012) |
-//! | Wendland C6 | [`wendland_c6`] | `2h` | Wendland (1995); Dehnen & Aly (2012) |
-//! | cubic B-spline | [`cubic_spline`] | `2h` | Monaghan & Lattanzio (1985) |
-//! | quintic B-spline | [`quintic_spline`] | `3h` | Morris, Fox & Zhu (1997) |
-//!
-//! Adding one: a file here with its `sph_kernel!` item, a line in [`LIBRARY`], and its file
-//! in the compiler's list (`sph_dsl::library::KERNEL_SOURCES`) so blocks can name it.
+//! Each file here but this one holds one kernel item named as its file (its module docs give
+//! the source); the build script declares the modules and lists them in [`LIBRARY`], and the
+//! compiler reads the same files, so adding a kernel is adding its file. `sph explain
+//! --kernel NAME` prints one as written and as compiled.
 
-pub mod cubic_spline;
-pub mod gaussian;
-pub mod quintic_spline;
-pub mod wendland_c2;
-pub mod wendland_c4;
-pub mod wendland_c6;
-
-pub use cubic_spline::CUBIC_SPLINE;
-pub use gaussian::GAUSSIAN;
-pub use quintic_spline::QUINTIC_SPLINE;
-pub use wendland_c2::WENDLAND_C2;
-pub use wendland_c4::WENDLAND_C4;
-pub use wendland_c6::WENDLAND_C6;
+include!(concat!(env!("OUT_DIR"), "/kernel_library.rs"));
 
 use sph_runtime::kernel::{KernelChoice, KernelDef};
-
-/// Every library kernel.
-pub static LIBRARY: [&KernelDef; 6] = [
-    &GAUSSIAN,
-    &WENDLAND_C2,
-    &WENDLAND_C4,
-    &WENDLAND_C6,
-    &CUBIC_SPLINE,
-    &QUINTIC_SPLINE,
-];
 
 /// The library kernel called `name`.
 pub fn by_name(name: &str) -> Option<&'static KernelDef> {
