@@ -229,9 +229,11 @@ pub struct Discretisation {
     /// Gaussian's cut-off).
     #[serde(default)]
     pub cutoff: Option<f64>,
+    /// The neighbour search (default `verlet`: the same pairs as a rebuild every step, at
+    /// about three quarters of the step time).
     #[serde(default)]
     pub search: SearchName,
-    /// Verlet skin, in particle spacings.
+    /// Verlet skin, in particle spacings (default 0.5).
     #[serde(default)]
     pub verlet_skin: Option<f64>,
 }
@@ -240,9 +242,9 @@ pub struct Discretisation {
 #[derive(Clone, Copy, Debug, Default, Deserialize, PartialEq, Eq)]
 #[serde(rename_all = "snake_case")]
 pub enum SearchName {
-    #[default]
     Rebuild,
     Incremental,
+    #[default]
     Verlet,
 }
 

@@ -168,7 +168,7 @@ impl StudyPlan {
                 .vary("diffusion", &["off"])
                 .vary("integrator", &["euler"])
                 .vary("cfl", &["0.1", "0.4"])
-                .vary("search", &["verlet", "incremental"]),
+                .vary("search", &["rebuild", "incremental"]),
                 CasePlan {
                     configs: vec![Config::baseline().at(&poiseuille_fine)],
                     ..CasePlan::new("poiseuille", &[10, 15, 20, 30])
