@@ -229,8 +229,8 @@ pub struct Discretisation {
     /// Gaussian's cut-off).
     #[serde(default)]
     pub cutoff: Option<f64>,
-    /// The neighbour search (default `verlet`: the same pairs as a rebuild every step, at
-    /// about three quarters of the step time).
+    /// The neighbour search (default `verlet`: the same pairs as a rebuild every step; the
+    /// default dam break ran in 0.86× the rebuild's wall time, see the README).
     #[serde(default)]
     pub search: SearchName,
     /// Verlet skin, in particle spacings (default 0.5).
