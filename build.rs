@@ -9,6 +9,10 @@
 //! [`LIBRARY`](crate::kernels::LIBRARY) listing them in the order of the file names: the
 //! compiler's listing of that folder (`sph_dsl::library::kernel_names`, made by
 //! `sph-dsl/build.rs`), so that a new kernel is one new file and both see the same list.
+//!
+//! And `scheme_library.rs` for `src/schemes/mod.rs`, the same way: a module per scheme file,
+//! the re-export of its block's type and parameters, and `library()` listing them
+//! (`sph_dsl::library::schemes`).
 
 use std::path::{Path, PathBuf};
 
@@ -68,6 +72,35 @@ fn kernel_library() -> String {
     out
 }
 
+/// The module declarations, re-exports and `library()` of the schemes in `src/schemes/`, from
+/// the compiler's listing of that folder.
+fn scheme_library() -> String {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("src/schemes");
+    let entries = sph_dsl::library::schemes().unwrap_or_else(|e| panic!("{e}"));
+    let mut out = String::new();
+    for e in entries {
+        let path = dir.join(format!("{}.rs", e.file)).display().to_string();
+        out.push_str(&format!(
+            "#[path = {path:?}]\npub mod {file};\npub use {file}::{{{ty}, {ty}Params}};\n",
+            file = e.file,
+            ty = e.scheme
+        ));
+    }
+    out.push_str(
+        "\n/// Every scheme of the library, in the order of their files' names.\npub fn library() -> Vec<LibraryScheme> {\n    vec![\n",
+    );
+    for e in entries {
+        out.push_str(&format!(
+            "        library_entry!({}, {ty}, {ty}Params, {:?}),\n",
+            e.file,
+            e.extends.as_deref(),
+            ty = e.scheme
+        ));
+    }
+    out.push_str("    ]\n}\n");
+    out
+}
+
 fn main() {
     let out_dir = std::env::var("OUT_DIR").expect("OUT_DIR");
     std::fs::write(
@@ -75,6 +108,11 @@ fn main() {
         kernel_library(),
     )
     .expect("writing the kernel listing");
+    std::fs::write(
+        Path::new(&out_dir).join("scheme_library.rs"),
+        scheme_library(),
+    )
+    .expect("writing the scheme listing");
     let mut all = Vec::new();
     for input in INPUTS {
         println!("cargo:rerun-if-changed={input}");

@@ -1,14 +1,15 @@
-//! Lists the library's kernels for the compiler: every file of the `sph` crate's
-//! `src/kernels/` but `mod.rs` holds one `sph_kernel!` item named as its file, so that adding a
-//! kernel is adding its file (`library::KERNEL_SOURCES` is generated from the listing, and the
-//! `sph` crate's build script reads it to declare the modules and its `kernels::LIBRARY`).
+//! Lists the library for the compiler: every file of the `sph` crate's `src/kernels/` but
+//! `mod.rs` holds one `sph_kernel!` item named as its file, and every file of `src/schemes/`
+//! but `mod.rs` one `sph_scheme!` block with its `library_scheme!` entry. Adding a kernel or a
+//! scheme is adding its file: `library::KERNEL_SOURCES` and `library::SCHEME_SOURCES` are
+//! generated from the listing, and the `sph` crate's build script reads them to declare the
+//! modules, `kernels::LIBRARY` and the scheme registry.
 
 use std::path::Path;
 
-fn main() {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../src/kernels");
-    println!("cargo:rerun-if-changed={}", dir.display());
-    let mut names: Vec<String> = std::fs::read_dir(&dir)
+/// The stems of the `.rs` files of `dir` but `mod.rs`, sorted.
+fn stems(dir: &Path) -> Vec<String> {
+    let mut names: Vec<String> = std::fs::read_dir(dir)
         .map(|d| {
             d.filter_map(|e| e.ok())
                 .filter_map(|e| {
@@ -20,9 +21,17 @@ fn main() {
         })
         .unwrap_or_default();
     names.sort();
+    names
+}
+
+/// `pub const CONST: [(&str, &str); N]`: each file's stem with its text.
+fn listing(folder: &str, constant: &str, what: &str) -> String {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../src").join(folder);
+    println!("cargo:rerun-if-changed={}", dir.display());
+    let names = stems(&dir);
     let mut out = format!(
-        "/// `(name, the text of the file that holds its `sph_kernel!` item)`, in the order of\n\
-         /// the file names.\npub const KERNEL_SOURCES: [(&str, &str); {}] = [\n",
+        "/// `(file name without `.rs`, the text of the file that holds {what})`, in the order\n\
+         /// of the file names.\npub const {constant}: [(&str, &str); {}] = [\n",
         names.len()
     );
     for n in &names {
@@ -33,6 +42,12 @@ fn main() {
         ));
     }
     out.push_str("];\n");
-    let target = Path::new(&std::env::var("OUT_DIR").expect("OUT_DIR")).join("kernel_sources.rs");
-    std::fs::write(target, out).expect("writing the kernel listing");
+    out
+}
+
+fn main() {
+    let out = listing("kernels", "KERNEL_SOURCES", "its `sph_kernel!` item")
+        + &listing("schemes", "SCHEME_SOURCES", "its `sph_scheme!` block");
+    let target = Path::new(&std::env::var("OUT_DIR").expect("OUT_DIR")).join("library_sources.rs");
+    std::fs::write(target, out).expect("writing the library listing");
 }

@@ -19,7 +19,7 @@ use common::{quantiles, step_from, Snapshot};
 use criterion::{criterion_group, criterion_main, Criterion};
 use sph::scenes::spec::{SceneSpec, ThreadsSpec};
 use sph::scenes::variant::with_scheme;
-use sph::schemes::registry::{find_scheme, library, LibraryScheme};
+use sph::schemes::{find_scheme, library, LibraryScheme};
 use sph_runtime::Simulation;
 use std::time::Duration;
 

@@ -29,6 +29,17 @@ use syn::Ident;
 /// `def` with its parent's items merged in (unchanged when it extends nothing); `None` after
 /// an error (reported in `diag`).
 pub fn resolve(def: SchemeDef, diag: &mut Diagnostics) -> Option<SchemeDef> {
+    resolve_below(def, diag, &mut Vec::new())
+}
+
+/// [`resolve`] for a block whose descendants being resolved are `chain` (library names, the
+/// nearest last): a parent that extends another is resolved first, and a library block that
+/// extends itself through others is an error naming the cycle.
+fn resolve_below(
+    def: SchemeDef,
+    diag: &mut Diagnostics,
+    chain: &mut Vec<String>,
+) -> Option<SchemeDef> {
     let Some(parent_name) = def.parent.clone() else {
         let mut def = def;
         let mut ok = true;
@@ -63,6 +74,22 @@ pub fn resolve(def: SchemeDef, diag: &mut Diagnostics) -> Option<SchemeDef> {
             return None;
         }
         Some(Ok(p)) => p,
+    };
+    if chain.contains(&s) {
+        chain.push(s);
+        diag.error(
+            parent_name.span(),
+            format!("the library's blocks extend each other in a cycle: {}", chain.join(" extends ")),
+        );
+        return None;
+    }
+    let parent = if parent.parent.is_some() {
+        chain.push(s.clone());
+        let resolved = resolve_below(parent, diag, chain);
+        chain.pop();
+        resolved?
+    } else {
+        parent
     };
     let declared: Vec<String> = def
         .items

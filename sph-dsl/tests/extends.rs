@@ -139,3 +139,30 @@ fn a_child_inherits_the_parents_claims_and_limits_and_may_withdraw_or_replace_th
     assert_eq!(changed.checked.limits.len(), 1);
     assert_eq!(changed.checked.limits[0].expr.to_string(), "(2 * param#2)");
 }
+
+/// Any library scheme can be extended, also one that extends another: extending `crespo2015`
+/// (itself `extends mueller2024`) equals extending the paper's block with crespo2015's items
+/// and the change written out.
+#[test]
+fn extending_a_scheme_that_extends_equals_its_items_written_out() {
+    let extended = quote! {
+        pub scheme Mine extends crespo2015 {
+            param beta: 1;
+            effect viscosity: d(u)/dt += alpha * c0 * sum_j(m_j * select(mu_ij < 0, -mu_ij * (beta * mu_ij / c0 - 1), 0) * 2 / (rho_i + rho_j) * gradW_ij);
+        }
+    };
+    let written_out = quote! {
+        pub scheme Mine extends mueller2024 {
+            remove: nu, pi_ij, viscosity_morris, diffusion_fluid;
+            param alpha: 1;
+            param beta: 1;
+            pair mu_ij = h * dot(u_j - u_i, dx_ij) / (r2_ij + 0.01 * h * h);
+            p = c0 * c0 * rho0 / 7 * (pow(rho / rho0, 7) - 1);
+            effect continuity: d(rho)/dt += sum_j(m_j * dot(u_i - u_j, gradW_ij));
+            effect pressure: d(u)/dt += -sum_j(m_j * (p_i / (rho_i * rho_i) + p_j / (rho_j * rho_j)) * gradW_ij);
+            effect viscosity: d(u)/dt += alpha * c0 * sum_j(m_j * select(mu_ij < 0, -mu_ij * (beta * mu_ij / c0 - 1), 0) * 2 / (rho_i + rho_j) * gradW_ij);
+            limit viscous: alpha * h * c0 / (2 * (dim + 2));
+        }
+    };
+    assert_eq!(expanded(extended), expanded(written_out));
+}

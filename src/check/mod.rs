@@ -15,6 +15,7 @@ use sph_runtime::pair_pass::Execution;
 use sph_runtime::{Domain, Particle, Particles, RateContext, RateSet, Rates, Scheme, Vector2};
 use std::fmt;
 
+pub mod catalog;
 pub mod consistency;
 pub mod properties;
 pub mod terms;
@@ -250,12 +251,12 @@ pub fn compare(
     report
 }
 
-/// Compares `scheme` with the catalog entry `name` ([`crate::schemes::catalog`]) on
+/// Compares `scheme` with the catalog entry `name` ([`crate::check::catalog`]) on
 /// [`DEFAULT_SETS`] at the catalog's spacing: build `scheme` at
-/// [`crate::schemes::catalog::CHECK_H`] with [`crate::schemes::catalog::value`] for the
+/// [`crate::check::catalog::CHECK_H`] with [`crate::check::catalog::value`] for the
 /// comparison to mean anything. Errors name an unknown entry.
 pub fn against_library(scheme: &dyn Scheme<2>, name: &str) -> Result<CheckReport, String> {
-    use crate::schemes::catalog;
+    use crate::check::catalog;
     let entry = catalog::find(name).ok_or_else(|| {
         let names: Vec<&str> = catalog::catalog().iter().map(|e| e.name).collect();
         format!("no catalog entry `{name}` (entries: {})", names.join(", "))

@@ -4,7 +4,7 @@
 //! relative in the library (body force: gravity).
 
 use crate::check::{compare, compare_terms, properties, DEFAULT_SETS, GRAVITY};
-use crate::schemes::catalog::{catalog, find, CHECK_DX};
+use crate::check::catalog::{catalog, find, CHECK_DX};
 use clap::Args;
 use std::process::ExitCode;
 

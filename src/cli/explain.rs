@@ -3,7 +3,7 @@
 //! `graph`, `plan`, `emit`); `sph explain --kernel NAME` a library kernel as written and as
 //! compiled (its pieces and derived gradient).
 
-use crate::schemes::catalog::{catalog, find};
+use crate::check::catalog::{catalog, find};
 use clap::Args;
 use std::process::ExitCode;
 

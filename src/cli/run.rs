@@ -30,7 +30,7 @@ use sph::format::csv_number;
 use sph::plot::diagnostics::draw_diagnostics;
 use sph::plot::frame::{draw_frame, FrameField, FrameLabel};
 use sph::scenes::variant::with_scheme;
-use sph::schemes::registry::{find_scheme, scheme_names};
+use sph::schemes::{find_scheme, scheme_names};
 use sph_runtime::effects::suggest;
 use sph_runtime::monitor::MonitorReport;
 use sph_runtime::output::{write_vtu, write_vtu_flagged, write_vtu_with, PvdCollection};

@@ -14,7 +14,7 @@
 use super::spec::{BodiesGeometry, Implementation, SceneSpec};
 use super::SceneError;
 use crate::reference;
-use crate::schemes::registry::{find_scheme, scheme_names};
+use crate::schemes::{find_scheme, scheme_names};
 use sph_runtime::effects::{suggest, EffectError, EffectSet, EffectTable};
 use std::collections::BTreeMap;
 

@@ -30,7 +30,7 @@ pub mod taylor_green;
 pub mod variant;
 
 use crate::reference::{LoopReference, MatrixReference, PaperWcsph};
-use crate::schemes::registry::find_scheme;
+use crate::schemes::find_scheme;
 use effects::Physics;
 use spec::*;
 use sph_runtime::body_force::BodyForce;

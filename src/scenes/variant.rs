@@ -18,7 +18,7 @@
 //! dropped.
 
 use super::spec::SceneSpec;
-use crate::schemes::registry::LibraryScheme;
+use crate::schemes::LibraryScheme;
 
 /// `spec` with the library scheme `scheme` (see the module docs).
 pub fn with_scheme(spec: &SceneSpec, scheme: &LibraryScheme) -> SceneSpec {

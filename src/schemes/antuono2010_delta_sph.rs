@@ -39,3 +39,8 @@ sph_scheme! {
         reproduces: linear(rho) in diffusion;
     }
 }
+
+library_scheme! {
+    name: "antuono2010",
+    summary: "δ-SPH (Antuono et al. 2010): diffusion with the renormalised density gradient",
+}

@@ -26,3 +26,8 @@ sph_scheme! {
         rho = max(rho_floor, m_i * W0 + sum_j(m_j * W_ij));
     }
 }
+
+library_scheme! {
+    name: "becker2007",
+    summary: "the paper's scheme with the density by summation, clamped below at `rho_floor` (Becker & Teschner 2007)",
+}

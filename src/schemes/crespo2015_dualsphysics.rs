@@ -30,3 +30,8 @@ sph_scheme! {
         limit viscous: alpha * h * c0 / (2 * (dim + 2));
     }
 }
+
+library_scheme! {
+    name: "crespo2015",
+    summary: "DualSPHysics (Crespo et al. 2015): Tait EOS, Monaghan artificial viscosity, Molteni–Colagrossi diffusion",
+}

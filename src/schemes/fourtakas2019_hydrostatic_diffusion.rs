@@ -24,3 +24,8 @@ sph_scheme! {
         effect diffusion: d(rho)/dt += delta * h * c0 * sum_j(2 * (rho_j - rho_i - rho0 * dot(body_force, dx_ij) / (c0 * c0)) * dot(dx_ij, gradW_ij) / (r2_ij + 0.01 * h * h) * V_j);
     }
 }
+
+library_scheme! {
+    name: "fourtakas2019",
+    summary: "the paper's scheme with Fourtakas et al. (2019) diffusion (hydrostatic density subtracted)",
+}

@@ -1,4 +1,5 @@
-//! The scheme library: WCSPH variants written as `sph_scheme!` blocks, one file per paper.
+//! The scheme library: WCSPH variants written as `sph_scheme!` blocks, one file per paper,
+//! found by name ([`find_scheme`]) by scenes, the study, `sph explain` and `sph check`.
 //!
 //! | scheme | file | what it is |
 //! | --- | --- | --- |
@@ -12,27 +13,104 @@
 //! | [`Sun2017`] | [`sun2017_delta_plus_shifting`] | the paper's scheme with δ⁺ particle shifting as an `after_step` effect |
 //! | [`Monaghan2000`] | [`monaghan2000_artificial_stress`] | the paper's scheme with Monaghan's artificial stress against the tensile instability |
 //!
-//! [`registry`] names them for scenes; [`catalog`] lists effect sets with their hand-written
-//! references for `sph explain` and `sph check`.
+//! **Adding a scheme is adding its file.** Each file here but this one holds one
+//! `sph_scheme!` block and one `library_scheme!` item with the name a scene gives in
+//! `[scheme] name` and a summary. The build script declares the modules, re-exports each
+//! block's type and its parameters, and lists them in [`library`] in the order of the files'
+//! names; the compiler reads the same files, so any library scheme can be extended
+//! (`scheme Mine extends crespo2015 { ... }`), and [`crate::check::catalog`] checks each with
+//! `sph check` against the scheme its block extends.
 
-pub mod antuono2010_delta_sph;
-pub mod becker2007_summation_density;
-pub mod catalog;
-pub mod crespo2015_dualsphysics;
-pub mod fourtakas2019_hydrostatic_diffusion;
-pub mod monaghan2000_artificial_stress;
-pub mod mueller2024_as_printed;
-pub mod mueller2024_paper_wcsph;
-pub mod ramachandran2019_edac;
-pub mod registry;
-pub mod sun2017_delta_plus_shifting;
+use sph_runtime::effects::{EffectSet, EffectTable};
+use sph_runtime::kernel::{Kernel, KernelChoice};
+use sph_runtime::Scheme;
 
-pub use antuono2010_delta_sph::{Antuono2010, Antuono2010Params};
-pub use becker2007_summation_density::{Becker2007, Becker2007Params};
-pub use crespo2015_dualsphysics::{Crespo2015, Crespo2015Params};
-pub use fourtakas2019_hydrostatic_diffusion::{Fourtakas2019, Fourtakas2019Params};
-pub use monaghan2000_artificial_stress::{Monaghan2000, Monaghan2000Params};
-pub use mueller2024_as_printed::{Mueller2024AsPrinted, Mueller2024AsPrintedParams};
-pub use mueller2024_paper_wcsph::{Mueller2024, Mueller2024Params};
-pub use ramachandran2019_edac::{Ramachandran2019, Ramachandran2019Params};
-pub use sun2017_delta_plus_shifting::{Sun2017, Sun2017Params};
+/// A library scheme's name and summary, written in its file after its `sph_scheme!` block:
+///
+/// ```ignore
+/// library_scheme! {
+///     name: "crespo2015",
+///     summary: "DualSPHysics (Crespo et al. 2015): Tait EOS, ...",
+/// }
+/// ```
+///
+/// It defines the module's `NAME` and `SUMMARY`, which [`library`] lists with the block.
+macro_rules! library_scheme {
+    (name: $name:literal, summary: $summary:literal $(,)?) => {
+        /// The name a scene gives in `[scheme] name` and a block in `extends`.
+        pub const NAME: &str = $name;
+        /// The paper it implements, in a few words (`sph explain`).
+        pub const SUMMARY: &str = $summary;
+    };
+}
+
+/// Builds a scheme from a kernel, parameter values by name and an effect set.
+pub type Constructor =
+    fn(Kernel, &dyn Fn(&str) -> Option<f64>, EffectSet) -> Result<Box<dyn Scheme<2>>, String>;
+
+/// One scheme of the library.
+pub struct LibraryScheme {
+    pub name: &'static str,
+    /// The paper it implements, in a few words.
+    pub summary: &'static str,
+    /// The library scheme its block extends (its nearest relative), if any.
+    pub extends: Option<&'static str>,
+    /// The block's own kernel (`kernel: NAME;`).
+    pub kernel: KernelChoice,
+    pub effects: &'static EffectTable,
+    /// Its parameters, in declaration order.
+    pub params: &'static [&'static str],
+    /// What its block says it conserves (`conserves: momentum;`): the property tests check
+    /// `sum_i m_i du_i/dt = 0` for a scheme that conserves momentum.
+    pub conserves: &'static [&'static str],
+    /// The scheme with `kernel`, the parameter values `value` gives, and the effects `set`.
+    pub build: Constructor,
+}
+
+impl LibraryScheme {
+    /// The scheme with its own kernel at smoothing length `h`, the parameter values `value`
+    /// gives and its default effects.
+    pub fn build_default(
+        &self,
+        h: f64,
+        value: &dyn Fn(&str) -> Option<f64>,
+    ) -> Result<Box<dyn Scheme<2>>, String> {
+        (self.build)(Kernel::new(self.kernel, h, 2), value, self.effects.default_set())
+    }
+}
+
+/// The [`LibraryScheme`] of the module `$module`, whose block defines `$ty` and `$params`.
+macro_rules! library_entry {
+    ($module:ident, $ty:ident, $params:ident, $extends:expr) => {
+        LibraryScheme {
+            name: $module::NAME,
+            summary: $module::SUMMARY,
+            extends: $extends,
+            kernel: $ty::<2>::KERNEL,
+            effects: &$ty::<2>::EFFECTS,
+            params: $params::<2>::NAMES,
+            conserves: $ty::<2>::CONSERVES,
+            build: |kernel, value, set| {
+                let params = $params::from_fn(|n| value(n))
+                    .map_err(|n| format!("no value for the parameter `{n}`"))?;
+                let scheme = $ty::with_kernel(kernel, params)
+                    .with_effect_set(set)
+                    .map_err(|e| e.to_string())?;
+                Ok(Box::new(scheme))
+            },
+        }
+    };
+}
+
+// The modules, their re-exports and `library()`, from the compiler's listing of this folder.
+include!(concat!(env!("OUT_DIR"), "/scheme_library.rs"));
+
+/// The scheme called `name`.
+pub fn find_scheme(name: &str) -> Option<LibraryScheme> {
+    library().into_iter().find(|s| s.name == name)
+}
+
+/// The names of the library's schemes.
+pub fn scheme_names() -> Vec<&'static str> {
+    library().iter().map(|s| s.name).collect()
+}

@@ -25,3 +25,8 @@ sph_scheme! {
         effect artificial_stress: d(u)/dt += -0.2 / rho_i * sum_j((max(-p_i, 0) + max(-p_j, 0)) * pow(W_ij / W_dp, 4) * gradW_ij * V_j);
     }
 }
+
+library_scheme! {
+    name: "monaghan2000",
+    summary: "the paper's scheme with Monaghan's (2000) artificial stress against the tensile instability (effect artificial_stress)",
+}

@@ -34,3 +34,8 @@ sph_scheme! {
         effect diffusion: d(rho)/dt += c0 * ell * sum_j((rho_j - rho_i) * dot(dx_ij, gradW_ij) / (r2_ij + 0.01 * h * h) * V_j);
     }
 }
+
+library_scheme! {
+    name: "mueller2024_printed",
+    summary: "Müller (2024) §1 as printed: Gaussian kernel, the printed diffusion term in a unit of length `ell`",
+}

@@ -47,3 +47,8 @@ sph_scheme! {
         exclusive: viscosity, viscosity_morris;
     }
 }
+
+library_scheme! {
+    name: "mueller2024",
+    summary: "Müller (2024) §1 with the errata fixed: Molteni–Colagrossi diffusion, the paper's or Morris's viscosity",
+}

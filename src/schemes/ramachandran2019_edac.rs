@@ -43,3 +43,8 @@ sph_scheme! {
         reproduces: constant(p) in damping;
     }
 }
+
+library_scheme! {
+    name: "edac",
+    summary: "EDAC (Ramachandran & Puri 2019): pressure evolved with entropic damping, no equation of state",
+}

@@ -24,3 +24,8 @@ sph_scheme! {
         effect shifting: after_step x += -4 * h * u_max * dt * sum_j((1 + 0.2 * pow(W_ij / W_dp, 4)) * gradW_ij * V_j) * min(1, 0.2 * dp / (4 * h * u_max * dt * norm(sum_j((1 + 0.2 * pow(W_ij / W_dp, 4)) * gradW_ij * V_j))));
     }
 }
+
+library_scheme! {
+    name: "sun2017",
+    summary: "the paper's scheme with δ⁺-SPH shifting (Sun et al. 2017) written as an `after_step` effect",
+}

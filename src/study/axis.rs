@@ -17,7 +17,7 @@ use crate::scenes::spec::{
     IntegratorName, SceneSpec, SearchName, ShiftingSpec, WallModelName, Walls,
 };
 use crate::scenes::variant::with_scheme;
-use crate::schemes::registry::{find_scheme, scheme_names};
+use crate::schemes::{find_scheme, scheme_names};
 
 /// One choice the study can vary.
 pub struct Axis {

@@ -298,7 +298,7 @@ fn scheme_flag_runs_another_library_scheme_and_refuses_an_unknown_one() {
     // The run's diagnostics exist, and the mapped scene switched EDAC's damping on.
     assert!(out.join("diagnostics.csv").is_file());
     let spec = sph::scenes::spec::SceneSpec::builtin("dam_break").unwrap();
-    let edac = sph::schemes::registry::find_scheme("edac").unwrap();
+    let edac = sph::schemes::find_scheme("edac").unwrap();
     let mapped = sph::scenes::variant::with_scheme(&spec, &edac);
     assert!(mapped.scheme.effects.iter().any(|e| e == "damping"));
     assert!(!mapped.scheme.effects.iter().any(|e| e == "diffusion"));

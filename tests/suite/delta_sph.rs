@@ -4,7 +4,7 @@
 //! not. Isolated and coincident particles give finite gradients.
 
 use sph::check::{random_set, RandomSet};
-use sph::schemes::catalog;
+use sph::check::catalog;
 use sph_runtime::kernel::SmoothingKernel;
 use sph_runtime::neighbours::{CellListRebuild, NeighbourSearch, PairList};
 use sph_runtime::pair_pass::Execution;

@@ -5,7 +5,7 @@
 //! a variant changes.
 
 use sph::check::{compare_terms, properties, DEFAULT_SETS, GRAVITY};
-use sph::schemes::catalog::{catalog, find, CHECK_DX, CHECK_H};
+use sph::check::catalog::{catalog, find, CHECK_DX, CHECK_H};
 use sph::sph_scheme;
 
 #[test]
@@ -144,10 +144,10 @@ fn the_viscous_limit_is_the_one_the_block_declares() {
     use sph::runtime::Scheme;
     use sph::schemes::{Crespo2015, Crespo2015Params, Mueller2024};
     // `limit viscous: nu;`, in force while an effect reading `nu` is on.
-    let paper = Mueller2024::<2>::new(CHECK_H, sph::schemes::catalog::PAPER_PARAMS);
+    let paper = Mueller2024::<2>::new(CHECK_H, sph::check::catalog::PAPER_PARAMS);
     assert_eq!(
         paper.kinematic_viscosity(),
-        sph::schemes::catalog::PAPER_PARAMS.nu
+        sph::check::catalog::PAPER_PARAMS.nu
     );
     let inviscid = paper.with_effects(&["gravity"]).unwrap();
     assert_eq!(inviscid.kinematic_viscosity(), 0.0);

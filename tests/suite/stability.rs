@@ -54,7 +54,7 @@ fn taylor_green_at_re_1e4() {
 #[test]
 #[ignore = "long tier: Taylor-Green at 32^2 to t = 2 for every scheme, twice (about 2.5 minutes)"]
 fn tensile_instability_trigger() {
-    for s in sph::schemes::registry::library() {
+    for s in sph::schemes::library() {
         for shifting in [false, true] {
             let f = run_tensile(&s, "cubic_spline", 1.3, 32, shifting);
             assert!(f.stopped.is_none(), "{}: {:?}", s.name, f.stopped);
@@ -102,7 +102,7 @@ fn free_disc_for_every_scheme() {
             && f.angular_momentum < 0.01
     };
     let mut wrong = Vec::new();
-    for s in sph::schemes::registry::library() {
+    for s in sph::schemes::library() {
         let mut spec = sph::scenes::variant::with_scheme(&common::scene("rotating_free_disc"), &s);
         if s.effects
             .effects
@@ -154,7 +154,7 @@ fn free_disc_for_every_scheme() {
 fn dam_break_with_shifting_for_every_scheme() {
     use crate::free_surface_dam_break::{front_deviation, run_spec};
     let mut wrong = Vec::new();
-    for s in sph::schemes::registry::library() {
+    for s in sph::schemes::library() {
         let mut spec = sph::scenes::variant::with_scheme(&common::scene("dam_break"), &s);
         spec.discretisation.resolution = 20;
         let none = run_spec(spec.clone(), None);
@@ -484,7 +484,7 @@ mod edge_cases {
         use sph_runtime::{Simulation, SimulationConfig};
         let u = Vector2::new(2.0, 1.0);
         let t_end = 0.5;
-        for s in sph::schemes::registry::library() {
+        for s in sph::schemes::library() {
             // Every effect but after-step updates: shifting moves particles of a uniform
             // flow on purpose (its velocity scale is the largest speed).
             let set = common::effect_sets(s.effects, true)

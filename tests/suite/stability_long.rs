@@ -83,7 +83,7 @@ fn hydrostatic_tank_with_molteni_colagrossi_diffusion_to_t100() {
 #[test]
 #[ignore = "long: the hydrostatic tank H/dx = 40 to T = 100 with fourtakas2019, about 4 minutes"]
 fn hydrostatic_tank_with_hydrostatic_diffusion_stays_at_rest_to_t100() {
-    let scheme = sph::schemes::registry::find_scheme("fourtakas2019").expect("library");
+    let scheme = sph::schemes::find_scheme("fourtakas2019").expect("library");
     let spec = sph::scenes::variant::with_scheme(&tank(40), &scheme);
     let start = std::time::Instant::now();
     let f = run_tank(&spec, 100.0, 15.0);
@@ -112,7 +112,7 @@ fn taylor_green_at_re_1e4_50() {
 #[test]
 #[ignore = "long: tensile trigger, Gaussian h/dx = 2 and cubic spline 50², about 2 minutes"]
 fn tensile_instability_trigger_long() {
-    for s in sph::schemes::registry::library() {
+    for s in sph::schemes::library() {
         for (kernel, hdx, n) in [("gaussian", 2.0, 32), ("cubic_spline", 1.3, 50)] {
             let f = run_tensile(&s, kernel, hdx, n, false);
             assert!(f.stopped.is_none(), "{}: {:?}", s.name, f.stopped);

@@ -10,7 +10,7 @@ use rand_chacha::ChaCha8Rng;
 use sph::check::{random_set, RandomSet};
 use sph::scenes::spec::SceneSpec;
 use sph::scenes::variant::with_scheme;
-use sph::schemes::registry::{find_scheme, library, LibraryScheme};
+use sph::schemes::{find_scheme, library, LibraryScheme};
 use sph_runtime::effects::EffectSet;
 use sph_runtime::kernel::{Kernel, KernelChoice, SmoothingKernel};
 use sph_runtime::neighbours::{CellListRebuild, NeighbourSearch, PairList};

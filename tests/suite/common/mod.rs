@@ -198,7 +198,7 @@ pub fn all_variants(
 ) -> Vec<(String, Box<dyn sph_runtime::Scheme<2>>)> {
     use sph::reference::{LoopReference, MatrixReference, PaperWcsph, EFFECTS};
     let mut out: Vec<(String, Box<dyn sph_runtime::Scheme<2>>)> = Vec::new();
-    for s in sph::schemes::registry::library() {
+    for s in sph::schemes::library() {
         for set in effect_sets(s.effects, body_force) {
             let name = format!("{} [{}]", s.name, set.names(s.effects).join(", "));
             out.push((name, (s.build)(kernel, &test_param, set).unwrap()));

@@ -497,7 +497,7 @@ pub fn assert_taylor_green(f: &BoxFigures, whole_run: bool) {
 /// The tensile-instability trigger: Taylor–Green (no background pressure, Re = 100, `n`², to
 /// t = 2) with `kernel` at `h_over_dx`, with or without δ⁺ shifting, for library scheme `s`.
 pub fn run_tensile(
-    s: &sph::schemes::registry::LibraryScheme,
+    s: &sph::schemes::LibraryScheme,
     kernel: &str,
     h_over_dx: f64,
     n: usize,
@@ -557,7 +557,7 @@ pub fn run_perturbed(
         1.0
     };
     let mut out = Vec::new();
-    for s in sph::schemes::registry::library() {
+    for s in sph::schemes::library() {
         for set in super::effect_sets(s.effects, true) {
             // The scene's values: rho0 and c0 from [fluid], its viscosity (Taylor–Green's
             // nu = 0.01, the dam break's alpha = 0.02), delta = 0.1.

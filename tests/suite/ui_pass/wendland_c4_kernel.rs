@@ -4,7 +4,7 @@
 //! the library's `wendland_c4`, and it passes the checks of every correct scheme.
 use sph::check::{compare_terms, properties, DEFAULT_SETS, GRAVITY};
 use sph::runtime::kernel::KernelChoice;
-use sph::schemes::catalog::{paper_block, CHECK_DX, CHECK_H};
+use sph::check::catalog::{paper_block, CHECK_DX, CHECK_H};
 use sph::sph_scheme;
 
 sph_scheme! {

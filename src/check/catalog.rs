@@ -1,10 +1,18 @@
 //! The library's schemes by name — one block with a chosen effect set per entry — with their
 //! plans and (where one exists) the hand-written reference they are checked against: what
 //! `sph explain` and `sph check` look up.
+//!
+//! The paper's block is here with each of its effect sets that a hand-written reference
+//! covers, and the printed variant with its own reference; every other scheme of
+//! [`crate::schemes::library`] is listed as it is, with its block's kernel, its default
+//! effects and the catalog's parameter values ([`value`]), compared term by term with the
+//! scheme its block extends. A new scheme file is checked with no line added here.
 
-use super::*;
 use crate::reference::{Diffusion, LoopReference, PaperWcsph, Viscosity};
 use sph_runtime::kernel::{Kernel, KernelChoice};
+use crate::schemes::{
+    library, Mueller2024, Mueller2024AsPrinted, Mueller2024AsPrintedParams, Mueller2024Params,
+};
 use sph_runtime::Scheme;
 
 /// Smoothing length and spacing of the check's random sets.
@@ -17,7 +25,7 @@ pub struct Entry {
     pub name: &'static str,
     pub summary: &'static str,
     /// The scheme with representative parameters at `h = CHECK_H`.
-    pub make: fn() -> Box<dyn Scheme<2>>,
+    pub make: Box<dyn Fn() -> Box<dyn Scheme<2>> + Send + Sync>,
     /// The hand-written reference with the same parameters and terms, if any.
     pub reference: Option<fn() -> Box<dyn Scheme<2>>>,
     /// The library entry it is compared with effect by effect (its nearest relative).
@@ -80,11 +88,11 @@ pub fn paper_block(kernel: KernelChoice, effects: &[&str]) -> Mueller2024 {
 
 /// Every scheme of the library.
 pub fn catalog() -> Vec<Entry> {
-    vec![
+    let mut entries = vec![
         Entry {
             name: "mueller2024",
             summary: "the paper's scheme: diffusion (walls included), viscosity, gravity (Wendland C2)",
-            make: || Box::new(paper_block(KernelChoice::of(&crate::kernels::WENDLAND_C2), &["diffusion", "viscosity", "gravity"])),
+            make: Box::new(|| Box::new(paper_block(KernelChoice::of(&crate::kernels::WENDLAND_C2), &["diffusion", "viscosity", "gravity"]))),
             relative: None,
             reference: Some(|| {
                 Box::new(LoopReference::new(paper(KernelChoice::of(&crate::kernels::WENDLAND_C2), true, Viscosity::Paper { nu: 1e-3 })))
@@ -93,7 +101,7 @@ pub fn catalog() -> Vec<Entry> {
         Entry {
             name: "mueller2024_fluid_diffusion",
             summary: "the paper's scheme with diffusion over fluid neighbours only (effect diffusion_fluid)",
-            make: || Box::new(paper_block(KernelChoice::of(&crate::kernels::WENDLAND_C2), &["diffusion_fluid", "viscosity", "gravity"])),
+            make: Box::new(|| Box::new(paper_block(KernelChoice::of(&crate::kernels::WENDLAND_C2), &["diffusion_fluid", "viscosity", "gravity"]))),
             relative: Some("mueller2024"),
             reference: Some(|| {
                 Box::new(LoopReference::new(paper(KernelChoice::of(&crate::kernels::WENDLAND_C2), false, Viscosity::Paper { nu: 1e-3 })))
@@ -102,9 +110,9 @@ pub fn catalog() -> Vec<Entry> {
         Entry {
             name: "mueller2024_morris",
             summary: "the paper's scheme with the Morris et al. (1997) viscous operator (effect viscosity_morris; Gaussian, cut-off 3h)",
-            make: || {
+            make: Box::new(|| {
                 Box::new(paper_block(KernelChoice { def: &crate::kernels::GAUSSIAN, support: 3.0 }, &["diffusion", "viscosity_morris", "gravity"]))
-            },
+            }),
             relative: Some("mueller2024"),
             reference: Some(|| {
                 Box::new(LoopReference::new(paper(KernelChoice { def: &crate::kernels::GAUSSIAN, support: 3.0 }, true, Viscosity::Morris { nu: 1e-3 })))
@@ -113,9 +121,9 @@ pub fn catalog() -> Vec<Entry> {
         Entry {
             name: "mueller2024_printed",
             summary: "the paper's §1 scheme as printed: Gaussian (cut-off 2h), printed diffusion with lengths in the check's unit (ell = 1)",
-            make: || {
+            make: Box::new(|| {
                 Box::new(Mueller2024AsPrinted::new(CHECK_H, Mueller2024AsPrintedParams::from_fn(value).unwrap()))
-            },
+            }),
             relative: Some("mueller2024"),
             reference: Some(|| {
                 let mut p = paper(KernelChoice { def: &crate::kernels::GAUSSIAN, support: 2.0 }, true, Viscosity::Paper { nu: 1e-3 });
@@ -123,66 +131,24 @@ pub fn catalog() -> Vec<Entry> {
                 Box::new(LoopReference::new(p))
             }),
         },
-        Entry {
-            name: "antuono2010",
-            summary: "δ-SPH (Antuono et al. 2010): diffusion with the renormalised density gradient",
-            make: || Box::new(Antuono2010::new(CHECK_H, Antuono2010Params::from_fn(value).unwrap())),
-            relative: Some("mueller2024"),
+    ];
+    for scheme in library() {
+        if entries.iter().any(|e| e.name == scheme.name) {
+            continue;
+        }
+        entries.push(Entry {
+            name: scheme.name,
+            summary: scheme.summary,
+            relative: scheme.extends,
             reference: None,
-        },
-        Entry {
-            name: "becker2007",
-            summary: "the paper's scheme with the density by summation, clamped at rho_floor (Becker & Teschner 2007)",
-            make: || {
-                Box::new(Becker2007::new(CHECK_H, Becker2007Params::from_fn(value).unwrap()))
-            },
-            relative: Some("mueller2024"),
-            reference: None,
-        },
-        Entry {
-            name: "crespo2015",
-            summary: "DualSPHysics (Crespo et al. 2015): Tait EOS, Monaghan artificial viscosity on approaching pairs, Molteni–Colagrossi diffusion",
-            make: || {
-                Box::new(Crespo2015::new(CHECK_H, Crespo2015Params::from_fn(value).unwrap()))
-            },
-            relative: Some("mueller2024"),
-            reference: None,
-        },
-        Entry {
-            name: "fourtakas2019",
-            summary: "the paper's scheme with Fourtakas et al. (2019) diffusion, hydrostatic density subtracted",
-            make: || {
-                Box::new(Fourtakas2019::new(CHECK_H, Fourtakas2019Params::from_fn(value).unwrap()))
-            },
-            relative: Some("mueller2024"),
-            reference: None,
-        },
-        Entry {
-            name: "edac",
-            summary: "EDAC (Ramachandran & Puri 2019): pressure evolved with entropic damping, no equation of state",
-            make: || {
-                Box::new(Ramachandran2019::new(CHECK_H, Ramachandran2019Params::from_fn(value).unwrap()))
-            },
-            relative: Some("mueller2024"),
-            reference: None,
-        },
-        Entry {
-            name: "sun2017",
-            summary: "the paper's scheme with δ⁺-SPH shifting (Sun et al. 2017) as an after-step effect",
-            make: || Box::new(Sun2017::new(CHECK_H, Sun2017Params::from_fn(value).unwrap())),
-            relative: Some("mueller2024"),
-            reference: None,
-        },
-        Entry {
-            name: "monaghan2000",
-            summary: "the paper's scheme with Monaghan's (2000) artificial stress against the tensile instability",
-            make: || {
-                Box::new(Monaghan2000::new(CHECK_H, Monaghan2000Params::from_fn(value).unwrap()))
-            },
-            relative: Some("mueller2024"),
-            reference: None,
-        },
-    ]
+            make: Box::new(move || {
+                scheme
+                    .build_default(CHECK_H, &value)
+                    .expect("the catalog's values cover every library parameter")
+            }),
+        });
+    }
+    entries
 }
 
 /// The entry called `name`.
