@@ -1,6 +1,6 @@
 //! A variant of your own: the paper's scheme with Tait's EOS (Monaghan 1994), checked against
 //! the nearest library variant, run on a coarse dam break. A wrong unit is a compile error.
-use sph::{check::against_library, scenes::spec::SceneSpec, check::catalog};
+use sph::{check::against_library, check::catalog, scenes::spec::SceneSpec};
 
 sph::sph_scheme! {
     /// The paper's scheme with Tait's equation of state.

@@ -26,7 +26,9 @@ fn stems(dir: &Path) -> Vec<String> {
 
 /// `pub const CONST: [(&str, &str); N]`: each file's stem with its text.
 fn listing(folder: &str, constant: &str, what: &str) -> String {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../src").join(folder);
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../src")
+        .join(folder);
     println!("cargo:rerun-if-changed={}", dir.display());
     let names = stems(&dir);
     let mut out = format!(

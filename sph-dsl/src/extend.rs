@@ -79,7 +79,10 @@ fn resolve_below(
         chain.push(s);
         diag.error(
             parent_name.span(),
-            format!("the library's blocks extend each other in a cycle: {}", chain.join(" extends ")),
+            format!(
+                "the library's blocks extend each other in a cycle: {}",
+                chain.join(" extends ")
+            ),
         );
         return None;
     }

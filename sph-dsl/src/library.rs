@@ -105,7 +105,11 @@ fn entry(file: &'static str, text: &str) -> Result<SchemeEntry, String> {
         match key.as_str() {
             "name" => name = Some(value),
             "summary" => summary = Some(value),
-            _ => return Err(format!("`library_scheme!` takes `name` and `summary`, not `{key}`")),
+            _ => {
+                return Err(format!(
+                    "`library_scheme!` takes `name` and `summary`, not `{key}`"
+                ))
+            }
         }
     }
     Ok(SchemeEntry {
@@ -177,10 +181,16 @@ mod tests {
         assert_eq!((e.name.as_str(), e.scheme.as_str()), ("a", "A"));
         assert_eq!(e.summary, "the A scheme");
         let no_summary = format!("{block}library_scheme! {{ name: \"a\" }}");
-        assert!(entry("a_file", &no_summary).unwrap_err().contains("summary"));
+        assert!(entry("a_file", &no_summary)
+            .unwrap_err()
+            .contains("summary"));
         let not_a_string = format!("{block}library_scheme! {{ name: a, summary: \"s\" }}");
-        assert!(entry("a_file", &not_a_string).unwrap_err().contains("string literal"));
-        assert!(entry("a_file", block).unwrap_err().contains("library_scheme"));
+        assert!(entry("a_file", &not_a_string)
+            .unwrap_err()
+            .contains("string literal"));
+        assert!(entry("a_file", block)
+            .unwrap_err()
+            .contains("library_scheme"));
     }
 
     /// Every library kernel parses, is named as its file says, and passes its own checks.

@@ -35,6 +35,7 @@ pub mod output;
 pub mod pair_pass;
 pub mod particles;
 pub mod plan_info;
+pub mod profile;
 pub mod scheme;
 pub mod shifting;
 pub mod simulation;
@@ -44,6 +45,7 @@ pub mod wall_motion;
 
 pub use domain::Domain;
 pub use particles::{Kind, Particle, Particles};
+pub use profile::StepProfile;
 pub use scheme::{
     AfterStepContext, Consistency, Contribution, FieldContext, FieldOrder, RateContext, RateSet,
     Rates, Scheme,

@@ -23,6 +23,7 @@ use crate::monitor::{
 use crate::neighbours::{make_search, NeighbourSearch, PairList, SearchKind};
 use crate::pair_pass::Execution;
 use crate::particles::Particles;
+use crate::profile::{StepProfile, Stopwatch};
 use crate::scheme::{AfterStepContext, FieldContext, RateContext, RateSet, Rates, Scheme};
 use crate::shifting::Shifting;
 use crate::timestep::{DtLimits, TimestepConfig};
@@ -112,6 +113,12 @@ pub struct Simulation<const D: usize> {
     /// The fluid particles' free-surface classes at the last shift (surface-aware
     /// shifting reads its neighbours' from here; empty before the first shift).
     surface_classes: Vec<crate::free_surface::SurfaceClass>,
+    /// Where the steps' time went since the last [`Self::reset_profile`].
+    profile: StepProfile,
+    /// The rate passes over the pair list per evaluation of [`RateSet::All`],
+    /// [`RateSet::Density`] and [`RateSet::Momentum`], from the scheme's plan (1 each for a
+    /// scheme without one): what [`StepProfile::pair_evaluations`] counts.
+    passes_per_set: [u64; 3],
 }
 
 impl<const D: usize> Simulation<D> {
@@ -140,7 +147,10 @@ impl<const D: usize> Simulation<D> {
         let mut config = config;
         config.moving_walls.set_velocity(&mut particles, 0.0);
         let search = make_search(config.search, kernel.support());
+        let passes_per_set = passes_per_set(scheme.as_ref());
         let mut sim = Self {
+            profile: StepProfile::default(),
+            passes_per_set,
             last_good: particles.clone(),
             surface_classes: Vec::new(),
             last_good_step: 0,
@@ -287,8 +297,27 @@ impl<const D: usize> Simulation<D> {
         )
     }
 
+    /// Where the steps' wall time went since the simulation was set up or the profile last
+    /// reset (`sph bench` prints it).
+    pub fn profile(&self) -> &StepProfile {
+        &self.profile
+    }
+
+    /// Starts the profile afresh.
+    pub fn reset_profile(&mut self) {
+        self.profile = StepProfile::default();
+    }
+
     /// Takes one step; `Err` is the monitor's report when it stops the run.
     pub fn step(&mut self) -> Result<StepInfo, Box<MonitorReport>> {
+        let whole = Stopwatch::start();
+        let result = self.step_untimed();
+        self.profile.steps += 1;
+        whole.stop(&mut self.profile.total);
+        result
+    }
+
+    fn step_untimed(&mut self) -> Result<StepInfo, Box<MonitorReport>> {
         let limits = self.dt_limits();
         let dt = self.config.timestep.dt(&limits);
         if self.config.monitor.cfl && monitor::cfl::exceeds(dt, &limits) {
@@ -301,6 +330,7 @@ impl<const D: usize> Simulation<D> {
             .set_midpoint_velocity(&mut self.particles, time, dt);
         self.pending_dt = dt;
         self.config.integrator.advance(self, dt);
+        let after = Stopwatch::start();
         if let Some(shifting) = self.config.shifting {
             shifting.apply(
                 &mut self.particles,
@@ -321,11 +351,15 @@ impl<const D: usize> Simulation<D> {
             dt,
             spacing: self.config.spacing,
         });
+        after.stop(&mut self.profile.after_step);
         self.time += dt;
         self.step += 1;
         self.pending_dt = 0.0;
         if self.config.monitor.due(self.step) {
-            self.check()?;
+            let monitor = Stopwatch::start();
+            let checked = self.check();
+            monitor.stop(&mut self.profile.monitor);
+            checked?;
         }
         Ok(StepInfo {
             step: self.step,
@@ -460,15 +494,19 @@ impl<const D: usize> Stepper for Simulation<D> {
 
     fn evaluate(&mut self, set: RateSet) {
         if self.pairs_stale {
+            let search = Stopwatch::start();
             self.search
                 .update(&self.particles.x, &self.domain, &mut self.pairs);
             self.pairs_stale = false;
+            search.stop(&mut self.profile.neighbours);
+            self.profile.searches += 1;
         }
         let body_force = self.config.body_force.at(self.time);
         if set.momentum() {
             // Fields defined by sums, pressure and wall values only enter the momentum rates;
             // positions have not moved since they were last computed when only the density
             // rate is asked for.
+            let fields = Stopwatch::start();
             let mut fctx = FieldContext {
                 particles: &mut self.particles,
                 pairs: &self.pairs,
@@ -477,6 +515,8 @@ impl<const D: usize> Stepper for Simulation<D> {
             };
             self.scheme.update_fields(&mut fctx);
             self.equation_of_state();
+            fields.stop(&mut self.profile.fields);
+            let walls = Stopwatch::start();
             let ctx = BoundaryContext {
                 pairs: &self.pairs,
                 domain: &self.domain,
@@ -488,6 +528,7 @@ impl<const D: usize> Stepper for Simulation<D> {
                 exec: self.config.exec,
             };
             boundary::apply(self.config.walls, &mut self.particles, &ctx);
+            walls.stop(&mut self.profile.walls);
         }
         self.rates.reset(self.particles.len(), set);
         let ctx = RateContext {
@@ -500,7 +541,15 @@ impl<const D: usize> Stepper for Simulation<D> {
             exec: self.config.exec,
             spacing: self.config.spacing,
         };
+        let rates = Stopwatch::start();
         self.scheme.rates(&ctx, &mut self.rates);
+        rates.stop(&mut self.profile.rates);
+        let k = match set {
+            RateSet::All => 0,
+            RateSet::Density => 1,
+            RateSet::Momentum => 2,
+        };
+        self.profile.pair_evaluations += self.passes_per_set[k] * self.pairs.len() as u64;
         if let (Some(field), true) = (&self.config.force_field, set.momentum()) {
             // Within a step the momentum rates are taken after the drift: at its end.
             let t = self.time + self.pending_dt;
@@ -510,4 +559,19 @@ impl<const D: usize> Stepper for Simulation<D> {
             }
         }
     }
+}
+
+/// The rate passes over the pair list one evaluation of [`RateSet::All`], [`RateSet::Density`]
+/// and [`RateSet::Momentum`] runs, from the scheme's plan: the density set runs the passes
+/// that compute fields and the density pass, the momentum set the momentum pass, and the
+/// whole set all of them (but the after-step passes, which the step runs apart). A scheme
+/// without a plan counts one pass for each.
+fn passes_per_set<const D: usize>(scheme: &dyn Scheme<D>) -> [u64; 3] {
+    let Some(plan) = scheme.plan() else {
+        return [1, 1, 1];
+    };
+    let count = |f: &dyn Fn(&str) -> bool| plan.passes.iter().filter(|p| f(p.kind)).count() as u64;
+    let density = count(&|k| k == "density" || k.starts_with("field"));
+    let momentum = count(&|k| k == "momentum");
+    [density + momentum, density, momentum]
 }

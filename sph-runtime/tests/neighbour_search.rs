@@ -57,7 +57,6 @@ fn rebuild<const D: usize>(x: &[Vector<D>], domain: &Domain<D>, r: f64) -> PairL
 /// strictly increasing, no self pair, symmetric.
 fn check_shape(p: &PairList, n: usize) {
     assert_eq!(p.n_rows(), n);
-    assert_eq!(p.rows.len(), p.cols.len());
     assert_eq!(*p.offsets.last().unwrap() as usize, p.len());
     for i in 0..n {
         let row = p.row(i);

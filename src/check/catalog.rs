@@ -9,10 +9,10 @@
 //! scheme its block extends. A new scheme file is checked with no line added here.
 
 use crate::reference::{Diffusion, LoopReference, PaperWcsph, Viscosity};
-use sph_runtime::kernel::{Kernel, KernelChoice};
 use crate::schemes::{
     library, Mueller2024, Mueller2024AsPrinted, Mueller2024AsPrintedParams, Mueller2024Params,
 };
+use sph_runtime::kernel::{Kernel, KernelChoice};
 use sph_runtime::Scheme;
 
 /// Smoothing length and spacing of the check's random sets.

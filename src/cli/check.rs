@@ -3,8 +3,8 @@
 //! has (`crate::check::properties`), and compares it effect by effect with its nearest
 //! relative in the library (body force: gravity).
 
-use crate::check::{compare, compare_terms, properties, DEFAULT_SETS, GRAVITY};
 use crate::check::catalog::{catalog, find, CHECK_DX};
+use crate::check::{compare, compare_terms, properties, DEFAULT_SETS, GRAVITY};
 use clap::Args;
 use std::process::ExitCode;
 

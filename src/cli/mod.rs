@@ -3,6 +3,7 @@
 //! ```text
 //! sph run [SCENE] [--out DIR] [--end-time T] [--png-at T] [--quiet]
 //! sph plan [SCENE] [--full]
+//! sph bench [SCENE] [--threads N] [--steps N] [--warmup N] [--resolution R]
 //! sph explain [SCHEME] [--list]
 //! sph check [SCHEME] [--tolerance TOL]
 //! sph study [--quick] [--cases a,b] [--out DIR]
@@ -14,6 +15,7 @@
 //! Exit codes: 0 success; 1 the run failed (the guard stopped it, or output could not be
 //! written); 2 the command line or the scene is invalid (nothing has been written).
 
+pub mod bench;
 pub mod check;
 pub mod explain;
 pub mod new;
@@ -39,6 +41,9 @@ pub enum Command {
     Run(run::RunArgs),
     /// Prints what a scene will compute: active effects, passes, pair terms, gathers, cost.
     Plan(plan::PlanArgs),
+    /// Measures a scene's step: time per step, particle-steps and pair evaluations per
+    /// second, where the step's time goes, and memory. Writes nothing.
+    Bench(bench::BenchArgs),
     /// Prints the plan a library scheme compiled into (passes, pair terms, gathers, rates).
     Explain(explain::ExplainArgs),
     /// Compares library schemes with their hand-written references on random particle sets.
@@ -55,6 +60,7 @@ pub fn main() -> ExitCode {
     match Cli::parse().command {
         Command::Run(args) => run::run(&args),
         Command::Plan(args) => plan::plan(&args),
+        Command::Bench(args) => bench::bench(&args),
         Command::Explain(args) => explain::explain(&args),
         Command::Check(args) => check::check(&args),
         Command::Study(args) => study::study(&args),

@@ -75,7 +75,11 @@ impl LibraryScheme {
         h: f64,
         value: &dyn Fn(&str) -> Option<f64>,
     ) -> Result<Box<dyn Scheme<2>>, String> {
-        (self.build)(Kernel::new(self.kernel, h, 2), value, self.effects.default_set())
+        (self.build)(
+            Kernel::new(self.kernel, h, 2),
+            value,
+            self.effects.default_set(),
+        )
     }
 }
 

@@ -374,3 +374,83 @@ fn explain_prints_each_stage_of_a_library_schemes_compilation() {
     assert_eq!(bad.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&bad.stderr).contains("possible values"));
 }
+
+/// `sph bench` measures a scene's steps: the split of the step covers the whole of it, the
+/// pair evaluations are the stored pairs times the two rate passes of a kick-drift-kick step
+/// (the paper's scheme on the Poiseuille channel, a Verlet list whose pairs do not change in
+/// five steps), and bad counts are refused before anything runs.
+#[test]
+fn bench_reports_the_split_of_a_step_and_refuses_bad_counts() {
+    let run = sph(&[
+        "bench",
+        "poiseuille",
+        "--threads",
+        "1",
+        "--steps",
+        "5",
+        "--warmup",
+        "1",
+    ]);
+    let stdout = String::from_utf8_lossy(&run.stdout);
+    assert_eq!(
+        run.status.code(),
+        Some(0),
+        "{stdout}{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let line = |key: &str| {
+        stdout
+            .lines()
+            .find(|l| l.starts_with(key))
+            .unwrap_or_else(|| panic!("no `{key}` line in:\n{stdout}"))
+            .to_string()
+    };
+    assert!(line("threads:").contains("serial"), "{stdout}");
+    let shares: f64 = line("split:")
+        .split('%')
+        .filter_map(|part| part.rsplit(' ').next()?.parse::<f64>().ok())
+        .sum();
+    assert!(
+        (shares - 100.0).abs() < 0.6,
+        "the shares sum to {shares}: {stdout}"
+    );
+    let number_before = |l: &str, end: &str| -> f64 {
+        let head = &l[..l.find(end).unwrap_or_else(|| panic!("{end} in {l}"))];
+        head.rsplit(['(', ' ', ':'])
+            .find(|s| !s.is_empty())
+            .unwrap()
+            .parse()
+            .unwrap()
+    };
+    let pairs = number_before(&line("particles:"), " (");
+    let per_step = number_before(&line("pair evaluations"), " per step");
+    assert_eq!(per_step, 2.0 * pairs, "{stdout}");
+
+    for (flag, value) in [("--steps", "0"), ("--threads", "0"), ("--resolution", "0")] {
+        let bad = sph(&["bench", "poiseuille", flag, value]);
+        let stderr = String::from_utf8_lossy(&bad.stderr);
+        assert_eq!(bad.status.code(), Some(2), "{flag} {value}: {stderr}");
+        assert!(stderr.contains(flag), "{flag} {value}: {stderr}");
+        assert!(bad.stdout.is_empty(), "{flag} {value}: nothing measured");
+    }
+}
+
+/// Output piped into a reader that stops early ends the program quietly: no panic message.
+#[cfg(unix)]
+#[test]
+fn a_closed_pipe_ends_the_program_without_a_panic() {
+    use std::io::Read;
+    let mut child = Command::new(env!("CARGO_BIN_EXE_sph"))
+        .args(["explain", "mueller2024", "--stage", "emit"])
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("sph runs");
+    let mut first = [0u8; 16];
+    child.stdout.take().unwrap().read_exact(&mut first).unwrap();
+    // The reading end is closed here: the program's next writes fail.
+    let out = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    assert_ne!(out.status.code(), Some(101), "{stderr}");
+}

@@ -3,8 +3,8 @@
 //! diffusion it corrects vanishes there — where Molteni–Colagrossi's term (`mueller2024`) does
 //! not. Isolated and coincident particles give finite gradients.
 
-use sph::check::{random_set, RandomSet};
 use sph::check::catalog;
+use sph::check::{random_set, RandomSet};
 use sph_runtime::kernel::SmoothingKernel;
 use sph_runtime::neighbours::{CellListRebuild, NeighbourSearch, PairList};
 use sph_runtime::pair_pass::Execution;

@@ -4,9 +4,9 @@
 
 use crate::common;
 
+use sph::check::catalog::{paper, paper_block, CHECK_H};
 use sph::check::{compare, DEFAULT_SETS};
 use sph::reference::{Diffusion, LoopReference, MatrixReference, PaperWcsph, Viscosity};
-use sph::check::catalog::{paper, paper_block, CHECK_H};
 use sph::schemes::{Mueller2024AsPrinted, Mueller2024AsPrintedParams};
 use sph_runtime::kernel::{Kernel, KernelChoice};
 use sph_runtime::Scheme;

@@ -4,8 +4,8 @@
 //! defect breaks (so the checks can fail); the effect-by-effect table finds exactly the effect
 //! a variant changes.
 
-use sph::check::{compare_terms, properties, DEFAULT_SETS, GRAVITY};
 use sph::check::catalog::{catalog, find, CHECK_DX, CHECK_H};
+use sph::check::{compare_terms, properties, DEFAULT_SETS, GRAVITY};
 use sph::sph_scheme;
 
 #[test]

@@ -53,66 +53,36 @@
 //! [`IncrementalBins::last_changed`] and [`IncrementalBins::n_candidates`] report `|M|` and
 //! `|C|`, for the fraction of particles that change bin per step.
 
+use super::row_chunks::RowChunks;
 use super::{CellGrid, NeighbourSearch, PairList};
 use crate::domain::Domain;
 use crate::vector::Vector;
 use rayon::prelude::*;
 
-/// Rows per parallel work item when filtering candidates.
-const CHUNK: usize = 512;
-
 /// Fills `pairs` with the candidates `row(i)` (each sorted ascending) of particles `0..n` that
-/// lie within `radius` of `x_i`, in row order. Returns the number of candidates visited.
+/// lie within `radius` of `x_i`, in row order, through the buffers `chunks`.
 pub(crate) fn emit_within<'a, const D: usize, F>(
     n: usize,
     row: F,
     x: &[Vector<D>],
     domain: &Domain<D>,
     radius: f64,
+    chunks: &mut RowChunks,
     pairs: &mut PairList,
-) -> usize
-where
+) where
     F: Fn(usize) -> &'a [u32] + Sync,
 {
     let r2 = radius * radius;
-    let chunks: Vec<(Vec<u32>, Vec<u32>, usize)> = (0..n.div_ceil(CHUNK))
-        .into_par_iter()
-        .map(|c| {
-            let mut counts = Vec::with_capacity(CHUNK);
-            let mut cols = Vec::new();
-            let mut visited = 0;
-            for i in c * CHUNK..((c + 1) * CHUNK).min(n) {
-                let start = cols.len();
-                let xi = &x[i];
-                let candidates = row(i);
-                visited += candidates.len();
-                cols.extend(
-                    candidates
-                        .iter()
-                        .copied()
-                        .filter(|&j| domain.delta(xi, &x[j as usize]).norm_squared() < r2),
-                );
-                counts.push((cols.len() - start) as u32);
+    chunks.fill(n, pairs, |i, cols| {
+        let xi = &x[i];
+        // A plain loop: `extend` over a `filter` left the predicate as a call per candidate
+        // here (callgrind: about 1.4x the instructions of the update).
+        for &j in row(i) {
+            if domain.delta(xi, &x[j as usize]).norm_squared() < r2 {
+                cols.push(j);
             }
-            (counts, cols, visited)
-        })
-        .collect();
-    pairs.cols.clear();
-    pairs.offsets.clear();
-    pairs.offsets.reserve(n + 1);
-    pairs.offsets.push(0);
-    let mut total = 0u32;
-    let mut visited = 0;
-    for (counts, cols, v) in &chunks {
-        pairs.cols.extend_from_slice(cols);
-        for &k in counts {
-            total += k;
-            pairs.offsets.push(total);
         }
-        visited += v;
-    }
-    pairs.fill_rows_from_offsets();
-    visited
+    });
 }
 
 /// Inserts `v` into the sorted vector `row` (it must not be there yet).
@@ -156,6 +126,8 @@ pub struct IncrementalBins<const D: usize> {
     is_changed: Vec<bool>,
     last_changed: usize,
     n_candidates: usize,
+    /// The buffers the pair list is written through.
+    chunks: RowChunks,
     full_builds: usize,
     updates: usize,
 }
@@ -176,6 +148,7 @@ impl<const D: usize> IncrementalBins<D> {
             is_changed: Vec::new(),
             last_changed: 0,
             n_candidates: 0,
+            chunks: RowChunks::default(),
             full_builds: 0,
             updates: 0,
         }
@@ -301,12 +274,14 @@ impl<const D: usize> NeighbourSearch<D> for IncrementalBins<D> {
             self.full_build(x, domain);
         }
         let candidates = &self.candidates;
-        self.n_candidates = emit_within(
+        self.n_candidates = candidates.iter().map(Vec::len).sum();
+        emit_within(
             x.len(),
             |i| candidates[i].as_slice(),
             x,
             domain,
             self.radius,
+            &mut self.chunks,
             pairs,
         );
         self.updates += 1;

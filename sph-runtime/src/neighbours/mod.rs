@@ -1,8 +1,8 @@
 //! Neighbour search: which pairs `(i, j)` lie within the interaction radius `R`.
 //!
-//! The result is a [`PairList`]: the non-zeros of the paper's interaction matrix `I` in COO
-//! form (`rows`, `cols`), holding both `i -> j` and `j -> i`, never `i -> i`, sorted by row and
-//! then by column, with CSR row offsets. Sorting makes the list independent of how it was
+//! The result is a [`PairList`]: the non-zeros of the paper's interaction matrix `I` in CSR
+//! form (row offsets and columns), holding both `i -> j` and `j -> i`, never `i -> i`, sorted
+//! by row and then by column ([`row_chunks`] writes it in parallel, in order). Sorting makes the list independent of how it was
 //! found (and of the thread count), which is what makes results deterministic.
 //!
 //! Three ways to keep the list current, all producing the same set:
@@ -18,6 +18,7 @@ pub mod cell_grid;
 pub mod incremental;
 pub mod pair_list;
 pub mod rebuild;
+pub mod row_chunks;
 pub mod verlet;
 
 pub use brute_force::brute_force;

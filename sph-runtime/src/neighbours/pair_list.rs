@@ -1,11 +1,11 @@
-//! The pair list: the non-zeros of the interaction matrix `I` in COO and CSR form.
+//! The pair list: the non-zeros of the interaction matrix `I` in CSR form (the row of pair
+//! `k` is the `i` with `offsets[i] <= k < offsets[i + 1]`; [`PairList::iter`] gives the COO
+//! pairs `(i, j)` without storing the rows).
 
-/// Pairs `(rows[k], cols[k])` sorted by row then column; row `i` holds
-/// `cols[offsets[i]..offsets[i + 1]]`.
+/// Pairs sorted by row then column; row `i` (the particle whose sum its pairs contribute
+/// to) holds `cols[offsets[i]..offsets[i + 1]]`.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct PairList {
-    /// Row index of each pair (the particle whose sum the pair contributes to).
-    pub rows: Vec<u32>,
     /// Column index of each pair (the neighbour).
     pub cols: Vec<u32>,
     /// CSR offsets, `n + 1` entries.
@@ -39,30 +39,16 @@ impl PairList {
         let mut list = PairList::default();
         list.offsets.reserve(rows.len() + 1);
         list.offsets.push(0);
-        for (i, r) in rows.iter().enumerate() {
+        for r in rows {
             let r = r.as_ref();
             list.cols.extend_from_slice(r);
-            list.rows.extend(std::iter::repeat_n(i as u32, r.len()));
             list.offsets.push(list.cols.len() as u32);
         }
         list
     }
 
-    /// Recomputes `rows` from `offsets` (after `cols` and `offsets` were filled directly).
-    pub fn fill_rows_from_offsets(&mut self) {
-        self.rows.clear();
-        self.rows.reserve(self.cols.len());
-        for i in 0..self.n_rows() {
-            let n = (self.offsets[i + 1] - self.offsets[i]) as usize;
-            self.rows.extend(std::iter::repeat_n(i as u32, n));
-        }
-    }
-
     /// Iterates over all pairs `(i, j)`.
     pub fn iter(&self) -> impl Iterator<Item = (usize, usize)> + '_ {
-        self.rows
-            .iter()
-            .zip(&self.cols)
-            .map(|(&i, &j)| (i as usize, j as usize))
+        (0..self.n_rows()).flat_map(move |i| self.row(i).iter().map(move |&j| (i, j as usize)))
     }
 }

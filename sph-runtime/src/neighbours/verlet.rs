@@ -34,6 +34,7 @@
 
 use super::incremental::emit_within;
 use super::rebuild::search_binned;
+use super::row_chunks::RowChunks;
 use super::{CellGrid, NeighbourSearch, PairList};
 use crate::domain::Domain;
 use crate::vector::Vector;
@@ -51,6 +52,8 @@ pub struct VerletList<const D: usize> {
     x_ref: Vec<Vector<D>>,
     /// Pairs within `radius + skin` at the last build.
     candidates: PairList,
+    /// The buffers the candidates and the pair list are written through.
+    chunks: RowChunks,
     rebuilds: usize,
     updates: usize,
 }
@@ -70,6 +73,7 @@ impl<const D: usize> VerletList<D> {
             grid: None,
             x_ref: Vec::new(),
             candidates: PairList::default(),
+            chunks: RowChunks::default(),
             rebuilds: 0,
             updates: 0,
         }
@@ -114,7 +118,14 @@ impl<const D: usize> VerletList<D> {
             slot => slot.insert(CellGrid::new(domain, outer)),
         };
         grid.bin(x);
-        search_binned(grid, x, domain, outer, &mut self.candidates);
+        search_binned(
+            grid,
+            x,
+            domain,
+            outer,
+            &mut self.chunks,
+            &mut self.candidates,
+        );
         self.domain = Some(domain.clone());
         self.x_ref.clear();
         self.x_ref.extend_from_slice(x);
@@ -128,7 +139,15 @@ impl<const D: usize> NeighbourSearch<D> for VerletList<D> {
             self.build(x, domain);
         }
         let c = &self.candidates;
-        emit_within(x.len(), |i| c.row(i), x, domain, self.radius, pairs);
+        emit_within(
+            x.len(),
+            |i| c.row(i),
+            x,
+            domain,
+            self.radius,
+            &mut self.chunks,
+            pairs,
+        );
         self.updates += 1;
     }
     fn radius(&self) -> f64 {

@@ -2,8 +2,8 @@
 //! artificial viscosity in place of its viscous term, everything else inherited
 //! (`extends mueller2024`). The effect table against `mueller2024` shows that only the
 //! `viscosity` effect changed, and the variant passes the checks of every correct scheme.
-use sph::check::{compare_terms, properties, DEFAULT_SETS, GRAVITY};
 use sph::check::catalog::{find, CHECK_DX, CHECK_H};
+use sph::check::{compare_terms, properties, DEFAULT_SETS, GRAVITY};
 use sph::sph_scheme;
 
 sph_scheme! {

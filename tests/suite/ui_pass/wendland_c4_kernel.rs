@@ -2,9 +2,9 @@
 //! compiler and its normalisation checked when the block compiles. The scheme is the paper's
 //! (`extends mueller2024`) with that kernel; term by term it equals the paper's block run with
 //! the library's `wendland_c4`, and it passes the checks of every correct scheme.
+use sph::check::catalog::{paper_block, CHECK_DX, CHECK_H};
 use sph::check::{compare_terms, properties, DEFAULT_SETS, GRAVITY};
 use sph::runtime::kernel::KernelChoice;
-use sph::check::catalog::{paper_block, CHECK_DX, CHECK_H};
 use sph::sph_scheme;
 
 sph_scheme! {

@@ -1,5 +1,6 @@
 //! The library's unit tests: one file per module of `src/`, named after its path.
 
+mod cli_bench;
 mod cli_run;
 mod data;
 mod expr;

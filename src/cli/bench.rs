@@ -1,0 +1,215 @@
+//! `sph bench [SCENE] [--threads N] [--steps N] [--resolution R]`: what a scene's step costs.
+//!
+//! Builds the scene, takes `--warmup` steps, then `--steps` more with the simulation's
+//! [`StepProfile`] on, and prints the time per step (median and quartiles of the steps),
+//! particle-steps and pair evaluations per second, the split of the step between the
+//! neighbour search, the rate passes and the rest, and the memory (peak resident set, and per
+//! particle above the program's own). Nothing is written.
+//!
+//! `--threads 1` runs the serial code path of the passes, and the rest (the neighbour search)
+//! in a pool of one thread; `--threads N` the parallel code in a pool of `N` threads; without
+//! it, the scene's own setting (parallel on every core by default).
+//!
+//! The counts of pair evaluations are the stored pairs times the rate passes each evaluation
+//! runs, from the scheme's plan (`sph plan` lists the passes).
+
+use super::run::{print_warnings, scene_source, DEFAULT_SCENE};
+use crate::scenes::load::{build_parsed, parse_scene};
+use crate::scenes::spec::ThreadsSpec;
+use crate::scenes::Scene;
+use clap::Args;
+use sph_runtime::StepProfile;
+use std::process::ExitCode;
+use std::time::{Duration, Instant};
+
+/// Arguments of `sph bench`.
+#[derive(Debug, Args)]
+pub struct BenchArgs {
+    /// A scene file (`.toml`) or the name of a built-in scene (default: `dam_break`).
+    pub scene: Option<String>,
+    /// Threads: 1 runs the serial code; N > 1 the parallel code on N threads (default: the
+    /// scene's setting).
+    #[arg(long, value_name = "N")]
+    pub threads: Option<usize>,
+    /// Steps measured.
+    #[arg(long, default_value_t = 100, value_name = "N")]
+    pub steps: u64,
+    /// Steps taken before measuring.
+    #[arg(long, default_value_t = 10, value_name = "N")]
+    pub warmup: u64,
+    /// The scene's `discretisation.resolution` instead of its own.
+    #[arg(long, value_name = "R")]
+    pub resolution: Option<usize>,
+}
+
+/// Runs `sph bench`: exit code 0; 1 when the monitor stops the run before the steps are
+/// done; 2 when the command line or the scene is invalid.
+pub fn bench(args: &BenchArgs) -> ExitCode {
+    if args.steps == 0 {
+        eprintln!("error: --steps must be at least 1");
+        return ExitCode::from(2);
+    }
+    let pool = match args.threads {
+        Some(0) => {
+            eprintln!("error: --threads must be at least 1");
+            return ExitCode::from(2);
+        }
+        Some(n) => match rayon::ThreadPoolBuilder::new().num_threads(n).build() {
+            Ok(p) => Some(p),
+            Err(e) => {
+                eprintln!("error: --threads {n}: {e}");
+                return ExitCode::from(2);
+            }
+        },
+        None => None,
+    };
+    let start_rss = memory().map(|m| m.rss);
+    let scene = match prepare(args) {
+        Ok(s) => s,
+        Err(message) => {
+            eprintln!("{message}");
+            return ExitCode::from(2);
+        }
+    };
+    match pool {
+        Some(pool) => pool.install(|| measure(scene, args, start_rss)),
+        None => measure(scene, args, start_rss),
+    }
+}
+
+fn prepare(args: &BenchArgs) -> Result<(Scene, String), String> {
+    let (text, origin) = scene_source(args.scene.as_deref().unwrap_or(DEFAULT_SCENE))?;
+    let mut spec = parse_scene(&text, &origin).map_err(|e| e.with_snippet())?;
+    if let Some(r) = args.resolution {
+        if r == 0 {
+            return Err("error: --resolution must be at least 1".into());
+        }
+        spec.discretisation.resolution = r;
+    }
+    match args.threads {
+        Some(1) => spec.run.threads = ThreadsSpec::Serial,
+        Some(_) => spec.run.threads = ThreadsSpec::Parallel,
+        None => {}
+    }
+    let scene = build_parsed(&spec, &text, &origin).map_err(|e| e.with_snippet())?;
+    print_warnings(&scene, &text, &origin);
+    Ok((scene, origin))
+}
+
+fn measure(
+    (mut scene, origin): (Scene, String),
+    args: &BenchArgs,
+    start_rss: Option<u64>,
+) -> ExitCode {
+    let sim = &mut scene.sim;
+    let threads = match scene.spec.run.threads {
+        ThreadsSpec::Serial => format!("{} (serial code)", rayon::current_num_threads()),
+        ThreadsSpec::Parallel => format!("{} (parallel code)", rayon::current_num_threads()),
+    };
+    for _ in 0..args.warmup {
+        if let Err(report) = sim.step() {
+            eprintln!("the monitor stopped the run during the warm-up:\n{report}");
+            return ExitCode::from(1);
+        }
+    }
+    sim.reset_profile();
+    let t0 = sim.time();
+    let mut per_step = Vec::with_capacity(args.steps as usize);
+    for _ in 0..args.steps {
+        let started = Instant::now();
+        if let Err(report) = sim.step() {
+            eprintln!("the monitor stopped the run:\n{report}");
+            return ExitCode::from(1);
+        }
+        per_step.push(started.elapsed());
+    }
+    let profile = *sim.profile();
+    let p = &sim.particles;
+    let n = p.len();
+    println!("scene: {} ({origin})", scene.spec.name);
+    println!(
+        "particles: {} fluid, {} wall; pairs stored: {} ({:.1} per particle)",
+        p.n_fluid(),
+        p.walls().len(),
+        sim.pairs.len(),
+        sim.pairs.len() as f64 / n.max(1) as f64
+    );
+    println!("threads: {threads}");
+    println!(
+        "steps: {} after {} warm-up, t = {t0:.4} to {:.4}",
+        args.steps,
+        args.warmup,
+        sim.time()
+    );
+    print!("{}", report(&profile, &mut per_step, n));
+    match (start_rss, memory()) {
+        (Some(start), Some(m)) => println!(
+            "memory: peak resident {:.1} MB; {:.0} B per particle above the {:.1} MB before the scene was built",
+            mb(m.peak),
+            m.peak.saturating_sub(start) as f64 / n.max(1) as f64,
+            mb(start)
+        ),
+        _ => println!("memory: not measured (no /proc/self/status)"),
+    }
+    ExitCode::SUCCESS
+}
+
+/// The time, throughput and split lines of a profile whose steps took `per_step`.
+pub fn report(profile: &StepProfile, per_step: &mut [Duration], particles: usize) -> String {
+    per_step.sort_unstable();
+    let q = |f: f64| per_step[((per_step.len() - 1) as f64 * f).round() as usize];
+    let ms = |d: Duration| d.as_secs_f64() * 1e3;
+    let total = profile.total.as_secs_f64().max(f64::MIN_POSITIVE);
+    let steps = profile.steps.max(1) as f64;
+    let share = |d: Duration| 100.0 * d.as_secs_f64() / total;
+    let mut out = format!(
+        "time per step: median {:.3} ms (quartiles {:.3} to {:.3} ms)\n",
+        ms(q(0.5)),
+        ms(q(0.25)),
+        ms(q(0.75))
+    );
+    out += &format!(
+        "particle-steps per second (fluid and wall particles): {:.3e}\n",
+        particles as f64 * steps / total
+    );
+    out += &format!(
+        "pair evaluations per second in the rate passes: {:.3e} ({:.0} per step)\n",
+        profile.pair_rate(),
+        profile.pair_evaluations as f64 / steps
+    );
+    out += &format!(
+        "split: neighbours {:.1}% ({} updates), rate passes {:.1}%, fields and EOS {:.1}%, walls {:.1}%, after step {:.1}%, monitor {:.1}%, rest {:.1}%\n",
+        share(profile.neighbours),
+        profile.searches,
+        share(profile.rates),
+        share(profile.fields),
+        share(profile.walls),
+        share(profile.after_step),
+        share(profile.monitor),
+        share(profile.rest())
+    );
+    out
+}
+
+fn mb(bytes: u64) -> f64 {
+    bytes as f64 / 1e6
+}
+
+/// The process's resident set now and at its peak, in bytes (Linux's `/proc/self/status`).
+struct Memory {
+    rss: u64,
+    peak: u64,
+}
+
+fn memory() -> Option<Memory> {
+    let status = std::fs::read_to_string("/proc/self/status").ok()?;
+    let kb = |key: &str| -> Option<u64> {
+        let line = status.lines().find(|l| l.starts_with(key))?;
+        let value = line[key.len()..].trim().trim_end_matches("kB").trim();
+        value.parse::<u64>().ok().map(|k| k * 1024)
+    };
+    Some(Memory {
+        rss: kb("VmRSS:")?,
+        peak: kb("VmHWM:")?,
+    })
+}
