@@ -1,4 +1,5 @@
-//! `sph bench [SCENE] [--threads N] [--steps N] [--resolution R]`: what a scene's step costs.
+//! `sph bench [SCENE] [--threads N] [--steps N] [--resolution R] [--scheme NAME]`: what a
+//! scene's step costs.
 //!
 //! Builds the scene, takes `--warmup` steps, then `--steps` more with the simulation's
 //! [`StepProfile`] on, and prints the time per step (median and quartiles of the steps),
@@ -13,7 +14,7 @@
 //! The counts of pair evaluations are the stored pairs times the rate passes each evaluation
 //! runs, from the scheme's plan (`sph plan` lists the passes).
 
-use super::run::{print_warnings, scene_source, DEFAULT_SCENE};
+use super::run::{print_warnings, scene_source, with_scheme_named, DEFAULT_SCENE};
 use crate::scenes::load::{build_parsed, parse_scene};
 use crate::scenes::spec::ThreadsSpec;
 use crate::scenes::Scene;
@@ -40,6 +41,9 @@ pub struct BenchArgs {
     /// The scene's `discretisation.resolution` instead of its own.
     #[arg(long, value_name = "R")]
     pub resolution: Option<usize>,
+    /// Run the scene with another library scheme, as `sph run --scheme` does.
+    #[arg(long, value_name = "NAME")]
+    pub scheme: Option<String>,
 }
 
 /// Runs `sph bench`: exit code 0; 1 when the monitor stops the run before the steps are
@@ -86,6 +90,9 @@ fn prepare(args: &BenchArgs) -> Result<(Scene, String), String> {
         }
         spec.discretisation.resolution = r;
     }
+    if let Some(name) = &args.scheme {
+        spec = with_scheme_named(&spec, name)?;
+    }
     match args.threads {
         Some(1) => spec.run.threads = ThreadsSpec::Serial,
         Some(_) => spec.run.threads = ThreadsSpec::Parallel,
@@ -126,7 +133,10 @@ fn measure(
     let profile = *sim.profile();
     let p = &sim.particles;
     let n = p.len();
-    println!("scene: {} ({origin})", scene.spec.name);
+    println!(
+        "scene: {} ({origin}), scheme {}",
+        scene.spec.name, scene.spec.scheme.name
+    );
     println!(
         "particles: {} fluid, {} wall; pairs stored: {} ({:.1} per particle)",
         p.n_fluid(),

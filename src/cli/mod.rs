@@ -3,7 +3,7 @@
 //! ```text
 //! sph run [SCENE] [--out DIR] [--end-time T] [--png-at T] [--quiet]
 //! sph plan [SCENE] [--full]
-//! sph bench [SCENE] [--threads N] [--steps N] [--warmup N] [--resolution R]
+//! sph bench [SCENE] [--threads N] [--steps N] [--warmup N] [--resolution R] [--scheme NAME]
 //! sph explain [SCHEME] [--list]
 //! sph check [SCHEME] [--tolerance TOL]
 //! sph study [--quick] [--cases a,b] [--out DIR]

@@ -22,6 +22,7 @@
 use crate::scenes::builtin::{builtin, builtin_names};
 use crate::scenes::load::{build_parsed, located_warnings, parse_scene, SceneFileError};
 use crate::scenes::probes::Probes;
+use crate::scenes::spec::SceneSpec;
 use crate::scenes::{Scene, SceneMeasure};
 use anyhow::{Context, Result};
 use clap::Args;
@@ -114,22 +115,28 @@ fn prepare(args: &RunArgs) -> Result<(Scene, String), String> {
         }
     }
     if let Some(name) = &args.scheme {
-        let Some(scheme) = find_scheme(name) else {
-            let names = scheme_names();
-            let hint = suggest(name, names.iter().copied())
-                .map(|n| format!("; did you mean `{n}`?"))
-                .unwrap_or_default();
-            return Err(format!(
-                "error: --scheme: no library scheme `{name}`{hint} (library: {})",
-                names.join(", ")
-            ));
-        };
-        spec = with_scheme(&spec, &scheme);
+        spec = with_scheme_named(&spec, name)?;
     }
     let scene = build_parsed(&spec, &text, &origin).map_err(show)?;
     print_warnings(&scene, &text, &origin);
     let name = file_name_safe(&scene.spec.name);
     Ok((scene, name))
+}
+
+/// `spec` run with the library scheme `name` (`--scheme NAME`); `Err` names the unknown
+/// scheme with a suggestion.
+pub(crate) fn with_scheme_named(spec: &SceneSpec, name: &str) -> Result<SceneSpec, String> {
+    let Some(scheme) = find_scheme(name) else {
+        let names = scheme_names();
+        let hint = suggest(name, names.iter().copied())
+            .map(|n| format!("; did you mean `{n}`?"))
+            .unwrap_or_default();
+        return Err(format!(
+            "error: --scheme: no library scheme `{name}`{hint} (library: {})",
+            names.join(", ")
+        ));
+    };
+    Ok(with_scheme(spec, &scheme))
 }
 
 /// Prints the scene's warnings to stderr, each with its place in the file.

@@ -106,7 +106,8 @@ impl Emitter<'_> {
             None,
             Rows::All,
         );
-        let row = self.rate_row(Storage::X, true);
+        let (hoisted, row_consts) = self.row_constants(&[Storage::X]);
+        let row = self.rate_row(Storage::X, true, &hoisted);
         // Nothing to do, not even the pair loop, when every update's effect is off.
         let names: Vec<&str> = plan
             .rate(Storage::X)
@@ -137,6 +138,7 @@ impl Emitter<'_> {
                         #per_pair
                     });
                     let mut __dr = ::std::vec![#rt::Vector::<D>::zeros(); nf];
+                    #row_consts
                     for (i, acc) in accs.iter().enumerate() {
                         #row
                     }

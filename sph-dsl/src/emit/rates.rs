@@ -162,10 +162,36 @@ impl Emitter<'_> {
         }
     }
 
+    /// The constants the rows of `fields` read (parameters, `h`, globals such as `u_max`),
+    /// with their bindings: computed once before a row loop, not once per row (a global like
+    /// `u_max` is itself a loop over the particles, so per row it made a step `O(N^2)`). Their
+    /// values do not depend on the row, so the bits are the same.
+    pub(super) fn row_constants(&self, fields: &[Storage]) -> (BTreeSet<NodeId>, TokenStream) {
+        let g = &self.plan.graph;
+        let roots: Vec<NodeId> = fields
+            .iter()
+            .filter_map(|&f| self.plan.rate(f))
+            .flat_map(|r| r.terms.iter().map(|t| t.expr))
+            .collect();
+        let constants: Vec<NodeId> = g
+            .reachable(&roots, true)
+            .into_iter()
+            .filter(|n| g.info(*n).loc == Locality::Const)
+            .collect();
+        let bindings = self.bindings(&constants, Env::Row);
+        (constants.into_iter().collect(), bindings)
+    }
+
     /// Per row: `out.<target>[i] = t0 + t1 + ...` over the rate's terms, a term of a
     /// switched effect computed only when the effect is on. `guard_all` also switches
-    /// pair-level effects (the generic variant).
-    pub(super) fn rate_row(&self, field: Storage, guard_all: bool) -> Option<TokenStream> {
+    /// pair-level effects (the generic variant). The nodes in `hoisted` are bound before the
+    /// row loop ([`Self::row_constants`]), not here.
+    pub(super) fn rate_row(
+        &self,
+        field: Storage,
+        guard_all: bool,
+        hoisted: &BTreeSet<NodeId>,
+    ) -> Option<TokenStream> {
         let r = self.plan.rate(field)?;
         let g = &self.plan.graph;
         let switched = |t: &crate::plan::PlannedTerm| -> Option<TokenStream> {
@@ -183,7 +209,11 @@ impl Emitter<'_> {
             .filter(|t| switched(t).is_none())
             .map(|t| t.expr)
             .collect();
-        let bound: BTreeSet<NodeId> = g.reachable(&plain, true).into_iter().collect();
+        let bound: BTreeSet<NodeId> = g
+            .reachable(&plain, true)
+            .into_iter()
+            .filter(|n| !hoisted.contains(n))
+            .collect();
         let mut body = self.bindings(&bound.iter().copied().collect::<Vec<_>>(), Env::Row);
         let mut names = Vec::new();
         for (n, t) in r.terms.iter().enumerate() {
@@ -197,7 +227,7 @@ impl Emitter<'_> {
                     let own: Vec<NodeId> = g
                         .reachable(&[t.expr], true)
                         .into_iter()
-                        .filter(|n| !bound.contains(n))
+                        .filter(|n| !bound.contains(n) && !hoisted.contains(n))
                         .collect();
                     let b = self.bindings(&own, Env::Row);
                     let e = node_ident(t.expr);
@@ -239,15 +269,23 @@ impl Emitter<'_> {
         // The momentum pass also finds each row's closest neighbour (`Rates::min_r2`).
         let min_r2 = (wanted.u() && !slots.is_empty()).then_some(slots.len());
         let (acc_ty, acc_zero) = self.accumulator(&slots, min_r2.is_some());
+        let mut row_fields = Vec::new();
+        if wanted.rho() {
+            row_fields.extend([Storage::Rho, Storage::P]);
+        }
+        if wanted.u() {
+            row_fields.push(Storage::U);
+        }
+        let (hoisted, row_consts) = self.row_constants(&row_fields);
         let rho_row = if wanted.rho() {
-            let rho = self.rate_row(Storage::Rho, generic);
-            let p = self.rate_row(Storage::P, generic);
+            let rho = self.rate_row(Storage::Rho, generic, &hoisted);
+            let p = self.rate_row(Storage::P, generic, &hoisted);
             Some(quote!(#rho #p))
         } else {
             None
         };
         let u_row = if wanted.u() {
-            self.rate_row(Storage::U, generic)
+            self.rate_row(Storage::U, generic, &hoisted)
         } else {
             None
         };
@@ -278,6 +316,7 @@ impl Emitter<'_> {
         if slots.is_empty() {
             return quote! {
                 #head
+                #row_consts
                 for i in 0..n_rows {
                     #rho_row
                     #u_row
@@ -320,6 +359,7 @@ impl Emitter<'_> {
                 #per_pair
             });
             #clear_min
+            #row_consts
             for (i, acc) in accs.iter().enumerate() {
                 #rho_row
                 #u_row
@@ -361,5 +401,47 @@ mod tests {
             contributions.contains("let __vol = | k : usize | p . m [k] / p . rho [k]"),
             "{contributions}"
         );
+    }
+
+    /// A row loop reads its constants from before the loop: `u_max` (a loop over every
+    /// particle) once per after-step pass, not once per row, which made a step with shifting
+    /// `O(N^2)`; a parameter once per rates call.
+    #[test]
+    fn row_loops_compute_their_constants_once_before_the_loop() {
+        let c = crate::compile(quote! {
+            pub scheme Shifted {
+                kernel: wendland_c2;
+                param c0: m/s, rho0: kg/m^3;
+                field rho: kg/m^3, p: Pa, u: vec m/s;
+                p = c0 * c0 * (rho - rho0);
+                effect continuity: d(rho)/dt += -rho_i * sum_j(dot(u_j - u_i, gradW_ij) * V_j);
+                effect pressure: d(u)/dt += -1 / rho_i * sum_j((p_j + p_i) * gradW_ij * V_j) + rho0 / rho_i * body_force;
+                d(x)/dt = u;
+                effect shifting: after_step x += -h * u_max * dt * sum_j(gradW_ij * V_j);
+            }
+        })
+        .unwrap_or_else(|(d, _)| panic!("{:?}", d.messages()));
+        let code = c.tokens.to_string();
+        // Every function with a row loop: the constant is bound before it, never inside it.
+        let mut hoisted = Vec::new();
+        for (function, constant) in [
+            ("fn after_step", "p . max_speed ()"),
+            ("fn __rates", "self . params . rho0"),
+        ] {
+            for body in code.split(function).skip(1) {
+                let body = body.split("fn ").next().unwrap();
+                let Some((before, rows)) =
+                    body.split_once("for (i , acc) in accs . iter () . enumerate ()")
+                else {
+                    continue;
+                };
+                assert!(!rows.contains(constant), "{function}: {rows}");
+                if before.contains(constant) {
+                    hoisted.push(function);
+                }
+            }
+        }
+        assert!(hoisted.contains(&"fn after_step"), "{code}");
+        assert!(hoisted.contains(&"fn __rates"), "{code}");
     }
 }
