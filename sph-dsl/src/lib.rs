@@ -6,7 +6,7 @@
 //! 1. [`syntax`]: `syn` parses the block into a spanned AST, and [`extend`] merges in the
 //!    library block it `extends` ([`library`]);
 //! 2. [`check`]: names, shapes, localities and units, and everything the later stages rely
-//!    on (they raise no errors of their own, except the effect sets of [`plan`]);
+//!    on, the number of effect sets to compile included (the later stages raise no errors);
 //! 3. [`lowering`]: the scheme as one hash-consed DAG ([`graph`]: constant folding, shared
 //!    subterms, `i`-factors hoisted out of sums) with its equation of state, field
 //!    equations, limits and rate terms as roots, then rewritten by the named optimisation
@@ -109,9 +109,7 @@ pub fn compile(input: TokenStream) -> Result<Compiled, (Diagnostics, Option<syn:
     };
     let mut graph = lowering::lower(&checked);
     passes::run_all(&mut graph);
-    let Some(plan) = plan::plan(&checked, &graph, &mut diag) else {
-        return Err((diag, name));
-    };
+    let plan = plan::plan(&checked, &graph);
     let tokens = emit::emit(&checked, &plan);
     Ok(Compiled {
         syntax,

@@ -5,9 +5,12 @@
 //! cannot be one); `specialise:` the effect sets compiled into specialised code (see
 //! [`crate::plan`]), none of which may switch on two alternatives of one group.
 
-use super::checked::{EffectDecl, Effects};
+use super::checked::{EffectDecl, Effects, RateTerm};
 use super::expr::Checker;
-use crate::diagnostics::did_you_mean;
+use super::typed::{TKind, Typed};
+use crate::builtins::{Func, Storage};
+use crate::diagnostics::{did_you_mean, Diagnostics};
+use crate::plan::MAX_VARIANTS;
 use crate::syntax::{Item, SchemeDef};
 use syn::Ident;
 
@@ -127,4 +130,63 @@ pub(super) fn check_effects(c: &mut Checker<'_>, def: &SchemeDef) -> Effects {
         }
     }
     effects
+}
+
+/// Without `specialise:`, every valid combination of the switchable pair-level effects is
+/// compiled into its own code ([`crate::plan`]): an error on the scheme's name when there are
+/// more than [`MAX_VARIANTS`]. An effect is pair-level when one of its terms has a `sum_j`;
+/// always-on effects, per-row effects (a body force) and effects of `after_step` updates only
+/// are in every combination and do not multiply them.
+pub(super) fn check_variant_count(
+    diag: &mut Diagnostics,
+    def: &SchemeDef,
+    effects: &Effects,
+    terms: &[&RateTerm],
+    pairs: &[(Ident, Typed)],
+) {
+    if effects.specialise.is_some() {
+        return;
+    }
+    let mut free = Vec::new();
+    for (k, d) in effects.decls.iter().enumerate() {
+        let own: Vec<&&RateTerm> = terms
+            .iter()
+            .filter(|t| t.effect.as_deref() == Some(&d.name))
+            .collect();
+        let pair_level = own.iter().any(|t| {
+            t.expr
+                .any(pairs, &|n| matches!(n, TKind::Call(Func::SumJ, _)))
+        });
+        let only_after_step = !own.is_empty() && own.iter().all(|t| t.field == Storage::X);
+        if !d.always && pair_level && !only_after_step {
+            free.push(k);
+        }
+    }
+    let valid = (free.len() <= 20).then(|| {
+        (0u64..1 << free.len())
+            .filter(|bits| {
+                let set = free
+                    .iter()
+                    .enumerate()
+                    .filter(|(b, _)| bits & (1 << b) != 0)
+                    .fold(0u64, |m, (_, &k)| m | (1 << k));
+                !effects.contradicts(set)
+            })
+            .count()
+    });
+    if valid.is_some_and(|n| n <= MAX_VARIANTS) {
+        return;
+    }
+    let names: Vec<&str> = free
+        .iter()
+        .map(|&k| effects.decls[k].name.as_str())
+        .collect();
+    diag.error(
+        def.name.span(),
+        format!(
+            "the switchable pair effects ({}) combine in more than {MAX_VARIANTS} ways: name the sets to compile with `specialise: [{}], [];` (other sets run a generic variant)",
+            names.join(", "),
+            names.first().copied().unwrap_or("")
+        ),
+    );
 }

@@ -41,7 +41,7 @@ use crate::builtins::{AuxName, Locality, PairTerm, Shape, Storage};
 use crate::diagnostics::{did_you_mean, Diagnostics};
 use crate::syntax::{Decl, Expr, Item, KernelSpec, SchemeDef};
 use crate::units::Unit;
-use effects::{check_effects, once_per_rate};
+use effects::{check_effects, check_variant_count, once_per_rate};
 use expr::{Checker, Context};
 use lowering::check_lowering;
 use proc_macro2::Span;
@@ -81,6 +81,8 @@ pub fn check(def: &SchemeDef, diag: &mut Diagnostics) -> Option<Checked> {
     }
     undefined_reads(&mut c, def, &terms.defined);
     let effects = check_effects(&mut c, def);
+    let all_terms: Vec<&RateTerm> = terms.rates.iter().chain(&terms.after_step).collect();
+    check_variant_count(c.diag, def, &effects, &all_terms, &c.pairs);
     let reproduces = reproduces::claims(
         &def.items,
         &c.fields,

@@ -3,7 +3,6 @@
 
 use super::{EffectPlan, Plan, PlannedRate, PlannedTerm, MAX_VARIANTS};
 use crate::check::{Checked, Effects};
-use crate::diagnostics::Diagnostics;
 use crate::graph::{Graph, Node};
 
 /// What each effect's terms need.
@@ -47,12 +46,7 @@ pub(super) fn effect_plans(g: &Graph, checked: &Checked, rates: &[PlannedRate]) 
 }
 
 /// The effect sets to compile (see the module docs), and whether they are all the valid ones.
-pub(super) fn variants(
-    effects: &[EffectPlan],
-    decls: &Effects,
-    checked: &Checked,
-    diag: &mut Diagnostics,
-) -> Option<(Vec<u64>, bool)> {
+pub(super) fn variants(effects: &[EffectPlan], decls: &Effects) -> (Vec<u64>, bool) {
     let mut fixed = 0u64; // always-on, row-level and after-step effects: in every variant
     let mut free = Vec::new(); // switchable pair-level effects
     for (k, e) in effects.iter().enumerate() {
@@ -74,19 +68,12 @@ pub(super) fn variants(
             .collect()
     });
     match (&decls.specialise, valid) {
-        (None, Some(all)) if all.len() <= MAX_VARIANTS => Some((all, true)),
-        (None, _) => {
-            let names: Vec<&str> = free.iter().map(|&k| effects[k].name.as_str()).collect();
-            diag.error(
-                checked.name.span(),
-                format!(
-                    "the switchable pair effects ({}) combine in more than {MAX_VARIANTS} ways: name the sets to compile with `specialise: [{}], [];` (other sets run a generic variant)",
-                    names.join(", "),
-                    names.first().copied().unwrap_or("")
-                ),
-            );
-            None
-        }
+        (None, Some(all)) if all.len() <= MAX_VARIANTS => (all, true),
+        // `check::effects::check_variant_count` refuses a block whose switchable pair
+        // effects combine in more ways without `specialise:` (it counts a term as pair-level
+        // wherever it has a `sum_j`, the graph only where one is left after folding, so the
+        // count here is never larger): every set then runs the generic variant.
+        (None, _) => (Vec::new(), false),
         (Some(sets), valid) => {
             let mut list: Vec<u64> = Vec::new();
             for set in sets {
@@ -98,7 +85,7 @@ pub(super) fn variants(
                 }
             }
             let complete = valid.is_some_and(|v| v.iter().all(|m| list.contains(m)));
-            Some((list, complete))
+            (list, complete)
         }
     }
 }

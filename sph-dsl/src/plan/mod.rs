@@ -40,7 +40,6 @@
 
 use crate::builtins::{Locality, PairTerm, Shape, Storage};
 use crate::check::Checked;
-use crate::diagnostics::Diagnostics;
 use crate::graph::{Graph, NodeId};
 use crate::lowering::Lowered;
 
@@ -181,8 +180,9 @@ impl Plan {
     }
 }
 
-/// Builds the plan of a checked scheme from its graph.
-pub fn plan(checked: &Checked, lowered: &Lowered, diag: &mut Diagnostics) -> Option<Plan> {
+/// Builds the plan of a checked scheme from its graph. A checked scheme always has one:
+/// every error is the check's.
+pub fn plan(checked: &Checked, lowered: &Lowered) -> Plan {
     let g = lowered.graph.clone();
     let fields = lowered.fields.clone();
     let rates: Vec<PlannedRate> = lowered
@@ -196,9 +196,9 @@ pub fn plan(checked: &Checked, lowered: &Lowered, diag: &mut Diagnostics) -> Opt
         .collect();
     let effects = effect_plans(&g, checked, &rates);
     let exclusive = checked.effects.exclusive.clone();
-    let (variants, complete) = variants(&effects, &checked.effects, checked, diag)?;
+    let (variants, complete) = variants(&effects, &checked.effects);
     let (sums, passes) = schedule(&g, &fields, &rates);
-    Some(Plan {
+    Plan {
         graph: g,
         param_names: lowered.param_names.clone(),
         eos: lowered.eos,
@@ -213,5 +213,5 @@ pub fn plan(checked: &Checked, lowered: &Lowered, diag: &mut Diagnostics) -> Opt
         active: u64::MAX,
         variants,
         complete,
-    })
+    }
 }
