@@ -24,10 +24,19 @@ pub struct ExplainArgs {
     pub stage: Option<String>,
 }
 
-/// Prints the list of schemes, one per line.
+/// Prints the library's schemes (the names scenes, `--scheme` and `extends` take), then the
+/// further effect sets `sph check` compares with hand-written references, one per line.
 pub fn print_list() {
-    for e in catalog() {
-        println!("{:<30} {}", e.name, e.summary);
+    let (schemes, sets): (Vec<_>, Vec<_>) = catalog()
+        .into_iter()
+        .partition(|e| crate::schemes::find_scheme(e.name).is_some());
+    println!("schemes (for [scheme] name, --scheme and extends):");
+    for e in schemes {
+        println!("  {:<30} {}", e.name, e.summary);
+    }
+    println!("effect sets of those checked against hand-written references (sph explain and sph check take them):");
+    for e in sets {
+        println!("  {:<30} {}", e.name, e.summary);
     }
 }
 

@@ -53,10 +53,12 @@ pub struct RunArgs {
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
     /// End time, replacing the scene's `run.end_time`.
-    #[arg(long, value_name = "T")]
+    // A negative value is taken as the value (and refused with its own message), not as an
+    // unknown flag: `--end-time -1` says what is wrong with -1.
+    #[arg(long, value_name = "T", allow_negative_numbers = true)]
     pub end_time: Option<f64>,
     /// Draw `frame.png` from the output frame closest to this time (default: the last).
-    #[arg(long, value_name = "T")]
+    #[arg(long, value_name = "T", allow_negative_numbers = true)]
     pub png_at: Option<f64>,
     /// The field `frame.png` colours the fluid by.
     #[arg(long, value_enum, default_value = "speed")]
@@ -149,6 +151,12 @@ pub(crate) fn print_warnings(scene: &Scene, text: &str, origin: &str) {
 /// The text of the scene `arg` (a file, or else a built-in scene) and its name for errors.
 pub fn scene_source(arg: &str) -> Result<(String, String), String> {
     let path = Path::new(arg);
+    if path.is_dir() {
+        return Err(format!(
+            "{arg}: is a folder, not a scene file (give a `.toml` file or a built-in scene: {})",
+            builtin_names().join(", ")
+        ));
+    }
     if path.is_file() {
         let text = std::fs::read_to_string(path)
             .map_err(|e| format!("{arg}: cannot read the scene file: {e}"))?;

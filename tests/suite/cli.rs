@@ -454,3 +454,58 @@ fn a_closed_pipe_ends_the_program_without_a_panic() {
     assert!(!stderr.contains("panicked"), "{stderr}");
     assert_ne!(out.status.code(), Some(101), "{stderr}");
 }
+
+/// `sph explain` lists the schemes `--scheme` takes apart from the effect sets only `sph
+/// explain` and `sph check` take, and every name of the first list runs with `--scheme`.
+#[test]
+fn explain_lists_as_schemes_only_what_scheme_takes() {
+    let out = sph(&["explain"]);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(out.status.code(), Some(0), "{stdout}");
+    let (schemes, sets) = stdout
+        .split_once("effect sets of those")
+        .expect("two lists");
+    let mut listed: Vec<&str> = schemes
+        .lines()
+        .skip(1)
+        .filter_map(|l| l.split_whitespace().next())
+        .collect();
+    let mut library = sph::schemes::scheme_names();
+    listed.sort_unstable();
+    library.sort_unstable();
+    assert_eq!(listed, library, "{stdout}");
+    let set_names: Vec<&str> = sets
+        .lines()
+        .skip(1)
+        .filter_map(|l| l.split_whitespace().next())
+        .collect();
+    assert!(set_names.contains(&"mueller2024_morris"), "{stdout}");
+    for name in set_names {
+        assert!(
+            sph::schemes::find_scheme(name).is_none(),
+            "{name} is a scheme"
+        );
+        let explained = sph(&["explain", name]);
+        assert_eq!(explained.status.code(), Some(0), "sph explain {name}");
+    }
+}
+
+/// A folder given as the scene, and a negative `--end-time` written without `=`, are each
+/// refused with a message that says what is wrong.
+#[test]
+fn a_folder_as_the_scene_and_a_negative_end_time_are_named_as_such() {
+    let dir = temp_dir("folder");
+    let run = sph(&["run", dir.to_str().unwrap(), "--quiet"]);
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert_eq!(run.status.code(), Some(2), "{stderr}");
+    assert!(stderr.contains("is a folder, not a scene file"), "{stderr}");
+    std::fs::remove_dir_all(&dir).ok();
+
+    let run = sph(&["run", "poiseuille", "--end-time", "-1", "--quiet"]);
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert_eq!(run.status.code(), Some(2), "{stderr}");
+    assert!(
+        stderr.contains("--end-time must be a positive number, got -1"),
+        "{stderr}"
+    );
+}
