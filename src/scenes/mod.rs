@@ -402,6 +402,7 @@ impl SceneSpec {
     /// Checks every value and builds the scene with the scheme `[scheme]` names. Nothing is
     /// written anywhere. Warnings (see [`effects`]) are in [`Scene::warnings`].
     pub fn build(&self) -> Result<Scene, SceneError> {
+        self.check_spacing()?;
         let physics = self.physics()?;
         let params = self.params_for(&physics)?;
         let scheme: Box<dyn Scheme<2>> = match self.scheme.implementation {
@@ -425,7 +426,22 @@ impl SceneSpec {
     /// written with `sph_scheme!`). The scene's `[fluid]` values still set up the initial state
     /// (`rho0`, gravity) and the wall layers (from the scheme's kernel radius).
     pub fn build_with(&self, scheme: Box<dyn Scheme<2>>) -> Result<Scene, SceneError> {
+        self.check_spacing()?;
         self.assemble(scheme, self.physics()?)
+    }
+
+    /// The values the particle spacing and the smoothing length are made of, checked before
+    /// anything is built from them (a kernel needs a positive, finite `h`).
+    fn check_spacing(&self) -> Result<(), SceneError> {
+        positive("geometry.reference_length", self.geometry.reference_length)?;
+        if self.discretisation.resolution == 0 {
+            return Err(SceneError::new(
+                "discretisation.resolution",
+                "must be at least 1 (particles across the reference length)",
+            ));
+        }
+        positive("discretisation.h_over_dx", self.discretisation.h_over_dx)?;
+        Ok(())
     }
 
     fn assemble(&self, scheme: Box<dyn Scheme<2>>, physics: Physics) -> Result<Scene, SceneError> {
@@ -439,7 +455,6 @@ impl SceneSpec {
         let dx = self.dx();
         let mut warnings = physics.warnings;
         let g = &self.geometry;
-        positive("geometry.reference_length", g.reference_length)?;
         let built = bodies::build(self, g, dx, &params)?;
         warnings.extend(built.warnings);
         let measure = measures::build(self, &config, &params, dx)?;

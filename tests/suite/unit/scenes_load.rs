@@ -97,6 +97,48 @@ fn negative_c0_names_the_key_and_its_line() {
     );
 }
 
+/// The values the spacing and the smoothing length come from are refused with their key and
+/// line before a kernel is built from them (a zero, negative or NaN reference length made the
+/// kernel's constructor panic).
+#[test]
+fn a_spacing_that_is_not_a_positive_length_names_its_key() {
+    for (from, to, key) in [
+        (
+            "reference_length = 1.0",
+            "reference_length = 0.0",
+            "geometry.reference_length",
+        ),
+        (
+            "reference_length = 1.0",
+            "reference_length = -1.0",
+            "geometry.reference_length",
+        ),
+        (
+            "reference_length = 1.0",
+            "reference_length = nan",
+            "geometry.reference_length",
+        ),
+        (
+            "resolution = 10",
+            "resolution = 0",
+            "discretisation.resolution",
+        ),
+        (
+            "h_over_dx = 1.3",
+            "h_over_dx = 0.0",
+            "discretisation.h_over_dx",
+        ),
+    ] {
+        let text = SCENE.replace(from, to);
+        let spec = parse_scene(&text, "x.toml").expect("parses");
+        let e = build_parsed(&spec, &text, "x.toml")
+            .err()
+            .unwrap_or_else(|| panic!("`{to}` is refused"));
+        assert_eq!(e.key.as_deref(), Some(key), "{to}: {e}");
+        assert_eq!(e.location, Some((line_of(&text, to), 1)), "{to}: {e}");
+    }
+}
+
 #[test]
 fn a_key_in_an_inline_table_is_found() {
     let text = SCENE.replace("nu = 0.01", "nu = -0.01");
