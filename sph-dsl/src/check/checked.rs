@@ -80,6 +80,22 @@ impl Effects {
             .iter()
             .any(|g| g.iter().filter(|&&k| set & (1 << k) != 0).count() > 1)
     }
+
+    /// Every valid effect set made of `fixed` (a bit mask) and any choice of the effects
+    /// `free`; `None` for more than 20 free effects (a million sets and more).
+    pub fn combinations(&self, fixed: u64, free: &[usize]) -> Option<Vec<u64>> {
+        (free.len() <= 20).then(|| {
+            (0u64..1 << free.len())
+                .map(|bits| {
+                    free.iter()
+                        .enumerate()
+                        .filter(|(b, _)| bits & (1 << b) != 0)
+                        .fold(fixed, |m, (_, &k)| m | (1 << k))
+                })
+                .filter(|&m| !self.contradicts(m))
+                .collect()
+        })
+    }
 }
 
 /// A scheme whose names, shapes, localities and units are all consistent.

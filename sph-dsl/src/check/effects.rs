@@ -162,18 +162,7 @@ pub(super) fn check_variant_count(
             free.push(k);
         }
     }
-    let valid = (free.len() <= 20).then(|| {
-        (0u64..1 << free.len())
-            .filter(|bits| {
-                let set = free
-                    .iter()
-                    .enumerate()
-                    .filter(|(b, _)| bits & (1 << b) != 0)
-                    .fold(0u64, |m, (_, &k)| m | (1 << k));
-                !effects.contradicts(set)
-            })
-            .count()
-    });
+    let valid = effects.combinations(0, &free).map(|sets| sets.len());
     if valid.is_some_and(|n| n <= MAX_VARIANTS) {
         return;
     }

@@ -56,17 +56,7 @@ pub(super) fn variants(effects: &[EffectPlan], decls: &Effects) -> (Vec<u64>, bo
             free.push(k);
         }
     }
-    let valid: Option<Vec<u64>> = (free.len() <= 20).then(|| {
-        (0u64..1 << free.len())
-            .map(|bits| {
-                free.iter()
-                    .enumerate()
-                    .filter(|(b, _)| bits & (1 << b) != 0)
-                    .fold(fixed, |m, (_, &k)| m | (1 << k))
-            })
-            .filter(|&m| !decls.contradicts(m))
-            .collect()
-    });
+    let valid = decls.combinations(fixed, &free);
     match (&decls.specialise, valid) {
         (None, Some(all)) if all.len() <= MAX_VARIANTS => (all, true),
         // `check::effects::check_variant_count` refuses a block whose switchable pair
