@@ -189,8 +189,10 @@ impl SceneSpec {
         self.reference_length() / self.discretisation.resolution as f64
     }
 
-    /// The kernel the scene asks for.
+    /// The kernel the scene asks for, at `h = h_over_dx dx` (each value it is made of checked:
+    /// a kernel needs a positive, finite `h`).
     pub fn kernel(&self) -> Result<Kernel, SceneError> {
+        positive("geometry.reference_length", self.geometry.reference_length)?;
         let d = &self.discretisation;
         if d.resolution == 0 {
             return Err(SceneError::new(
@@ -402,7 +404,6 @@ impl SceneSpec {
     /// Checks every value and builds the scene with the scheme `[scheme]` names. Nothing is
     /// written anywhere. Warnings (see [`effects`]) are in [`Scene::warnings`].
     pub fn build(&self) -> Result<Scene, SceneError> {
-        self.check_spacing()?;
         let physics = self.physics()?;
         let params = self.params_for(&physics)?;
         let scheme: Box<dyn Scheme<2>> = match self.scheme.implementation {
@@ -426,22 +427,7 @@ impl SceneSpec {
     /// written with `sph_scheme!`). The scene's `[fluid]` values still set up the initial state
     /// (`rho0`, gravity) and the wall layers (from the scheme's kernel radius).
     pub fn build_with(&self, scheme: Box<dyn Scheme<2>>) -> Result<Scene, SceneError> {
-        self.check_spacing()?;
         self.assemble(scheme, self.physics()?)
-    }
-
-    /// The values the particle spacing and the smoothing length are made of, checked before
-    /// anything is built from them (a kernel needs a positive, finite `h`).
-    fn check_spacing(&self) -> Result<(), SceneError> {
-        positive("geometry.reference_length", self.geometry.reference_length)?;
-        if self.discretisation.resolution == 0 {
-            return Err(SceneError::new(
-                "discretisation.resolution",
-                "must be at least 1 (particles across the reference length)",
-            ));
-        }
-        positive("discretisation.h_over_dx", self.discretisation.h_over_dx)?;
-        Ok(())
     }
 
     fn assemble(&self, scheme: Box<dyn Scheme<2>>, physics: Physics) -> Result<Scene, SceneError> {
