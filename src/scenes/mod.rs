@@ -233,6 +233,20 @@ impl SceneSpec {
                 format!("the kernel `{}` is not normalised in 2D", def.name),
             ));
         }
+        // A pair is kept while |dx_ij| < R = support h: with R <= dx, no particle of the
+        // lattice has a neighbour and every sum is empty.
+        if choice.support * d.h_over_dx <= 1.0 {
+            return Err(SceneError::new(
+                "discretisation.h_over_dx",
+                format!(
+                    "gives no neighbours: `{}` reaches {} h = {} dx, not beyond the particle spacing (h_over_dx must be more than {})",
+                    choice.label(),
+                    choice.support,
+                    choice.support * d.h_over_dx,
+                    1.0 / choice.support
+                ),
+            ));
+        }
         Ok(Kernel::new(choice, h, 2))
     }
 
@@ -430,6 +444,26 @@ impl SceneSpec {
         self.assemble(scheme, self.physics()?)
     }
 
+    /// Values that are allowed but outside what WCSPH is usually run with.
+    fn range_warnings(&self) -> Vec<SceneError> {
+        let mut out = Vec::new();
+        let h_over_dx = self.discretisation.h_over_dx;
+        if h_over_dx > 3.0 {
+            out.push(SceneError::new(
+                "discretisation.h_over_dx",
+                format!("{h_over_dx} is unusually large (1 to 2 is usual): every particle has hundreds of neighbours and a step costs that many pair evaluations"),
+            ));
+        }
+        let cfl = self.integrator.cfl;
+        if cfl > 0.5 {
+            out.push(SceneError::new(
+                "integrator.cfl",
+                format!("{cfl} is above 0.5: explicit WCSPH steps are stable for CFL numbers up to about 0.25-0.4 (the default is 0.25)"),
+            ));
+        }
+        out
+    }
+
     fn assemble(&self, scheme: Box<dyn Scheme<2>>, physics: Physics) -> Result<Scene, SceneError> {
         positive("run.end_time", self.run.end_time)?;
         positive("run.output_interval", self.run.output_interval)?;
@@ -440,6 +474,7 @@ impl SceneSpec {
         let config = self.config_for(&physics)?;
         let dx = self.dx();
         let mut warnings = physics.warnings;
+        warnings.extend(self.range_warnings());
         let g = &self.geometry;
         let built = bodies::build(self, g, dx, &params)?;
         warnings.extend(built.warnings);

@@ -139,6 +139,42 @@ fn a_spacing_that_is_not_a_positive_length_names_its_key() {
     }
 }
 
+/// A smoothing length whose kernel does not reach the next particle is refused (it ran a
+/// whole simulation with no pairs); one beyond the usual range, and a CFL number above 0.5,
+/// are warnings with their key and line.
+#[test]
+fn no_neighbours_is_an_error_and_unusual_values_are_warnings() {
+    // The Gaussian of the test scene reaches 3 h: h_over_dx = 0.3 gives 0.9 dx.
+    let text = SCENE.replace("h_over_dx = 1.3", "h_over_dx = 0.3");
+    let spec = parse_scene(&text, "x.toml").expect("parses");
+    let e = build_parsed(&spec, &text, "x.toml")
+        .err()
+        .expect("no neighbours is refused");
+    assert_eq!(e.key.as_deref(), Some("discretisation.h_over_dx"), "{e}");
+    assert!(e.to_string().contains("gives no neighbours"), "{e}");
+    let text = SCENE.replace("h_over_dx = 1.3", "h_over_dx = 0.34");
+    let spec = parse_scene(&text, "x.toml").expect("parses");
+    assert!(
+        build_parsed(&spec, &text, "x.toml").is_ok(),
+        "1.02 dx reaches the next particle"
+    );
+
+    let text = SCENE
+        .replace("h_over_dx = 1.3", "h_over_dx = 3.5")
+        .replace("resolution = 10", "resolution = 40")
+        .replace("[run]", "[integrator]\ncfl = 0.8\n\n[run]");
+    let spec = parse_scene(&text, "x.toml").expect("parses");
+    let scene = build_parsed(&spec, &text, "x.toml").expect("builds");
+    let warnings = located_warnings(&scene, &text, "x.toml");
+    let keys: Vec<Option<&str>> = warnings.iter().map(|w| w.key.as_deref()).collect();
+    assert_eq!(
+        keys,
+        [Some("discretisation.h_over_dx"), Some("integrator.cfl")],
+        "{warnings:?}"
+    );
+    assert_eq!(warnings[1].location, Some((line_of(&text, "cfl = 0.8"), 1)));
+}
+
 #[test]
 fn a_key_in_an_inline_table_is_found() {
     let text = SCENE.replace("nu = 0.01", "nu = -0.01");
