@@ -110,6 +110,9 @@ pub struct Simulation<const D: usize> {
     /// The length of the step in progress (moving walls take their end-of-step velocity
     /// from it when they drift).
     pending_dt: f64,
+    /// The step in progress has drifted the particles: rates evaluated now belong to its end,
+    /// `time + pending_dt` (the body force and the force field are taken there).
+    drifted: bool,
     /// The fluid particles' free-surface classes at the last shift (surface-aware
     /// shifting reads its neighbours' from here; empty before the first shift).
     surface_classes: Vec<crate::free_surface::SurfaceClass>,
@@ -167,6 +170,7 @@ impl<const D: usize> Simulation<D> {
             step: 0,
             pairs_stale: true,
             pending_dt: 0.0,
+            drifted: false,
         };
         sim.evaluate(RateSet::All);
         sim.monitor.maybe_set_energy_reference(
@@ -355,6 +359,7 @@ impl<const D: usize> Simulation<D> {
         self.time += dt;
         self.step += 1;
         self.pending_dt = 0.0;
+        self.drifted = false;
         if self.config.monitor.due(self.step) {
             let monitor = Stopwatch::start();
             let checked = self.check();
@@ -490,6 +495,7 @@ impl<const D: usize> Stepper for Simulation<D> {
             self.config.moving_walls.set_velocity(p, end);
         }
         self.pairs_stale = true;
+        self.drifted = true;
     }
 
     fn evaluate(&mut self, set: RateSet) {
@@ -501,7 +507,14 @@ impl<const D: usize> Stepper for Simulation<D> {
             search.stop(&mut self.profile.neighbours);
             self.profile.searches += 1;
         }
-        let body_force = self.config.body_force.at(self.time);
+        // Rates taken after the step's drift belong to its end (kick-drift-kick's closing
+        // momentum evaluation, Euler's evaluation); before it, to its start.
+        let t = if self.drifted {
+            self.time + self.pending_dt
+        } else {
+            self.time
+        };
+        let body_force = self.config.body_force.at(t);
         if set.momentum() {
             // Fields defined by sums, pressure and wall values only enter the momentum rates;
             // positions have not moved since they were last computed when only the density
@@ -551,8 +564,6 @@ impl<const D: usize> Stepper for Simulation<D> {
         };
         self.profile.pair_evaluations += self.passes_per_set[k] * self.pairs.len() as u64;
         if let (Some(field), true) = (&self.config.force_field, set.momentum()) {
-            // Within a step the momentum rates are taken after the drift: at its end.
-            let t = self.time + self.pending_dt;
             let p = &self.particles;
             for i in p.fluid() {
                 self.rates.du[i] += field.force(&p.x[i], t);

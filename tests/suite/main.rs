@@ -12,6 +12,7 @@ mod unit;
 
 mod after_step;
 mod bodies;
+mod body_force_time;
 mod cli;
 mod delta_sph;
 mod density_summation;
