@@ -118,10 +118,8 @@ pub struct Simulation<const D: usize> {
     surface_classes: Vec<crate::free_surface::SurfaceClass>,
     /// Where the steps' time went since the last [`Self::reset_profile`].
     profile: StepProfile,
-    /// The rate passes over the pair list per evaluation of [`RateSet::All`],
-    /// [`RateSet::Density`] and [`RateSet::Momentum`], from the scheme's plan (1 each for a
-    /// scheme without one): what [`StepProfile::pair_evaluations`] counts.
-    passes_per_set: [u64; 3],
+    /// The pair passes of each rate set: what [`StepProfile::pair_evaluations`] counts.
+    rate_passes: RatePasses,
 }
 
 impl<const D: usize> Simulation<D> {
@@ -150,10 +148,10 @@ impl<const D: usize> Simulation<D> {
         let mut config = config;
         config.moving_walls.set_velocity(&mut particles, 0.0);
         let search = make_search(config.search, kernel.support());
-        let passes_per_set = passes_per_set(scheme.as_ref());
+        let rate_passes = RatePasses::of(scheme.as_ref());
         let mut sim = Self {
             profile: StepProfile::default(),
-            passes_per_set,
+            rate_passes,
             last_good: particles.clone(),
             surface_classes: Vec::new(),
             last_good_step: 0,
@@ -557,12 +555,7 @@ impl<const D: usize> Stepper for Simulation<D> {
         let rates = Stopwatch::start();
         self.scheme.rates(&ctx, &mut self.rates);
         rates.stop(&mut self.profile.rates);
-        let k = match set {
-            RateSet::All => 0,
-            RateSet::Density => 1,
-            RateSet::Momentum => 2,
-        };
-        self.profile.pair_evaluations += self.passes_per_set[k] * self.pairs.len() as u64;
+        self.profile.pair_evaluations += self.rate_passes.of_set(set) * self.pairs.len() as u64;
         if let (Some(field), true) = (&self.config.force_field, set.momentum()) {
             let p = &self.particles;
             for i in p.fluid() {
@@ -572,17 +565,37 @@ impl<const D: usize> Stepper for Simulation<D> {
     }
 }
 
-/// The rate passes over the pair list one evaluation of [`RateSet::All`], [`RateSet::Density`]
-/// and [`RateSet::Momentum`] runs, from the scheme's plan: the density set runs the passes
-/// that compute fields and the density pass, the momentum set the momentum pass, and the
-/// whole set all of them (but the after-step passes, which the step runs apart). A scheme
-/// without a plan counts one pass for each.
-fn passes_per_set<const D: usize>(scheme: &dyn Scheme<D>) -> [u64; 3] {
-    let Some(plan) = scheme.plan() else {
-        return [1, 1, 1];
-    };
-    let count = |f: &dyn Fn(&str) -> bool| plan.passes.iter().filter(|p| f(p.kind)).count() as u64;
-    let density = count(&|k| k == "density" || k.starts_with("field"));
-    let momentum = count(&|k| k == "momentum");
-    [density + momentum, density, momentum]
+/// The pair passes one [`Scheme::rates`] call runs for each rate set, from the scheme's plan:
+/// its density passes for [`RateSet::Density`], its momentum passes for
+/// [`RateSet::Momentum`], both for [`RateSet::All`]. The passes of fields defined by sums run
+/// in `update_fields` (timed as fields) and the after-step passes after the step, so neither
+/// is counted here. A scheme without a plan counts one pass per call.
+#[derive(Clone, Copy, Debug)]
+struct RatePasses {
+    density: u64,
+    momentum: u64,
+}
+
+impl RatePasses {
+    fn of<const D: usize>(scheme: &dyn Scheme<D>) -> Self {
+        let Some(plan) = scheme.plan() else {
+            return RatePasses {
+                density: 1,
+                momentum: 1,
+            };
+        };
+        let count = |kind: &str| plan.passes.iter().filter(|p| p.kind == kind).count() as u64;
+        RatePasses {
+            density: count("density"),
+            momentum: count("momentum"),
+        }
+    }
+
+    fn of_set(self, set: RateSet) -> u64 {
+        match set {
+            RateSet::All => self.density + self.momentum,
+            RateSet::Density => self.density,
+            RateSet::Momentum => self.momentum,
+        }
+    }
 }

@@ -11,8 +11,9 @@
 //! in a pool of one thread; `--threads N` the parallel code in a pool of `N` threads; without
 //! it, the scene's own setting (parallel on every core by default).
 //!
-//! The counts of pair evaluations are the stored pairs times the rate passes each evaluation
-//! runs, from the scheme's plan (`sph plan` lists the passes).
+//! The counts of pair evaluations are the stored pairs times the density and momentum passes
+//! each rate evaluation runs, from the scheme's plan (`sph plan` lists the passes); passes of
+//! fields defined by sums and after-step passes are timed in their own parts of the split.
 
 use super::run::{print_warnings, scene_source, with_scheme_named, DEFAULT_SCENE};
 use crate::scenes::load::{build_parsed, parse_scene};

@@ -2,8 +2,9 @@
 //!
 //! The result is a [`PairList`]: the non-zeros of the paper's interaction matrix `I` in CSR
 //! form (row offsets and columns), holding both `i -> j` and `j -> i`, never `i -> i`, sorted
-//! by row and then by column ([`row_chunks`] writes it in parallel, in order). Sorting makes the list independent of how it was
-//! found (and of the thread count), which is what makes results deterministic.
+//! by row and then by column ([`row_chunks`] writes it in parallel, in order). Sorting makes
+//! the list independent of how it was found (and of the thread count), which is what makes
+//! results deterministic.
 //!
 //! Three ways to keep the list current, all producing the same set:
 //! - [`CellListRebuild`]: bin sort into cells of edge `>= R`, search the `3^D` stencil, every step;
