@@ -353,8 +353,8 @@ pub struct ShiftingSpec {
     /// A fluid particle closer than this to a wall particle (in particle spacings) shifts
     /// only along the wall (default 0: off; see `sph_runtime::shifting` for what it does).
     pub wall_reach: f64,
-    /// Give each density the divergence of the shift, the continuity equation for the
-    /// transport velocity (default false; see `sph_runtime::shifting`).
+    /// Each density follows the change the shift makes to its kernel sum `sum_j m_j W_ij`,
+    /// smoothed over its fluid neighbours (default false; see `sph_runtime::shifting`).
     pub correct_density: bool,
 }
 

@@ -29,32 +29,46 @@
 //! own. `Simulation::free_surface` (frames) computes the field afresh, with the same code.
 //!
 //! Wall particles are neighbours like any other in `grad C` (a fluid particle at a regular
-//! wall feels no push), but they never move. Two options, both off by default because
-//! neither conserves a closed box's volume (measured below):
+//! wall feels no push), but they never move. Two options, both off by default:
 //!
 //! - `wall_reach > 0`: a fluid particle whose nearest wall particle is closer than
 //!   `wall_reach` spacings is *at the wall*, and the component of its shift along the wall's
 //!   normal `n_i` (the direction of `sum_{j wall} gradW_ij V_j`, towards the wall) is
 //!   removed, so shifting only slides it along the wall.
-//! - `correct_density`: each density takes the divergence of the shift, the continuity
-//!   equation for the transport velocity (the `-rho div(dr)` term of the quasi-Lagrangian
-//!   form, Sun et al. 2019, Comput. Methods Appl. Mech. Eng. 348:912):
-//!
-//! ```text
-//! rho_i <- rho_i (1 + sum_j (dr_i - dr_j) . gradW_ij V_j)        (dr_j = 0 for walls)
-//! ```
+//! - `correct_density`: each density follows its kernel sum through the shift. The shift
+//!   changes `sum_j m_j W_ij` of particle `i` by `c_i` (computed exactly, at the positions
+//!   before and after the shift, walls included); the density takes `c_i` smoothed over the
+//!   fluid neighbours by a conservative Shepard filter (see `kernel_sum_change`), which keeps
+//!   the mean of the `c_i` exactly. Two pair passes after the shift.
 //!
 //! **Volume in a closed box.** The continuity equation is written for `u`, not for the
-//! transport velocity `u + dr/dt`, so shifting changes the fluid's volume `sum m/rho` at
-//! `d/dt sum_i V_i = -2 sum_i V_i u_i . grad C_i` (plus wall terms) whenever the flow keeps
-//! undoing the shifts. Measured in the lid-driven cavity (`scenes/lid_driven_cavity.toml`,
-//! Re = 100, 50², background pressure, δ-SPH diffusion; no shifting: -0.10% by t = 20):
-//! plain shifting -0.59% at t = 2 and -1.50% at t = 20, the kinetic energy 14% below the
-//! run without shifting; `correct_density` +0.75% at t = 3; `wall_reach = 1.5` +0.96% at
-//! t = 3 and a particle through the corner of the lid. The drift changes sign with either
-//! option but does not vanish: the anti-clumping weighting makes `grad C` of the shift and
-//! `grad C` of the continuity sum differ. Velocities are not Taylor-corrected to the new
-//! position.
+//! transport velocity `u + dr/dt`, so a shift that the density does not follow changes the
+//! fluid's volume `sum m/rho`: shifting towards a uniform arrangement lowers the kernel sums
+//! on average (to first order, without the anti-clumping factor and the cap,
+//! `sum_i c_i = -2 beta h U dt sum_i rho_i |grad C_i|^2`), while the
+//! densities stay, and in a flow that keeps disordering the particles this accumulates.
+//! Measured in the lid-driven cavity (`scenes/lid_driven_cavity.toml`, Re = 100, 50²,
+//! background pressure, δ-SPH diffusion; `cargo test --release --test suite cavity --
+//! --include-ignored --nocapture`), volume at t = 2 and t = 20:
+//!
+//! | | t = 2 | t = 20 | kinetic energy at t = 20 | centreline u vs Ghia et al. 1982 (RMS of U) |
+//! | --- | --- | --- | --- | --- |
+//! | no shifting | +0.02% | -0.09% | 0.01971 | 8.65% |
+//! | shifting | -0.55% | -2.11% | 0.75 × | 10.29% |
+//! | shifting, `correct_density` | +0.13% | +0.77% | 1.09 × | 8.28% |
+//!
+//! In the periodic Taylor–Green box (`scenes/taylor_green.toml`, 50²) the volume goes
+//! -0.70% by t = 0.25 without the correction (the initial lattice relaxing) and -0.008% with
+//! it. What is
+//! left in the cavity is not the shift: each corrected shift keeps `rho_i - sum_j m_j W_ij`
+//! to round-off, and the drift comes from the flow's steps between shifts at a shifted
+//! arrangement (measured with shifting switched off for single steps). The earlier
+//! correction `rho_i (1 + sum_j (dr_i - dr_j) . gradW_ij V_j)` (Sun et al. 2019's `-rho div
+//! dr`, linear in the shift) gave +0.75% at t = 3; the exact change without the filter,
+//! +2.24% at t = 20 (the density diffusion turns the kernel sums' noise into a drift); a
+//! non-conservative Shepard filter, -0.98%. `wall_reach = 1.5`: +0.96% at t = 3 and a
+//! particle through the corner of the lid. Velocities are not Taylor-corrected to the new
+//! position (tried: the volume at t = 2 moved from -0.59% to -0.56%).
 
 use crate::domain::Domain;
 use crate::free_surface::{FreeSurface, SurfaceClass, SurfaceSums};
@@ -85,7 +99,7 @@ pub struct Shifting {
     /// A fluid particle closer than this to a wall particle (in spacings) shifts only along
     /// the wall.
     pub wall_reach: f64,
-    /// Give each density the divergence of the shift (conserves the fluid's volume).
+    /// Each density follows its kernel sum through the shift (see the module docs).
     pub correct_density: bool,
 }
 
@@ -122,37 +136,22 @@ impl Shifting {
         exec: Execution,
         surface: &mut Vec<SurfaceClass>,
     ) {
-        let nf = p.n_fluid();
         let around = Neighbourhood {
             pairs,
             domain,
             kernel,
             exec,
         };
-        let dr = self.displacements(p, &around, spacing, dt, surface);
-        if self.correct_density {
-            let mut divergence = vec![0.0; nf];
-            let q: &Particles<D> = p;
-            for_each_row(
-                exec,
-                pairs,
-                0..nf,
-                &mut divergence,
-                |_| 0.0,
-                |i, j, div| {
-                    let dx = domain.delta(&q.x[i], &q.x[j]);
-                    let (_, f) = kernel.w_f(dx.norm_squared());
-                    let drj = if j < nf { dr[j] } else { Vector::<D>::zeros() };
-                    *div += (dr[i] - drj).dot(&dx) * f * q.volume(j);
-                },
-            );
-            for (i, div) in divergence.iter().enumerate() {
-                p.rho[i] *= 1.0 + div;
-            }
-        }
+        let (dr, sums_before) = self.displacements(p, &around, spacing, dt, surface);
         for (i, d) in dr.iter().enumerate() {
             p.x[i] += d;
             domain.wrap(&mut p.x[i]);
+        }
+        if self.correct_density {
+            let change = kernel_sum_change(p, &around, &sums_before);
+            for (rho, c) in p.rho.iter_mut().zip(change) {
+                *rho += c;
+            }
         }
     }
 
@@ -165,7 +164,7 @@ impl Shifting {
         spacing: f64,
         dt: f64,
         previous: &mut Vec<SurfaceClass>,
-    ) -> Vec<Vector<D>> {
+    ) -> (Vec<Vector<D>>, Vec<f64>) {
         let kernel = around.kernel;
         let h = kernel.h();
         let u_scale = self.velocity_scale.unwrap_or_else(|| p.max_speed());
@@ -200,7 +199,9 @@ impl Shifting {
         if let Some((_, classes)) = &classes {
             previous.clone_from(classes);
         }
-        sums.iter()
+        let kernel_sums = sums.iter().map(|s| s.kernel_sum).collect();
+        let dr = sums
+            .iter()
             .enumerate()
             .map(|(i, s)| {
                 let mut dr = -s.grad_c * coef;
@@ -225,7 +226,8 @@ impl Shifting {
                 }
                 dr
             })
-            .collect()
+            .collect();
+        (dr, kernel_sums)
     }
 
     /// [`Shifting::sums`] with the anti-clumping power: Lind's `n = 4` (the default) as two
@@ -280,6 +282,7 @@ impl Shifting {
                     1.0
                 };
                 s.grad_c += dx * (factor * f * vj);
+                s.kernel_sum += p.m[j] * w;
                 if aware {
                     s.surface.add(&dx, f, vj);
                     s.surface_neighbour |=
@@ -293,6 +296,66 @@ impl Shifting {
         );
         sums
     }
+}
+
+/// The density change that `correct_density` gives each fluid particle after a shift.
+///
+/// The change of its kernel sum, `c_i = sum_j m_j W_ij` at the current positions minus
+/// `before` (the same sum before the shift), is exact but noisy: the shift moves particles
+/// on a scale below the kernel's, and the density diffusion would turn that noise into a
+/// drift of the mean. So the change is smoothed over the fluid neighbours by a conservative
+/// Shepard filter,
+///
+/// ```text
+/// c~_i = c_i + sum_j (c_j - c_i) W_ij 2 / (S_i + S_j),      S_i = W(0) + sum_j W_ij,
+/// ```
+///
+/// which is Shepard's average `(c_i W(0) + sum_j c_j W_ij) / S_i` where `S` is uniform and,
+/// its weights being symmetric, keeps `sum_i c_i` exactly.
+fn kernel_sum_change<const D: usize>(
+    p: &Particles<D>,
+    around: &Neighbourhood<'_, D>,
+    before: &[f64],
+) -> Vec<f64> {
+    let Neighbourhood {
+        pairs,
+        domain,
+        kernel,
+        exec,
+    } = *around;
+    let nf = p.n_fluid();
+    let w0 = kernel.w(0.0);
+    // (c_i, S_i)
+    let mut sums = vec![(0.0, 0.0); nf];
+    for_each_row(
+        exec,
+        pairs,
+        0..nf,
+        &mut sums,
+        |i| (-before[i], w0),
+        |i, j, (change, shepard)| {
+            let w = kernel.w(domain.delta(&p.x[i], &p.x[j]).norm_squared());
+            *change += p.m[j] * w;
+            if j < nf {
+                *shepard += w;
+            }
+        },
+    );
+    let mut smoothed = vec![0.0; nf];
+    for_each_row(
+        exec,
+        pairs,
+        0..nf,
+        &mut smoothed,
+        |i| sums[i].0,
+        |i, j, c| {
+            if j < nf {
+                let w = kernel.w(domain.delta(&p.x[i], &p.x[j]).norm_squared());
+                *c += (sums[j].0 - sums[i].0) * w * 2.0 / (sums[i].1 + sums[j].1);
+            }
+        },
+    );
+    smoothed
 }
 
 /// What the shifting pass reads of the particles.
@@ -312,6 +375,8 @@ struct Rows<'a, const D: usize> {
 #[derive(Clone, Copy, Debug)]
 struct Sums<const D: usize> {
     grad_c: Vector<D>,
+    /// `sum_j m_j W_ij` at the positions before the shift (the self term left out).
+    kernel_sum: f64,
     /// The free-surface sums at the current positions.
     surface: SurfaceSums<D>,
     /// A fluid neighbour within the support was on the free surface at the last call.
@@ -326,10 +391,128 @@ impl<const D: usize> Default for Sums<D> {
     fn default() -> Self {
         Self {
             grad_c: Vector::<D>::zeros(),
+            kernel_sum: 0.0,
             surface: SurfaceSums::default(),
             surface_neighbour: false,
             wall_normal: Vector::<D>::zeros(),
             wall_r2: f64::INFINITY,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::kernel::test_kernel;
+    use crate::lattice::block;
+    use crate::neighbours::brute_force;
+    use crate::particles::Particle;
+    use crate::vector::Vector2;
+
+    /// A periodic 16 x 16 box (`dx = 1`) whose lattice is perturbed by a smooth, deterministic
+    /// field, its kernel and its pairs.
+    fn perturbed_box() -> (Particles<2>, Domain<2>, Kernel, PairList) {
+        let fluid: Vec<_> = block(Vector2::zeros(), 16, 16, 1.0)
+            .into_iter()
+            .enumerate()
+            .map(|(k, x)| {
+                let a = 0.7 * k as f64;
+                Particle {
+                    x: x + Vector2::new(0.15 * a.sin(), 0.15 * (1.3 * a).cos()),
+                    u: Vector2::zeros(),
+                    rho: 1.0,
+                    p: 0.0,
+                    m: 1.0,
+                }
+            })
+            .collect();
+        let p = Particles::new(&fluid, &[]);
+        let domain =
+            Domain::new(Vector2::zeros(), Vector2::new(16.0, 16.0)).with_periodic([true, true]);
+        let kernel = Kernel::new(test_kernel::wendland_c2(), 1.3, 2);
+        // A skin, so that the pairs the shift brings within the support are listed.
+        let pairs = brute_force(&p.x, &domain, 1.2 * kernel.support());
+        (p, domain, kernel, pairs)
+    }
+
+    fn kernel_sums(p: &Particles<2>, domain: &Domain<2>, kernel: &Kernel) -> Vec<f64> {
+        (p.fluid())
+            .map(|i| {
+                (0..p.len())
+                    .map(|j| p.m[j] * kernel.w(domain.delta(&p.x[i], &p.x[j]).norm_squared()))
+                    .sum()
+            })
+            .collect()
+    }
+
+    fn shifted(correct_density: bool) -> (Particles<2>, Particles<2>, Domain<2>, Kernel) {
+        let (mut p, domain, kernel, pairs) = perturbed_box();
+        let before = p.clone();
+        let shifting = Shifting {
+            velocity_scale: Some(1.0),
+            free_surface: None,
+            correct_density,
+            ..Shifting::default()
+        };
+        let mut classes = Vec::new();
+        let exec = Execution::Serial;
+        shifting.apply(
+            &mut p,
+            &pairs,
+            &domain,
+            &kernel,
+            1.0,
+            0.01,
+            exec,
+            &mut classes,
+        );
+        (before, p, domain, kernel)
+    }
+
+    #[test]
+    fn corrected_densities_keep_the_mean_change_of_the_kernel_sums_and_smooth_its_noise() {
+        let (before, after, domain, kernel) = shifted(true);
+        let moved = (before.fluid())
+            .map(|i| domain.delta(&before.x[i], &after.x[i]).norm())
+            .fold(0.0, f64::max);
+        assert!(moved > 0.01, "the shift moved particles by at most {moved}");
+        let (s0, s1) = (
+            kernel_sums(&before, &domain, &kernel),
+            kernel_sums(&after, &domain, &kernel),
+        );
+        let n = before.n_fluid() as f64;
+        let exact: Vec<f64> = s1.iter().zip(&s0).map(|(a, b)| a - b).collect();
+        let given: Vec<f64> = (after.rho.iter().zip(&before.rho))
+            .map(|(a, b)| a - b)
+            .collect();
+        let mean = |v: &[f64]| v.iter().sum::<f64>() / n;
+        let spread = |v: &[f64]| {
+            let m = mean(v);
+            (v.iter().map(|c| (c - m).powi(2)).sum::<f64>() / n).sqrt()
+        };
+        // Shifting towards a uniform lattice lowers the kernel sums on average; the densities
+        // follow that mean change, to a small fraction of it.
+        assert!(mean(&exact) < 0.0, "{}", mean(&exact));
+        let off = (mean(&given) - mean(&exact)).abs() / mean(&exact).abs();
+        assert!(
+            off < 0.05,
+            "mean change {} against {}",
+            mean(&given),
+            mean(&exact)
+        );
+        // ... and carry less of the particle-to-particle noise.
+        assert!(
+            spread(&given) < 0.5 * spread(&exact),
+            "{} {}",
+            spread(&given),
+            spread(&exact)
+        );
+    }
+
+    #[test]
+    fn without_the_correction_a_shift_leaves_the_densities_alone() {
+        let (before, after, ..) = shifted(false);
+        assert_eq!(before.rho, after.rho);
+        assert_ne!(before.x, after.x);
     }
 }
