@@ -1,7 +1,7 @@
 //! The `sph` program.
 //!
 //! ```text
-//! sph run [SCENE] [--out DIR] [--end-time T] [--png-at T] [--quiet]
+//! sph run [SCENE] [--out DIR] [--force] [--end-time T] [--png-at T] [--quiet]
 //! sph plan [SCENE] [--full]
 //! sph bench [SCENE] [--threads N] [--steps N] [--warmup N] [--resolution R] [--scheme NAME]
 //! sph explain [SCHEME] [--list]
@@ -19,6 +19,7 @@ pub mod bench;
 pub mod check;
 pub mod explain;
 pub mod new;
+pub mod output_folder;
 pub mod plan;
 pub mod run;
 pub mod study;

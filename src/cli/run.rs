@@ -1,6 +1,9 @@
 //! `sph run`: builds a scene, runs it to its end time and writes its output.
 //!
-//! Into the output folder (default `out/<scene name>`), only once the scene is valid:
+//! Into the output folder (default `out/<scene name>`), only once the scene is valid. A
+//! folder that holds an earlier run is refused (exit 2) unless `--force`, which removes that
+//! run's files first and nothing else; `.part` files left by a killed run are removed (see
+//! [`super::output_folder`]). The run writes:
 //!
 //! - `frame_NNNNN.vtu` every `run.output_interval` (and the final state), listed by time in
 //!   `<name>.pvd`, which is rewritten after every frame;
@@ -52,6 +55,10 @@ pub struct RunArgs {
     /// Output folder (default: `out/<scene name>`).
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
+    /// Replace an earlier run in the output folder: its run files (frames, `.pvd`, CSV,
+    /// plots, reports) are removed first, nothing else. Without it such a folder is refused.
+    #[arg(long)]
+    pub force: bool,
     /// End time, replacing the scene's `run.end_time`.
     // A negative value is taken as the value (and refused with its own message), not as an
     // unknown flag: `--end-time -1` says what is wrong with -1.
@@ -85,6 +92,10 @@ pub fn run(args: &RunArgs) -> ExitCode {
         .out
         .clone()
         .unwrap_or_else(|| Path::new("out").join(&name));
+    if let Err(message) = super::output_folder::prepare(&dir, args.force) {
+        eprintln!("{message}");
+        return ExitCode::from(2);
+    }
     match execute(args, &mut scene, &name, &dir) {
         Ok(Outcome::Finished) => ExitCode::SUCCESS,
         Ok(Outcome::Stopped) => ExitCode::from(1),
@@ -225,10 +236,6 @@ impl Output {
     ) -> Result<Self> {
         std::fs::create_dir_all(dir)
             .with_context(|| format!("cannot create the output folder {}", dir.display()))?;
-        // Left by an earlier failed run into the same folder, they would describe that run.
-        for stale in ["last_good.vtu", "failed.vtu", "report.txt", "report.json"] {
-            let _ = std::fs::remove_file(dir.join(stale));
-        }
         let csv_path = dir.join("diagnostics.csv");
         let mut csv = csv::Writer::from_path(&csv_path)
             .with_context(|| format!("cannot create {}", csv_path.display()))?;

@@ -108,6 +108,65 @@ fn a_short_taylor_green_run_writes_its_output() {
         let png = std::fs::read(out.join(picture)).unwrap();
         assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n", "{picture}");
     }
+
+    // A second run into the same folder is refused and changes nothing; `--force` replaces
+    // the run's files and leaves the user's own.
+    std::fs::write(out.join("notes.txt"), "mine").unwrap();
+    std::fs::write(out.join("frame_00099.vtu.part"), "killed").unwrap();
+    let listing = |dir: &std::path::Path| {
+        let mut v: Vec<(String, u64)> = std::fs::read_dir(dir)
+            .unwrap()
+            .map(|e| {
+                let e = e.unwrap();
+                (
+                    e.file_name().to_string_lossy().into_owned(),
+                    e.metadata().unwrap().len(),
+                )
+            })
+            .collect();
+        v.sort();
+        v
+    };
+    let before = listing(&out);
+    let again = [
+        "run",
+        "taylor_green",
+        "--end-time",
+        "0.01",
+        "--out",
+        out.to_str().unwrap(),
+        "--quiet",
+    ];
+    let refused = sph(&again);
+    let stderr = String::from_utf8_lossy(&refused.stderr);
+    assert_eq!(refused.status.code(), Some(2), "{stderr}");
+    assert!(
+        stderr.contains("holds an earlier run") && stderr.contains("--force"),
+        "{stderr}"
+    );
+    assert_eq!(listing(&out), before, "a refused run changes nothing");
+    let forced = sph(&[&again[..], &["--force"]].concat());
+    assert!(
+        forced.status.success(),
+        "{}",
+        String::from_utf8_lossy(&forced.stderr)
+    );
+    assert_eq!(
+        std::fs::read_to_string(out.join("notes.txt")).unwrap(),
+        "mine"
+    );
+    // The CSV is the new run's: it ends at its end time, 0.01, not the first run's 0.02.
+    let csv = std::fs::read_to_string(out.join("diagnostics.csv")).unwrap();
+    let last: f64 = csv
+        .lines()
+        .last()
+        .unwrap()
+        .split(',')
+        .nth(t_col)
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert!((0.01..0.015).contains(&last), "{csv}");
     std::fs::remove_dir_all(&dir).ok();
 }
 

@@ -1,0 +1,99 @@
+//! The output folder of `sph run`: which files in it belong to a run, and what a new run may
+//! do with a folder that already holds one.
+//!
+//! A run writes only files of known names ([`is_run_file`]): its frames `frame_NNNNN.vtu`,
+//! the collection `*.pvd`, `diagnostics.csv`/`.png`, `probes.csv`/`.png`, `frame.png`,
+//! `report.txt`/`.json`, `last_good.vtu`, `failed.vtu`, and the `.part` files it writes them
+//! through (a `.part` is left only where a run was killed while writing). Before a run:
+//!
+//! - a folder holding a finished run file is refused, naming what is there, and left as it
+//!   is, unless `--force`, which removes the run files and nothing else (a user's own files
+//!   in the folder stay);
+//! - otherwise the `.part` files are removed (they are never a finished file).
+
+use std::path::{Path, PathBuf};
+
+/// The fixed names a run writes (besides its frames and its `.pvd`).
+const RUN_FILES: [&str; 9] = [
+    "diagnostics.csv",
+    "diagnostics.png",
+    "probes.csv",
+    "probes.png",
+    "frame.png",
+    "report.txt",
+    "report.json",
+    "last_good.vtu",
+    "failed.vtu",
+];
+
+/// Whether a file name is one `sph run` writes (a `.part` counts as its file).
+pub fn is_run_file(name: &str) -> bool {
+    let name = name.strip_suffix(".part").unwrap_or(name);
+    RUN_FILES.contains(&name) || name.ends_with(".pvd") || is_frame(name)
+}
+
+/// `frame_` followed by digits and `.vtu`.
+fn is_frame(name: &str) -> bool {
+    name.strip_prefix("frame_")
+        .and_then(|rest| rest.strip_suffix(".vtu"))
+        .is_some_and(|digits| !digits.is_empty() && digits.bytes().all(|b| b.is_ascii_digit()))
+}
+
+/// Makes `dir` ready for a new run: removes its `.part` files and, with `force`, its run
+/// files; without `force`, a folder holding a finished run file is an `Err` that names the
+/// folder and what is in it. A folder that does not exist yet is ready.
+pub fn prepare(dir: &Path, force: bool) -> Result<(), String> {
+    let entries = match std::fs::read_dir(dir) {
+        Ok(entries) => entries,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(()),
+        Err(e) => {
+            return Err(format!(
+                "cannot read the output folder {}: {e}",
+                dir.display()
+            ))
+        }
+    };
+    let mut run_files: Vec<PathBuf> = Vec::new();
+    for entry in entries {
+        let entry =
+            entry.map_err(|e| format!("cannot read the output folder {}: {e}", dir.display()))?;
+        let name = entry.file_name();
+        let Some(name) = name.to_str() else { continue };
+        if entry.file_type().is_ok_and(|t| t.is_file()) && is_run_file(name) {
+            run_files.push(entry.path());
+        }
+    }
+    run_files.sort();
+    let (parts, finished): (Vec<PathBuf>, Vec<PathBuf>) = run_files
+        .into_iter()
+        .partition(|p| p.extension().is_some_and(|e| e == "part"));
+    if !finished.is_empty() && !force {
+        return Err(refusal(dir, &finished));
+    }
+    for path in parts.iter().chain(if force { &finished[..] } else { &[] }) {
+        std::fs::remove_file(path).map_err(|e| format!("cannot remove {}: {e}", path.display()))?;
+    }
+    Ok(())
+}
+
+/// The message for a folder that holds an earlier run.
+fn refusal(dir: &Path, finished: &[PathBuf]) -> String {
+    let names: Vec<String> = finished
+        .iter()
+        .filter_map(|p| p.file_name()?.to_str().map(str::to_owned))
+        .collect();
+    let frames = names.iter().filter(|n| is_frame(n)).count();
+    let mut listed: Vec<String> = names.iter().filter(|n| !is_frame(n)).cloned().collect();
+    if frames > 0 {
+        listed.insert(
+            0,
+            format!("{frames} frame{}", if frames == 1 { "" } else { "s" }),
+        );
+    }
+    format!(
+        "error: the output folder {} holds an earlier run ({}); give `--force` to replace it \
+         (its run files are removed, nothing else) or `--out` another folder",
+        dir.display(),
+        listed.join(", ")
+    )
+}
