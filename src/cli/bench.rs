@@ -45,6 +45,10 @@ pub struct BenchArgs {
     /// Run the scene with another library scheme, as `sph run --scheme` does.
     #[arg(long, value_name = "NAME")]
     pub scheme: Option<String>,
+    /// The most particles the scene may build, replacing `run.max_particles` (default:
+    /// those that fill half of this machine's memory at about 1 kB each).
+    #[arg(long, value_name = "N")]
+    pub max_particles: Option<u64>,
 }
 
 /// Runs `sph bench`: exit code 0; 1 when the monitor stops the run before the steps are
@@ -90,6 +94,9 @@ fn prepare(args: &BenchArgs) -> Result<(Scene, String), String> {
             return Err("error: --resolution must be at least 1".into());
         }
         spec.discretisation.resolution = r;
+    }
+    if args.max_particles.is_some() {
+        spec.run.max_particles = args.max_particles;
     }
     if let Some(name) = &args.scheme {
         spec = with_scheme_named(&spec, name)?;

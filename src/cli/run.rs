@@ -77,6 +77,10 @@ pub struct RunArgs {
     /// scheme's, see `sph::scenes::variant`), e.g. `--scheme edac`.
     #[arg(long, value_name = "NAME")]
     pub scheme: Option<String>,
+    /// The most particles the scene may build, replacing `run.max_particles` (default:
+    /// those that fill half of this machine's memory at about 1 kB each).
+    #[arg(long, value_name = "N")]
+    pub max_particles: Option<u64>,
 }
 
 /// Runs `sph run`; see the module documentation for exit codes and files.
@@ -129,6 +133,9 @@ fn prepare(args: &RunArgs) -> Result<(Scene, String), String> {
     }
     if let Some(name) = &args.scheme {
         spec = with_scheme_named(&spec, name)?;
+    }
+    if args.max_particles.is_some() {
+        spec.run.max_particles = args.max_particles;
     }
     let scene = build_parsed(&spec, &text, &origin).map_err(show)?;
     print_warnings(&scene, &text, &origin);

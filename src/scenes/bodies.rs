@@ -28,6 +28,7 @@
 //! A fluid body left with no particle and a body outside the stated domain are errors.
 
 use super::shapes::Shape;
+use super::size_limit;
 use super::spec::{
     BodiesGeometry, BodySpec, BoxSide, MassRule, Role, SceneSpec, Slip, WallModelName, WallSide,
 };
@@ -88,9 +89,18 @@ pub fn build(
             "no body has role = \"fluid\"",
         ));
     }
+    // The size, from the shapes, before any lattice is filled.
+    let mut estimate = 0.0;
+    for (k, body) in g.bodies.iter().enumerate() {
+        body.shape.check(&format!("geometry.bodies.{k}.shape"))?;
+        let layers = body
+            .layers
+            .unwrap_or_else(|| super::wall_layers(params, dx));
+        estimate += size_limit::body_estimate(body, dx, layers);
+    }
+    size_limit::check(estimate, dx, spec.run.max_particles)?;
     for (k, body) in g.bodies.iter().enumerate() {
         let key = format!("geometry.bodies.{k}");
-        body.shape.check(&format!("{key}.shape"))?;
         let points = match body.role {
             Role::Fluid => {
                 let wall_only = [

@@ -24,6 +24,7 @@ pub mod particle_files;
 pub mod poiseuille_profile;
 pub mod probes;
 pub mod shapes;
+pub mod size_limit;
 pub mod spec;
 pub mod surge_front;
 pub mod taylor_green;

@@ -197,9 +197,14 @@ impl Shape {
         Ok(())
     }
 
-    /// The polygon's area (the shoelace formula; 0 for other shapes).
-    fn area(&self) -> f64 {
+    /// The shape's area: exact for the primitives (the shoelace formula for a polygon), the
+    /// sum of its parts' for a union and its `shape`'s for a difference (so never less than
+    /// the area, which is what a size estimate needs).
+    pub fn area(&self) -> f64 {
         match self {
+            Shape::Rectangle { min, max } => (max[0] - min[0]) * (max[1] - min[1]),
+            Shape::Circle { radius, .. } => std::f64::consts::PI * radius * radius,
+            Shape::Ellipse { semi_axes, .. } => std::f64::consts::PI * semi_axes[0] * semi_axes[1],
             Shape::Polygon { vertices } => {
                 let n = vertices.len();
                 0.5 * (0..n)
@@ -207,7 +212,33 @@ impl Shape {
                     .sum::<f64>()
                     .abs()
             }
-            _ => 0.0,
+            Shape::Union { shapes } => shapes.iter().map(Shape::area).sum(),
+            Shape::Difference { shape, .. } => shape.area(),
+        }
+    }
+
+    /// The length of the shape's boundary: exact for the primitives (Ramanujan's second
+    /// approximation for an ellipse, within 1e-4 relative), the sum of the parts' for a union
+    /// or a difference (never less than the boundary's length).
+    pub fn perimeter(&self) -> f64 {
+        match self {
+            Shape::Rectangle { min, max } => 2.0 * ((max[0] - min[0]) + (max[1] - min[1])),
+            Shape::Circle { radius, .. } => 2.0 * std::f64::consts::PI * radius,
+            Shape::Ellipse { semi_axes, .. } => {
+                let (a, b) = (semi_axes[0], semi_axes[1]);
+                let h = ((a - b) / (a + b)).powi(2);
+                std::f64::consts::PI * (a + b) * (1.0 + 3.0 * h / (10.0 + (4.0 - 3.0 * h).sqrt()))
+            }
+            Shape::Polygon { vertices } => {
+                let n = vertices.len();
+                (0..n)
+                    .map(|k| (v(vertices[(k + 1) % n]) - v(vertices[k])).norm())
+                    .sum()
+            }
+            Shape::Union { shapes } => shapes.iter().map(Shape::perimeter).sum(),
+            Shape::Difference { shape, minus } => {
+                shape.perimeter() + minus.iter().map(Shape::perimeter).sum::<f64>()
+            }
         }
     }
 

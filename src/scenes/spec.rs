@@ -393,6 +393,10 @@ pub struct Run {
     /// Time between the rows of `probes.csv` (default: `output_interval`).
     #[serde(default)]
     pub probe_interval: Option<f64>,
+    /// The most particles the scene may build (default: those that fill half the machine's
+    /// memory; see `sph::scenes::size_limit`).
+    #[serde(default)]
+    pub max_particles: Option<u64>,
 }
 
 fn default_band() -> f64 {

@@ -568,3 +568,40 @@ fn a_folder_as_the_scene_and_a_negative_end_time_are_named_as_such() {
         "{stderr}"
     );
 }
+
+/// `--max-particles` bounds the scene's size: below the dam break's count the run is refused
+/// at the resolution, naming the flag's limit, and writes nothing; at twice the count it runs.
+#[test]
+fn max_particles_refuses_a_scene_above_it_and_writes_nothing() {
+    let dir = temp_dir("max-particles");
+    let out = dir.join("out");
+    let run = sph(&[
+        "run",
+        "dam_break",
+        "--max-particles",
+        "1000",
+        "--out",
+        out.to_str().unwrap(),
+        "--quiet",
+    ]);
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert_eq!(run.status.code(), Some(2), "{stderr}");
+    assert!(stderr.contains("discretisation.resolution"), "{stderr}");
+    assert!(stderr.contains("above the limit of 1000 particles"), "{stderr}");
+    assert!(!out.exists(), "nothing is written for a refused scene");
+
+    let run = sph(&[
+        "run",
+        "dam_break",
+        "--max-particles",
+        "6000",
+        "--end-time",
+        "0.001",
+        "--out",
+        out.to_str().unwrap(),
+        "--quiet",
+    ]);
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert_eq!(run.status.code(), Some(0), "{stderr}");
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -360,3 +360,66 @@ fn line_column_counts_characters() {
     assert_eq!(line_column(text, 2), (2, 1));
     assert_eq!(line_column(text, text.find('=').unwrap()), (2, 4));
 }
+
+/// A scene far beyond the machine is refused at its resolution, before any lattice is
+/// filled, naming the estimate and the limit (`resolution = 100000` aborted on a 160 GB
+/// allocation).
+#[test]
+fn a_scene_too_large_for_the_machine_is_refused_before_it_is_built() {
+    let text = builtin("dam_break")
+        .unwrap()
+        .replace("resolution = 40", "resolution = 100000");
+    assert_ne!(
+        text,
+        builtin("dam_break").unwrap(),
+        "the scene's resolution line"
+    );
+    let spec = parse_scene(&text, "x.toml").expect("parses");
+    let started = std::time::Instant::now();
+    let e = build_parsed(&spec, &text, "x.toml")
+        .err()
+        .expect("1e10 particles are refused");
+    // Refused from the shapes, not after filling a lattice of 1e10 points.
+    assert!(started.elapsed().as_secs_f64() < 1.0);
+    assert_eq!(e.key.as_deref(), Some("discretisation.resolution"), "{e}");
+    assert_eq!(
+        e.location.map(|l| l.0),
+        Some(line_of(&text, "resolution = 100000"))
+    );
+    let message = e.to_string();
+    assert!(
+        message.contains("about 1.0") && message.contains("e10 particles"),
+        "{message}"
+    );
+    assert!(message.contains("half of this machine's"), "{message}");
+}
+
+/// The estimate the limit is checked against is at most 1% below the count the bodies give
+/// (a lattice fill of a circle rounds) and
+/// at most 1.5 times above it (open sides and overlaps are not subtracted), for
+/// every built-in scene made of bodies (read back from the refusal at a limit of one).
+#[test]
+fn the_size_estimate_is_at_most_one_percent_below_the_particle_count_and_half_again_above() {
+    for (name, text) in BUILTIN {
+        let mut spec = parse_scene(text, name).expect("parses");
+        if !spec.geometry.particles.is_empty() {
+            continue; // particles from files are not estimated
+        }
+        let built = build_parsed(&spec, text, name).expect("builds");
+        let count = built.sim.particles.len() as f64;
+        spec.run.max_particles = Some(1);
+        let e = build_parsed(&spec, text, name).err().expect("refused at 1");
+        let message = e.to_string();
+        let estimate: f64 = message
+            .split("about ")
+            .nth(1)
+            .and_then(|s| s.split(' ').next())
+            .and_then(|s| s.parse().ok())
+            .unwrap_or_else(|| panic!("{name}: {message}"));
+        let ratio = estimate / count;
+        println!("{name}: estimate {estimate:.4e}, particles {count}, ratio {ratio:.3}");
+        assert!((0.99..1.5).contains(&ratio), "{name}: {ratio}");
+        spec.run.max_particles = Some(count as u64 * 2);
+        assert!(build_parsed(&spec, text, name).is_ok(), "{name}");
+    }
+}
