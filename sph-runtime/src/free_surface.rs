@@ -39,7 +39,7 @@ use crate::particles::Particles;
 use crate::vector::Vector;
 
 /// Where a fluid particle is relative to the free surface.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum SurfaceClass {
     Interior,
     NearSurface,

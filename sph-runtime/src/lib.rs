@@ -39,6 +39,7 @@ pub mod profile;
 pub mod scheme;
 pub mod shifting;
 pub mod simulation;
+pub mod simulation_state;
 pub mod timestep;
 pub mod vector;
 pub mod wall_motion;
@@ -51,4 +52,5 @@ pub use scheme::{
     Rates, Scheme,
 };
 pub use simulation::{Simulation, SimulationConfig};
+pub use simulation_state::SimulationState;
 pub use vector::{Vector, Vector2};

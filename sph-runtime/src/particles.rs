@@ -34,7 +34,7 @@ pub struct Particle<const D: usize> {
 }
 
 /// Structure-of-arrays storage of fluid, wall and (later) halo particles.
-#[derive(Clone, Debug, Default, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Particles<const D: usize> {
     pub x: Vec<Vector<D>>,
     pub u: Vec<Vector<D>>,

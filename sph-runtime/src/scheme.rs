@@ -14,7 +14,7 @@ use crate::particles::Particles;
 use crate::vector::Vector;
 
 /// Time derivatives of the evolved fields, one entry per stored particle.
-#[derive(Clone, Debug, Default, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Rates<const D: usize> {
     /// `d(rho)/dt`.
     pub drho: Vec<f64>,

@@ -26,6 +26,7 @@ use crate::particles::Particles;
 use crate::profile::{StepProfile, Stopwatch};
 use crate::scheme::{AfterStepContext, FieldContext, RateContext, RateSet, Rates, Scheme};
 use crate::shifting::Shifting;
+use crate::simulation_state::SimulationState;
 use crate::timestep::{DtLimits, TimestepConfig};
 use crate::wall_motion::MovingWalls;
 use std::sync::Arc;
@@ -234,6 +235,66 @@ impl<const D: usize> Simulation<D> {
         self.last_good_step
     }
 
+    /// The state a checkpoint holds: with [`Self::restore`] into a simulation built from the
+    /// same scene, the run goes on bit for bit as if it had not stopped (see
+    /// [`crate::simulation_state`]).
+    pub fn state(&self) -> SimulationState<D> {
+        SimulationState {
+            particles: self.particles.clone(),
+            rates: self.rates.clone(),
+            time: self.time,
+            step: self.step,
+            last_good: self.last_good.clone(),
+            last_good_step: self.last_good_step,
+            wall_acceleration: self.config.moving_walls.acceleration.clone(),
+            surface_classes: self.surface_classes.clone(),
+            monitor: self.monitor.clone(),
+        }
+    }
+
+    /// Continues from `state` (taken by [`Self::state`] from a simulation of the same scene);
+    /// `Err` says why the state is not this simulation's (particle count or ids), and leaves
+    /// the simulation as it was.
+    pub fn restore(&mut self, state: SimulationState<D>) -> Result<(), SetupError> {
+        let (now, then) = (&self.particles, &state.particles);
+        if then.len() != now.len() || then.n_fluid() != now.n_fluid() {
+            return Err(SetupError(format!(
+                "the state holds {} particles ({} fluid) and the scene builds {} ({} fluid)",
+                then.len(),
+                then.n_fluid(),
+                now.len(),
+                now.n_fluid()
+            )));
+        }
+        if let Some(k) = (0..now.len()).find(|&k| then.id[k] != now.id[k]) {
+            return Err(SetupError(format!(
+                "the state's particle {k} has id {} and the scene's {}",
+                then.id[k], now.id[k]
+            )));
+        }
+        if state.wall_acceleration.len() != self.config.moving_walls.acceleration.len() {
+            return Err(SetupError(format!(
+                "the state has {} moving wall particles and the scene {}",
+                state.wall_acceleration.len(),
+                self.config.moving_walls.acceleration.len()
+            )));
+        }
+        self.particles = state.particles;
+        self.rates = state.rates;
+        self.time = state.time;
+        self.step = state.step;
+        self.last_good = state.last_good;
+        self.last_good_step = state.last_good_step;
+        self.config.moving_walls.acceleration = state.wall_acceleration;
+        self.surface_classes = state.surface_classes;
+        self.monitor = state.monitor;
+        self.search = make_search(self.config.search, self.kernel.support());
+        self.pairs_stale = true;
+        self.pending_dt = 0.0;
+        self.drifted = false;
+        Ok(())
+    }
+
     /// The monitor's state: its reports (warnings, and the report that stopped the run).
     pub fn monitor(&self) -> &Monitor<D> {
         &self.monitor
@@ -353,6 +414,9 @@ impl<const D: usize> Simulation<D> {
             dt,
             spacing: self.config.spacing,
         });
+        // Shifting and the after-step items move positions after the pair list was built
+        // for them (free: both integrators' next evaluation follows a drift anyway).
+        self.pairs_stale = true;
         after.stop(&mut self.profile.after_step);
         self.time += dt;
         self.step += 1;

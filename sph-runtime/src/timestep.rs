@@ -11,7 +11,7 @@
 //! `max_dt` caps the adaptive one.
 
 /// The constants of the time-step limits.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct TimestepConfig {
     pub cfl: f64,
     pub force: f64,
@@ -35,7 +35,7 @@ impl Default for TimestepConfig {
 }
 
 /// The three limits, for reports.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct DtLimits {
     pub acoustic: f64,
     pub force: f64,

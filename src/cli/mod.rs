@@ -17,6 +17,7 @@
 
 pub mod bench;
 pub mod check;
+pub mod checkpoint;
 pub mod explain;
 pub mod new;
 pub mod output_folder;

@@ -3,18 +3,21 @@
 //!
 //! A run writes only files of known names ([`is_run_file`]): its frames `frame_NNNNN.vtu`,
 //! the collection `*.pvd`, `diagnostics.csv`/`.png`, `probes.csv`/`.png`, `frame.png`,
-//! `report.txt`/`.json`, `last_good.vtu`, `failed.vtu`, and the `.part` files it writes them
-//! through (a `.part` is left only where a run was killed while writing). Before a run:
+//! `report.txt`/`.json`, `last_good.vtu`, `failed.vtu`, `checkpoint.bin`, and the `.part` files
+//! it writes them through (a `.part` is left only where a run was killed while writing). Before
+//! a run:
 //!
 //! - a folder holding a finished run file is refused, naming what is there, and left as it
 //!   is, unless `--force`, which removes the run files and nothing else (a user's own files
 //!   in the folder stay);
-//! - otherwise the `.part` files are removed (they are never a finished file).
+//! - otherwise the `.part` files are removed (they are never a finished file);
+//! - `--resume` goes on with the run in the folder: only its `.part` files are removed
+//!   ([`remove_parts`]), the rest is cut back to the checkpoint by `sph run` itself.
 
 use std::path::{Path, PathBuf};
 
 /// The fixed names a run writes (besides its frames and its `.pvd`).
-const RUN_FILES: [&str; 9] = [
+const RUN_FILES: [&str; 10] = [
     "diagnostics.csv",
     "diagnostics.png",
     "probes.csv",
@@ -24,6 +27,7 @@ const RUN_FILES: [&str; 9] = [
     "report.json",
     "last_good.vtu",
     "failed.vtu",
+    "checkpoint.bin",
 ];
 
 /// Whether a file name is one `sph run` writes (a `.part` counts as its file).
@@ -43,9 +47,35 @@ fn is_frame(name: &str) -> bool {
 /// files; without `force`, a folder holding a finished run file is an `Err` that names the
 /// folder and what is in it. A folder that does not exist yet is ready.
 pub fn prepare(dir: &Path, force: bool) -> Result<(), String> {
+    let (parts, finished) = run_files(dir)?;
+    if !finished.is_empty() && !force {
+        return Err(refusal(dir, &finished));
+    }
+    remove(&parts)?;
+    if force {
+        remove(&finished)?;
+    }
+    Ok(())
+}
+
+/// Removes the `.part` files a killed run left in `dir`, and nothing else.
+pub fn remove_parts(dir: &Path) -> Result<(), String> {
+    remove(&run_files(dir)?.0)
+}
+
+fn remove(paths: &[PathBuf]) -> Result<(), String> {
+    for path in paths {
+        std::fs::remove_file(path).map_err(|e| format!("cannot remove {}: {e}", path.display()))?;
+    }
+    Ok(())
+}
+
+/// The run files in `dir`, sorted: its `.part` files, and its finished ones (none for a
+/// folder that does not exist).
+fn run_files(dir: &Path) -> Result<(Vec<PathBuf>, Vec<PathBuf>), String> {
     let entries = match std::fs::read_dir(dir) {
         Ok(entries) => entries,
-        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(()),
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(Default::default()),
         Err(e) => {
             return Err(format!(
                 "cannot read the output folder {}: {e}",
@@ -53,27 +83,20 @@ pub fn prepare(dir: &Path, force: bool) -> Result<(), String> {
             ))
         }
     };
-    let mut run_files: Vec<PathBuf> = Vec::new();
+    let mut found: Vec<PathBuf> = Vec::new();
     for entry in entries {
         let entry =
             entry.map_err(|e| format!("cannot read the output folder {}: {e}", dir.display()))?;
         let name = entry.file_name();
         let Some(name) = name.to_str() else { continue };
         if entry.file_type().is_ok_and(|t| t.is_file()) && is_run_file(name) {
-            run_files.push(entry.path());
+            found.push(entry.path());
         }
     }
-    run_files.sort();
-    let (parts, finished): (Vec<PathBuf>, Vec<PathBuf>) = run_files
+    found.sort();
+    Ok(found
         .into_iter()
-        .partition(|p| p.extension().is_some_and(|e| e == "part"));
-    if !finished.is_empty() && !force {
-        return Err(refusal(dir, &finished));
-    }
-    for path in parts.iter().chain(if force { &finished[..] } else { &[] }) {
-        std::fs::remove_file(path).map_err(|e| format!("cannot remove {}: {e}", path.display()))?;
-    }
-    Ok(())
+        .partition(|p| p.extension().is_some_and(|e| e == "part")))
 }
 
 /// The message for a folder that holds an earlier run.
@@ -90,9 +113,14 @@ fn refusal(dir: &Path, finished: &[PathBuf]) -> String {
             format!("{frames} frame{}", if frames == 1 { "" } else { "s" }),
         );
     }
+    let resume = if names.iter().any(|n| n == "checkpoint.bin") {
+        format!(", `--resume {}` to go on with it", dir.display())
+    } else {
+        String::new()
+    };
     format!(
         "error: the output folder {} holds an earlier run ({}); give `--force` to replace it \
-         (its run files are removed, nothing else) or `--out` another folder",
+         (its run files are removed, nothing else){resume} or `--out` another folder",
         dir.display(),
         listed.join(", ")
     )

@@ -22,6 +22,7 @@
 //! - when the monitor only warned: the warnings, printed as they happen and written to
 //!   `report.txt` and `report.json` at the end.
 
+use super::checkpoint::{self, Checkpoint, OutputCursor, ProbeCursor, Progress, SceneIdentity};
 use crate::scenes::builtin::{builtin, builtin_names};
 use crate::scenes::load::{build_parsed, located_warnings, parse_scene, SceneFileError};
 use crate::scenes::probes::Probes;
@@ -67,9 +68,9 @@ pub struct RunArgs {
     /// Draw `frame.png` from the output frame closest to this time (default: the last).
     #[arg(long, value_name = "T", allow_negative_numbers = true)]
     pub png_at: Option<f64>,
-    /// The field `frame.png` colours the fluid by.
-    #[arg(long, value_enum, default_value = "speed")]
-    pub png_field: FrameField,
+    /// The field `frame.png` colours the fluid by (default: speed).
+    #[arg(long, value_enum)]
+    pub png_field: Option<FrameField>,
     /// No progress bar and no start-up line; errors and the summary are still printed.
     #[arg(long)]
     pub quiet: bool,
@@ -81,26 +82,92 @@ pub struct RunArgs {
     /// those that fill half of this machine's memory at about 1 kB each).
     #[arg(long, value_name = "N")]
     pub max_particles: Option<u64>,
+    /// Go on with the run in DIR from its checkpoint (`DIR/checkpoint.bin`): its files are cut
+    /// back to the checkpoint and the run continues bit for bit as if it had not stopped. The
+    /// scene and the flags are the checkpoint's; `--end-time` may extend the run.
+    #[arg(
+        long,
+        value_name = "DIR",
+        conflicts_with_all = ["out", "force", "scheme", "max_particles", "png_at", "png_field"]
+    )]
+    pub resume: Option<PathBuf>,
+    /// Write a checkpoint every N steps, replacing `run.checkpoint_steps`.
+    #[arg(long, value_name = "N")]
+    pub checkpoint_steps: Option<u64>,
+    /// Write a checkpoint every S seconds of wall time, replacing `run.checkpoint_seconds`
+    /// (default 600).
+    #[arg(long, value_name = "S")]
+    pub checkpoint_seconds: Option<f64>,
+}
+
+/// How a run goes: the scene it runs and what it writes.
+struct Settings {
+    identity: SceneIdentity,
+    name: String,
+    quiet: bool,
+    png_field: FrameField,
+    checkpoints: CheckpointPolicy,
+}
+
+/// When checkpoints are written (besides after the first frame and at the end).
+#[derive(Clone, Copy, Debug)]
+struct CheckpointPolicy {
+    steps: Option<u64>,
+    seconds: f64,
+}
+
+impl CheckpointPolicy {
+    /// The scene's `run.checkpoint_*` keys with the command line's flags over them; `Err`
+    /// names a count or time that is not positive.
+    fn of(spec: &SceneSpec, args: &RunArgs) -> Result<Self, String> {
+        let steps = args.checkpoint_steps.or(spec.run.checkpoint_steps);
+        if steps == Some(0) {
+            return Err("error: --checkpoint-steps must be at least 1, got 0".into());
+        }
+        let seconds = args
+            .checkpoint_seconds
+            .or(spec.run.checkpoint_seconds)
+            .unwrap_or(600.0);
+        if !(seconds.is_finite() && seconds > 0.0) {
+            return Err(format!(
+                "error: --checkpoint-seconds must be a positive number, got {seconds}"
+            ));
+        }
+        Ok(Self { steps, seconds })
+    }
+
+    fn due(&self, step: u64, since_last: Duration) -> bool {
+        self.steps.is_some_and(|n| step % n == 0) || since_last.as_secs_f64() >= self.seconds
+    }
+}
+
+/// A run ready to go: its scene built (and restored, on `--resume`), its settings, its folder.
+struct Started {
+    scene: Scene,
+    settings: Settings,
+    dir: PathBuf,
+    resume: Option<Checkpoint>,
 }
 
 /// Runs `sph run`; see the module documentation for exit codes and files.
 pub fn run(args: &RunArgs) -> ExitCode {
-    let (mut scene, name) = match prepare(args) {
+    let started = match &args.resume {
+        Some(dir) => resume(args, dir),
+        None => start(args),
+    };
+    let Started {
+        mut scene,
+        settings,
+        dir,
+        resume,
+    } = match started {
         Ok(s) => s,
         Err(message) => {
             eprintln!("{message}");
             return ExitCode::from(2);
         }
     };
-    let dir = args
-        .out
-        .clone()
-        .unwrap_or_else(|| Path::new("out").join(&name));
-    if let Err(message) = super::output_folder::prepare(&dir, args.force) {
-        eprintln!("{message}");
-        return ExitCode::from(2);
-    }
-    match execute(args, &mut scene, &name, &dir) {
+    match execute(&settings, &mut scene, &dir, resume) {
         Ok(Outcome::Finished) => ExitCode::SUCCESS,
         Ok(Outcome::Stopped) => ExitCode::from(1),
         Err(e) => {
@@ -110,13 +177,113 @@ pub fn run(args: &RunArgs) -> ExitCode {
     }
 }
 
-/// Reads, parses and builds the scene, with the command line's changes; `Err` is the message
-/// to print. Writes nothing.
-fn prepare(args: &RunArgs) -> Result<(Scene, String), String> {
+/// A new run: the scene built with the command line's changes, its folder made ready (see
+/// [`super::output_folder`]); `Err` is the message to print.
+fn start(args: &RunArgs) -> Result<Started, String> {
     let (text, origin) = scene_source(args.scene.as_deref().unwrap_or(DEFAULT_SCENE))?;
+    let identity = SceneIdentity {
+        origin,
+        text,
+        end_time: args.end_time,
+        scheme: args.scheme.clone(),
+        max_particles: args.max_particles,
+        png_at: args.png_at,
+        png_field: field_name(args.png_field.unwrap_or(FrameField::Speed)),
+    };
+    let (scene, name) = prepare(&identity)?;
+    let dir = args
+        .out
+        .clone()
+        .unwrap_or_else(|| Path::new("out").join(&name));
+    super::output_folder::prepare(&dir, args.force)?;
+    let settings = Settings {
+        checkpoints: CheckpointPolicy::of(&scene.spec, args)?,
+        png_field: args.png_field.unwrap_or(FrameField::Speed),
+        identity,
+        name,
+        quiet: args.quiet,
+    };
+    Ok(Started {
+        scene,
+        settings,
+        dir,
+        resume: None,
+    })
+}
+
+/// `--resume DIR`: the checkpoint read, the scene it names built again and restored to it;
+/// `Err` names the checkpoint and what is wrong (missing, damaged, another version, a scene
+/// that changed or no longer builds the same particles). Writes nothing.
+fn resume(args: &RunArgs, dir: &Path) -> Result<Started, String> {
+    let path = dir.join(checkpoint::FILE);
+    if !path.exists() {
+        return Err(format!(
+            "error: --resume: {} does not exist (a run writes it after its first frame; one \
+             killed before that must be started again, with `--force` into the same folder)",
+            path.display()
+        ));
+    }
+    let checkpoint = checkpoint::read(&path).map_err(|e| format!("error: --resume: {e}"))?;
+    let mut identity = checkpoint.scene.clone();
+    if let Some(scene) = &args.scene {
+        let (text, origin) = scene_source(scene)?;
+        if text != identity.text {
+            return Err(format!(
+                "error: --resume: {origin} is not the scene {} was written for ({}): the scene \
+                 changed since the run started",
+                path.display(),
+                identity.origin
+            ));
+        }
+    }
+    if args.end_time.is_some() {
+        identity.end_time = args.end_time;
+    }
+    let png_field = identity.png_field().ok_or_else(|| {
+        format!(
+            "error: --resume: {}: unknown frame field `{}`",
+            path.display(),
+            identity.png_field
+        )
+    })?;
+    let (mut scene, name) = prepare(&identity)?;
+    scene.sim.restore(checkpoint.state.clone()).map_err(|e| {
+        format!(
+            "error: --resume: {} does not match the scene {} as it builds now: {e}",
+            path.display(),
+            identity.origin
+        )
+    })?;
+    super::output_folder::remove_parts(dir)?;
+    let settings = Settings {
+        checkpoints: CheckpointPolicy::of(&scene.spec, args)?,
+        png_field,
+        identity,
+        name,
+        quiet: args.quiet,
+    };
+    Ok(Started {
+        scene,
+        settings,
+        dir: dir.to_owned(),
+        resume: Some(checkpoint),
+    })
+}
+
+/// The command-line name of a frame field.
+fn field_name(field: FrameField) -> String {
+    clap::ValueEnum::to_possible_value(&field)
+        .map(|v| v.get_name().to_owned())
+        .unwrap_or_default()
+}
+
+/// Parses and builds the scene `identity` names, with its changes; `Err` is the message to
+/// print. Writes nothing.
+fn prepare(identity: &SceneIdentity) -> Result<(Scene, String), String> {
+    let (text, origin) = (&identity.text, &identity.origin);
     let show = |e: SceneFileError| e.with_snippet();
-    let mut spec = parse_scene(&text, &origin).map_err(show)?;
-    if let Some(t) = args.end_time {
+    let mut spec = parse_scene(text, origin).map_err(show)?;
+    if let Some(t) = identity.end_time {
         if !(t.is_finite() && t > 0.0) {
             return Err(format!(
                 "error: --end-time must be a positive number, got {t}"
@@ -124,21 +291,21 @@ fn prepare(args: &RunArgs) -> Result<(Scene, String), String> {
         }
         spec.run.end_time = t;
     }
-    if let Some(t) = args.png_at {
+    if let Some(t) = identity.png_at {
         if !(t.is_finite() && t >= 0.0) {
             return Err(format!(
                 "error: --png-at must be a time of zero or more, got {t}"
             ));
         }
     }
-    if let Some(name) = &args.scheme {
+    if let Some(name) = &identity.scheme {
         spec = with_scheme_named(&spec, name)?;
     }
-    if args.max_particles.is_some() {
-        spec.run.max_particles = args.max_particles;
+    if identity.max_particles.is_some() {
+        spec.run.max_particles = identity.max_particles;
     }
-    let scene = build_parsed(&spec, &text, &origin).map_err(show)?;
-    print_warnings(&scene, &text, &origin);
+    let scene = build_parsed(&spec, text, origin).map_err(show)?;
+    print_warnings(&scene, text, origin);
     let name = file_name_safe(&scene.spec.name);
     Ok((scene, name))
 }
@@ -234,6 +401,50 @@ struct Output {
     png_frame: Option<(f64, f64, Particles<2>)>,
 }
 
+/// `diagnostics.csv`'s header: the run's columns, then the scene measure's.
+fn diagnostics_header(measure: &dyn SceneMeasure) -> Vec<String> {
+    let mut header: Vec<String> = [
+        "step",
+        "t",
+        "dt",
+        "kinetic_energy",
+        "max_speed",
+        "min_rho",
+        "max_rho",
+        "pairs",
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect();
+    header.extend(measure.names());
+    header
+}
+
+/// `path` cut back to its first `bytes` bytes, opened to append; `Err` when it is missing or
+/// shorter (the folder is not the checkpoint's run).
+fn cut_back(path: &Path, bytes: u64) -> Result<std::fs::File> {
+    let file = std::fs::OpenOptions::new()
+        .append(true)
+        .open(path)
+        .with_context(|| format!("--resume: cannot open {}", path.display()))?;
+    let len = file.metadata()?.len();
+    if len < bytes {
+        anyhow::bail!(
+            "--resume: {} holds {len} bytes, fewer than the {bytes} it held at the checkpoint",
+            path.display()
+        );
+    }
+    file.set_len(bytes)
+        .with_context(|| format!("--resume: cannot cut back {}", path.display()))?;
+    Ok(file)
+}
+
+/// The length in bytes of what `csv` has written (flushed first).
+fn written(csv: &mut csv::Writer<std::fs::File>) -> Result<u64> {
+    csv.flush()?;
+    Ok(csv.get_ref().metadata()?.len())
+}
+
 impl Output {
     fn create(
         dir: &Path,
@@ -246,20 +457,7 @@ impl Output {
         let csv_path = dir.join("diagnostics.csv");
         let mut csv = csv::Writer::from_path(&csv_path)
             .with_context(|| format!("cannot create {}", csv_path.display()))?;
-        let mut header: Vec<String> = [
-            "step",
-            "t",
-            "dt",
-            "kinetic_energy",
-            "max_speed",
-            "min_rho",
-            "max_rho",
-            "pairs",
-        ]
-        .iter()
-        .map(|s| s.to_string())
-        .collect();
-        header.extend(measure.names());
+        let header = diagnostics_header(measure);
         csv.write_record(&header)?;
         csv.flush()?;
         Ok(Self {
@@ -273,6 +471,57 @@ impl Output {
             rows: Vec::new(),
             png_at,
             png_frame: None,
+        })
+    }
+
+    /// The output as the checkpoint `cursor` left it: `diagnostics.csv` cut back to its length
+    /// then, the `.pvd` rewritten with its entries then, later frames removed.
+    fn resume(
+        dir: &Path,
+        name: &str,
+        measure: &dyn SceneMeasure,
+        png_at: Option<f64>,
+        cursor: OutputCursor,
+    ) -> Result<Self> {
+        let csv = csv::Writer::from_writer(cut_back(
+            &dir.join("diagnostics.csv"),
+            cursor.diagnostics_bytes,
+        )?);
+        let pvd = PvdCollection::with_entries(dir.join(format!("{name}.pvd")), cursor.pvd);
+        pvd.write()
+            .with_context(|| format!("--resume: cannot write {}", pvd.path().display()))?;
+        for k in cursor.frames.. {
+            let frame = dir.join(format!("frame_{k:05}.vtu"));
+            if !frame.exists() {
+                break;
+            }
+            std::fs::remove_file(&frame)
+                .with_context(|| format!("--resume: cannot remove {}", frame.display()))?;
+        }
+        Ok(Self {
+            dir: dir.to_owned(),
+            pvd,
+            csv,
+            frames: cursor.frames,
+            last_frame_time: cursor.last_frame_time,
+            time: Duration::ZERO,
+            header: diagnostics_header(measure),
+            rows: cursor.rows,
+            png_at,
+            png_frame: cursor.png_frame,
+        })
+    }
+
+    /// Where the output stands, for a checkpoint.
+    fn cursor(&mut self, progress: Progress) -> Result<OutputCursor> {
+        Ok(OutputCursor {
+            frames: self.frames,
+            pvd: self.pvd.entries().to_vec(),
+            diagnostics_bytes: written(&mut self.csv)?,
+            rows: self.rows.clone(),
+            last_frame_time: self.last_frame_time,
+            png_frame: self.png_frame.clone(),
+            progress,
         })
     }
 
@@ -368,6 +617,29 @@ impl ProbeLog {
         }))
     }
 
+    /// The log as the checkpoint `cursor` left it (`probes.csv` cut back to its length then).
+    fn resume(dir: &Path, probes: &Probes, interval: f64, cursor: ProbeCursor) -> Result<Self> {
+        let csv = csv::Writer::from_writer(cut_back(&dir.join("probes.csv"), cursor.bytes)?);
+        let mut header = vec!["t".to_string()];
+        header.extend(probes.names());
+        Ok(Self {
+            csv,
+            header,
+            rows: cursor.rows,
+            interval,
+            next: cursor.next,
+        })
+    }
+
+    /// Where the log stands, for a checkpoint.
+    fn cursor(&mut self) -> Result<ProbeCursor> {
+        Ok(ProbeCursor {
+            bytes: written(&mut self.csv)?,
+            rows: self.rows.clone(),
+            next: self.next,
+        })
+    }
+
     /// Writes a row when the simulation has reached the next probe time (or `force`).
     fn sample(&mut self, sim: &Simulation<2>, probes: &Probes, force: bool) -> Result<()> {
         let t = sim.time();
@@ -399,14 +671,29 @@ fn progress_bar(quiet: bool) -> ProgressBar {
     bar
 }
 
-fn execute(args: &RunArgs, scene: &mut Scene, name: &str, dir: &Path) -> Result<Outcome> {
+fn execute(
+    settings: &Settings,
+    scene: &mut Scene,
+    dir: &Path,
+    resume: Option<Checkpoint>,
+) -> Result<Outcome> {
+    let name = settings.name.as_str();
     let end = scene.spec.run.end_time;
     let interval = scene.spec.run.output_interval;
     let n = scene.sim.particles.len();
-    if !args.quiet {
+    if !settings.quiet {
         let p = &scene.sim.particles;
+        let from = match &resume {
+            Some(_) => format!(
+                "from step {} (t = {:.6e}) of {}",
+                scene.sim.steps(),
+                scene.sim.time(),
+                dir.join(checkpoint::FILE).display()
+            ),
+            None => "writing".to_owned(),
+        };
         println!(
-            "{name}: {} particles ({} fluid, {} wall), dx = {}, to t = {end}, writing to {}",
+            "{name}: {} particles ({} fluid, {} wall), dx = {}, to t = {end}, {from} to {}",
             n,
             p.n_fluid(),
             p.walls().len(),
@@ -414,39 +701,62 @@ fn execute(args: &RunArgs, scene: &mut Scene, name: &str, dir: &Path) -> Result<
             dir.display()
         );
     }
-    let mut out = Output::create(dir, name, scene.measure.as_ref(), args.png_at)?;
     let probe_interval = scene.spec.run.probe_interval.unwrap_or(interval);
-    let mut probe_log = ProbeLog::create(dir, &scene.probes, probe_interval)?;
     let probes = &scene.probes;
     let sim = &mut scene.sim;
     let measure = scene.measure.as_ref();
-    out.frame(sim, measure, 0.0)?;
-    if let Some(log) = probe_log.as_mut() {
-        log.sample(sim, probes, true)?;
-    }
+    let png_at = settings.identity.png_at;
+    let (mut out, mut probe_log, mut progress) = match resume {
+        None => {
+            let mut out = Output::create(dir, name, measure, png_at)?;
+            let mut log = ProbeLog::create(dir, probes, probe_interval)?;
+            out.frame(sim, measure, 0.0)?;
+            if let Some(log) = log.as_mut() {
+                log.sample(sim, probes, true)?;
+            }
+            let progress = Progress {
+                next_frame: 1,
+                ..Progress::default()
+            };
+            save(settings, sim, dir, &mut out, log.as_mut(), progress)?;
+            (out, log, progress)
+        }
+        Some(checkpoint) => {
+            let progress = checkpoint.output.progress;
+            let out = Output::resume(dir, name, measure, png_at, checkpoint.output)?;
+            let log = match checkpoint.probes {
+                Some(cursor) => Some(ProbeLog::resume(dir, probes, probe_interval, cursor)?),
+                None => None,
+            };
+            (out, log, progress)
+        }
+    };
 
-    let bar = progress_bar(args.quiet);
-    bar.set_message(format!("step 0 t = 0 n = {n}"));
+    let bar = progress_bar(settings.quiet);
+    bar.set_message(format!(
+        "step {} t = {:.4e} n = {n}",
+        sim.steps(),
+        sim.time()
+    ));
     let started = Instant::now();
     let mut last_draw = started;
-    let mut next_frame = 1u64;
-    let mut pair_sum: u128 = 0;
-    let mut dt = 0.0;
-    let mut warned = 0;
+    let mut last_checkpoint = started;
+    let steps_before = sim.steps();
+    let pairs_before = progress.pair_sum;
     while sim.time() < end {
         let result = sim.step();
         let reports = sim.monitor().reports();
-        for w in reports[warned.min(reports.len())..]
+        for w in reports[progress.warned.min(reports.len())..]
             .iter()
             .filter(|r| !r.stopped)
         {
             bar.suspend(|| eprintln!("warning: {w}"));
         }
-        warned = reports.len();
+        progress.warned = reports.len();
         match result {
             Ok(info) => {
-                pair_sum += info.pairs as u128;
-                dt = info.dt;
+                progress.pair_sum += info.pairs as u64;
+                progress.dt = info.dt;
             }
             Err(report) => {
                 bar.abandon();
@@ -464,7 +774,8 @@ fn execute(args: &RunArgs, scene: &mut Scene, name: &str, dir: &Path) -> Result<
                     sim.last_good_step(),
                     report.step,
                 );
-                summary(sim, started.elapsed(), out.time, pair_sum, &out, None);
+                let rate = Rate::since(sim, steps_before, progress.pair_sum - pairs_before);
+                summary(sim, started.elapsed(), out.time, rate, &out, None);
                 return Ok(Outcome::Stopped);
             }
         }
@@ -472,10 +783,17 @@ fn execute(args: &RunArgs, scene: &mut Scene, name: &str, dir: &Path) -> Result<
         if let Some(log) = probe_log.as_mut() {
             log.sample(sim, probes, false)?;
         }
-        if t >= next_frame as f64 * interval * (1.0 - 1e-12) {
-            out.frame(sim, measure, dt)?;
+        if t >= progress.next_frame as f64 * interval * (1.0 - 1e-12) {
+            out.frame(sim, measure, progress.dt)?;
             // A step longer than the interval passes several output times: skip those.
-            next_frame = ((t / interval) * (1.0 + 1e-12)).floor() as u64 + 1;
+            progress.next_frame = ((t / interval) * (1.0 + 1e-12)).floor() as u64 + 1;
+        }
+        if settings
+            .checkpoints
+            .due(sim.steps(), last_checkpoint.elapsed())
+        {
+            save(settings, sim, dir, &mut out, probe_log.as_mut(), progress)?;
+            last_checkpoint = Instant::now();
         }
         if last_draw.elapsed() > Duration::from_millis(50) {
             last_draw = Instant::now();
@@ -484,15 +802,19 @@ fn execute(args: &RunArgs, scene: &mut Scene, name: &str, dir: &Path) -> Result<
         }
     }
     if out.last_frame_time != sim.time() {
-        out.frame(sim, measure, dt)?;
+        out.frame(sim, measure, progress.dt)?;
     }
     if let Some(log) = probe_log.as_mut() {
         log.sample(sim, probes, true)?;
+    }
+    // The finished state: `--resume` with a later `--end-time` goes on from here.
+    save(settings, sim, dir, &mut out, probe_log.as_mut(), progress)?;
+    if let Some(log) = probe_log.as_ref() {
         let path = dir.join("probes.png");
         let title = format!("{}: probes", scene.spec.name);
         draw_diagnostics(&path, &title, &log.header, &log.rows, &probes.panels())
             .with_context(|| format!("cannot write {}", path.display()))?;
-        if !args.quiet {
+        if !settings.quiet {
             println!(
                 "probes: {} rows of {} columns in probes.csv, drawn in probes.png",
                 log.rows.len(),
@@ -511,7 +833,7 @@ fn execute(args: &RunArgs, scene: &mut Scene, name: &str, dir: &Path) -> Result<
     let label = FrameLabel {
         scene: &scene.spec.name,
         time: png_time,
-        field: args.png_field,
+        field: settings.png_field,
     };
     draw_frame(&png, particles, scene.dx, &label)
         .with_context(|| format!("cannot write {}", png.display()))?;
@@ -522,7 +844,8 @@ fn execute(args: &RunArgs, scene: &mut Scene, name: &str, dir: &Path) -> Result<
         draw_diagnostics(&path, &title, &out.header, &out.rows, &panels)
             .with_context(|| format!("cannot write {}", path.display()))?;
     }
-    summary(sim, wall, out.time, pair_sum, &out, Some(png_time));
+    let rate = Rate::since(sim, steps_before, progress.pair_sum - pairs_before);
+    summary(sim, wall, out.time, rate, &out, Some(png_time));
     let warnings = sim.monitor().warnings().count();
     if warnings > 0 {
         write_report(dir, name, sim, None)?;
@@ -533,6 +856,45 @@ fn execute(args: &RunArgs, scene: &mut Scene, name: &str, dir: &Path) -> Result<
         );
     }
     Ok(Outcome::Finished)
+}
+
+/// Writes the run's checkpoint (see [`checkpoint`]): the simulation's state and where the
+/// output files stand now. Its time counts as output time.
+fn save(
+    settings: &Settings,
+    sim: &Simulation<2>,
+    dir: &Path,
+    out: &mut Output,
+    probes: Option<&mut ProbeLog>,
+    progress: Progress,
+) -> Result<()> {
+    let start = Instant::now();
+    let checkpoint = Checkpoint {
+        program: format!("sph {}", env!("CARGO_PKG_VERSION")),
+        scene: settings.identity.clone(),
+        state: sim.state(),
+        output: out.cursor(progress)?,
+        probes: probes.map(ProbeLog::cursor).transpose()?,
+    };
+    checkpoint::write(&dir.join(checkpoint::FILE), &checkpoint)?;
+    out.time += start.elapsed();
+    Ok(())
+}
+
+/// The steps and pair evaluations this process ran (a resumed run counts from its
+/// checkpoint), for the summary's rates.
+struct Rate {
+    steps: u64,
+    pairs: u64,
+}
+
+impl Rate {
+    fn since(sim: &Simulation<2>, steps_before: u64, pairs: u64) -> Self {
+        Rate {
+            steps: sim.steps() - steps_before,
+            pairs,
+        }
+    }
 }
 
 /// `flagged` values for the owned particles: 2 for the report's worst offender, 1 for the
@@ -598,12 +960,12 @@ fn summary(
     sim: &Simulation<2>,
     wall: Duration,
     output: Duration,
-    pair_sum: u128,
+    rate: Rate,
     out: &Output,
     png: Option<f64>,
 ) {
     let s = wall.as_secs_f64().max(1e-9);
-    let steps = sim.steps();
+    let steps = rate.steps;
     let n = sim.particles.len() as f64;
     println!(
         "{steps} steps to t = {:.6} in {:.3} s (of which output {:.3} s): {:.3e} particle-steps/s, {:.3e} pair interactions/s",
@@ -611,7 +973,7 @@ fn summary(
         wall.as_secs_f64(),
         output.as_secs_f64(),
         n * steps as f64 / s,
-        pair_sum as f64 / s,
+        rate.pairs as f64 / s,
     );
     let png = png.map_or(String::new(), |t| {
         format!(", frame.png (t = {t:.6}), diagnostics.png")

@@ -468,6 +468,15 @@ impl SceneSpec {
     fn assemble(&self, scheme: Box<dyn Scheme<2>>, physics: Physics) -> Result<Scene, SceneError> {
         positive("run.end_time", self.run.end_time)?;
         positive("run.output_interval", self.run.output_interval)?;
+        if let Some(seconds) = self.run.checkpoint_seconds {
+            positive("run.checkpoint_seconds", seconds)?;
+        }
+        if self.run.checkpoint_steps == Some(0) {
+            return Err(SceneError::new(
+                "run.checkpoint_steps",
+                "must be at least 1 (steps between checkpoints), got 0",
+            ));
+        }
         let params = PaperWcsph {
             kernel: scheme.kernel(),
             ..self.params_for(&physics)?

@@ -397,6 +397,12 @@ pub struct Run {
     /// memory; see `sph::scenes::size_limit`).
     #[serde(default)]
     pub max_particles: Option<u64>,
+    /// Steps between checkpoints (default: none by count; see `sph run --resume`).
+    #[serde(default)]
+    pub checkpoint_steps: Option<u64>,
+    /// Seconds of wall time between checkpoints (default 600).
+    #[serde(default)]
+    pub checkpoint_seconds: Option<f64>,
 }
 
 fn default_band() -> f64 {

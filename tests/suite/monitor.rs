@@ -57,7 +57,7 @@ fn a_nan_velocity_is_named_with_its_particle_field_and_step() {
     sim.particles.u[37].y = f64::NAN;
     let now = sim.check().expect_err("a NaN velocity is a breach");
     assert_eq!(now.check, Check::NonFinite);
-    assert_eq!((now.offenders[0].index, now.field), (37, "u"));
+    assert_eq!((now.offenders[0].index, now.field.as_ref()), (37, "u"));
     assert!(now.value.is_nan());
     assert_eq!(
         now.offenders[0].position,
@@ -98,7 +98,7 @@ fn densities_out_of_band_are_listed_worst_first() {
     assert_eq!(r.check, Check::DensityBand);
     let order: Vec<usize> = r.offenders.iter().map(|o| o.index).collect();
     assert_eq!(order, vec![5, 9, 200]);
-    assert_eq!((r.field, r.value, r.offending), ("rho", 1.5, 3));
+    assert_eq!((r.field.as_ref(), r.value, r.offending), ("rho", 1.5, 3));
     assert!(
         r.reason.contains("band") && r.reason.contains("[0.9, 1.1]"),
         "{}",
@@ -194,7 +194,7 @@ fn energy_growth_is_caught_and_a_decaying_flow_passes() {
     sim.particles.u[fast] *= 8.0;
     let r = stop(sim);
     assert_eq!(
-        (r.check, r.field, r.step),
+        (r.check, r.field.as_ref(), r.step),
         (Check::EnergyGrowth, "energy", 2)
     );
     assert!(r.value > 0.01, "{}", r.value);
@@ -217,9 +217,12 @@ fn a_fixed_step_that_outgrows_the_limit_is_a_cfl_breach_naming_the_fastest_parti
     // One fast particle lowers the acoustic limit below dt.
     sim.particles.u[12] = Vector2::new(10.0, 0.0); // c0 = 20
     let r = stop(sim);
-    assert_eq!((r.check, r.field, r.step), (Check::Cfl, "dt", 2));
+    assert_eq!((r.check, r.field.as_ref(), r.step), (Check::Cfl, "dt", 2));
     assert_eq!(r.value, dt);
-    assert_eq!((r.offenders[0].index, r.offenders[0].field), (12, "u"));
+    assert_eq!(
+        (r.offenders[0].index, r.offenders[0].field.as_ref()),
+        (12, "u")
+    );
     assert!(r.reason.contains("acoustic CFL"), "{}", r.reason);
 
     // With the check off, the same step passes the monitor.
@@ -419,11 +422,15 @@ fn the_compiled_printed_diffusion_is_named_as_the_term_that_blew_up() {
         .sim
         .run_to(0.01)
         .expect_err("the printed term blows up in metres");
-    assert_eq!((r.check, r.field), (Check::DensityBand, "rho"));
+    assert_eq!((r.check, r.field.as_ref()), (Check::DensityBand, "rho"));
     assert!(r.step < 10, "caught only at step {}", r.step);
     for o in &r.offenders {
         let t = o.largest_term().expect("compiled schemes list their terms");
-        assert_eq!((t.effect.as_str(), t.field), ("diffusion", "rho"), "{r}");
+        assert_eq!(
+            (t.effect.as_str(), t.field.as_ref()),
+            ("diffusion", "rho"),
+            "{r}"
+        );
     }
     assert!(
         r.to_string()

@@ -10,7 +10,7 @@ use crate::timestep::{DtLimits, TimestepConfig};
 use std::fmt;
 
 /// Which of the three limits is the smallest.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum Limit {
     /// `C_cfl h / (c0 + max|u|)`.
     Acoustic,
@@ -35,7 +35,7 @@ impl Limit {
 
 /// What set the limits: the inputs of [`TimestepConfig::limits`] and the particles with the
 /// largest speed and acceleration.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct LimitInputs {
     pub h: f64,
     pub c0: f64,
@@ -49,7 +49,7 @@ pub struct LimitInputs {
 }
 
 /// A time step above the stable limit.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct CflViolation {
     /// The step taken.
     pub dt: f64,

@@ -16,7 +16,7 @@ use crate::particles::Particles;
 use crate::scheme::Scheme;
 
 /// The energy a run is compared with.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub(crate) struct EnergyReference {
     pub total: f64,
     /// Kinetic plus potential energy of each fluid particle.

@@ -141,7 +141,7 @@ pub struct CheckInput<'a, const D: usize> {
 
 /// The monitor's state over a run: the energy reference, the episodes in progress, the
 /// recorded reports and the worst time step since the last check.
-#[derive(Clone, Debug, Default)]
+#[derive(Clone, Debug, Default, serde::Serialize, serde::Deserialize)]
 pub struct Monitor<const D: usize> {
     energy: Option<EnergyReference>,
     /// Index of the recorded warning of each check's current episode.
@@ -330,7 +330,7 @@ impl<const D: usize> Monitor<D> {
                     id: p.id[c.index],
                     kind: p.kind(c.index),
                     position: p.x[c.index].iter().copied().collect(),
-                    field: c.field,
+                    field: c.field.into(),
                     value: c.value,
                     partner: partner.map(|j| p.id[j]),
                     terms: match partner {
@@ -347,7 +347,7 @@ impl<const D: usize> Monitor<D> {
             time: input.time,
             check: f.check,
             stopped,
-            field: f.field,
+            field: f.field.into(),
             value: f.value,
             reason: f.reason,
             offenders,

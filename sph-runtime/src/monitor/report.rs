@@ -2,15 +2,17 @@
 //! capped), their positions, field and value, and which rate term drove each of them.
 //!
 //! A [`MonitorReport`] prints as a few lines of text ([`fmt::Display`]) and serialises (serde)
-//! to the same content as structured fields, for `report.json`. Non-finite numbers, which
-//! JSON has no literal for, are written as the strings `"NaN"`, `"inf"` and `"-inf"`.
+//! to the same content as structured fields, for `report.json`, and reads back from it (a
+//! checkpoint holds the reports). Non-finite numbers, which JSON has no literal for, are
+//! written as the strings `"NaN"`, `"inf"` and `"-inf"`.
 
 use crate::particles::Kind;
-use serde::{Serialize, Serializer};
+use serde::{Deserialize, Deserializer, Serialize, Serializer};
+use std::borrow::Cow;
 use std::fmt;
 
 /// Which check found the breach.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Check {
     /// A position, velocity, density or pressure is NaN or infinite.
@@ -60,22 +62,22 @@ impl fmt::Display for Check {
 }
 
 /// One rate term's contribution to an offender's rate, as the report lists it.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Term {
     /// The effect the term belongs to.
     pub effect: String,
     /// The field whose rate it adds to (`rho`, `u`, ...).
-    pub field: &'static str,
+    pub field: Cow<'static, str>,
     /// Its value (one component for a scalar rate, `D` for a vector).
-    #[serde(serialize_with = "numbers")]
+    #[serde(serialize_with = "numbers", deserialize_with = "read_numbers")]
     pub value: Vec<f64>,
     /// `|value|` (Euclidean norm for a vector).
-    #[serde(serialize_with = "number")]
+    #[serde(serialize_with = "number", deserialize_with = "read_number")]
     pub magnitude: f64,
 }
 
 /// Which terms drove an offender, from [`crate::Scheme::contributions`].
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "kind", content = "terms", rename_all = "snake_case")]
 pub enum Terms {
     /// The scheme gives no per-term breakdown (a hand-written scheme, which keeps the
@@ -95,24 +97,24 @@ pub enum Terms {
 }
 
 /// One offending particle.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Offender {
     /// Storage index.
     pub index: usize,
     /// Global id.
     pub id: u64,
     /// Fluid or wall.
-    #[serde(serialize_with = "kind_name")]
+    #[serde(serialize_with = "kind_name", deserialize_with = "read_kind")]
     pub kind: Kind,
     /// Position (at the failing state).
-    #[serde(serialize_with = "numbers")]
+    #[serde(serialize_with = "numbers", deserialize_with = "read_numbers")]
     pub position: Vec<f64>,
     /// The field the check found wrong (`x`, `u`, `rho`, `p`, `energy`).
-    pub field: &'static str,
+    pub field: Cow<'static, str>,
     /// Its value: the non-finite component, the density, the distance outside the box, the
     /// pair distance, the energy gained since the reference, or the speed or acceleration
     /// that set the violated limit.
-    #[serde(serialize_with = "number")]
+    #[serde(serialize_with = "number", deserialize_with = "read_number")]
     pub value: f64,
     /// For a pair: the id of the other particle.
     pub partner: Option<u64>,
@@ -133,7 +135,7 @@ impl Offender {
         // Listed in the order of `rate_fields`, largest first within a field.
         terms
             .iter()
-            .find(|t| rate_fields(self.field).contains(&t.field))
+            .find(|t| rate_fields(&self.field).contains(&t.field.as_ref()))
             .or_else(|| terms.first())
     }
 }
@@ -150,12 +152,12 @@ pub fn rate_fields(field: &str) -> &'static [&'static str] {
 }
 
 /// A breach found by the monitor.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct MonitorReport {
     /// The step after which the breach was found.
     pub step: u64,
     /// Simulated time after that step.
-    #[serde(serialize_with = "number")]
+    #[serde(serialize_with = "number", deserialize_with = "read_number")]
     pub time: f64,
     /// Which check failed.
     pub check: Check,
@@ -163,9 +165,9 @@ pub struct MonitorReport {
     pub stopped: bool,
     /// The field the check is about (that of the worst offender; `dt` for the CFL check,
     /// `energy` for the energy check).
-    pub field: &'static str,
+    pub field: Cow<'static, str>,
     /// The worst value found (the energy's relative growth, the time step, ...).
-    #[serde(serialize_with = "number")]
+    #[serde(serialize_with = "number", deserialize_with = "read_number")]
     pub value: f64,
     /// The bound that was broken, in words.
     pub reason: String,
@@ -392,4 +394,48 @@ impl Serialize for Num {
 
 fn kind_name<S: Serializer>(k: &Kind, s: S) -> Result<S::Ok, S::Error> {
     s.serialize_str(kind_word(*k))
+}
+
+/// A number as [`number`] writes it: a float, or one of the strings for the non-finite.
+#[derive(Deserialize)]
+#[serde(untagged)]
+enum Written {
+    Float(f64),
+    Word(String),
+}
+
+impl Written {
+    fn value<E: serde::de::Error>(self) -> Result<f64, E> {
+        match self {
+            Written::Float(v) => Ok(v),
+            Written::Word(w) => match w.as_str() {
+                "NaN" => Ok(f64::NAN),
+                "inf" => Ok(f64::INFINITY),
+                "-inf" => Ok(f64::NEG_INFINITY),
+                _ => Err(E::custom(format!("`{w}` is not a number"))),
+            },
+        }
+    }
+}
+
+fn read_number<'de, D: Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
+    Written::deserialize(d)?.value()
+}
+
+fn read_numbers<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<f64>, D::Error> {
+    Vec::<Written>::deserialize(d)?
+        .into_iter()
+        .map(Written::value)
+        .collect()
+}
+
+fn read_kind<'de, D: Deserializer<'de>>(d: D) -> Result<Kind, D::Error> {
+    let word = String::deserialize(d)?;
+    match word.as_str() {
+        "fluid" => Ok(Kind::Fluid),
+        "wall" => Ok(Kind::Wall),
+        _ => Err(serde::de::Error::custom(format!(
+            "`{word}` is not a particle kind"
+        ))),
+    }
 }

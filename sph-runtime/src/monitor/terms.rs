@@ -64,7 +64,7 @@ pub(crate) fn pair_breakdown<const D: usize>(
             let closing = -value.iter().zip(e.iter()).map(|(v, e)| v * e).sum::<f64>();
             Term {
                 effect: effect.to_owned(),
-                field: "u",
+                field: "u".into(),
                 value,
                 magnitude: closing,
             }
@@ -92,7 +92,7 @@ pub(crate) fn sorted(list: Vec<crate::scheme::Contribution>, first: &[&str]) -> 
         .map(|c| Term {
             magnitude: c.magnitude(),
             effect: c.effect,
-            field: c.field,
+            field: c.field.into(),
             value: c.value,
         })
         .collect();
@@ -106,7 +106,7 @@ pub(crate) fn sorted(list: Vec<crate::scheme::Contribution>, first: &[&str]) -> 
     terms.sort_by(|a, b| {
         rank(a)
             .cmp(&rank(b))
-            .then(a.field.cmp(b.field))
+            .then(a.field.cmp(&b.field))
             .then(nan_largest(b).total_cmp(&nan_largest(a)))
     });
     terms

@@ -25,6 +25,15 @@ impl PvdCollection {
         }
     }
 
+    /// A collection to be written to `path` holding `entries` (a resumed run's); nothing is
+    /// written until [`Self::write`] or [`Self::push`].
+    pub fn with_entries(path: impl Into<PathBuf>, entries: Vec<(f64, String)>) -> Self {
+        Self {
+            path: path.into(),
+            entries,
+        }
+    }
+
     /// The `.pvd` file.
     pub fn path(&self) -> &Path {
         &self.path

@@ -1,0 +1,227 @@
+//! The checkpoint file `checkpoint.bin`: everything `sph run --resume` needs to continue a run
+//! bit for bit — the simulation's state ([`sph_runtime::SimulationState`]), the cursors of its
+//! output files (frames written, the `.pvd`'s entries, the bytes of `diagnostics.csv` and
+//! `probes.csv` at the checkpoint, the rows the plots are drawn from), and the scene it runs
+//! (the scene file's text and the command line's changes to it).
+//!
+//! # Format (version 1)
+//!
+//! | bytes | content |
+//! |---|---|
+//! | 0..8 | the magic `SPHCKPT\0` |
+//! | 8..12 | the format version, `u32` little-endian |
+//! | 12..20 | the payload's length `L` in bytes, `u64` little-endian |
+//! | 20..24 | the CRC-32 (IEEE) of the payload, `u32` little-endian |
+//! | 24..24+L | the payload: a [`Checkpoint`] in CBOR (RFC 8949, by `ciborium`) |
+//!
+//! CBOR stores every `f64` exactly (in fewer bytes when a shorter float holds it without
+//! loss), so a restored state is the saved one to the bit.
+//!
+//! # Writing
+//!
+//! The file is written to `checkpoint.bin.part`, flushed to the disk (`fsync`), and renamed
+//! over `checkpoint.bin`, and the folder is synced: at every instant the folder holds either
+//! the previous complete checkpoint or the new one. A write that fails (a full disk, a
+//! read-only folder) removes the `.part` file, leaves the previous checkpoint as it was, and
+//! is reported with the path and the reason.
+
+use crate::plot::frame::FrameField;
+use serde::{Deserialize, Serialize};
+use sph_runtime::{Particles, SimulationState};
+use std::fmt;
+use std::io::Write as _;
+use std::path::{Path, PathBuf};
+
+/// The checkpoint's file name in a run's output folder.
+pub const FILE: &str = "checkpoint.bin";
+/// The format version this program writes and reads.
+pub const FORMAT_VERSION: u32 = 1;
+const MAGIC: &[u8; 8] = b"SPHCKPT\0";
+const HEADER: usize = 24;
+
+/// A run's checkpoint (see the module docs).
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct Checkpoint {
+    /// The program that wrote it (`sph 0.1.0`).
+    pub program: String,
+    pub scene: SceneIdentity,
+    pub state: SimulationState<2>,
+    pub output: OutputCursor,
+    /// `probes.csv`'s cursor, for a scene with probes.
+    pub probes: Option<ProbeCursor>,
+}
+
+/// The scene a run runs: the file's text and the command line's changes to it.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SceneIdentity {
+    /// The scene file as given (`builtin:NAME` for a built-in scene).
+    pub origin: String,
+    /// The scene file's text when the run started.
+    pub text: String,
+    pub end_time: Option<f64>,
+    pub scheme: Option<String>,
+    pub max_particles: Option<u64>,
+    pub png_at: Option<f64>,
+    /// `frame.png`'s field, by its command-line name.
+    pub png_field: String,
+}
+
+impl SceneIdentity {
+    /// `frame.png`'s field.
+    pub fn png_field(&self) -> Option<FrameField> {
+        clap::ValueEnum::from_str(&self.png_field, false).ok()
+    }
+}
+
+/// Where the frames and `diagnostics.csv` stood at the checkpoint.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct OutputCursor {
+    /// Frames written (`frame_00000.vtu` to `frame_{frames-1}`).
+    pub frames: usize,
+    /// The `.pvd`'s `(time, file)` entries.
+    pub pvd: Vec<(f64, String)>,
+    /// The length of `diagnostics.csv` in bytes.
+    pub diagnostics_bytes: u64,
+    /// `diagnostics.csv`'s rows as numbers, for `diagnostics.png`.
+    pub rows: Vec<Vec<f64>>,
+    pub last_frame_time: f64,
+    /// The frame `frame.png` will show, when `--png-at` chose one: distance, time, state.
+    pub png_frame: Option<(f64, f64, Particles<2>)>,
+    pub progress: Progress,
+}
+
+/// The run loop's own counters.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Progress {
+    /// The index of the next output time.
+    pub next_frame: u64,
+    /// Pair evaluations so far (for the summary's rate).
+    pub pair_sum: u64,
+    /// The last step's `dt` (a frame row's `dt`).
+    pub dt: f64,
+    /// Monitor reports already printed.
+    pub warned: usize,
+}
+
+/// Where `probes.csv` stood at the checkpoint.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ProbeCursor {
+    /// The length of `probes.csv` in bytes.
+    pub bytes: u64,
+    pub rows: Vec<Vec<f64>>,
+    /// The index of the next probe time.
+    pub next: u64,
+}
+
+/// A checkpoint that cannot be written or read, with its path.
+#[derive(Debug)]
+pub struct CheckpointError {
+    pub path: PathBuf,
+    pub problem: String,
+}
+
+impl fmt::Display for CheckpointError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}: {}", self.path.display(), self.problem)
+    }
+}
+
+impl std::error::Error for CheckpointError {}
+
+fn error(path: &Path, problem: impl Into<String>) -> CheckpointError {
+    CheckpointError {
+        path: path.to_owned(),
+        problem: problem.into(),
+    }
+}
+
+/// The bytes of `checkpoint` as the file holds them (see the module docs).
+pub fn encode(checkpoint: &Checkpoint) -> Vec<u8> {
+    let mut payload = Vec::new();
+    ciborium::into_writer(checkpoint, &mut payload)
+        .expect("a checkpoint always encodes: its types have no map with non-string keys");
+    let mut bytes = Vec::with_capacity(HEADER + payload.len());
+    bytes.extend_from_slice(MAGIC);
+    bytes.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
+    bytes.extend_from_slice(&(payload.len() as u64).to_le_bytes());
+    bytes.extend_from_slice(&crc32fast::hash(&payload).to_le_bytes());
+    bytes.extend_from_slice(&payload);
+    bytes
+}
+
+/// The checkpoint in `bytes`, read from `path`; `Err` names what is wrong (not a checkpoint,
+/// another format version, truncated, a checksum that does not match, an undecodable payload).
+pub fn decode(bytes: &[u8], path: &Path) -> Result<Checkpoint, CheckpointError> {
+    if bytes.len() < HEADER || &bytes[..8] != MAGIC {
+        return Err(error(
+            path,
+            "not a checkpoint of this program (no `SPHCKPT` header)",
+        ));
+    }
+    let word = |a: usize, b: usize| -> [u8; 8] {
+        let mut w = [0u8; 8];
+        w[..b - a].copy_from_slice(&bytes[a..b]);
+        w
+    };
+    let version = u32::from_le_bytes(word(8, 12)[..4].try_into().unwrap_or_default());
+    if version != FORMAT_VERSION {
+        return Err(error(
+            path,
+            format!(
+                "checkpoint format version {version}; this program reads version {FORMAT_VERSION}"
+            ),
+        ));
+    }
+    let length = u64::from_le_bytes(word(12, 20));
+    let stored = u32::from_le_bytes(word(20, 24)[..4].try_into().unwrap_or_default());
+    let payload = &bytes[HEADER..];
+    if payload.len() as u64 != length {
+        return Err(error(
+            path,
+            format!(
+                "truncated or padded: the header gives {length} bytes of payload, the file holds {}",
+                payload.len()
+            ),
+        ));
+    }
+    let computed = crc32fast::hash(payload);
+    if computed != stored {
+        return Err(error(
+            path,
+            format!(
+                "checksum mismatch (stored {stored:08x}, computed {computed:08x}): the file is damaged"
+            ),
+        ));
+    }
+    ciborium::from_reader(payload)
+        .map_err(|e| error(path, format!("cannot decode the checkpoint: {e}")))
+}
+
+/// Reads the checkpoint at `path`.
+pub fn read(path: &Path) -> Result<Checkpoint, CheckpointError> {
+    let bytes = std::fs::read(path).map_err(|e| error(path, format!("cannot read: {e}")))?;
+    decode(&bytes, path)
+}
+
+/// Writes `checkpoint` to `path` atomically (see the module docs).
+pub fn write(path: &Path, checkpoint: &Checkpoint) -> Result<(), CheckpointError> {
+    let bytes = encode(checkpoint);
+    let mut part = path.as_os_str().to_owned();
+    part.push(".part");
+    let part = PathBuf::from(part);
+    let result = (|| -> std::io::Result<()> {
+        let mut file = std::fs::File::create(&part)?;
+        file.write_all(&bytes)?;
+        file.sync_all()?;
+        drop(file);
+        std::fs::rename(&part, path)?;
+        if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+            std::fs::File::open(dir)?.sync_all()?;
+        }
+        Ok(())
+    })();
+    result.map_err(|e| {
+        let _ = std::fs::remove_file(&part);
+        error(&part, format!("cannot write the checkpoint: {e}"))
+    })
+}
