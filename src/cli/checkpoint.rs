@@ -51,7 +51,8 @@ pub struct Checkpoint {
     pub probes: Option<ProbeCursor>,
 }
 
-/// The scene a run runs: the file's text and the command line's changes to it.
+/// The scene a run runs: the file's text and the command line's changes to it (and its
+/// checkpoint flags).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct SceneIdentity {
     /// The scene file as given (`builtin:NAME` for a built-in scene).
@@ -64,6 +65,9 @@ pub struct SceneIdentity {
     pub png_at: Option<f64>,
     /// `frame.png`'s field, by its command-line name.
     pub png_field: String,
+    /// `--checkpoint-steps` and `--checkpoint-seconds`, kept by a resumed run.
+    pub checkpoint_steps: Option<u64>,
+    pub checkpoint_seconds: Option<f64>,
 }
 
 impl SceneIdentity {

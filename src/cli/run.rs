@@ -119,12 +119,12 @@ struct CheckpointPolicy {
 impl CheckpointPolicy {
     /// The scene's `run.checkpoint_*` keys with the command line's flags over them; `Err`
     /// names a count or time that is not positive.
-    fn of(spec: &SceneSpec, args: &RunArgs) -> Result<Self, String> {
-        let steps = args.checkpoint_steps.or(spec.run.checkpoint_steps);
+    fn of(spec: &SceneSpec, identity: &SceneIdentity) -> Result<Self, String> {
+        let steps = identity.checkpoint_steps.or(spec.run.checkpoint_steps);
         if steps == Some(0) {
             return Err("error: --checkpoint-steps must be at least 1, got 0".into());
         }
-        let seconds = args
+        let seconds = identity
             .checkpoint_seconds
             .or(spec.run.checkpoint_seconds)
             .unwrap_or(600.0);
@@ -189,6 +189,8 @@ fn start(args: &RunArgs) -> Result<Started, String> {
         max_particles: args.max_particles,
         png_at: args.png_at,
         png_field: field_name(args.png_field.unwrap_or(FrameField::Speed)),
+        checkpoint_steps: args.checkpoint_steps,
+        checkpoint_seconds: args.checkpoint_seconds,
     };
     let (scene, name) = prepare(&identity)?;
     let dir = args
@@ -197,7 +199,7 @@ fn start(args: &RunArgs) -> Result<Started, String> {
         .unwrap_or_else(|| Path::new("out").join(&name));
     super::output_folder::prepare(&dir, args.force)?;
     let settings = Settings {
-        checkpoints: CheckpointPolicy::of(&scene.spec, args)?,
+        checkpoints: CheckpointPolicy::of(&scene.spec, &identity)?,
         png_field: args.png_field.unwrap_or(FrameField::Speed),
         identity,
         name,
@@ -239,6 +241,12 @@ fn resume(args: &RunArgs, dir: &Path) -> Result<Started, String> {
     if args.end_time.is_some() {
         identity.end_time = args.end_time;
     }
+    if args.checkpoint_steps.is_some() {
+        identity.checkpoint_steps = args.checkpoint_steps;
+    }
+    if args.checkpoint_seconds.is_some() {
+        identity.checkpoint_seconds = args.checkpoint_seconds;
+    }
     let png_field = identity.png_field().ok_or_else(|| {
         format!(
             "error: --resume: {}: unknown frame field `{}`",
@@ -256,7 +264,7 @@ fn resume(args: &RunArgs, dir: &Path) -> Result<Started, String> {
     })?;
     super::output_folder::remove_parts(dir)?;
     let settings = Settings {
-        checkpoints: CheckpointPolicy::of(&scene.spec, args)?,
+        checkpoints: CheckpointPolicy::of(&scene.spec, &identity)?,
         png_field,
         identity,
         name,

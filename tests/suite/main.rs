@@ -23,6 +23,7 @@ mod monitor;
 mod neighbours_dam_break;
 mod readme_findings;
 mod reference_agreement;
+mod resume;
 mod scheme_checks;
 mod stability;
 mod stability_guard;

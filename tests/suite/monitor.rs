@@ -437,6 +437,10 @@ fn the_compiled_printed_diffusion_is_named_as_the_term_that_blew_up() {
             .contains("largest term: diffusion on d(rho)/dt"),
         "{r}"
     );
+    // A checkpoint holds the reports: what report.json writes reads back as the report.
+    let json = serde_json::to_string(&*r).unwrap();
+    let back: MonitorReport = serde_json::from_str(&json).expect("reads back");
+    assert_eq!(back, *r);
 }
 
 #[test]

@@ -1,6 +1,7 @@
 //! The library's unit tests: one file per module of `src/`, named after its path.
 
 mod cli_bench;
+mod cli_checkpoint;
 mod cli_output_folder;
 mod cli_run;
 mod data;

@@ -1,0 +1,125 @@
+//! `sph::cli::checkpoint`: the file reads back to the bit, every kind of damage is refused
+//! by name, and a write that fails leaves the previous checkpoint as it was.
+
+use sph::cli::checkpoint::{
+    decode, encode, read, write, Checkpoint, OutputCursor, Progress, SceneIdentity,
+};
+use sph::scenes::builtin::builtin;
+use sph::scenes::load::{build_parsed, parse_scene};
+use std::path::{Path, PathBuf};
+
+fn temp_dir(tag: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("sph-checkpoint-{tag}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// A checkpoint of the Taylor–Green scene after a few steps.
+fn checkpoint() -> Checkpoint {
+    let text = builtin("taylor_green").unwrap();
+    let spec = parse_scene(text, "builtin:taylor_green").unwrap();
+    let mut scene = build_parsed(&spec, text, "builtin:taylor_green").unwrap();
+    for _ in 0..3 {
+        scene.sim.step().unwrap();
+    }
+    Checkpoint {
+        program: "sph test".into(),
+        scene: SceneIdentity {
+            origin: "builtin:taylor_green".into(),
+            text: text.into(),
+            end_time: Some(0.5),
+            scheme: None,
+            max_particles: None,
+            png_at: None,
+            png_field: "speed".into(),
+            checkpoint_steps: None,
+            checkpoint_seconds: Some(60.0),
+        },
+        state: scene.sim.state(),
+        output: OutputCursor {
+            frames: 1,
+            pvd: vec![(0.0, "frame_00000.vtu".into())],
+            diagnostics_bytes: 120,
+            rows: vec![vec![0.0, 1.0 / 3.0, f64::NAN]],
+            last_frame_time: 0.0,
+            png_frame: None,
+            progress: Progress {
+                next_frame: 1,
+                pair_sum: 12345,
+                dt: 1e-4,
+                warned: 0,
+            },
+        },
+        probes: None,
+    }
+}
+
+#[test]
+fn a_checkpoint_reads_back_to_the_bit() {
+    let c = checkpoint();
+    let bytes = encode(&c);
+    let back = decode(&bytes, Path::new("x")).expect("decodes");
+    assert_eq!(back.state.particles, c.state.particles);
+    assert_eq!(back.state.rates, c.state.rates);
+    assert_eq!(back.state.time.to_bits(), c.state.time.to_bits());
+    assert_eq!(back.scene, c.scene);
+    // Every field, NaN included: the re-encoded bytes are the same.
+    assert_eq!(encode(&back), bytes);
+    assert_eq!(&bytes[..8], b"SPHCKPT\0");
+}
+
+#[test]
+fn damaged_checkpoints_are_refused_by_name() {
+    let bytes = encode(&checkpoint());
+    let path = Path::new("run/checkpoint.bin");
+    let problem = |b: &[u8]| decode(b, path).err().expect("refused").to_string();
+
+    let mut flipped = bytes.clone();
+    let k = bytes.len() / 2;
+    flipped[k] ^= 0x10;
+    let e = problem(&flipped);
+    assert!(
+        e.starts_with("run/checkpoint.bin: ") && e.contains("checksum mismatch"),
+        "{e}"
+    );
+
+    let mut version = bytes.clone();
+    version[8] = 7;
+    assert!(problem(&version).contains("format version 7"), "version");
+
+    let e = problem(&bytes[..bytes.len() - 10]);
+    assert!(e.contains("truncated"), "{e}");
+
+    let e = problem(b"frame_00000.vtu is not a checkpoint at all");
+    assert!(e.contains("not a checkpoint"), "{e}");
+    assert!(problem(&[]).contains("not a checkpoint"));
+}
+
+/// A full disk (the `.part` file is `/dev/full`): the write is reported with the path and
+/// the reason, the `.part` is removed, and the previous checkpoint reads as it was.
+#[cfg(unix)]
+#[test]
+fn a_failed_write_keeps_the_previous_checkpoint() {
+    let dir = temp_dir("full");
+    let path = dir.join("checkpoint.bin");
+    let first = checkpoint();
+    write(&path, &first).expect("first checkpoint");
+    let before = std::fs::read(&path).unwrap();
+
+    let part = dir.join("checkpoint.bin.part");
+    std::os::unix::fs::symlink("/dev/full", &part).unwrap();
+    let mut second = first.clone();
+    second.output.frames = 2;
+    let e = write(&path, &second).err().expect("a full disk fails");
+    let message = e.to_string();
+    assert!(message.contains("checkpoint.bin.part"), "{message}");
+    assert!(message.contains("No space left"), "{message}");
+    assert!(
+        std::fs::symlink_metadata(&part).is_err(),
+        "the .part is removed"
+    );
+    assert_eq!(std::fs::read(&path).unwrap(), before);
+    assert_eq!(read(&path).expect("still readable").output.frames, 1);
+    std::fs::remove_dir_all(&dir).ok();
+}
