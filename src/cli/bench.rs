@@ -15,6 +15,7 @@
 //! each rate evaluation runs, from the scheme's plan (`sph plan` lists the passes); passes of
 //! fields defined by sums and after-step passes are timed in their own parts of the split.
 
+use super::checkpoint::{self, Checkpoint, OutputCursor, SceneIdentity};
 use super::run::{print_warnings, scene_source, with_scheme_named, DEFAULT_SCENE};
 use crate::scenes::load::{build_parsed, parse_scene};
 use crate::scenes::spec::ThreadsSpec;
@@ -46,7 +47,7 @@ pub struct BenchArgs {
     #[arg(long, value_name = "NAME")]
     pub scheme: Option<String>,
     /// The most particles the scene may build, replacing `run.max_particles` (default:
-    /// those that fill half of this machine's memory at about 1 kB each).
+    /// those that fill half of this machine's memory at about 1.2 kB each).
     #[arg(long, value_name = "N")]
     pub max_particles: Option<u64>,
 }
@@ -169,7 +170,65 @@ fn measure(
         ),
         _ => println!("memory: not measured (no /proc/self/status)"),
     }
+    // After the memory line: a checkpoint holds a copy of the state while it is written.
+    match checkpoint_cost(&scene, &origin) {
+        Ok((bytes, mut times)) => {
+            let median = |t: &mut [Duration]| {
+                t.sort_unstable();
+                t[t.len() / 2].as_secs_f64()
+            };
+            let write = median(&mut times);
+            println!(
+                "checkpoint: {:.0} kB written in {:.2} ms (median of {}: state copy, CBOR, checksum, write, fsync, rename) = {:.2} median steps",
+                bytes as f64 / 1e3,
+                write * 1e3,
+                times.len(),
+                write / median(&mut per_step).max(1e-12)
+            );
+        }
+        Err(e) => println!("checkpoint: not measured ({e})"),
+    }
+    if let (Some(start), Some(m)) = (start_rss, memory()) {
+        println!(
+            "memory with a checkpoint being written: peak resident {:.1} MB; {:.0} B per particle",
+            mb(m.peak),
+            m.peak.saturating_sub(start) as f64 / n.max(1) as f64,
+        );
+    }
     ExitCode::SUCCESS
+}
+
+/// The size of the scene's checkpoint and the wall time of five writes (into the system's
+/// temporary folder, as `sph run` writes one: see [`super::checkpoint::write`]).
+fn checkpoint_cost(scene: &Scene, origin: &str) -> Result<(usize, Vec<Duration>), String> {
+    let path = std::env::temp_dir().join(format!("sph-bench-{}.bin", std::process::id()));
+    let mut times = Vec::new();
+    let mut bytes = 0;
+    for _ in 0..5 {
+        let start = Instant::now();
+        let checkpoint = Checkpoint {
+            program: String::new(),
+            scene: SceneIdentity {
+                origin: origin.to_owned(),
+                text: String::new(),
+                end_time: None,
+                scheme: None,
+                max_particles: None,
+                png_at: None,
+                png_field: String::new(),
+                checkpoint_steps: None,
+                checkpoint_seconds: None,
+            },
+            state: scene.sim.state(),
+            output: OutputCursor::default(),
+            probes: None,
+        };
+        checkpoint::write(&path, &checkpoint).map_err(|e| e.to_string())?;
+        times.push(start.elapsed());
+        bytes = std::fs::metadata(&path).map_or(0, |m| m.len() as usize);
+    }
+    let _ = std::fs::remove_file(&path);
+    Ok((bytes, times))
 }
 
 /// The time, throughput and split lines of a profile whose steps took `per_step`.

@@ -78,7 +78,7 @@ impl SceneIdentity {
 }
 
 /// Where the frames and `diagnostics.csv` stood at the checkpoint.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct OutputCursor {
     /// Frames written (`frame_00000.vtu` to `frame_{frames-1}`).
     pub frames: usize,
@@ -139,18 +139,23 @@ fn error(path: &Path, problem: impl Into<String>) -> CheckpointError {
     }
 }
 
-/// The bytes of `checkpoint` as the file holds them (see the module docs).
-pub fn encode(checkpoint: &Checkpoint) -> Vec<u8> {
+/// The header and the payload of `checkpoint` (see the module docs).
+fn parts(checkpoint: &Checkpoint) -> ([u8; HEADER], Vec<u8>) {
     let mut payload = Vec::new();
     ciborium::into_writer(checkpoint, &mut payload)
         .expect("a checkpoint always encodes: its types have no map with non-string keys");
-    let mut bytes = Vec::with_capacity(HEADER + payload.len());
-    bytes.extend_from_slice(MAGIC);
-    bytes.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
-    bytes.extend_from_slice(&(payload.len() as u64).to_le_bytes());
-    bytes.extend_from_slice(&crc32fast::hash(&payload).to_le_bytes());
-    bytes.extend_from_slice(&payload);
-    bytes
+    let mut header = [0u8; HEADER];
+    header[..8].copy_from_slice(MAGIC);
+    header[8..12].copy_from_slice(&FORMAT_VERSION.to_le_bytes());
+    header[12..20].copy_from_slice(&(payload.len() as u64).to_le_bytes());
+    header[20..24].copy_from_slice(&crc32fast::hash(&payload).to_le_bytes());
+    (header, payload)
+}
+
+/// The bytes of `checkpoint` as the file holds them (see the module docs).
+pub fn encode(checkpoint: &Checkpoint) -> Vec<u8> {
+    let (header, payload) = parts(checkpoint);
+    [&header[..], &payload].concat()
 }
 
 /// The checkpoint in `bytes`, read from `path`; `Err` names what is wrong (not a checkpoint,
@@ -162,13 +167,15 @@ pub fn decode(bytes: &[u8], path: &Path) -> Result<Checkpoint, CheckpointError> 
             "not a checkpoint of this program (no `SPHCKPT` header)",
         ));
     }
-    let word = |a: usize, b: usize| -> [u8; 8] {
+    // The header's fields (its length is checked above).
+    let field = |at: usize| -> [u8; 8] {
         let mut w = [0u8; 8];
-        w[..b - a].copy_from_slice(&bytes[a..b]);
+        let end = if at == 12 { 20 } else { at + 4 };
+        w[..end - at].copy_from_slice(&bytes[at..end]);
         w
     };
-    let version = u32::from_le_bytes(word(8, 12)[..4].try_into().unwrap_or_default());
-    if version != FORMAT_VERSION {
+    let version = u64::from_le_bytes(field(8));
+    if version != u64::from(FORMAT_VERSION) {
         return Err(error(
             path,
             format!(
@@ -176,8 +183,8 @@ pub fn decode(bytes: &[u8], path: &Path) -> Result<Checkpoint, CheckpointError> 
             ),
         ));
     }
-    let length = u64::from_le_bytes(word(12, 20));
-    let stored = u32::from_le_bytes(word(20, 24)[..4].try_into().unwrap_or_default());
+    let length = u64::from_le_bytes(field(12));
+    let stored = u64::from_le_bytes(field(20));
     let payload = &bytes[HEADER..];
     if payload.len() as u64 != length {
         return Err(error(
@@ -188,7 +195,7 @@ pub fn decode(bytes: &[u8], path: &Path) -> Result<Checkpoint, CheckpointError> 
             ),
         ));
     }
-    let computed = crc32fast::hash(payload);
+    let computed = u64::from(crc32fast::hash(payload));
     if computed != stored {
         return Err(error(
             path,
@@ -209,13 +216,14 @@ pub fn read(path: &Path) -> Result<Checkpoint, CheckpointError> {
 
 /// Writes `checkpoint` to `path` atomically (see the module docs).
 pub fn write(path: &Path, checkpoint: &Checkpoint) -> Result<(), CheckpointError> {
-    let bytes = encode(checkpoint);
+    let (header, payload) = parts(checkpoint);
     let mut part = path.as_os_str().to_owned();
     part.push(".part");
     let part = PathBuf::from(part);
     let result = (|| -> std::io::Result<()> {
         let mut file = std::fs::File::create(&part)?;
-        file.write_all(&bytes)?;
+        file.write_all(&header)?;
+        file.write_all(&payload)?;
         file.sync_all()?;
         drop(file);
         std::fs::rename(&part, path)?;

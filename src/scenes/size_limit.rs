@@ -6,16 +6,18 @@
 //! the depth of its layers (exact for a rectangle's outside layers, a little over for a
 //! circle's), or at most its area for layers inside. Unions and differences count all their
 //! parts, so the estimate is never much below the count. A run holds about
-//! [`BYTES_PER_PARTICLE`] per particle (measured by `sph bench`: 984 B at 10⁴ fluid
-//! particles with the paper's scheme), and the default limit is the particle count that fills
+//! [`BYTES_PER_PARTICLE`] per particle (measured by `sph bench dam_break --resolution 160
+//! --threads 1`, 2.5·10⁴ particles with the paper's scheme: 877 B, and 1198 B while a
+//! checkpoint is written, which copies the state), and the default limit is the particle count that fills
 //! half the machine's memory (`MemTotal` of `/proc/meminfo`; 8 GB where it cannot be read).
 //! `run.max_particles` in the scene, or `--max-particles` on the command line, replaces it.
 
 use super::spec::{BodySpec, Role, WallSide};
 use super::SceneError;
 
-/// Memory a run holds per particle, in bytes (particles, pair list, rates, monitor copy).
-pub const BYTES_PER_PARTICLE: f64 = 1000.0;
+/// Memory a run holds per particle, in bytes (particles, pair list, rates, monitor copy, and
+/// the copy a checkpoint makes while it is written).
+pub const BYTES_PER_PARTICLE: f64 = 1200.0;
 
 /// The machine's memory in bytes, if it can be read.
 fn machine_memory() -> Option<f64> {
