@@ -587,7 +587,10 @@ fn max_particles_refuses_a_scene_above_it_and_writes_nothing() {
     let stderr = String::from_utf8_lossy(&run.stderr);
     assert_eq!(run.status.code(), Some(2), "{stderr}");
     assert!(stderr.contains("discretisation.resolution"), "{stderr}");
-    assert!(stderr.contains("above the limit of 1000 particles"), "{stderr}");
+    assert!(
+        stderr.contains("above the limit of 1000 particles"),
+        "{stderr}"
+    );
     assert!(!out.exists(), "nothing is written for a refused scene");
 
     let run = sph(&[
