@@ -28,6 +28,7 @@ pub mod size_limit;
 pub mod spec;
 pub mod surge_front;
 pub mod taylor_green;
+pub mod two_values;
 pub mod variant;
 
 use crate::reference::{LoopReference, MatrixReference, PaperWcsph};

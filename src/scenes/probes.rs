@@ -55,6 +55,7 @@
 //! to = [1.0, 1.2]
 //! ```
 
+use super::two_values::optional_two;
 use super::{Panel, SceneError};
 use serde::Deserialize;
 use sph_runtime::kernel::SmoothingKernel;
@@ -81,12 +82,12 @@ pub struct ProbeSpec {
     pub name: String,
     pub quantity: Quantity,
     /// A point probe's place, in the scene's units.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "optional_two")]
     pub at: Option<[f64; 2]>,
     /// A line probe's or a gauge's ends.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "optional_two")]
     pub from: Option<[f64; 2]>,
-    #[serde(default)]
+    #[serde(default, deserialize_with = "optional_two")]
     pub to: Option<[f64; 2]>,
     /// A line probe's number of points (at least 2).
     #[serde(default)]

@@ -4,6 +4,7 @@
 //! times are in the scene's own units (SI for the shipped scenes, unless a scene says
 //! otherwise); see each scene's file for its geometry and measure.
 
+use super::two_values::{optional_two, two};
 use serde::Deserialize;
 use std::collections::BTreeMap;
 
@@ -115,10 +116,12 @@ pub struct ParticleColumns {
 #[derive(Clone, Debug, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct DomainSpec {
+    #[serde(deserialize_with = "two")]
     pub min: [f64; 2],
+    #[serde(deserialize_with = "two")]
     pub max: [f64; 2],
     /// Periodic axes, `[x, y]`.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "two")]
     pub periodic: [bool; 2],
     /// Sides the fluid may leave through without the monitor stopping the run (a tank's
     /// open top: `open = ["top"]`).
@@ -163,7 +166,7 @@ pub struct BodySpec {
     pub role: Role,
     pub shape: super::shapes::Shape,
     /// Fluid: initial velocity `[u, v]`, expressions of `x`, `y` (default at rest).
-    #[serde(default)]
+    #[serde(default, deserialize_with = "optional_two")]
     pub velocity: Option<[String; 2]>,
     /// Fluid: initial pressure, an expression of `x`, `y` (default 0); the density follows
     /// from the scheme's equation of state.
@@ -257,7 +260,7 @@ pub struct Fluid {
     /// Artificial sound speed (also the scheme's parameter `c0`).
     pub c0: f64,
     /// Gravity vector (default none); read by the effect `gravity`.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "optional_two")]
     pub gravity: Option<[f64; 2]>,
     /// Gravity ramp time (0: applied at once).
     #[serde(default)]
@@ -265,7 +268,7 @@ pub struct Fluid {
     /// A force per unit mass that depends on position and time, `[fx, fy]` as expressions of
     /// `x`, `y`, `t` (and the geometry's constants), added to the fluid's momentum rates
     /// besides `gravity` (e.g. a central force `["-k*x", "-k*y"]`).
-    #[serde(default)]
+    #[serde(default, deserialize_with = "optional_two")]
     pub force: Option<[String; 2]>,
     /// The potential per unit mass of `force` (`force = -grad phi`), an expression of `x`,
     /// `y`, `t`: the energy check and the reported energy then count the force's work.
