@@ -89,6 +89,26 @@ pub fn build(
             "no body has role = \"fluid\"",
         ));
     }
+    // A body is named in reports, in `sph plan` and by wall-force probes: two of one name
+    // would make the name mean either.
+    let names = (g.bodies.iter().map(|b| &b.name).enumerate())
+        .map(|(k, n)| (format!("geometry.bodies.{k}.name"), n))
+        .chain(
+            (g.particles.iter().map(|f| &f.name).enumerate())
+                .map(|(k, n)| (format!("geometry.particles.{k}.name"), n)),
+        );
+    let mut seen = HashSet::new();
+    for (key, name) in names {
+        if name.trim().is_empty() {
+            return Err(SceneError::new(key, "a body needs a name"));
+        }
+        if !seen.insert(name.as_str()) {
+            return Err(SceneError::new(
+                key,
+                format!("another body is already called `{name}`"),
+            ));
+        }
+    }
     // The size, from the shapes, before any lattice is filled.
     let mut estimate = 0.0;
     for (k, body) in g.bodies.iter().enumerate() {

@@ -316,6 +316,12 @@ impl SceneSpec {
             ));
         }
         let g = self.fluid.gravity.unwrap_or([0.0, 0.0]);
+        if !g.iter().all(|v| v.is_finite()) {
+            return Err(SceneError::new(
+                "fluid.gravity",
+                format!("must be a vector of finite numbers, got {g:?}"),
+            ));
+        }
         c.body_force = BodyForce {
             g: Vector2::new(g[0], g[1]),
             ramp_time: self.fluid.gravity_ramp,
@@ -328,6 +334,21 @@ impl SceneSpec {
             .any(|(k, e)| effects::applies_body_force(e) && physics.set.contains(k));
         if !applied {
             c.body_force = BodyForce::none();
+        }
+        if let Some(s) = &self.shifting {
+            positive("shifting.beta", s.beta)?;
+            if let Some(u) = s.velocity_scale {
+                positive("shifting.velocity_scale", u)?;
+            }
+            if !(s.wall_reach.is_finite() && s.wall_reach >= 0.0) {
+                return Err(SceneError::new(
+                    "shifting.wall_reach",
+                    format!(
+                        "must be zero (off) or a positive number of particle spacings, got {}",
+                        s.wall_reach
+                    ),
+                ));
+            }
         }
         c.shifting = self.shifting.as_ref().map(|s| Shifting {
             beta: s.beta,
@@ -467,8 +488,17 @@ impl SceneSpec {
     }
 
     fn assemble(&self, scheme: Box<dyn Scheme<2>>, physics: Physics) -> Result<Scene, SceneError> {
+        if self.name.trim().is_empty() {
+            return Err(SceneError::new(
+                "name",
+                "a scene needs a name: it names the output folder (`out/<name>`) and the reports",
+            ));
+        }
         positive("run.end_time", self.run.end_time)?;
         positive("run.output_interval", self.run.output_interval)?;
+        if let Some(t) = self.run.probe_interval {
+            positive("run.probe_interval", t)?;
+        }
         let params = PaperWcsph {
             kernel: scheme.kernel(),
             ..self.params_for(&physics)?

@@ -122,6 +122,15 @@ fn read_csv(
         .iter()
         .map(str::to_owned)
         .collect();
+    if header.is_empty() {
+        return Err(SceneError::new(
+            format!("{key}.path"),
+            format!(
+                "{} is empty: a CSV particle file starts with a header row naming its columns",
+                path.display()
+            ),
+        ));
+    }
     let wall = role == Role::Wall;
     let wanted = [
         ("x", Some(&c.x)),
