@@ -590,11 +590,17 @@ fn domain(
             ));
         }
     }
-    if let Some(p) = all().find(|p| (0..2).any(|a| p.x[a] < lo[a] || p.x[a] > hi[a])) {
+    let outside = |p: &&Particle<2>| (0..2).any(|a| p.x[a] < lo[a] || p.x[a] > hi[a]);
+    let stray = (fluid.iter().find(outside).map(|p| (p, "fluid particle"))).or_else(|| {
+        wall.iter()
+            .find(outside)
+            .map(|p| (p, "particle of a wall's layers"))
+    });
+    if let Some((p, what)) = stray {
         return Err(SceneError::new(
             "geometry.domain",
             format!(
-                "a particle at ({}, {}) lies outside the domain {:?} to {:?}",
+                "a {what} at ({}, {}) lies outside the domain {:?} to {:?}",
                 p.x.x, p.x.y, d.min, d.max
             ),
         ));

@@ -314,7 +314,10 @@ fn entries(doc: &ImDocument<&str>) -> Vec<Entry> {
                 Item::Table(t) => walk(t, path, out),
                 Item::Value(toml_edit::Value::InlineTable(t)) => walk(t, path, out),
                 Item::ArrayOfTables(a) => {
-                    for t in a.iter() {
+                    // Each entry by its index, as the errors of `SceneSpec::build` name it
+                    // (`geometry.bodies.1.shape`).
+                    for (k, t) in a.iter().enumerate() {
+                        path.push(k.to_string());
                         if let Some(s) = t.span() {
                             out.push(Entry {
                                 path: path.clone(),
@@ -322,6 +325,7 @@ fn entries(doc: &ImDocument<&str>) -> Vec<Entry> {
                             });
                         }
                         walk(t, path, out);
+                        path.pop();
                     }
                 }
                 _ => {}
@@ -343,13 +347,13 @@ fn key_at(doc: &ImDocument<&str>, offset: usize) -> Option<Vec<String>> {
         .map(|e| e.path)
 }
 
-/// The item at dotted `path`.
-fn item_at<'a>(doc: &'a ImDocument<&str>, path: &[String]) -> Option<&'a Item> {
-    let mut item = doc.as_item();
+/// The table at dotted `path` (a segment that is a number indexes an array of tables).
+fn table_at<'a>(doc: &'a ImDocument<&str>, path: &[String]) -> Option<&'a dyn TableLike> {
+    let mut node = Node::Item(doc.as_item());
     for seg in path {
-        item = item.as_table_like()?.get(seg)?;
+        node = node.child(seg)?.1;
     }
-    Some(item)
+    node.table_like()
 }
 
 /// The name between the first pair of backticks after `prefix` in `message`.
@@ -407,9 +411,7 @@ fn locate_toml_error(text: &str, origin: &str, e: &toml::de::Error) -> SceneFile
         .or_else(|| quoted_after(&message, "missing field "));
     if let Some(name) = named {
         if path.last().map(String::as_str) != Some(name) {
-            let inner = item_at(&doc, &path)
-                .and_then(Item::as_table_like)
-                .and_then(|t| t.get_key_value(name));
+            let inner = table_at(&doc, &path).and_then(|t| t.get_key_value(name));
             if let Some((k, _)) = inner {
                 offset = k.span().map_or(offset, |s| s.start);
             }

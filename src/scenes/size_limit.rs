@@ -49,6 +49,15 @@ pub fn body_estimate(body: &BodySpec, dx: f64, layers: usize) -> f64 {
     }
 }
 
+/// `bytes` in GB, or in MB below one GB (a small scene over a small limit is not "0.0 GB").
+fn memory_size(bytes: f64) -> String {
+    if bytes >= 1e9 {
+        format!("{:.1} GB", bytes / 1e9)
+    } else {
+        format!("{:.1} MB", bytes / 1e6)
+    }
+}
+
 /// Refuses an estimate above the limit (`max_particles`, or the default), at the key
 /// `discretisation.resolution`, naming both.
 pub fn check(estimate: f64, dx: f64, max_particles: Option<u64>) -> Result<(), SceneError> {
@@ -65,10 +74,10 @@ pub fn check(estimate: f64, dx: f64, max_particles: Option<u64>) -> Result<(), S
     Err(SceneError::new(
         "discretisation.resolution",
         format!(
-            "the bodies come to about {estimate:.3e} particles at dx = {dx:e} (about {:.1} GB at \
+            "the bodies come to about {estimate:.3e} particles at dx = {dx:e} (about {} at \
              {BYTES_PER_PARTICLE} B each), above the limit of {limit} particles ({why}); lower \
              the resolution, or raise the limit with `run.max_particles` or `--max-particles`",
-            estimate * BYTES_PER_PARTICLE / 1e9
+            memory_size(estimate * BYTES_PER_PARTICLE)
         ),
     ))
 }
