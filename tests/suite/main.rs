@@ -11,6 +11,7 @@ mod common;
 mod unit;
 
 mod after_step;
+mod bad_scenes;
 mod bodies;
 mod body_force_time;
 mod cli;
