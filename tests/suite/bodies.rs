@@ -589,7 +589,7 @@ fn bad_particle_file_entries_are_refused_at_their_key() {
 
     // A frame without walls read as a wall.
     let (e, line, _) = refused_in(
-        &(entry("frame", "fluid", "frame.vtu", "") + &entry("frame", "wall", "frame.vtu", "")),
+        &(entry("frame", "fluid", "frame.vtu", "") + &entry("walls", "wall", "frame.vtu", "")),
     );
     assert_eq!(
         e.key.as_deref(),
