@@ -2,6 +2,8 @@
 //!
 //! ```text
 //! sph run [SCENE] [--out DIR] [--force] [--end-time T] [--png-at T] [--quiet]
+//!         [--checkpoint-steps N] [--checkpoint-seconds S] [--max-particles N]
+//! sph run --resume DIR [--end-time T]
 //! sph plan [SCENE] [--full]
 //! sph bench [SCENE] [--threads N] [--steps N] [--warmup N] [--resolution R] [--scheme NAME]
 //! sph explain [SCHEME] [--list]

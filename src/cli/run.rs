@@ -20,7 +20,13 @@
 //!   that broke them, with a point-data array `flagged`: 1 for the particles the report
 //!   names, 2 for the worst);
 //! - when the monitor only warned: the warnings, printed as they happen and written to
-//!   `report.txt` and `report.json` at the end.
+//!   `report.txt` and `report.json` at the end;
+//! - `checkpoint.bin` ([`super::checkpoint`]) after the first frame, every
+//!   `run.checkpoint_steps` steps and `run.checkpoint_seconds` of wall time, and at the end.
+//!
+//! `--resume DIR` continues the run in `DIR` from its checkpoint: the CSV files are cut back
+//! to their length then, the `.pvd` rewritten with its entries then, later frames removed,
+//! and the run goes on bit for bit as the uninterrupted run would.
 
 use super::checkpoint::{self, Checkpoint, OutputCursor, ProbeCursor, Progress, SceneIdentity};
 use crate::scenes::builtin::{builtin, builtin_names};
