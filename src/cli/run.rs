@@ -142,6 +142,7 @@ impl CheckpointPolicy {
         Ok(Self { steps, seconds })
     }
 
+    #[allow(clippy::manual_is_multiple_of)] // `is_multiple_of` is newer than the MSRV (1.83)
     fn due(&self, step: u64, since_last: Duration) -> bool {
         self.steps.is_some_and(|n| step % n == 0) || since_last.as_secs_f64() >= self.seconds
     }

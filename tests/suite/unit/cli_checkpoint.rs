@@ -73,7 +73,7 @@ fn a_checkpoint_reads_back_to_the_bit() {
 fn damaged_checkpoints_are_refused_by_name() {
     let bytes = encode(&checkpoint());
     let path = Path::new("run/checkpoint.bin");
-    let problem = |b: &[u8]| decode(b, path).err().expect("refused").to_string();
+    let problem = |b: &[u8]| decode(b, path).expect_err("refused").to_string();
 
     let mut flipped = bytes.clone();
     let k = bytes.len() / 2;
@@ -111,7 +111,7 @@ fn a_failed_write_keeps_the_previous_checkpoint() {
     std::os::unix::fs::symlink("/dev/full", &part).unwrap();
     let mut second = first.clone();
     second.output.frames = 2;
-    let e = write(&path, &second).err().expect("a full disk fails");
+    let e = write(&path, &second).expect_err("a full disk fails");
     let message = e.to_string();
     assert!(message.contains("checkpoint.bin.part"), "{message}");
     assert!(message.contains("No space left"), "{message}");
