@@ -201,6 +201,14 @@ pub trait Scheme<const D: usize>: Send + Sync {
     /// items, e.g. δ⁺ shifting); the default does nothing.
     fn after_step(&self, _ctx: &mut AfterStepContext<'_, D>) {}
 
+    /// Whether [`Self::after_step`] moves positions, so that the pair list must be updated
+    /// before the next evaluation (default: the plan has an after-step pass; a scheme without
+    /// a plan that moves positions there says so here).
+    fn moves_after_step(&self) -> bool {
+        self.plan()
+            .is_some_and(|p| p.passes.iter().any(|p| p.kind == "after step"))
+    }
+
     /// True when the scheme evolves the pressure by its own rate `d(p)/dt` (EDAC) instead of
     /// an equation of state: the runtime integrates `p` like `rho` and does not apply
     /// `pressure(rho)` to fluid particles during the run (it still gives initial and wall

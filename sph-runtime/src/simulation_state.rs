@@ -8,11 +8,11 @@
 //! wall accelerations of the moving walls, the surface classes the last shift saw, and the
 //! monitor (its energy reference, open episodes, recorded reports and pending CFL note), with
 //! the last good state it would fall back to. The time step has no memory (it is taken from
-//! the limits at the current state), nor has the default cell-list search: the pair list is
-//! rebuilt from the positions at the first evaluation after a restore, which is what an
-//! uninterrupted run does there too (every step's first evaluation follows a drift or a
-//! shift). With a Verlet list the rebuilt list holds the same pairs within the kernel's
-//! support, and the pairs of its skin contribute exact zeros.
+//! the limits at the current state). The pair list is a function of the positions (its rows
+//! sorted, the same for every search kind), so it is rebuilt at the first evaluation after a
+//! restore — except when shifting or the scheme's after-step items moved the particles after
+//! the list was made: the next step's density rate then uses that list (see
+//! `Simulation::step`), and the state holds it.
 //!
 //! The configuration (scheme, walls, forces, integrator) is not part of the state: a restore
 //! goes into a simulation built from the same scene, and [`crate::Simulation::restore`]
@@ -20,6 +20,7 @@
 
 use crate::free_surface::SurfaceClass;
 use crate::monitor::Monitor;
+use crate::neighbours::PairList;
 use crate::particles::Particles;
 use crate::scheme::Rates;
 use crate::vector::Vector;
@@ -37,4 +38,7 @@ pub struct SimulationState<const D: usize> {
     pub wall_acceleration: Vec<Vector<D>>,
     pub surface_classes: Vec<SurfaceClass>,
     pub monitor: Monitor<D>,
+    /// The pair list, when the particles moved after it was made (shifting, after-step
+    /// items); `None` when the positions give it.
+    pub pairs: Option<PairList>,
 }

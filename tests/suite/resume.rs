@@ -53,9 +53,8 @@ fn assert_same_files(expected: &Path, got: &Path) {
         b.keys().collect::<Vec<_>>(),
         "the same files"
     );
-    for (name, bytes) in &a {
-        assert!(&b[name] == bytes, "{name} differs");
-    }
+    let differ: Vec<&String> = a.keys().filter(|name| b[*name] != a[*name]).collect();
+    assert!(differ.is_empty(), "differ: {differ:?}");
 }
 
 fn modified(path: &Path) -> Option<SystemTime> {
@@ -261,5 +260,39 @@ fn a_full_disk_during_a_checkpoint_leaves_the_previous_one_to_resume_from() {
         String::from_utf8_lossy(&resumed.stderr)
     );
     assert_same_files(&first, &second);
+    std::fs::remove_dir_all(&root).ok();
+}
+
+/// With shifting the particles move after the pair list is made, and the next step's
+/// density rate uses that list: the checkpoint holds it. The free disc (surface-aware
+/// shifting) run to t = 0.5 and extended to 1 with `--resume` writes, to the byte, what the
+/// run to 1 writes.
+#[test]
+fn a_shifted_run_resumes_to_the_bit() {
+    let root = temp_dir("shifted");
+    let (whole, halves) = (root.join("whole"), root.join("halves"));
+    let run = |dir: &Path, end: &str| -> Output {
+        finish(sph(
+            2,
+            &[
+                "run",
+                "rotating_free_disc",
+                "--end-time",
+                end,
+                "--out",
+                dir.to_str().unwrap(),
+            ],
+        ))
+    };
+    assert!(run(&whole, "1").status.success());
+    assert!(run(&halves, "0.5").status.success());
+    let d = halves.to_str().unwrap();
+    let resumed = finish(sph(1, &["run", "--resume", d, "--end-time", "1"]));
+    assert!(
+        resumed.status.success(),
+        "{}",
+        String::from_utf8_lossy(&resumed.stderr)
+    );
+    assert_same_files(&whole, &halves);
     std::fs::remove_dir_all(&root).ok();
 }

@@ -4,7 +4,7 @@
 
 /// Pairs sorted by row then column; row `i` (the particle whose sum its pairs contribute
 /// to) holds `cols[offsets[i]..offsets[i + 1]]`.
-#[derive(Clone, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub struct PairList {
     /// Column index of each pair (the neighbour).
     pub cols: Vec<u32>,
