@@ -6,7 +6,8 @@
 //! [`super::output_folder`]). The run writes:
 //!
 //! - `frame_NNNNN.vtu` every `run.output_interval` (and the final state), listed by time in
-//!   `<name>.pvd`, which is rewritten after every frame;
+//!   `<name>.pvd`, which is rewritten after every frame once the frame and its `diagnostics.csv`
+//!   row are written (so the collection never lists a frame that is not complete);
 //! - `diagnostics.csv`: one row per frame, columns
 //!   `step,t,dt,kinetic_energy,max_speed,min_rho,max_rho,pairs` and the scene measure's own;
 //! - `frame.png`: the final frame (or the frame closest to `--png-at`), fluid coloured by
@@ -540,7 +541,7 @@ impl Output {
         })
     }
 
-    /// Writes a frame, its `.pvd` entry and its diagnostics row.
+    /// Writes a frame, its diagnostics row and its `.pvd` entry, in that order.
     fn frame(&mut self, sim: &Simulation<2>, measure: &dyn SceneMeasure, dt: f64) -> Result<()> {
         let start = Instant::now();
         let file = format!("frame_{:05}.vtu", self.frames);
@@ -558,11 +559,6 @@ impl Output {
             &[("lambda", lambda), ("surface", class)],
         )
         .with_context(|| format!("cannot write {}", path.display()))?;
-        self.pvd
-            .push(sim.time(), file)
-            .with_context(|| format!("cannot write {}", self.pvd.path().display()))?;
-        self.frames += 1;
-        self.last_frame_time = sim.time();
 
         let p = &sim.particles;
         let (min_rho, max_rho) = p.fluid().fold((f64::NAN, f64::NAN), |(lo, hi), i| {
@@ -586,6 +582,13 @@ impl Output {
         self.csv.write_record(&row)?;
         self.csv.flush()?;
         self.rows.push(values);
+        // The collection last: a kill at any moment leaves every frame it lists written, with
+        // its diagnostics row (a frame or a row beyond it is what `--resume` cuts back).
+        self.pvd
+            .push(sim.time(), file)
+            .with_context(|| format!("cannot write {}", self.pvd.path().display()))?;
+        self.frames += 1;
+        self.last_frame_time = sim.time();
 
         if let Some(want) = self.png_at {
             let distance = (sim.time() - want).abs();

@@ -1,6 +1,6 @@
 //! `sph run --resume`: a run killed with SIGKILL at random moments and resumed each time
 //! writes exactly what an uninterrupted run writes — every file, to the byte, on one thread
-//! and on two; a checkpoint that is not the folder's run's is refused and changes nothing; a
+//! and on two — and each kill leaves a `.pvd` that lists only complete frames; a checkpoint that is not the folder's run's is refused and changes nothing; a
 //! full disk while a checkpoint is written is reported with the path and leaves the previous
 //! checkpoint to resume from.
 
@@ -55,6 +55,27 @@ fn assert_same_files(expected: &Path, got: &Path) {
     );
     let differ: Vec<&String> = a.keys().filter(|name| b[*name] != a[*name]).collect();
     assert!(differ.is_empty(), "differ: {differ:?}");
+}
+
+/// What a kill leaves: every frame the `.pvd` lists is written, and has its complete row in
+/// `diagnostics.csv`.
+fn assert_consistent(dir: &Path) {
+    let pvd = std::fs::read_to_string(dir.join("dam_break.pvd")).unwrap();
+    let listed: Vec<&str> = pvd
+        .lines()
+        .filter_map(|l| l.split("file=\"").nth(1)?.split('"').next())
+        .collect();
+    assert!(!listed.is_empty(), "{pvd}");
+    for file in &listed {
+        assert!(dir.join(file).is_file(), "{file} is listed but not written");
+    }
+    let csv = std::fs::read_to_string(dir.join("diagnostics.csv")).unwrap();
+    let rows = csv.matches('\n').count() - 1;
+    assert!(
+        rows >= listed.len(),
+        "{} frames listed, {rows} rows",
+        listed.len()
+    );
 }
 
 fn modified(path: &Path) -> Option<SystemTime> {
@@ -131,6 +152,7 @@ fn a_run_killed_five_times_and_resumed_writes_what_an_uninterrupted_run_writes()
         child.kill().unwrap(); // SIGKILL
         child.wait().unwrap();
         in_writes += usize::from(part.exists());
+        assert_consistent(&killed);
     }
     // A kill during a checkpoint write leaves part of the new checkpoint; the random kills
     // above hit one only by chance (counted below), so one is left here for certain.
