@@ -58,4 +58,5 @@ mod ui_pass {
     mod wendland_c4_kernel;
 }
 mod free_surface_dam_break;
+mod fuzz_scenes;
 mod validation_free_disc;
