@@ -74,7 +74,7 @@ pub fn frame_to_vtk<const D: usize>(particles: &Particles<D>) -> Vtk {
         scalars("id", particles.id[owned.clone()].to_vec()),
     ];
     Vtk {
-        version: Version::new((1, 0)),
+        version: Version::new_xml(1, 0),
         byte_order: ByteOrder::native(),
         title: String::new(),
         file_path: None,
