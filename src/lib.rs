@@ -21,6 +21,7 @@ pub mod check;
 #[cfg(feature = "cli")]
 pub mod cli;
 pub mod data;
+pub mod error;
 pub mod expr;
 pub mod format;
 pub mod kernels;
@@ -33,6 +34,7 @@ pub mod scenes;
 pub mod schemes;
 pub mod study;
 
+pub use error::Error;
 pub use sph_macros::sph_scheme;
 pub use sph_runtime as runtime;
 

@@ -20,17 +20,38 @@ use std::sync::OnceLock;
 
 include!(concat!(env!("OUT_DIR"), "/library_sources.rs"));
 
+/// A library file that does not hold what it should: one well-formed `sph_scheme!` block and
+/// `library_scheme!` entry (a scheme), or one `sph_kernel!` item (a kernel).
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[error("{file}: {message}")]
+pub struct LibraryError {
+    /// The file, from the `sph` crate's root: `src/schemes/crespo2015.rs`.
+    pub file: String,
+    /// What is wrong with it.
+    pub message: String,
+}
+
+impl LibraryError {
+    fn in_folder(folder: &str, name: &str, message: String) -> Self {
+        Self {
+            file: format!("src/{folder}/{name}.rs"),
+            message,
+        }
+    }
+}
+
 /// The names of the library's kernels.
 pub fn kernel_names() -> impl Iterator<Item = &'static str> {
     KERNEL_SOURCES.iter().map(|s| s.0)
 }
 
 /// The library kernel `name`, parsed (`None` for a name not in the library).
-pub fn kernel(name: &str) -> Option<Result<KernelItem, String>> {
+pub fn kernel(name: &str) -> Option<Result<KernelItem, LibraryError>> {
     let (_, text) = KERNEL_SOURCES.iter().find(|s| s.0 == name)?;
     Some(
         find_macro(text, "sph_kernel")
-            .and_then(|tokens| syn::parse2::<KernelItem>(tokens).map_err(|e| e.to_string())),
+            .and_then(|tokens| syn::parse2::<KernelItem>(tokens).map_err(|e| e.to_string()))
+            .map_err(|e| LibraryError::in_folder("kernels", name, e)),
     )
 }
 
@@ -65,14 +86,14 @@ pub struct SchemeEntry {
 
 /// Every library scheme, in the order of their files' names; an error names the file whose
 /// block or entry is malformed.
-pub fn schemes() -> Result<&'static [SchemeEntry], String> {
-    static ENTRIES: OnceLock<Result<Vec<SchemeEntry>, String>> = OnceLock::new();
+pub fn schemes() -> Result<&'static [SchemeEntry], LibraryError> {
+    static ENTRIES: OnceLock<Result<Vec<SchemeEntry>, LibraryError>> = OnceLock::new();
     ENTRIES
         .get_or_init(|| {
             SCHEME_SOURCES
                 .iter()
                 .map(|(file, text)| {
-                    entry(file, text).map_err(|e| format!("src/schemes/{file}.rs: {e}"))
+                    entry(file, text).map_err(|e| LibraryError::in_folder("schemes", file, e))
                 })
                 .collect()
         })
@@ -131,14 +152,14 @@ pub fn names() -> impl Iterator<Item = &'static str> {
 
 /// The parsed block `name` (`None` for a name not in the library; an error only if the
 /// library's own file does not hold one well-formed `sph_scheme!` block and entry).
-pub fn block(name: &str) -> Option<Result<SchemeDef, String>> {
+pub fn block(name: &str) -> Option<Result<SchemeDef, LibraryError>> {
     let entries = match schemes() {
         Ok(e) => e,
         Err(e) => return Some(Err(e)),
     };
     let entry = entries.iter().find(|e| e.name == name)?;
-    let (_, text) = SCHEME_SOURCES.iter().find(|s| s.0 == entry.file)?;
-    Some(parse(text))
+    let (file, text) = SCHEME_SOURCES.iter().find(|s| s.0 == entry.file)?;
+    Some(parse(text).map_err(|e| LibraryError::in_folder("schemes", file, e)))
 }
 
 fn parse(text: &str) -> Result<SchemeDef, String> {

@@ -75,13 +75,15 @@ impl<const D: usize> Domain<D> {
     }
 
     /// Refuses an interaction radius that the minimum image cannot represent.
-    pub fn check_radius(&self, radius: f64) -> Result<(), String> {
+    pub fn check_radius(&self, radius: f64) -> Result<(), crate::Error> {
         for a in 0..D {
             let l = self.max[a] - self.min[a];
             if self.periodic[a] && 2.0 * radius > l {
-                return Err(format!(
-                    "periodic axis {a} has length {l}, which must be at least twice the interaction radius {radius}"
-                ));
+                return Err(crate::Error::PeriodicAxisTooShort {
+                    axis: a,
+                    length: l,
+                    radius,
+                });
             }
         }
         Ok(())

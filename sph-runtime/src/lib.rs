@@ -23,6 +23,7 @@ pub mod connectivity;
 pub mod domain;
 pub mod effects;
 pub mod energy;
+pub mod error;
 pub mod force_field;
 pub mod free_surface;
 pub mod integrator;
@@ -45,6 +46,7 @@ pub mod vector;
 pub mod wall_motion;
 
 pub use domain::Domain;
+pub use error::Error;
 pub use particles::{Kind, Particle, Particles};
 pub use profile::StepProfile;
 pub use scheme::{

@@ -14,6 +14,7 @@
 use crate::body_force::BodyForce;
 use crate::boundary::{self, BoundaryContext, WallModel};
 use crate::domain::Domain;
+use crate::error::Error;
 use crate::force_field::ForceField;
 use crate::integrator::{Integrator, Stepper};
 use crate::kernel::{Kernel, SmoothingKernel};
@@ -76,11 +77,6 @@ impl<const D: usize> SimulationConfig<D> {
     }
 }
 
-/// A simulation that cannot be set up (e.g. a periodic box shorter than two kernel radii).
-#[derive(Clone, Debug, PartialEq, thiserror::Error)]
-#[error("{0}")]
-pub struct SetupError(pub String);
-
 /// What one step did.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct StepInfo {
@@ -130,19 +126,17 @@ impl<const D: usize> Simulation<D> {
         domain: Domain<D>,
         scheme: Box<dyn Scheme<D>>,
         config: SimulationConfig<D>,
-    ) -> Result<Self, SetupError> {
+    ) -> Result<Self, Error> {
         let kernel = scheme.kernel();
-        domain.check_radius(kernel.support()).map_err(SetupError)?;
-        config.moving_walls.check(&particles).map_err(SetupError)?;
+        domain.check_radius(kernel.support())?;
+        config.moving_walls.check(&particles)?;
         if let (Some(field), Some(_), Some(i)) = (
             &config.force_field,
             config.monitor.max_energy_growth,
             particles.fluid().next(),
         ) {
             if field.potential(&particles.x[i], 0.0).is_none() {
-                return Err(SetupError(
-                    "the energy check needs the force field's potential (with f = -grad phi), and this field has none".into(),
-                ));
+                return Err(Error::NoPotential);
             }
         }
         let mut particles = particles;
@@ -257,10 +251,10 @@ impl<const D: usize> Simulation<D> {
     /// Continues from `state` (taken by [`Self::state`] from a simulation of the same scene);
     /// `Err` says why the state is not this simulation's (particle count or ids), and leaves
     /// the simulation as it was.
-    pub fn restore(&mut self, state: SimulationState<D>) -> Result<(), SetupError> {
+    pub fn restore(&mut self, state: SimulationState<D>) -> Result<(), Error> {
         let (now, then) = (&self.particles, &state.particles);
         if then.len() != now.len() || then.n_fluid() != now.n_fluid() {
-            return Err(SetupError(format!(
+            return Err(Error::StateMismatch(format!(
                 "the state holds {} particles ({} fluid) and the scene builds {} ({} fluid)",
                 then.len(),
                 then.n_fluid(),
@@ -269,13 +263,13 @@ impl<const D: usize> Simulation<D> {
             )));
         }
         if let Some(k) = (0..now.len()).find(|&k| then.id[k] != now.id[k]) {
-            return Err(SetupError(format!(
+            return Err(Error::StateMismatch(format!(
                 "the state's particle {k} has id {} and the scene's {}",
                 then.id[k], now.id[k]
             )));
         }
         if state.wall_acceleration.len() != self.config.moving_walls.acceleration.len() {
-            return Err(SetupError(format!(
+            return Err(Error::StateMismatch(format!(
                 "the state has {} moving wall particles and the scene {}",
                 state.wall_acceleration.len(),
                 self.config.moving_walls.acceleration.len()

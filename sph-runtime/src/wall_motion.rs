@@ -126,24 +126,24 @@ impl<const D: usize> MovingWalls<D> {
 
     /// Checks the groups against the number of wall particles and that each velocity is
     /// finite at `t = 0` at every one of its particles.
-    pub fn check(&self, particles: &Particles<D>) -> Result<(), String> {
+    pub fn check(&self, particles: &Particles<D>) -> Result<(), crate::Error> {
         let walls = particles.walls();
         for (k, g) in self.groups.iter().enumerate() {
             if g.walls.end > walls.len() {
-                return Err(format!(
-                    "moving wall group {k} covers walls {:?}, but there are {}",
-                    g.walls,
-                    walls.len()
-                ));
+                return Err(crate::Error::WallGroupOutOfRange {
+                    group: k,
+                    walls: g.walls.clone(),
+                    count: walls.len(),
+                });
             }
             for w in g.walls.clone() {
                 let x = particles.x[walls.start + w];
                 let u = g.motion.velocity(&x, 0.0);
                 if !u.iter().all(|c| c.is_finite()) {
-                    return Err(format!(
-                        "moving wall group {k}: the velocity at {:?} at t = 0 is not finite",
-                        x.as_slice()
-                    ));
+                    return Err(crate::Error::WallVelocityNotFinite {
+                        group: k,
+                        at: x.as_slice().to_vec(),
+                    });
                 }
             }
         }

@@ -255,11 +255,14 @@ pub fn compare(
 /// [`DEFAULT_SETS`] at the catalog's spacing: build `scheme` at
 /// [`crate::check::catalog::CHECK_H`] with [`crate::check::catalog::value`] for the
 /// comparison to mean anything. Errors name an unknown entry.
-pub fn against_library(scheme: &dyn Scheme<2>, name: &str) -> Result<CheckReport, String> {
+pub fn against_library(scheme: &dyn Scheme<2>, name: &str) -> Result<CheckReport, crate::Error> {
     use crate::check::catalog;
     let entry = catalog::find(name).ok_or_else(|| {
-        let names: Vec<&str> = catalog::catalog().iter().map(|e| e.name).collect();
-        format!("no catalog entry `{name}` (entries: {})", names.join(", "))
+        crate::Error::unknown(
+            "catalog entry",
+            name,
+            catalog::catalog().iter().map(|e| e.name),
+        )
     })?;
     Ok(compare(
         scheme,

@@ -15,11 +15,12 @@
 //! each rate evaluation runs, from the scheme's plan (`sph plan` lists the passes); passes of
 //! fields defined by sums and after-step passes are timed in their own parts of the split.
 
-use super::checkpoint::{self, Checkpoint, OutputCursor, SceneIdentity};
+use super::checkpoint::{self, Checkpoint, CheckpointError, OutputCursor, SceneIdentity};
 use super::run::{print_warnings, scene_source, with_scheme_named, DEFAULT_SCENE};
 use crate::scenes::load::{build_parsed, parse_scene};
 use crate::scenes::spec::ThreadsSpec;
 use crate::scenes::Scene;
+use crate::Error;
 use clap::Args;
 use sph_runtime::StepProfile;
 use std::process::ExitCode;
@@ -53,46 +54,35 @@ pub struct BenchArgs {
 }
 
 /// Runs `sph bench`: exit code 0; 1 when the monitor stops the run before the steps are
-/// done; 2 when the command line or the scene is invalid.
-pub fn bench(args: &BenchArgs) -> ExitCode {
+/// done; an error when the command line or the scene is invalid.
+pub fn bench(args: &BenchArgs) -> Result<ExitCode, Error> {
     if args.steps == 0 {
-        eprintln!("error: --steps must be at least 1");
-        return ExitCode::from(2);
+        return Err(Error::argument("--steps", "must be at least 1, got 0"));
     }
     let pool = match args.threads {
-        Some(0) => {
-            eprintln!("error: --threads must be at least 1");
-            return ExitCode::from(2);
-        }
-        Some(n) => match rayon::ThreadPoolBuilder::new().num_threads(n).build() {
-            Ok(p) => Some(p),
-            Err(e) => {
-                eprintln!("error: --threads {n}: {e}");
-                return ExitCode::from(2);
-            }
-        },
+        Some(0) => return Err(Error::argument("--threads", "must be at least 1, got 0")),
+        Some(n) => Some(
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(n)
+                .build()
+                .map_err(|e| Error::argument("--threads", format!("{n}: {e}")))?,
+        ),
         None => None,
     };
     let start_rss = memory().map(|m| m.rss);
-    let scene = match prepare(args) {
-        Ok(s) => s,
-        Err(message) => {
-            eprintln!("{message}");
-            return ExitCode::from(2);
-        }
-    };
-    match pool {
+    let scene = prepare(args)?;
+    Ok(match pool {
         Some(pool) => pool.install(|| measure(scene, args, start_rss)),
         None => measure(scene, args, start_rss),
-    }
+    })
 }
 
-fn prepare(args: &BenchArgs) -> Result<(Scene, String), String> {
+fn prepare(args: &BenchArgs) -> Result<(Scene, String), Error> {
     let (text, origin) = scene_source(args.scene.as_deref().unwrap_or(DEFAULT_SCENE))?;
-    let mut spec = parse_scene(&text, &origin).map_err(|e| e.with_snippet())?;
+    let mut spec = parse_scene(&text, &origin)?;
     if let Some(r) = args.resolution {
         if r == 0 {
-            return Err("error: --resolution must be at least 1".into());
+            return Err(Error::argument("--resolution", "must be at least 1, got 0"));
         }
         spec.discretisation.resolution = r;
     }
@@ -107,7 +97,7 @@ fn prepare(args: &BenchArgs) -> Result<(Scene, String), String> {
         Some(_) => spec.run.threads = ThreadsSpec::Parallel,
         None => {}
     }
-    let scene = build_parsed(&spec, &text, &origin).map_err(|e| e.with_snippet())?;
+    let scene = build_parsed(&spec, &text, &origin)?;
     print_warnings(&scene, &text, &origin);
     Ok((scene, origin))
 }
@@ -200,7 +190,7 @@ fn measure(
 
 /// The size of the scene's checkpoint and the wall time of five writes (into the system's
 /// temporary folder, as `sph run` writes one: see [`super::checkpoint::write`]).
-fn checkpoint_cost(scene: &Scene, origin: &str) -> Result<(usize, Vec<Duration>), String> {
+fn checkpoint_cost(scene: &Scene, origin: &str) -> Result<(usize, Vec<Duration>), CheckpointError> {
     let path = std::env::temp_dir().join(format!("sph-bench-{}.bin", std::process::id()));
     let mut times = Vec::new();
     let mut bytes = 0;
@@ -223,7 +213,7 @@ fn checkpoint_cost(scene: &Scene, origin: &str) -> Result<(usize, Vec<Duration>)
             output: OutputCursor::default(),
             probes: None,
         };
-        checkpoint::write(&path, &checkpoint).map_err(|e| e.to_string())?;
+        checkpoint::write(&path, &checkpoint)?;
         times.push(start.elapsed());
         bytes = std::fs::metadata(&path).map_or(0, |m| m.len() as usize);
     }

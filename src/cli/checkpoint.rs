@@ -28,7 +28,6 @@
 use crate::plot::frame::FrameField;
 use serde::{Deserialize, Serialize};
 use sph_runtime::{Particles, SimulationState};
-use std::fmt;
 use std::io::Write as _;
 use std::path::{Path, PathBuf};
 
@@ -118,19 +117,12 @@ pub struct ProbeCursor {
 }
 
 /// A checkpoint that cannot be written or read, with its path.
-#[derive(Debug)]
+#[derive(Debug, thiserror::Error)]
+#[error("{}: {problem}", path.display())]
 pub struct CheckpointError {
     pub path: PathBuf,
     pub problem: String,
 }
-
-impl fmt::Display for CheckpointError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{}: {}", self.path.display(), self.problem)
-    }
-}
-
-impl std::error::Error for CheckpointError {}
 
 fn error(path: &Path, problem: impl Into<String>) -> CheckpointError {
     CheckpointError {

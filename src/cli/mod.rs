@@ -59,15 +59,20 @@ pub enum Command {
     New(new::NewArgs),
 }
 
-/// Parses the command line and runs it.
+/// Parses the command line and runs it; an error is printed (a scene file's with its source
+/// line, see [`crate::Error::render`]) and gives the exit code of its kind.
 pub fn main() -> ExitCode {
-    match Cli::parse().command {
+    let done = match Cli::parse().command {
         Command::Run(args) => run::run(&args),
         Command::Plan(args) => plan::plan(&args),
         Command::Bench(args) => bench::bench(&args),
-        Command::Explain(args) => explain::explain(&args),
-        Command::Check(args) => check::check(&args),
+        Command::Explain(args) => Ok(explain::explain(&args)),
+        Command::Check(args) => Ok(check::check(&args)),
         Command::Study(args) => study::study(&args),
-        Command::New(args) => new::new(&args),
-    }
+        Command::New(args) => Ok(new::new(&args)),
+    };
+    done.unwrap_or_else(|e| {
+        eprintln!("{}", e.render());
+        ExitCode::from(e.exit_code())
+    })
 }

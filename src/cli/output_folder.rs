@@ -14,6 +14,7 @@
 //! - `--resume` goes on with the run in the folder: only its `.part` files are removed
 //!   ([`remove_parts`]), the rest is cut back to the checkpoint by `sph run` itself.
 
+use crate::Error;
 use std::path::{Path, PathBuf};
 
 /// The fixed names a run writes (besides its frames and its `.pvd`).
@@ -46,10 +47,10 @@ fn is_frame(name: &str) -> bool {
 /// Makes `dir` ready for a new run: removes its `.part` files and, with `force`, its run
 /// files; without `force`, a folder holding a finished run file is an `Err` that names the
 /// folder and what is in it. A folder that does not exist yet is ready.
-pub fn prepare(dir: &Path, force: bool) -> Result<(), String> {
+pub fn prepare(dir: &Path, force: bool) -> Result<(), Error> {
     let (parts, finished) = run_files(dir)?;
     if !finished.is_empty() && !force {
-        return Err(refusal(dir, &finished));
+        return Err(Error::input(dir, refusal(dir, &finished)));
     }
     remove(&parts)?;
     if force {
@@ -59,34 +60,28 @@ pub fn prepare(dir: &Path, force: bool) -> Result<(), String> {
 }
 
 /// Removes the `.part` files a killed run left in `dir`, and nothing else.
-pub fn remove_parts(dir: &Path) -> Result<(), String> {
+pub fn remove_parts(dir: &Path) -> Result<(), Error> {
     remove(&run_files(dir)?.0)
 }
 
-fn remove(paths: &[PathBuf]) -> Result<(), String> {
+fn remove(paths: &[PathBuf]) -> Result<(), Error> {
     for path in paths {
-        std::fs::remove_file(path).map_err(|e| format!("cannot remove {}: {e}", path.display()))?;
+        std::fs::remove_file(path).map_err(|e| Error::io(path, "cannot remove", e))?;
     }
     Ok(())
 }
 
 /// The run files in `dir`, sorted: its `.part` files, and its finished ones (none for a
 /// folder that does not exist).
-fn run_files(dir: &Path) -> Result<(Vec<PathBuf>, Vec<PathBuf>), String> {
+fn run_files(dir: &Path) -> Result<(Vec<PathBuf>, Vec<PathBuf>), Error> {
     let entries = match std::fs::read_dir(dir) {
         Ok(entries) => entries,
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(Default::default()),
-        Err(e) => {
-            return Err(format!(
-                "cannot read the output folder {}: {e}",
-                dir.display()
-            ))
-        }
+        Err(e) => return Err(Error::io(dir, "cannot read the output folder", e)),
     };
     let mut found: Vec<PathBuf> = Vec::new();
     for entry in entries {
-        let entry =
-            entry.map_err(|e| format!("cannot read the output folder {}: {e}", dir.display()))?;
+        let entry = entry.map_err(|e| Error::io(dir, "cannot read the output folder", e))?;
         let name = entry.file_name();
         let Some(name) = name.to_str() else { continue };
         if entry.file_type().is_ok_and(|t| t.is_file()) && is_run_file(name) {
@@ -119,9 +114,8 @@ fn refusal(dir: &Path, finished: &[PathBuf]) -> String {
         String::new()
     };
     format!(
-        "error: the output folder {} holds an earlier run ({}); give `--force` to replace it \
-         (its run files are removed, nothing else){resume} or `--out` another folder",
-        dir.display(),
+        "the output folder holds an earlier run ({}); give `--force` to replace it (its run \
+         files are removed, nothing else){resume} or `--out` another folder",
         listed.join(", ")
     )
 }

@@ -17,22 +17,13 @@ pub struct PlanArgs {
     pub full: bool,
 }
 
-/// Runs `sph plan`: exit code 0, or 2 when the scene is invalid.
-pub fn plan(args: &PlanArgs) -> ExitCode {
+/// Runs `sph plan`: exit code 0, or an error when the scene is invalid.
+pub fn plan(args: &PlanArgs) -> Result<ExitCode, crate::Error> {
     let arg = args.scene.as_deref().unwrap_or(DEFAULT_SCENE);
-    let built = scene_source(arg).and_then(|(text, origin)| {
-        let spec = parse_scene(&text, &origin).map_err(|e| e.with_snippet())?;
-        let scene = build_parsed(&spec, &text, &origin).map_err(|e| e.with_snippet())?;
-        print_warnings(&scene, &text, &origin);
-        Ok((scene, origin))
-    });
-    let (scene, origin) = match built {
-        Ok(s) => s,
-        Err(message) => {
-            eprintln!("{message}");
-            return ExitCode::from(2);
-        }
-    };
+    let (text, origin) = scene_source(arg)?;
+    let spec = parse_scene(&text, &origin)?;
+    let scene = build_parsed(&spec, &text, &origin)?;
+    print_warnings(&scene, &text, &origin);
     let sim = &scene.sim;
     let p = &sim.particles;
     println!("scene: {} ({origin})", scene.spec.name);
@@ -76,7 +67,7 @@ pub fn plan(args: &PlanArgs) -> ExitCode {
             "scheme: {} (hand-written: no compiled plan to show)",
             sim.scheme().name()
         );
-        return ExitCode::SUCCESS;
+        return Ok(ExitCode::SUCCESS);
     };
     println!("{info}");
     let pairs = sim.pairs.len() as f64;
@@ -101,5 +92,5 @@ pub fn plan(args: &PlanArgs) -> ExitCode {
     if args.full {
         println!("\n{}", info.text);
     }
-    ExitCode::SUCCESS
+    Ok(ExitCode::SUCCESS)
 }

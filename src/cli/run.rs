@@ -31,10 +31,11 @@
 
 use super::checkpoint::{self, Checkpoint, OutputCursor, ProbeCursor, Progress, SceneIdentity};
 use crate::scenes::builtin::{builtin, builtin_names};
-use crate::scenes::load::{build_parsed, located_warnings, parse_scene, SceneFileError};
+use crate::scenes::load::{build_parsed, located_warnings, parse_scene};
 use crate::scenes::probes::Probes;
 use crate::scenes::spec::SceneSpec;
 use crate::scenes::{Scene, SceneMeasure};
+use crate::Error;
 use anyhow::{Context, Result};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
@@ -43,7 +44,6 @@ use sph::plot::diagnostics::draw_diagnostics;
 use sph::plot::frame::{draw_frame, FrameField, FrameLabel};
 use sph::scenes::variant::with_scheme;
 use sph::schemes::{find_scheme, scheme_names};
-use sph_runtime::effects::suggest;
 use sph_runtime::monitor::MonitorReport;
 use sph_runtime::output::{write_vtu, write_vtu_flagged, write_vtu_with, PvdCollection};
 use sph_runtime::{Particles, Simulation};
@@ -126,18 +126,22 @@ struct CheckpointPolicy {
 impl CheckpointPolicy {
     /// The scene's `run.checkpoint_*` keys with the command line's flags over them; `Err`
     /// names a count or time that is not positive.
-    fn of(spec: &SceneSpec, identity: &SceneIdentity) -> Result<Self, String> {
+    fn of(spec: &SceneSpec, identity: &SceneIdentity) -> Result<Self, Error> {
         let steps = identity.checkpoint_steps.or(spec.run.checkpoint_steps);
         if steps == Some(0) {
-            return Err("error: --checkpoint-steps must be at least 1, got 0".into());
+            return Err(Error::argument(
+                "--checkpoint-steps",
+                "must be at least 1, got 0",
+            ));
         }
         let seconds = identity
             .checkpoint_seconds
             .or(spec.run.checkpoint_seconds)
             .unwrap_or(600.0);
         if !(seconds.is_finite() && seconds > 0.0) {
-            return Err(format!(
-                "error: --checkpoint-seconds must be a positive number, got {seconds}"
+            return Err(Error::argument(
+                "--checkpoint-seconds",
+                format!("must be a positive number, got {seconds}"),
             ));
         }
         Ok(Self { steps, seconds })
@@ -157,37 +161,27 @@ struct Started {
     resume: Option<Checkpoint>,
 }
 
-/// Runs `sph run`; see the module documentation for exit codes and files.
-pub fn run(args: &RunArgs) -> ExitCode {
-    let started = match &args.resume {
-        Some(dir) => resume(args, dir),
-        None => start(args),
-    };
+/// Runs `sph run`; see the module documentation for exit codes and files. A run the
+/// monitor stopped is exit code 1, its report already printed.
+pub fn run(args: &RunArgs) -> Result<ExitCode, Error> {
     let Started {
         mut scene,
         settings,
         dir,
         resume,
-    } = match started {
-        Ok(s) => s,
-        Err(message) => {
-            eprintln!("{message}");
-            return ExitCode::from(2);
-        }
+    } = match &args.resume {
+        Some(dir) => resume(args, dir)?,
+        None => start(args)?,
     };
-    match execute(&settings, &mut scene, &dir, resume) {
-        Ok(Outcome::Finished) => ExitCode::SUCCESS,
-        Ok(Outcome::Stopped) => ExitCode::from(1),
-        Err(e) => {
-            eprintln!("error: {e:#}");
-            ExitCode::from(1)
-        }
+    match execute(&settings, &mut scene, &dir, resume)? {
+        Outcome::Finished => Ok(ExitCode::SUCCESS),
+        Outcome::Stopped => Ok(ExitCode::from(1)),
     }
 }
 
 /// A new run: the scene built with the command line's changes, its folder made ready (see
-/// [`super::output_folder`]); `Err` is the message to print.
-fn start(args: &RunArgs) -> Result<Started, String> {
+/// [`super::output_folder`]).
+fn start(args: &RunArgs) -> Result<Started, Error> {
     let (text, origin) = scene_source(args.scene.as_deref().unwrap_or(DEFAULT_SCENE))?;
     let identity = SceneIdentity {
         origin,
@@ -224,25 +218,28 @@ fn start(args: &RunArgs) -> Result<Started, String> {
 /// `--resume DIR`: the checkpoint read, the scene it names built again and restored to it;
 /// `Err` names the checkpoint and what is wrong (missing, damaged, another version, a scene
 /// that changed or no longer builds the same particles). Writes nothing.
-fn resume(args: &RunArgs, dir: &Path) -> Result<Started, String> {
+fn resume(args: &RunArgs, dir: &Path) -> Result<Started, Error> {
     let path = dir.join(checkpoint::FILE);
     if !path.exists() {
-        return Err(format!(
-            "error: --resume: {} does not exist (a run writes it after its first frame; one \
-             killed before that must be started again, with `--force` into the same folder)",
-            path.display()
+        return Err(Error::input(
+            &path,
+            "does not exist, so there is nothing to `--resume` (a run writes it after its first \
+             frame; one killed before that must be started again, with `--force` into the same \
+             folder)",
         ));
     }
-    let checkpoint = checkpoint::read(&path).map_err(|e| format!("error: --resume: {e}"))?;
+    let checkpoint = checkpoint::read(&path)?;
     let mut identity = checkpoint.scene.clone();
     if let Some(scene) = &args.scene {
         let (text, origin) = scene_source(scene)?;
         if text != identity.text {
-            return Err(format!(
-                "error: --resume: {origin} is not the scene {} was written for ({}): the scene \
-                 changed since the run started",
-                path.display(),
-                identity.origin
+            return Err(Error::input(
+                &path,
+                format!(
+                    "was written for the scene {}, and {origin} is not that scene: the scene \
+                     changed since the run started",
+                    identity.origin
+                ),
             ));
         }
     }
@@ -256,18 +253,19 @@ fn resume(args: &RunArgs, dir: &Path) -> Result<Started, String> {
         identity.checkpoint_seconds = args.checkpoint_seconds;
     }
     let png_field = identity.png_field().ok_or_else(|| {
-        format!(
-            "error: --resume: {}: unknown frame field `{}`",
-            path.display(),
-            identity.png_field
+        Error::input(
+            &path,
+            format!("unknown frame field `{}`", identity.png_field),
         )
     })?;
     let (mut scene, name) = prepare(&identity)?;
     scene.sim.restore(checkpoint.state.clone()).map_err(|e| {
-        format!(
-            "error: --resume: {} does not match the scene {} as it builds now: {e}",
-            path.display(),
-            identity.origin
+        Error::input(
+            &path,
+            format!(
+                "does not match the scene {} as it builds now: {e}",
+                identity.origin
+            ),
         )
     })?;
     super::output_folder::remove_parts(dir)?;
@@ -293,24 +291,24 @@ fn field_name(field: FrameField) -> String {
         .unwrap_or_default()
 }
 
-/// Parses and builds the scene `identity` names, with its changes; `Err` is the message to
-/// print. Writes nothing.
-fn prepare(identity: &SceneIdentity) -> Result<(Scene, String), String> {
+/// Parses and builds the scene `identity` names, with its changes. Writes nothing.
+fn prepare(identity: &SceneIdentity) -> Result<(Scene, String), Error> {
     let (text, origin) = (&identity.text, &identity.origin);
-    let show = |e: SceneFileError| e.with_snippet();
-    let mut spec = parse_scene(text, origin).map_err(show)?;
+    let mut spec = parse_scene(text, origin)?;
     if let Some(t) = identity.end_time {
         if !(t.is_finite() && t > 0.0) {
-            return Err(format!(
-                "error: --end-time must be a positive number, got {t}"
+            return Err(Error::argument(
+                "--end-time",
+                format!("must be a positive number, got {t}"),
             ));
         }
         spec.run.end_time = t;
     }
     if let Some(t) = identity.png_at {
         if !(t.is_finite() && t >= 0.0) {
-            return Err(format!(
-                "error: --png-at must be a time of zero or more, got {t}"
+            return Err(Error::argument(
+                "--png-at",
+                format!("must be a time of zero or more, got {t}"),
             ));
         }
     }
@@ -320,7 +318,7 @@ fn prepare(identity: &SceneIdentity) -> Result<(Scene, String), String> {
     if identity.max_particles.is_some() {
         spec.run.max_particles = identity.max_particles;
     }
-    let scene = build_parsed(&spec, text, origin).map_err(show)?;
+    let scene = build_parsed(&spec, text, origin)?;
     print_warnings(&scene, text, origin);
     let name = file_name_safe(&scene.spec.name);
     Ok((scene, name))
@@ -328,16 +326,9 @@ fn prepare(identity: &SceneIdentity) -> Result<(Scene, String), String> {
 
 /// `spec` run with the library scheme `name` (`--scheme NAME`); `Err` names the unknown
 /// scheme with a suggestion.
-pub(crate) fn with_scheme_named(spec: &SceneSpec, name: &str) -> Result<SceneSpec, String> {
+pub(crate) fn with_scheme_named(spec: &SceneSpec, name: &str) -> Result<SceneSpec, Error> {
     let Some(scheme) = find_scheme(name) else {
-        let names = scheme_names();
-        let hint = suggest(name, names.iter().copied())
-            .map(|n| format!("; did you mean `{n}`?"))
-            .unwrap_or_default();
-        return Err(format!(
-            "error: --scheme: no library scheme `{name}`{hint} (library: {})",
-            names.join(", ")
-        ));
+        return Err(Error::unknown("library scheme", name, scheme_names()));
     };
     Ok(with_scheme(spec, &scheme))
 }
@@ -345,22 +336,25 @@ pub(crate) fn with_scheme_named(spec: &SceneSpec, name: &str) -> Result<SceneSpe
 /// Prints the scene's warnings to stderr, each with its place in the file.
 pub(crate) fn print_warnings(scene: &Scene, text: &str, origin: &str) {
     for w in located_warnings(scene, text, origin) {
-        eprintln!("warning: {}", w.with_snippet());
+        eprintln!("{}", w.render_warning());
     }
 }
 
 /// The text of the scene `arg` (a file, or else a built-in scene) and its name for errors.
-pub fn scene_source(arg: &str) -> Result<(String, String), String> {
+pub fn scene_source(arg: &str) -> Result<(String, String), Error> {
     let path = Path::new(arg);
     if path.is_dir() {
-        return Err(format!(
-            "{arg}: is a folder, not a scene file (give a `.toml` file or a built-in scene: {})",
-            builtin_names().join(", ")
+        return Err(Error::input(
+            path,
+            format!(
+                "is a folder, not a scene file (give a `.toml` file or a built-in scene: {})",
+                builtin_names().join(", ")
+            ),
         ));
     }
     if path.is_file() {
         let text = std::fs::read_to_string(path)
-            .map_err(|e| format!("{arg}: cannot read the scene file: {e}"))?;
+            .map_err(|e| Error::input(path, format!("cannot read the scene file: {e}")))?;
         return Ok((text, arg.to_owned()));
     }
     if let Some(text) = builtin(arg) {
@@ -368,12 +362,9 @@ pub fn scene_source(arg: &str) -> Result<(String, String), String> {
     }
     let looks_like_path = arg.contains(['/', '\\']) || arg.ends_with(".toml");
     Err(if looks_like_path {
-        format!("{arg}: cannot read the scene file: no such file")
+        Error::input(path, "cannot read the scene file: no such file")
     } else {
-        format!(
-            "error: `{arg}` is neither a scene file nor a built-in scene (built-in: {})",
-            builtin_names().join(", ")
-        )
+        Error::unknown("scene file or built-in scene", arg, builtin_names())
     })
 }
 

@@ -15,6 +15,7 @@ use crate::study::record::{self, Row};
 use crate::study::report;
 use crate::study::runner::{run_plan, Progress};
 use crate::study::summary::run_label;
+use crate::Error;
 use clap::{Args, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
 use std::io::IsTerminal;
@@ -78,45 +79,29 @@ pub struct ReportArgs {
     pub out: PathBuf,
 }
 
-/// Runs `sph study`: exit code 0, 1 when output cannot be written, 2 for bad arguments.
-pub fn study(args: &StudyArgs) -> ExitCode {
-    let result = match &args.action {
-        Some(StudyAction::Recommend(r)) => recommend_cmd(r),
-        Some(StudyAction::Report(r)) => report_cmd(&r.out),
-        None => run_cmd(args),
-    };
-    match result {
-        Ok(()) => ExitCode::SUCCESS,
-        Err(Failure::Usage(m)) => {
-            eprintln!("error: {m}");
-            ExitCode::from(2)
-        }
-        Err(Failure::Run(m)) => {
-            eprintln!("error: {m}");
-            ExitCode::from(1)
-        }
+/// Runs `sph study`: exit code 0, or an error (1 when output cannot be written, 2 for bad
+/// arguments).
+pub fn study(args: &StudyArgs) -> Result<ExitCode, Error> {
+    match &args.action {
+        Some(StudyAction::Recommend(r)) => recommend_cmd(r)?,
+        Some(StudyAction::Report(r)) => report_cmd(&r.out)?,
+        None => run_cmd(args)?,
     }
+    Ok(ExitCode::SUCCESS)
 }
 
-enum Failure {
-    /// Bad arguments: nothing was written.
-    Usage(String),
-    /// Reading or writing failed.
-    Run(String),
-}
-
-fn run_cmd(args: &StudyArgs) -> Result<(), Failure> {
+fn run_cmd(args: &StudyArgs) -> Result<(), Error> {
     let mut plan = if args.quick {
         StudyPlan::quick()
     } else {
         StudyPlan::full()
     };
     if !args.cases.is_empty() {
-        plan = plan.only_cases(&args.cases).map_err(Failure::Usage)?;
+        plan = plan.only_cases(&args.cases)?;
     }
     if let Some(n) = args.repeats {
         if n == 0 {
-            return Err(Failure::Usage("--repeats must be at least 1".into()));
+            return Err(Error::argument("--repeats", "must be at least 1, got 0"));
         }
         plan.repeats = n;
     }
@@ -128,9 +113,9 @@ fn run_cmd(args: &StudyArgs) -> Result<(), Failure> {
         })
     });
     let mut progress = Bar::new(args.quiet);
-    let (rows, summary) = run_plan(&plan, &dir, &mut progress).map_err(Failure::Run)?;
+    let (rows, summary) = run_plan(&plan, &dir, &mut progress)?;
     progress.finish();
-    let files = report(&dir, &rows).map_err(|e| Failure::Run(format!("{e:#}")))?;
+    let files = report(&dir, &rows)?;
     println!(
         "study `{}`: {} runs measured in {:.0} s, {} already in {} for this code version",
         plan.name,
@@ -151,20 +136,20 @@ fn list_files(files: &[PathBuf]) -> String {
         .join(", ")
 }
 
-fn read_rows(dir: &Path) -> Result<Vec<Row>, Failure> {
+fn read_rows(dir: &Path) -> Result<Vec<Row>, Error> {
     let csv = dir.join("study.csv");
     if !csv.exists() {
-        return Err(Failure::Usage(format!(
-            "{} does not exist: run `sph study` first, or give the study's folder with --out (the quick study writes out/study-quick; the committed study is in docs/study)",
-            csv.display()
-        )));
+        return Err(Error::input(
+            &csv,
+            "does not exist: run `sph study` first, or give the study's folder with --out (the quick study writes out/study-quick; the committed study is in docs/study)",
+        ));
     }
-    record::read(&csv).map_err(|e| Failure::Run(e.to_string()))
+    Ok(record::read(&csv)?)
 }
 
-fn report_cmd(dir: &Path) -> Result<(), Failure> {
+fn report_cmd(dir: &Path) -> Result<(), Error> {
     let rows = read_rows(dir)?;
-    let files = report(dir, &rows).map_err(|e| Failure::Run(format!("{e:#}")))?;
+    let files = report(dir, &rows)?;
     println!("wrote {}", list_files(&files));
     Ok(())
 }
@@ -181,28 +166,26 @@ fn describe(r: &Row) -> String {
     )
 }
 
-fn recommend_cmd(args: &RecommendArgs) -> Result<(), Failure> {
+fn recommend_cmd(args: &RecommendArgs) -> Result<(), Error> {
     let Some(c) = case(&args.case) else {
-        return Err(Failure::Usage(format!(
-            "--case: no case `{}` (cases: {})",
-            args.case,
-            case_names().join(", ")
-        )));
+        return Err(Error::unknown("case", &args.case, case_names()));
     };
     if !(args.error.is_finite() && args.error > 0.0) {
-        return Err(Failure::Usage(format!(
-            "--error must be a positive relative error (0.01 is 1%), got {}",
-            args.error
-        )));
+        return Err(Error::argument(
+            "--error",
+            format!(
+                "must be a positive relative error (0.01 is 1%), got {}",
+                args.error
+            ),
+        ));
     }
     let rows = read_rows(&args.out)?;
     let of: Vec<&Row> = rows.iter().filter(|r| r.case == c.name).collect();
     if of.is_empty() {
-        return Err(Failure::Usage(format!(
-            "{} has no runs of `{}`",
-            args.out.join("study.csv").display(),
-            c.name
-        )));
+        return Err(Error::input(
+            args.out.join("study.csv"),
+            format!("has no runs of `{}`", c.name),
+        ));
     }
     let rec = recommend(&of, args.error);
     println!(

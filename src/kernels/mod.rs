@@ -23,16 +23,11 @@ pub fn names() -> Vec<&'static str> {
 
 /// The library kernel called `name` with its support parameter (if it has one) set to
 /// `support` (in units of `h`); an error names what is wrong.
-pub fn choose(name: &str, support: Option<f64>) -> Result<KernelChoice, String> {
-    let def = by_name(name).ok_or_else(|| {
-        format!(
-            "unknown kernel `{name}`; the library has {}",
-            names().join(", ")
-        )
-    })?;
+pub fn choose(name: &str, support: Option<f64>) -> Result<KernelChoice, crate::Error> {
+    let def = by_name(name).ok_or_else(|| crate::Error::unknown("kernel", name, names()))?;
     match support {
         None => Ok(KernelChoice::of(def)),
-        Some(s) => KernelChoice::with_support(def, s),
+        Some(s) => Ok(KernelChoice::with_support(def, s)?),
     }
 }
 

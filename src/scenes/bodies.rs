@@ -314,6 +314,8 @@ pub fn build(
     }
     mass_from_density.resize(fluid.len(), false);
     let domain = domain(g, &fluid, &wall, dx)?;
+    let support = sph_runtime::kernel::SmoothingKernel::support(&params.kernel);
+    size_limit::check_grid(&domain, support, spec.run.max_particles)?;
     let mut wall_bodies = Vec::new();
     let mut next = fluid.len();
     for (k, points) in &walls {

@@ -4,27 +4,42 @@
 //!
 //! - it is not valid TOML, or does not fit the format of [`super::spec`] (a misspelt key, a
 //!   string where a number belongs, a missing table). `toml` reports these with a byte span;
-//!   it is turned into `line:column` and the dotted key found at that place;
+//!   the dotted key at that place is found in the parsed table ([`super::source_map`]);
 //! - it fits the format but a value is out of range ([`SceneSpec::build`] returns a
 //!   [`SceneError`] naming a dotted key such as `fluid.c0`). The key is looked up in the
-//!   source with `toml_edit`'s spans; when the key is not in the file (its default was used)
-//!   the error points at the nearest table that is, and says so.
+//!   parsed table's spans; when the key is not in the file (its default was used) the error
+//!   points at the nearest table that is, and says so.
 //!
-//! Either way the error prints like a compiler's:
+//! The text is parsed once, by `toml`, into a table whose keys and values carry their spans;
+//! the scene is deserialised from that table. An error's [`Display`](fmt::Display) is one
+//! line, as a compiler prints it:
 //!
 //! ```text
 //! scenes/x.toml:12:1: key `fluid.c0`: must be a positive number, got -1
 //! ```
+//!
+//! and [`SceneFileError::render_error`] draws it with its source line (by
+//! `annotate-snippets`, the renderer of rustc's own messages):
+//!
+//! ```text
+//! error: key `fluid.c0`: must be a positive number, got -1
+//!   --> scenes/x.toml:12:1
+//!    |
+//! 12 | c0 = -1
+//!    | ^^^^^^^
+//! ```
 
+use super::source_map::{Lookup, Place, SourceMap};
 use super::spec::SceneSpec;
 use super::{Scene, SceneError};
+use annotate_snippets::{Level, Renderer, Snippet};
+use serde::Deserialize;
 use std::fmt;
 use std::ops::Range;
 use std::path::Path;
-use toml_edit::{ImDocument, Item, TableLike};
 
 /// A scene file that cannot be read, parsed or built.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub struct SceneFileError {
     /// Where the text came from (a path, or `builtin:NAME`).
     pub origin: String,
@@ -34,46 +49,112 @@ pub struct SceneFileError {
     pub key: Option<String>,
     /// What is wrong.
     pub message: String,
-    /// The source line at `location`, for a caret display.
-    pub source_line: Option<String>,
+    /// The source line at `location` and what to underline in it (boxed, so that a
+    /// `Result` carrying this error stays small).
+    pub snippet: Option<Box<SourceSnippet>>,
+}
+
+/// A line of a scene file and the bytes of it an error is about (the key and its value, a
+/// table header, a character inside an expression).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct SourceSnippet {
+    pub line: String,
+    pub underline: Range<usize>,
 }
 
 impl SceneFileError {
     fn new(
         origin: &str,
         text: &str,
-        offset: Option<usize>,
+        place: Option<Place>,
         key: Option<String>,
         message: String,
     ) -> Self {
-        let location = offset.map(|o| line_column(text, o));
-        let source_line = location
-            .and_then(|(l, _)| text.lines().nth(l - 1))
-            .map(str::to_owned);
+        let location = place.as_ref().map(|p| line_column(text, p.at));
+        let line = location.and_then(|(l, _)| {
+            let start = text
+                .split_inclusive('\n')
+                .take(l - 1)
+                .map(str::len)
+                .sum::<usize>();
+            text.lines().nth(l - 1).map(|line| (start, line))
+        });
+        let snippet = match (&place, line) {
+            (Some(p), Some((start, line))) => {
+                // The part of the place on its first line; at least one character.
+                let from = p.at.clamp(start, start + line.len()) - start;
+                let to = p.span.end.clamp(start, start + line.len()) - start;
+                let to = if to > from {
+                    to
+                } else {
+                    line[from..]
+                        .chars()
+                        .next()
+                        .map_or(from, |c| from + c.len_utf8())
+                };
+                Some(Box::new(SourceSnippet {
+                    line: line.to_owned(),
+                    underline: from..to,
+                }))
+            }
+            _ => None,
+        };
         Self {
             origin: origin.to_owned(),
             location,
             key,
             message,
-            source_line,
+            snippet,
         }
     }
 
-    /// The error followed by the source line and a caret under the column, when known.
-    pub fn with_snippet(&self) -> String {
-        match (&self.source_line, self.location) {
-            (Some(line), Some((l, c))) => {
-                let gutter = l.to_string().len();
-                format!(
-                    "{self}\n{:gutter$} |\n{l} | {line}\n{:gutter$} | {:>c$}",
-                    "",
-                    "",
-                    "^",
-                    gutter = gutter,
-                    c = c
-                )
-            }
-            _ => self.to_string(),
+    /// An error with no place in a text (the file could not be read).
+    fn unplaced(origin: &str, message: String) -> Self {
+        Self {
+            origin: origin.to_owned(),
+            location: None,
+            key: None,
+            message,
+            snippet: None,
+        }
+    }
+
+    /// The error drawn as a compiler draws it: `error: ...`, then ` --> file:line:column`
+    /// and the source line with the offending key underlined.
+    pub fn render_error(&self) -> String {
+        self.render(Level::Error)
+    }
+
+    /// As [`Self::render_error`], for a warning.
+    pub fn render_warning(&self) -> String {
+        self.render(Level::Warning)
+    }
+
+    fn render(&self, level: Level) -> String {
+        let mut title = String::new();
+        if let Some(key) = &self.key {
+            title.push_str(&format!("key `{key}`: "));
+        }
+        title.push_str(&self.message);
+        let (Some(snippet), Some((l, _))) = (&self.snippet, self.location) else {
+            let title = format!("{}: {title}", self.origin);
+            let rendered = Renderer::plain().render(level.title(&title)).to_string();
+            return rendered;
+        };
+        let snippet = Snippet::source(&snippet.line)
+            .line_start(l)
+            .origin(&self.origin)
+            // `^` under the place for a warning too, as rustc draws one (the renderer's
+            // warning annotation would draw `-`, its mark for secondary places).
+            .annotation(Level::Error.span(snippet.underline.clone()));
+        let rendered = Renderer::plain()
+            .render(level.title(&title).snippet(snippet))
+            .to_string();
+        // The renderer closes the snippet with an empty gutter line (`   |`): not needed
+        // without notes below it.
+        match rendered.rsplit_once('\n') {
+            Some((body, last)) if last.trim() == "|" => body.to_owned(),
+            _ => rendered,
         }
     }
 }
@@ -92,8 +173,6 @@ impl fmt::Display for SceneFileError {
     }
 }
 
-impl std::error::Error for SceneFileError {}
-
 /// 1-based line and column (in characters) of byte `offset` in `text`.
 pub fn line_column(text: &str, offset: usize) -> (usize, usize) {
     let mut offset = offset.min(text.len());
@@ -110,7 +189,17 @@ pub fn line_column(text: &str, offset: usize) -> (usize, usize) {
 /// Parses a scene. `origin` names the text in errors (usually its path).
 /// Paths in the scene are relative to the folder of `origin` (unless it is `builtin:NAME`).
 pub fn parse_scene(text: &str, origin: &str) -> Result<SceneSpec, SceneFileError> {
-    let mut spec = toml::from_str::<SceneSpec>(text).map_err(|e| toml_error(text, origin, &e))?;
+    // Not TOML at all: the span is the syntax error's place; there is no key to name.
+    let root = toml::de::DeTable::parse(text).map_err(|e| {
+        let place = e.span().map(|s| Place {
+            at: s.start,
+            span: s,
+        });
+        SceneFileError::new(origin, text, place, None, syntax_message(text, &e))
+    })?;
+    let map = SourceMap::new(root.clone(), text);
+    let mut spec = SceneSpec::deserialize(toml::Deserializer::from(root))
+        .map_err(|e| locate_toml_error(&map, text, origin, &e))?;
     if !origin.starts_with("builtin:") {
         spec.base_dir = Path::new(origin).parent().map(Path::to_path_buf);
     }
@@ -152,208 +241,41 @@ pub fn located_warnings(scene: &Scene, text: &str, origin: &str) -> Vec<SceneFil
 
 /// Points a [`SceneError`] at its key in `text`.
 pub fn locate_scene_error(text: &str, origin: &str, e: &SceneError) -> SceneFileError {
-    let Ok(doc) = ImDocument::parse(text) else {
+    let Ok(map) = SourceMap::parse(text) else {
         return SceneFileError::new(origin, text, None, Some(e.key.clone()), e.message.clone());
     };
-    let (mut offset, missing) = find_key(&doc, &e.key);
-    if let (Some(inside), None) = (e.offset, &missing) {
-        // An expression's problem: point into the string (escapes aside, bytes match).
-        offset = string_start(&doc, &e.key).map(|s| s + inside).or(offset);
-    }
-    let message = match missing {
-        None => e.message.clone(),
-        Some(parent) if parent.is_empty() => {
-            format!(
-                "{} (the key is not in the file: its default was used)",
-                e.message
-            )
+    let (place, message) = match map.find(&e.key) {
+        Lookup::Found(place) => {
+            // An expression's problem: point into the string (escapes aside, bytes match).
+            let inside = e.offset.zip(map.string_start(&e.key)).map(|(i, s)| Place {
+                at: s + i,
+                span: s + i..s + i + 1,
+            });
+            (inside.unwrap_or(place), e.message.clone())
         }
-        Some(parent) => {
-            format!(
-                "{} (the key is not in the file, nor in `[{parent}]`: its default was used)",
-                e.message
-            )
+        Lookup::NotATable(place) => (place, e.message.clone()),
+        Lookup::Missing { parent, at } => {
+            let message = if parent.is_empty() {
+                format!(
+                    "{} (the key is not in the file: its default was used)",
+                    e.message
+                )
+            } else {
+                format!(
+                    "{} (the key is not in the file, nor in `[{parent}]`: its default was used)",
+                    e.message
+                )
+            };
+            let top = Place { at: 0, span: 0..0 };
+            (at.unwrap_or(top), message)
         }
     };
-    SceneFileError::new(
-        origin,
-        text,
-        Some(offset.unwrap_or(0)),
-        Some(e.key.clone()),
-        message,
-    )
+    SceneFileError::new(origin, text, Some(place), Some(e.key.clone()), message)
 }
 
 fn read(path: &Path, origin: &str) -> Result<String, SceneFileError> {
-    std::fs::read_to_string(path).map_err(|e| SceneFileError {
-        origin: origin.to_owned(),
-        location: None,
-        key: None,
-        message: format!("cannot read the scene file: {e}"),
-        source_line: None,
-    })
-}
-
-/// A place being walked to: an item, an entry of an array of tables, or an array element.
-#[derive(Clone, Copy)]
-enum Node<'a> {
-    Item(&'a Item),
-    Table(&'a toml_edit::Table),
-    Value(&'a toml_edit::Value),
-}
-
-impl<'a> Node<'a> {
-    fn table_like(self) -> Option<&'a dyn TableLike> {
-        match self {
-            Node::Item(i) => i.as_table_like(),
-            Node::Table(t) => Some(t),
-            Node::Value(v) => v.as_inline_table().map(|t| t as &dyn TableLike),
-        }
-    }
-
-    /// The child at `seg` (a key, or an index into an array), and where it starts.
-    fn child(self, seg: &str) -> Option<(Option<usize>, Node<'a>)> {
-        if let Ok(k) = seg.parse::<usize>() {
-            return match self {
-                Node::Item(Item::ArrayOfTables(a)) => {
-                    let t = a.get(k)?;
-                    Some((t.span().map(|s| s.start), Node::Table(t)))
-                }
-                Node::Item(Item::Value(toml_edit::Value::Array(a)))
-                | Node::Value(toml_edit::Value::Array(a)) => {
-                    let v = a.get(k)?;
-                    Some((v.span().map(|s| s.start), Node::Value(v)))
-                }
-                _ => None,
-            };
-        }
-        let (key, item) = self.table_like()?.get_key_value(seg)?;
-        let at = match item {
-            // A `[table]` header is the better place to point at than its first key.
-            Item::Table(t) => t.span().or_else(|| key.span()),
-            _ => key.span().or_else(|| item.span()),
-        };
-        Some((at.map(|s| s.start), Node::Item(item)))
-    }
-
-    fn value(self) -> Option<&'a toml_edit::Value> {
-        match self {
-            Node::Item(i) => i.as_value(),
-            Node::Value(v) => Some(v),
-            Node::Table(_) => None,
-        }
-    }
-}
-
-/// Byte offset of dotted `key` in `doc` (a segment that is a number indexes an array or an
-/// array of tables: `geometry.bodies.1.shape`). When the key is absent: the offset of the
-/// deepest existing parent (its table header or key; `None` for the root) and that parent's
-/// dotted name as the second value.
-fn find_key(doc: &ImDocument<&str>, key: &str) -> (Option<usize>, Option<String>) {
-    let mut node = Node::Item(doc.as_item());
-    let mut found: Option<usize> = None;
-    let mut path: Vec<&str> = Vec::new();
-    for seg in key.split('.') {
-        if seg.parse::<usize>().is_err() && node.table_like().is_none() && !path.is_empty() {
-            // A value where the key wants a table: point at the value.
-            return (found, None);
-        }
-        let Some((at, next)) = node.child(seg) else {
-            return (found, Some(path.join(".")));
-        };
-        path.push(seg);
-        found = at.or(found);
-        node = next;
-    }
-    (found, None)
-}
-
-/// The byte offset where the string value at dotted `key` starts (after its opening quote).
-fn string_start(doc: &ImDocument<&str>, key: &str) -> Option<usize> {
-    let mut node = Node::Item(doc.as_item());
-    for seg in key.split('.') {
-        node = node.child(seg)?.1;
-    }
-    let value = node.value()?;
-    value.as_str()?;
-    let start = value.span()?.start;
-    // `"..."` and `'...'` open with one quote character, `"""` and `'''` with three.
-    let rest = &doc.raw()[start..];
-    let quote = if rest.starts_with("\"\"\"") || rest.starts_with("'''") {
-        3
-    } else {
-        1
-    };
-    Some(start + quote)
-}
-
-/// A place in the document: a key (or table header) and its value.
-struct Entry {
-    path: Vec<String>,
-    span: Range<usize>,
-}
-
-/// Every key, value and table header in the document, with its dotted path.
-fn entries(doc: &ImDocument<&str>) -> Vec<Entry> {
-    fn walk(table: &dyn TableLike, path: &mut Vec<String>, out: &mut Vec<Entry>) {
-        for (name, item) in table.iter() {
-            path.push(name.to_owned());
-            if let Some(k) = table.key(name).and_then(|k| k.span()) {
-                out.push(Entry {
-                    path: path.clone(),
-                    span: k,
-                });
-            }
-            if let Some(s) = item.span() {
-                out.push(Entry {
-                    path: path.clone(),
-                    span: s,
-                });
-            }
-            match item {
-                Item::Table(t) => walk(t, path, out),
-                Item::Value(toml_edit::Value::InlineTable(t)) => walk(t, path, out),
-                Item::ArrayOfTables(a) => {
-                    // Each entry by its index, as the errors of `SceneSpec::build` name it
-                    // (`geometry.bodies.1.shape`).
-                    for (k, t) in a.iter().enumerate() {
-                        path.push(k.to_string());
-                        if let Some(s) = t.span() {
-                            out.push(Entry {
-                                path: path.clone(),
-                                span: s,
-                            });
-                        }
-                        walk(t, path, out);
-                        path.pop();
-                    }
-                }
-                _ => {}
-            }
-            path.pop();
-        }
-    }
-    let mut out = Vec::new();
-    walk(doc.as_table(), &mut Vec::new(), &mut out);
-    out
-}
-
-/// The dotted key at byte `offset`: the innermost key, value or table header covering it.
-fn key_at(doc: &ImDocument<&str>, offset: usize) -> Option<Vec<String>> {
-    entries(doc)
-        .into_iter()
-        .filter(|e| e.span.start <= offset && offset < e.span.end.max(e.span.start + 1))
-        .min_by_key(|e| (e.span.end - e.span.start, std::cmp::Reverse(e.path.len())))
-        .map(|e| e.path)
-}
-
-/// The table at dotted `path` (a segment that is a number indexes an array of tables).
-fn table_at<'a>(doc: &'a ImDocument<&str>, path: &[String]) -> Option<&'a dyn TableLike> {
-    let mut node = Node::Item(doc.as_item());
-    for seg in path {
-        node = node.child(seg)?.1;
-    }
-    node.table_like()
+    std::fs::read_to_string(path)
+        .map_err(|e| SceneFileError::unplaced(origin, format!("cannot read the scene file: {e}")))
 }
 
 /// The name between the first pair of backticks after `prefix` in `message`.
@@ -381,43 +303,66 @@ fn with_suggestion(message: String) -> String {
     }
 }
 
-/// Turns a `toml` error (syntax or shape) into a located error naming its key.
-fn toml_error(text: &str, origin: &str, e: &toml::de::Error) -> SceneFileError {
-    locate_toml_error(text, origin, e)
+/// `toml`'s message on one line ("invalid string\nexpected ..." becomes "invalid string;
+/// expected ...").
+fn one_line(e: &toml::de::Error) -> String {
+    let lines: Vec<&str> = e.message().trim().lines().map(str::trim).collect();
+    lines.join("; ")
 }
 
-fn locate_toml_error(text: &str, origin: &str, e: &toml::de::Error) -> SceneFileError {
-    // `toml`'s message may span several lines ("invalid string\nexpected ..."): keep one.
-    let message = e
-        .message()
-        .trim()
-        .lines()
-        .map(str::trim)
-        .collect::<Vec<_>>()
-        .join("; ");
-    let message = with_suggestion(message);
+/// `toml`'s syntax error on one line, made more precise where it says little: a duplicate
+/// key is named with its table, and "expected nothing" is left out.
+fn syntax_message(text: &str, e: &toml::de::Error) -> String {
+    let message = one_line(e);
+    let span = e.span().unwrap_or_default();
+    if message == "duplicate key" {
+        let key = text.get(span.clone()).unwrap_or_default().trim();
+        // The table is the last `[header]` above the key.
+        let header = text[..span.start.min(text.len())]
+            .lines()
+            .rev()
+            .map(str::trim)
+            .find(|l| l.starts_with('['))
+            .map(|l| l.trim_matches(|c| c == '[' || c == ']').trim().to_owned());
+        return match header {
+            Some(table) => format!("duplicate key `{key}` in table `{table}`"),
+            None => format!("duplicate key `{key}`"),
+        };
+    }
+    message
+        .strip_suffix(", expected nothing")
+        .map_or(message.clone(), str::to_owned)
+}
+
+/// Turns a `toml` error of shape (the text is TOML, but not a scene) into a located error
+/// naming its key.
+fn locate_toml_error(
+    map: &SourceMap,
+    text: &str,
+    origin: &str,
+    e: &toml::de::Error,
+) -> SceneFileError {
+    let message = with_suggestion(one_line(e));
     let Some(span) = e.span() else {
         return SceneFileError::new(origin, text, None, None, message);
     };
-    let mut offset = span.start;
-    let Ok(doc) = ImDocument::parse(text) else {
-        // Not TOML at all: the span is the syntax error's place; there is no key to name.
-        return SceneFileError::new(origin, text, Some(offset), None, message);
+    let mut place = Place {
+        at: span.start,
+        span: span.clone(),
     };
-    let mut path = key_at(&doc, offset).unwrap_or_default();
+    let mut path = map.key_at(span.start).unwrap_or_default();
     // Errors raised inside buffered content (the `geometry` table is an internally tagged
     // enum) carry the span of the whole table; find the named field in it.
     let named = quoted_after(&message, "unknown field ")
         .or_else(|| quoted_after(&message, "missing field "));
     if let Some(name) = named {
         if path.last().map(String::as_str) != Some(name) {
-            let inner = table_at(&doc, &path).and_then(|t| t.get_key_value(name));
-            if let Some((k, _)) = inner {
-                offset = k.span().map_or(offset, |s| s.start);
+            if let Some(p) = map.key_in(&path, name) {
+                place = p;
             }
             path.push(name.to_owned());
         }
     }
     let key = (!path.is_empty()).then(|| path.join("."));
-    SceneFileError::new(origin, text, Some(offset), key, message)
+    SceneFileError::new(origin, text, Some(place), key, message)
 }

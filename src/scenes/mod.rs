@@ -25,6 +25,7 @@ pub mod poiseuille_profile;
 pub mod probes;
 pub mod shapes;
 pub mod size_limit;
+pub mod source_map;
 pub mod spec;
 pub mod surge_front;
 pub mod taylor_green;
@@ -217,7 +218,7 @@ impl SceneSpec {
             (_, None) => KernelChoice::of(def),
             (Some(_), Some(c)) => {
                 KernelChoice::with_support(def, positive("discretisation.cutoff", c)?)
-                    .map_err(|e| SceneError::new("discretisation.cutoff", e))?
+                    .map_err(|e| SceneError::new("discretisation.cutoff", e.to_string()))?
             }
             (None, Some(_)) => {
                 return Err(SceneError::new(
@@ -546,7 +547,7 @@ impl SceneSpec {
             config.monitor.domain = DomainCheck::Box { min, max };
         }
         let sim = Simulation::new(particles, layout.domain, scheme, config)
-            .map_err(|e| SceneError::new("discretisation.h_over_dx", e.0))?;
+            .map_err(|e| SceneError::new("discretisation.h_over_dx", e.to_string()))?;
         // A fixed step above the stability limit of the initial state is refused here, so
         // the run does not start only to be stopped at its first step.
         if let Some(v) = sim.fixed_dt_violation() {

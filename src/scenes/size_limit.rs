@@ -14,6 +14,7 @@
 
 use super::spec::{BodySpec, Role, WallSide};
 use super::SceneError;
+use sph_runtime::Domain;
 
 /// Memory a run holds per particle, in bytes (particles, pair list, rates, monitor copy, and
 /// the copy a checkpoint makes while it is written).
@@ -52,8 +53,67 @@ pub fn body_estimate(body: &BodySpec, dx: f64, layers: usize) -> f64 {
 }
 
 /// `bytes` in GB, or in MB below one GB (a small scene over a small limit is not "0.0 GB").
+/// The particle limit and where it comes from.
+fn limit(max_particles: Option<u64>) -> (u64, String) {
+    match max_particles {
+        Some(n) => (n, "`run.max_particles`".to_owned()),
+        None => {
+            let (n, memory) = default_limit();
+            (n, format!("half of this machine's {:.1} GB", memory / 1e9))
+        }
+    }
+}
+
+/// Bytes the neighbour search holds per cell of its grid (a `u32` start per cell, and the
+/// copy its counting sort fills).
+pub const BYTES_PER_CELL: f64 = 8.0;
+
+/// The cells of the neighbour search's grid over `domain` with cells of edge at least
+/// `radius` (as `sph_runtime::neighbours::CellGrid` makes it: `ceil(L/R)` on a closed axis,
+/// `floor(L/R)` on a periodic one, at least one), as a float so that a huge box cannot
+/// overflow the count.
+pub fn grid_cells(domain: &Domain<2>, radius: f64) -> f64 {
+    (0..2)
+        .map(|a| {
+            let l = (domain.max[a] - domain.min[a]) / radius;
+            let n = if domain.periodic[a] {
+                l.floor()
+            } else {
+                l.ceil()
+            };
+            n.max(1.0)
+        })
+        .product()
+}
+
+/// Refuses a domain whose neighbour-search grid would not fit the memory the particle limit
+/// allows (a box far larger than its bodies: every step's search visits each cell).
+pub fn check_grid(
+    domain: &Domain<2>,
+    radius: f64,
+    max_particles: Option<u64>,
+) -> Result<(), SceneError> {
+    let cells = grid_cells(domain, radius);
+    let (limit, why) = limit(max_particles);
+    let allowed = limit as f64 * BYTES_PER_PARTICLE;
+    if cells.is_finite() && cells * BYTES_PER_CELL <= allowed {
+        return Ok(());
+    }
+    Err(SceneError::new(
+        "geometry.domain",
+        format!(
+            "the domain needs about {cells:.3e} neighbour-search cells (of edge {radius:.3e}, the \
+             kernel's support), {} at {BYTES_PER_CELL} B each, more than the memory of the \
+             limit of {limit} particles ({why}); make the domain fit the bodies",
+            memory_size(cells * BYTES_PER_CELL)
+        ),
+    ))
+}
+
 fn memory_size(bytes: f64) -> String {
-    if bytes >= 1e9 {
+    if bytes >= 1e15 {
+        format!("{:.1e} GB", bytes / 1e9)
+    } else if bytes >= 1e9 {
         format!("{:.1} GB", bytes / 1e9)
     } else {
         format!("{:.1} MB", bytes / 1e6)
@@ -63,13 +123,7 @@ fn memory_size(bytes: f64) -> String {
 /// Refuses an estimate above the limit (`max_particles`, or the default), at the key
 /// `discretisation.resolution`, naming both.
 pub fn check(estimate: f64, dx: f64, max_particles: Option<u64>) -> Result<(), SceneError> {
-    let (limit, why) = match max_particles {
-        Some(n) => (n, "`run.max_particles`".to_owned()),
-        None => {
-            let (n, memory) = default_limit();
-            (n, format!("half of this machine's {:.1} GB", memory / 1e9))
-        }
-    };
+    let (limit, why) = limit(max_particles);
     if estimate <= limit as f64 {
         return Ok(());
     }

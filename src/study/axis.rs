@@ -30,7 +30,22 @@ pub struct Axis {
     /// The value the scene has.
     pub read: fn(&SceneSpec) -> String,
     /// Sets the value, or says why the scene cannot take it.
-    pub apply: fn(&mut SceneSpec, &str) -> Result<(), String>,
+    pub apply: fn(&mut SceneSpec, &str) -> Result<(), Refusal>,
+}
+
+/// Why a scene cannot take an axis' value: `walls=dbc: the scene has no walls`.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[error("{0}")]
+pub struct Refusal(pub String);
+
+impl From<String> for Refusal {
+    fn from(reason: String) -> Self {
+        Refusal(reason)
+    }
+}
+
+fn refuse<T>(reason: impl Into<String>) -> Result<T, Refusal> {
+    Err(Refusal(reason.into()))
 }
 
 /// Every axis, in the order they are applied.
@@ -95,7 +110,7 @@ pub const AXES: &[Axis] = &[
             s.integrator.kind = match v {
                 "kick_drift_kick" => IntegratorName::KickDriftKick,
                 "euler" => IntegratorName::Euler,
-                _ => return Err(format!("no integrator `{v}`")),
+                _ => return refuse(format!("no integrator `{v}`")),
             };
             Ok(())
         },
@@ -128,7 +143,7 @@ pub const AXES: &[Axis] = &[
                 "rebuild" => (SearchName::Rebuild, None),
                 "verlet" => (SearchName::Verlet, Some(0.5)),
                 "incremental" => (SearchName::Incremental, None),
-                _ => return Err(format!("no neighbour search `{v}`")),
+                _ => return refuse(format!("no neighbour search `{v}`")),
             };
             Ok(())
         },
@@ -158,11 +173,11 @@ pub fn axis(name: &str) -> Option<&'static Axis> {
 
 /// `spec` with the values `overrides` gives (axis name, value), applied in the order of
 /// [`AXES`]; `Err` names the axis and why.
-pub fn apply_all(spec: &SceneSpec, overrides: &[(String, String)]) -> Result<SceneSpec, String> {
+pub fn apply_all(spec: &SceneSpec, overrides: &[(String, String)]) -> Result<SceneSpec, Refusal> {
     for (name, _) in overrides {
         if axis(name).is_none() {
             let names: Vec<&str> = AXES.iter().map(|a| a.name).collect();
-            return Err(format!("no axis `{name}` (axes: {})", names.join(", ")));
+            return refuse(format!("no axis `{name}` (axes: {})", names.join(", ")));
         }
     }
     let mut spec = spec.clone();
@@ -170,14 +185,14 @@ pub fn apply_all(spec: &SceneSpec, overrides: &[(String, String)]) -> Result<Sce
         for (_, value) in overrides.iter().filter(|(n, _)| n == a.name) {
             if let Some(values) = a.values {
                 if !values.contains(&value.as_str()) {
-                    return Err(format!(
+                    return refuse(format!(
                         "{}: no value `{value}` (values: {})",
                         a.name,
                         values.join(", ")
                     ));
                 }
             }
-            (a.apply)(&mut spec, value).map_err(|e| format!("{}={value}: {e}", a.name))?;
+            (a.apply)(&mut spec, value).map_err(|e| Refusal(format!("{}={value}: {e}", a.name)))?;
         }
     }
     Ok(spec)
@@ -197,10 +212,10 @@ pub fn number(v: f64) -> String {
     }
 }
 
-fn positive(v: &str) -> Result<f64, String> {
+fn positive(v: &str) -> Result<f64, Refusal> {
     match v.parse::<f64>() {
         Ok(x) if x.is_finite() && x > 0.0 => Ok(x),
-        _ => Err(format!("`{v}` is not a positive number")),
+        _ => refuse(format!("`{v}` is not a positive number")),
     }
 }
 
@@ -230,7 +245,7 @@ fn read_kernel(s: &SceneSpec) -> String {
     }
 }
 
-fn apply_kernel(s: &mut SceneSpec, v: &str) -> Result<(), String> {
+fn apply_kernel(s: &mut SceneSpec, v: &str) -> Result<(), Refusal> {
     let d = &mut s.discretisation;
     if crate::kernels::by_name(v).is_some() {
         (d.kernel, d.cutoff) = (v.to_string(), None);
@@ -243,7 +258,7 @@ fn apply_kernel(s: &mut SceneSpec, v: &str) -> Result<(), String> {
         Some((name, support.strip_suffix('h')?))
     });
     let Some((name, support)) = parameterised else {
-        return Err(format!(
+        return refuse(format!(
             "no kernel `{v}`; the library has {} (a support parameter as `gaussian_2h`)",
             crate::kernels::names().join(", ")
         ));
@@ -252,14 +267,14 @@ fn apply_kernel(s: &mut SceneSpec, v: &str) -> Result<(), String> {
     Ok(())
 }
 
-fn apply_shifting(s: &mut SceneSpec, v: &str) -> Result<(), String> {
+fn apply_shifting(s: &mut SceneSpec, v: &str) -> Result<(), Refusal> {
     if has(s, "shifting") {
-        return Err("the scheme shifts particles itself (its `shifting` effect)".into());
+        return refuse("the scheme shifts particles itself (its `shifting` effect)");
     }
     s.shifting = match v {
         "on" => Some(ShiftingSpec::default()),
         "off" => None,
-        _ => return Err(format!("`{v}` is neither on nor off")),
+        _ => return refuse(format!("`{v}` is neither on nor off")),
     };
     Ok(())
 }
@@ -275,14 +290,14 @@ fn read_walls(s: &SceneSpec) -> String {
     .into()
 }
 
-fn apply_walls(s: &mut SceneSpec, v: &str) -> Result<(), String> {
+fn apply_walls(s: &mut SceneSpec, v: &str) -> Result<(), Refusal> {
     if !crate::scenes::effects::has_walls(&s.geometry) {
-        return Err("the scene has no walls".into());
+        return refuse("the scene has no walls");
     }
     let model = match v {
         "adami" => WallModelName::Adami,
         "dbc" => WallModelName::Dbc,
-        _ => return Err(format!("no wall model `{v}`")),
+        _ => return refuse(format!("no wall model `{v}`")),
     };
     s.walls = Some(Walls { model });
     Ok(())
@@ -295,9 +310,9 @@ fn switch_one_of(
     group: &[&str],
     value: &str,
     param: Option<(&str, f64)>,
-) -> Result<(), String> {
+) -> Result<(), Refusal> {
     if value != "off" && !group.contains(&value) {
-        return Err(format!("`{value}` is none of {}", group.join(", ")));
+        return refuse(format!("`{value}` is none of {}", group.join(", ")));
     }
     for e in group {
         s.scheme.set_effect(e, false);

@@ -212,14 +212,13 @@ impl StudyPlan {
     }
 
     /// Keeps only the cases named in `names`; `Err` names an unknown one.
-    pub fn only_cases(mut self, names: &[String]) -> Result<Self, String> {
+    pub fn only_cases(mut self, names: &[String]) -> Result<Self, crate::Error> {
         for n in names {
             if !self.cases.iter().any(|c| c.case.name == n) {
-                let known: Vec<&str> = self.cases.iter().map(|c| c.case.name).collect();
-                return Err(format!(
-                    "no case `{n}` in the {} plan (cases: {})",
-                    self.name,
-                    known.join(", ")
+                return Err(crate::Error::unknown(
+                    "case",
+                    n,
+                    self.cases.iter().map(|c| c.case.name),
                 ));
             }
         }
@@ -276,5 +275,5 @@ pub struct Run {
     /// End time in the case's unit.
     pub end: f64,
     /// The scene to run (its `run.end_time` set), or why the configuration is invalid.
-    pub spec: Result<SceneSpec, String>,
+    pub spec: Result<SceneSpec, super::axis::Refusal>,
 }

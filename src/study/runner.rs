@@ -249,10 +249,10 @@ pub fn run_plan(
     plan: &StudyPlan,
     dir: &Path,
     progress: &mut dyn Progress,
-) -> Result<(Vec<Row>, Summary), String> {
-    std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+) -> Result<(Vec<Row>, Summary), crate::Error> {
+    std::fs::create_dir_all(dir).map_err(|e| crate::Error::io(dir, "cannot create", e))?;
     let csv = dir.join("study.csv");
-    let mut rows = record::read(&csv).map_err(|e| e.to_string())?;
+    let mut rows = record::read(&csv)?;
     let started = Instant::now();
     let done: HashSet<String> = rows.iter().map(Row::key).collect();
     let mut todo = Vec::new();
@@ -272,7 +272,7 @@ pub fn run_plan(
         let row = measure(plan, run);
         progress.done(k, &row, costs[k]);
         rows.push(row);
-        record::write(&csv, &rows).map_err(|e| format!("cannot write {}: {e}", csv.display()))?;
+        record::write(&csv, &rows).map_err(|e| crate::Error::io(&csv, "cannot write", e))?;
         summary.measured += 1;
     }
     summary.wall = started.elapsed();

@@ -180,13 +180,22 @@ fn run_all(jobs: &[(&BadScene, &str)], scratch: &Path) -> Vec<Outcome> {
     })
 }
 
-/// The message's first line as the README shows it: the corpus folder taken off the paths,
-/// and this machine's memory-based size limit (which differs from machine to machine)
-/// replaced by words.
-fn readme_message(first_line: &str) -> String {
+/// The message as the README shows it, on one line: its place (` --> FILE:LINE:COLUMN`,
+/// the second line of stderr) and its text (the first line, without `error: `), the corpus
+/// folder taken off the path, and this machine's memory-based size limit (which differs from
+/// machine to machine) replaced by words.
+fn readme_message(stderr: &str) -> String {
     let dir = format!("{}/", corpus_dir().display());
     let (limit, memory) = sph::scenes::size_limit::default_limit();
-    first_line
+    let mut lines = stderr.lines();
+    let first = lines.next().unwrap_or_default();
+    let message = first.strip_prefix("error: ").unwrap_or(first);
+    let place = lines.next().unwrap_or_default().trim_start();
+    let one_line = match place.strip_prefix("--> ") {
+        Some(place) => format!("{place}: {message}"),
+        None => message.to_owned(),
+    };
+    one_line
         .replace(&dir, "")
         .replace(
             &format!("limit of {limit} particles"),
@@ -198,15 +207,15 @@ fn readme_message(first_line: &str) -> String {
         )
 }
 
-/// The README table: one row per file, what is wrong and the first line `sph` answers.
-fn table(corpus: &[BadScene], first_lines: &[String]) -> String {
-    let mut t = String::from("| what is wrong | what `sph` says (first line) |\n| --- | --- |\n");
-    for (scene, line) in corpus.iter().zip(first_lines) {
+/// The README table: one row per file, what is wrong and what `sph` answers.
+fn table(corpus: &[BadScene], stderrs: &[String]) -> String {
+    let mut t = String::from("| what is wrong | what `sph` says |\n| --- | --- |\n");
+    for (scene, stderr) in corpus.iter().zip(stderrs) {
         let cell = |s: &str| s.replace('|', "\\|");
         t.push_str(&format!(
             "| {} | {} |\n",
             cell(&scene.what),
-            cell(&readme_message(line))
+            cell(&readme_message(stderr))
         ));
     }
     t
@@ -248,14 +257,21 @@ fn every_subcommand_refuses_every_bad_scene_with_exit_code_2_at_its_line() {
         if outcome.stderr.contains("panicked") {
             fail("it panicked".into());
         }
-        let first = outcome.stderr.lines().next().unwrap_or_default().to_owned();
-        let place = format!("{}:{}:", scene.path.display(), scene.line);
-        if !first.starts_with(&place) {
+        // `error: MESSAGE`, then ` --> FILE:LINE:COLUMN` and the line itself, as rustc
+        // draws an error.
+        let mut lines = outcome.stderr.lines();
+        let first = lines.next().unwrap_or_default().to_owned();
+        let second = lines.next().unwrap_or_default();
+        if !first.starts_with("error: ") {
+            fail("the first line of stderr does not start with `error: `".into());
+        }
+        let place = format!("--> {}:{}:", scene.path.display(), scene.line);
+        if !second.trim_start().starts_with(&place) {
             fail(format!(
-                "the first line of stderr does not start with `{place}`"
+                "the second line of stderr does not start with `{place}`"
             ));
         }
-        if !scene.syntax && !first.contains("key `") {
+        if !scene.syntax && !first.starts_with("error: key `") {
             fail("the message names no key".into());
         }
         first_lines.push((scene.file.clone(), sub, first));
@@ -305,12 +321,12 @@ fn the_readme_troubleshooting_table_is_what_sph_says_to_the_corpus() {
     let corpus = corpus();
     let scratch = temp_dir("readme");
     let jobs: Vec<(&BadScene, &str)> = corpus.iter().map(|c| (c, "plan")).collect();
-    let first_lines: Vec<String> = run_all(&jobs, &scratch)
-        .iter()
-        .map(|o| o.stderr.lines().next().unwrap_or_default().to_owned())
+    let stderrs: Vec<String> = run_all(&jobs, &scratch)
+        .into_iter()
+        .map(|o| o.stderr)
         .collect();
     std::fs::remove_dir_all(&scratch).ok();
-    let expected = table(&corpus, &first_lines);
+    let expected = table(&corpus, &stderrs);
 
     let path = Path::new(ROOT).join("README.md");
     let readme = std::fs::read_to_string(&path).unwrap();

@@ -225,7 +225,8 @@ fn study_recommend_reads_a_study_and_refuses_bad_arguments() {
     ]);
     assert_eq!(unknown.status.code(), Some(2));
     assert!(
-        text(&unknown).contains("no case `taylor_gren`") && text(&unknown).contains("taylor_green"),
+        text(&unknown).contains("unknown case `taylor_gren`")
+            && text(&unknown).contains("taylor_green"),
         "{}",
         text(&unknown)
     );
@@ -241,7 +242,7 @@ fn study_recommend_reads_a_study_and_refuses_bad_arguments() {
     ]);
     assert_eq!(negative.status.code(), Some(2));
     assert!(
-        text(&negative).contains("--error must be a positive"),
+        text(&negative).contains("--error: must be a positive"),
         "{}",
         text(&negative)
     );
@@ -258,7 +259,11 @@ fn study_recommend_reads_a_study_and_refuses_bad_arguments() {
         out.to_str().unwrap(),
     ]);
     assert_eq!(bad.status.code(), Some(2), "{}", text(&bad));
-    assert!(text(&bad).contains("no case `dam_brake`"), "{}", text(&bad));
+    assert!(
+        text(&bad).contains("unknown case `dam_brake`; did you mean `dam_break`?"),
+        "{}",
+        text(&bad)
+    );
     assert!(!out.exists(), "nothing may be written for a bad --cases");
     std::fs::remove_dir_all(&dir).ok();
 }
@@ -313,7 +318,8 @@ fn plan_prints_the_active_effects_passes_and_costs_of_a_scene() {
         .unwrap()
         + 1;
     assert!(
-        err.contains(&format!("warning: {}:{line}:", scene.display())),
+        err.contains("warning: key `scheme.params.alpha`")
+            && err.contains(&format!("--> {}:{line}:", scene.display())),
         "{err}"
     );
     assert!(
@@ -564,7 +570,7 @@ fn a_folder_as_the_scene_and_a_negative_end_time_are_named_as_such() {
     let stderr = String::from_utf8_lossy(&run.stderr);
     assert_eq!(run.status.code(), Some(2), "{stderr}");
     assert!(
-        stderr.contains("--end-time must be a positive number, got -1"),
+        stderr.contains("error: --end-time: must be a positive number, got -1"),
         "{stderr}"
     );
 }

@@ -157,18 +157,18 @@ impl KernelChoice {
     }
 
     /// `def` with its support parameter set to `support` (in units of `h`).
-    pub fn with_support(def: &'static KernelDef, support: f64) -> Result<Self, String> {
+    pub fn with_support(def: &'static KernelDef, support: f64) -> Result<Self, crate::Error> {
         if def.support_param.is_none() {
-            return Err(format!(
-                "the kernel `{}` has a fixed support ({} h) and no parameter",
-                def.name, def.support
-            ));
+            return Err(crate::Error::FixedSupport {
+                kernel: def.name,
+                support: def.support,
+            });
         }
         if !(support.is_finite() && support > 0.0) {
-            return Err(format!(
-                "the support of `{}` is a positive multiple of h, not {support}",
-                def.name
-            ));
+            return Err(crate::Error::BadSupport {
+                kernel: def.name,
+                support,
+            });
         }
         Ok(KernelChoice { def, support })
     }

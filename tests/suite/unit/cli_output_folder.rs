@@ -60,6 +60,13 @@ fn a_folder_with_an_earlier_run_is_refused_and_left_as_it_was() {
         "notes.txt",
     ]);
     let e = prepare(&dir, false).unwrap_err();
+    // Bad input, not a failed write: the folder is named, and the program exits with 2.
+    assert!(
+        matches!(&e, sph::Error::Input { path, .. } if path == &dir),
+        "{e:?}"
+    );
+    assert_eq!(e.exit_code(), 2);
+    let e = e.to_string();
     assert!(
         e.contains("holds an earlier run (2 frames, tank.pvd)"),
         "{e}"

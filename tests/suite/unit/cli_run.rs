@@ -12,6 +12,10 @@ fn scene_names_become_safe_file_names() {
 #[test]
 fn unknown_scene_names_list_the_builtins() {
     let e = scene_source("no_such_scene").unwrap_err();
-    assert!(e.contains("dam_break"), "{e}");
+    assert!(
+        matches!(&e, sph::Error::Unknown { known, .. } if known.iter().any(|k| k == "dam_break")),
+        "{e:?}"
+    );
+    assert!(e.to_string().contains("dam_break"), "{e}");
     assert!(scene_source("taylor_green").is_ok());
 }

@@ -423,3 +423,47 @@ fn the_size_estimate_is_at_most_one_percent_below_the_particle_count_and_half_ag
         assert!(build_parsed(&spec, text, name).is_ok(), "{name}");
     }
 }
+
+/// The drawing rustc gives an error: the message, ` --> file:line:column`, the line with the
+/// place underlined (the key through its value; a table header; one character inside an
+/// expression).
+#[test]
+fn errors_are_drawn_as_rustc_draws_them_with_the_place_underlined() {
+    use sph::scenes::SceneError;
+    let text = "name = \"x\"\n\n[fluid]\nc0 = -1\nforce = [\"sin(q)\", \"0\"]\n";
+    let value = locate_scene_error(
+        text,
+        "x.toml",
+        &SceneError::new("fluid.c0", "must be positive"),
+    );
+    assert_eq!(
+        value.render_error(),
+        "error: key `fluid.c0`: must be positive\n --> x.toml:4:1\n  |\n4 | c0 = -1\n  | ^^^^^^^"
+    );
+    assert!(value
+        .render_warning()
+        .starts_with("warning: key `fluid.c0`"));
+    // A key that is not in the file points at its table's header.
+    let missing = locate_scene_error(text, "x.toml", &SceneError::new("fluid.rho0", "is needed"));
+    assert_eq!(missing.location, Some((3, 1)));
+    assert!(
+        missing.render_error().ends_with("3 | [fluid]\n  | ^^^^^^^"),
+        "{}",
+        missing.render_error()
+    );
+    // An expression's error: the character `at_offset` names inside the string.
+    let inside = SceneError::new("fluid.force.0", "unknown name `q`").at_offset(4);
+    let e = locate_scene_error(text, "x.toml", &inside);
+    assert_eq!(e.location, Some((5, 15)));
+    assert!(
+        e.render_error()
+            .ends_with("5 | force = [\"sin(q)\", \"0\"]\n  |               ^"),
+        "{}",
+        e.render_error()
+    );
+    // The one-line form, for logs and library users.
+    assert_eq!(
+        value.to_string(),
+        "x.toml:4:1: key `fluid.c0`: must be positive"
+    );
+}

@@ -40,13 +40,21 @@ fn the_baseline_scenes_read_as_their_files_say() {
 
 #[test]
 fn bad_values_and_inapplicable_axes_are_refused_with_the_reason() {
-    let e = apply_all(&tg(), &[("walls".into(), "dbc".into())]).unwrap_err();
+    let e = apply_all(&tg(), &[("walls".into(), "dbc".into())])
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("no walls"), "{e}");
-    let e = apply_all(&tg(), &[("kernel".into(), "quintic".into())]).unwrap_err();
+    let e = apply_all(&tg(), &[("kernel".into(), "quintic".into())])
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("values: gaussian_2h"), "{e}");
-    let e = apply_all(&tg(), &[("colour".into(), "red".into())]).unwrap_err();
+    let e = apply_all(&tg(), &[("colour".into(), "red".into())])
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("no axis `colour`"), "{e}");
-    let e = apply_all(&tg(), &[("scheme".into(), "nope".into())]).unwrap_err();
+    let e = apply_all(&tg(), &[("scheme".into(), "nope".into())])
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("no library scheme"), "{e}");
 }
 

@@ -50,9 +50,10 @@ fn configurations_vary_one_axis_and_drop_repeats() {
 fn unknown_cases_are_named() {
     let e = StudyPlan::quick()
         .only_cases(&["taylor_gren".into()])
-        .unwrap_err();
+        .unwrap_err()
+        .to_string();
     assert!(
-        e.contains("taylor_gren") && e.contains("taylor_green"),
+        e.contains("taylor_gren") && e.contains("did you mean `taylor_green`"),
         "{e}"
     );
     let p = StudyPlan::quick()
