@@ -46,10 +46,11 @@ use sph_runtime::pair_pass::Execution;
 use sph_runtime::shifting::Shifting;
 use sph_runtime::timestep::TimestepConfig;
 use sph_runtime::{Domain, Particles, Scheme, Simulation, SimulationConfig, Vector2};
-use std::fmt;
 
-/// A problem with a scene's values, naming the key (dotted path, e.g. `fluid.c0`).
-#[derive(Clone, Debug, PartialEq)]
+/// A problem with a scene's values, naming the key (dotted path, e.g. `fluid.c0`);
+/// [`load::locate_scene_error`] finds the key's line and column in the file.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("key `{key}`: {message}")]
 pub struct SceneError {
     pub key: String,
     pub message: String,
@@ -73,13 +74,6 @@ impl SceneError {
     }
 }
 
-impl fmt::Display for SceneError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "key `{}`: {}", self.key, self.message)
-    }
-}
-
-impl std::error::Error for SceneError {}
 
 /// A scene's own measurements, written as extra columns of `diagnostics.csv`.
 pub trait SceneMeasure: Send {
