@@ -26,9 +26,15 @@
 //!
 //! - [`loop_reference`]: the per-particle neighbour loop (the paper's "common approach");
 //! - [`matrix_reference`]: the literal matrix formulation of §2–4.
+//!
+//! And a baseline for speed, not a reference for the paper's terms:
+//! [`plain_dam_break`], the dam break in one plain hand-written pass (its own textbook
+//! scheme: Tait, artificial viscosity, DBC walls), which `cargo bench --bench baseline` times
+//! the generated solver against.
 
 pub mod loop_reference;
 pub mod matrix_reference;
+pub mod plain_dam_break;
 
 pub use loop_reference::LoopReference;
 pub use matrix_reference::MatrixReference;

@@ -74,7 +74,6 @@ impl SceneError {
     }
 }
 
-
 /// A scene's own measurements, written as extra columns of `diagnostics.csv`.
 pub trait SceneMeasure: Send {
     /// The measure as `Any`, so callers can reach its concrete type (see [`Scene::measure_as`]).

@@ -22,6 +22,7 @@ mod generated_vs_reference;
 mod kernels;
 mod monitor;
 mod neighbours_dam_break;
+mod plain_baseline;
 mod readme_findings;
 mod reference_agreement;
 mod resume;

@@ -68,7 +68,10 @@
 //! +2.24% at t = 20 (the density diffusion turns the kernel sums' noise into a drift); a
 //! non-conservative Shepard filter, -0.98%. `wall_reach = 1.5`: +0.96% at t = 3 and a
 //! particle through the corner of the lid. Velocities are not Taylor-corrected to the new
-//! position (tried: the volume at t = 2 moved from -0.59% to -0.56%).
+//! position (tried: the volume at t = 2 moved from -0.59% to -0.56%). Nor is it the pair list
+//! the next step starts from (the one of the positions before the shift, see
+//! `Simulation::step_untimed`): refiltering the Verlet list at the shifted positions gave
+//! +0.76% at t = 20 with the correction and -2.54% without (tried at 200b36e).
 
 use crate::domain::Domain;
 use crate::free_surface::{FreeSurface, SurfaceClass, SurfaceSums};
