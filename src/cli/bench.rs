@@ -7,6 +7,11 @@
 //! neighbour search, the rate passes and the rest, and the memory (peak resident set, and per
 //! particle above the program's own). Nothing is written.
 //!
+//! On the built-in dam break (with its own scheme) it then times the plain hand-written dam
+//! break at the same resolution ([`crate::reference::plain_dam_break`], serial) for as many
+//! steps, and prints this scene's median step and time per simulated second over the
+//! baseline's (run after it, not interleaved: `cargo bench --bench baseline` interleaves).
+//!
 //! `--threads 1` runs the serial code path of the passes, and the rest (the neighbour search)
 //! in a pool of one thread; `--threads N` the parallel code in a pool of `N` threads; without
 //! it, the scene's own setting (parallel on every core by default).
@@ -19,6 +24,7 @@ use super::checkpoint::{self, Checkpoint, CheckpointError, OutputCursor, SceneId
 use super::run::{print_warnings, scene_source, with_scheme_named, DEFAULT_SCENE};
 use crate::scenes::load::{build_parsed, parse_scene};
 use crate::scenes::spec::ThreadsSpec;
+use crate::reference::plain_dam_break::PlainDamBreak;
 use crate::scenes::Scene;
 use crate::Error;
 use clap::Args;
@@ -130,6 +136,8 @@ fn measure(
         per_step.push(started.elapsed());
     }
     let profile = *sim.profile();
+    let generated_wall: f64 = per_step.iter().map(Duration::as_secs_f64).sum();
+    let simulated = sim.time() - t0;
     let p = &sim.particles;
     let n = p.len();
     println!(
@@ -178,6 +186,22 @@ fn measure(
         }
         Err(e) => println!("checkpoint: not measured ({e})"),
     }
+    if origin == "builtin:dam_break" && args.scheme.is_none() {
+        let resolution = scene.spec.discretisation.resolution;
+        let (plain_step, plain_per_second) = plain_baseline(resolution, args);
+        let generated_step = {
+            per_step.sort_unstable();
+            per_step[per_step.len() / 2].as_secs_f64()
+        };
+        println!(
+            "plain baseline (sph::reference::plain_dam_break at a/dx = {resolution}, serial, run \
+             after this scene; `cargo bench --bench baseline` interleaves them): median {:.3} \
+             ms per step; this scene / plain: {:.2} per step, {:.2} per simulated second",
+            plain_step * 1e3,
+            generated_step / plain_step,
+            (generated_wall / simulated) / plain_per_second
+        );
+    }
     if let (Some(start), Some(m)) = (start_rss, memory()) {
         println!(
             "memory with a checkpoint being written: peak resident {:.1} MB; {:.0} B per particle",
@@ -186,6 +210,24 @@ fn measure(
         );
     }
     ExitCode::SUCCESS
+}
+
+/// The plain hand-written dam break at `resolution`, `args.warmup` then `args.steps` steps:
+/// the median seconds per step, and seconds per simulated second.
+fn plain_baseline(resolution: usize, args: &BenchArgs) -> (f64, f64) {
+    let mut plain = PlainDamBreak::new(resolution);
+    for _ in 0..args.warmup {
+        plain.step();
+    }
+    let (t0, mut times) = (plain.time, Vec::with_capacity(args.steps as usize));
+    for _ in 0..args.steps {
+        let started = Instant::now();
+        plain.step();
+        times.push(started.elapsed().as_secs_f64());
+    }
+    let per_second = times.iter().sum::<f64>() / (plain.time - t0);
+    times.sort_by(f64::total_cmp);
+    (times[times.len() / 2], per_second)
 }
 
 /// The size of the scene's checkpoint and the wall time of five writes (into the system's

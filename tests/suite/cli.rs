@@ -490,6 +490,8 @@ fn bench_reports_the_split_of_a_step_and_refuses_bad_counts() {
     let pairs = number_before(&line("particles:"), " (");
     let per_step = number_before(&line("pair evaluations"), " per step");
     assert_eq!(per_step, 2.0 * pairs, "{stdout}");
+    // The plain baseline is the dam break's: not printed for another scene.
+    assert!(!stdout.contains("plain baseline"), "{stdout}");
 
     for (flag, value) in [("--steps", "0"), ("--threads", "0"), ("--resolution", "0")] {
         let bad = sph(&["bench", "poiseuille", flag, value]);
@@ -498,6 +500,49 @@ fn bench_reports_the_split_of_a_step_and_refuses_bad_counts() {
         assert!(stderr.contains(flag), "{flag} {value}: {stderr}");
         assert!(bad.stdout.is_empty(), "{flag} {value}: nothing measured");
     }
+}
+
+/// `sph bench` on the built-in dam break also times the plain hand-written dam break at the
+/// same resolution and prints the ratios: the per-step one is this scene's median over the
+/// baseline's.
+#[test]
+fn bench_of_the_dam_break_compares_it_with_the_plain_baseline() {
+    let run = sph(&[
+        "bench",
+        "dam_break",
+        "--threads",
+        "1",
+        "--resolution",
+        "10",
+        "--steps",
+        "20",
+        "--warmup",
+        "2",
+    ]);
+    let stdout = String::from_utf8_lossy(&run.stdout);
+    assert_eq!(run.status.code(), Some(0), "{stdout}");
+    let number_after = |l: &str, start: &str| -> f64 {
+        let tail = &l[l.find(start).unwrap_or_else(|| panic!("{start} in {l}")) + start.len()..];
+        let end = tail.find([' ', ',']).unwrap_or(tail.len());
+        tail[..end].parse().unwrap()
+    };
+    let line = |key: &str| {
+        (stdout.lines())
+            .find(|l| l.starts_with(key))
+            .unwrap_or_else(|| panic!("no `{key}` line in:\n{stdout}"))
+    };
+    let generated = number_after(line("time per step:"), "median ");
+    let baseline = line("plain baseline");
+    assert!(baseline.contains("a/dx = 10"), "{baseline}");
+    let plain = number_after(baseline, "): median ");
+    let ratio = number_after(baseline, "this scene / plain: ");
+    assert!(plain > 0.0, "{baseline}");
+    // The printed figures are rounded (3 decimals of ms, 2 of the ratio).
+    let expected = generated / plain;
+    assert!(
+        (ratio - expected).abs() <= 0.01 + expected * 2e-3 / plain.min(generated),
+        "ratio {ratio}, {generated} / {plain} = {expected}: {stdout}"
+    );
 }
 
 /// Output piped into a reader that stops early ends the program quietly: no panic message.
