@@ -22,9 +22,9 @@
 
 use super::checkpoint::{self, Checkpoint, CheckpointError, OutputCursor, SceneIdentity};
 use super::run::{print_warnings, scene_source, with_scheme_named, DEFAULT_SCENE};
+use crate::reference::plain_dam_break::PlainDamBreak;
 use crate::scenes::load::{build_parsed, parse_scene};
 use crate::scenes::spec::ThreadsSpec;
-use crate::reference::plain_dam_break::PlainDamBreak;
 use crate::scenes::Scene;
 use crate::Error;
 use clap::Args;
