@@ -116,6 +116,26 @@ struct Settings {
     checkpoints: CheckpointPolicy,
 }
 
+impl Settings {
+    /// The settings of a run of `scene`, its checkpoint policy from the scene and `identity`'s
+    /// command-line changes (`Err` for a count or time that is not positive).
+    fn new(
+        scene: &Scene,
+        identity: SceneIdentity,
+        name: String,
+        png_field: FrameField,
+        quiet: bool,
+    ) -> Result<Self, Error> {
+        Ok(Self {
+            checkpoints: CheckpointPolicy::of(&scene.spec, &identity)?,
+            identity,
+            name,
+            quiet,
+            png_field,
+        })
+    }
+}
+
 /// When checkpoints are written (besides after the first frame and at the end).
 #[derive(Clone, Copy, Debug)]
 struct CheckpointPolicy {
@@ -200,13 +220,8 @@ fn start(args: &RunArgs) -> Result<Started, Error> {
         .clone()
         .unwrap_or_else(|| Path::new("out").join(&name));
     super::output_folder::prepare(&dir, args.force)?;
-    let settings = Settings {
-        checkpoints: CheckpointPolicy::of(&scene.spec, &identity)?,
-        png_field: args.png_field.unwrap_or(FrameField::Speed),
-        identity,
-        name,
-        quiet: args.quiet,
-    };
+    let png_field = args.png_field.unwrap_or(FrameField::Speed);
+    let settings = Settings::new(&scene, identity, name, png_field, args.quiet)?;
     Ok(Started {
         scene,
         settings,
@@ -269,13 +284,7 @@ fn resume(args: &RunArgs, dir: &Path) -> Result<Started, Error> {
         )
     })?;
     super::output_folder::remove_parts(dir)?;
-    let settings = Settings {
-        checkpoints: CheckpointPolicy::of(&scene.spec, &identity)?,
-        png_field,
-        identity,
-        name,
-        quiet: args.quiet,
-    };
+    let settings = Settings::new(&scene, identity, name, png_field, args.quiet)?;
     Ok(Started {
         scene,
         settings,
