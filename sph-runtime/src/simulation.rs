@@ -6,7 +6,11 @@
 //! 2. the integrator's kicks, drifts and evaluations (pair list when particles moved, fields
 //!    defined by pair sums, equation of state, wall model, rates);
 //! 3. optional particle shifting (fluid only) with the current pair list, then the scheme's
-//!    own position updates (`after_step` items);
+//!    own position updates (`after_step` items); when either moved the particles, the pair
+//!    list is brought up to date at once (with the Verlet search, the default, that is its
+//!    displacement test and distance filter, not a search), so every evaluation sums the
+//!    pairs of the positions it reads and between steps the list is that of the current
+//!    positions ([`Simulation::pairs`]);
 //! 4. every `monitor.every` steps, the run-time monitor ([`crate::monitor`]). A breach that
 //!    stops the run is the step's error; the last state that passed is kept in
 //!    [`Simulation::last_good`].
@@ -243,8 +247,6 @@ impl<const D: usize> Simulation<D> {
             wall_acceleration: self.config.moving_walls.acceleration.clone(),
             surface_classes: self.surface_classes.clone(),
             monitor: self.monitor.clone(),
-            pairs: (self.config.shifting.is_some() || self.rate_passes.after_step)
-                .then(|| self.pairs.clone()),
         }
     }
 
@@ -285,13 +287,19 @@ impl<const D: usize> Simulation<D> {
         self.surface_classes = state.surface_classes;
         self.monitor = state.monitor;
         self.search = make_search(self.config.search, self.kernel.support());
-        // Without a pair list in the state, the one the positions give (rows sorted, so
-        // the same for every search) is the one the run had.
-        self.pairs_stale = state.pairs.is_none();
-        self.pairs = state.pairs.unwrap_or_default();
+        // The pair list the positions give (rows sorted, so the same for every search) is
+        // the one the run had.
+        self.pairs_stale = true;
+        self.pairs = PairList::default();
         self.pending_dt = 0.0;
         self.drifted = false;
         Ok(())
+    }
+
+    /// The pair list of the last evaluation: between steps, the pairs within the kernel's
+    /// support at the current positions (rows sorted, the same for every search).
+    pub fn pairs(&self) -> &PairList {
+        &self.pairs
     }
 
     /// The monitor's state: its reports (warnings, and the report that stopped the run).
@@ -413,15 +421,16 @@ impl<const D: usize> Simulation<D> {
             dt,
             spacing: self.config.spacing,
         });
-        // Shifting and the after-step items move positions after the pair list was built
-        // for them, and the list is not marked stale: kick-drift-kick's density rate at the
-        // start of the next step (before its drift) uses the pairs of the unshifted
-        // positions. Marking it stale is more exact (pairs that came within the support are
-        // then summed), costs a neighbour search per step, and moves the shifted runs'
-        // measured figures (the dam break's front against the unshifted run from 0.91% to
-        // 1.19%, the free disc's stop from t = 4.31 to 2.80): left for the free-surface and
-        // performance issues to decide.
         after.stop(&mut self.profile.after_step);
+        // The corrections moved the particles after the pair list was made for them: bring
+        // it up to date now, so that the next step's first evaluation (kick-drift-kick's
+        // density rate, before its drift) sums the pairs of the positions it reads, and
+        // between steps the list is always that of the current positions. With the Verlet
+        // search (the default) this is the displacement test and the distance filter of its
+        // candidates, not a new search.
+        if self.config.shifting.is_some() || self.rate_passes.after_step {
+            self.update_pairs();
+        }
         self.time += dt;
         self.step += 1;
         self.pending_dt = 0.0;
@@ -521,6 +530,18 @@ impl<const D: usize> Simulation<D> {
     }
 }
 
+impl<const D: usize> Simulation<D> {
+    /// Brings the pair list up to date with the current positions.
+    fn update_pairs(&mut self) {
+        let search = Stopwatch::start();
+        self.search
+            .update(&self.particles.x, &self.domain, &mut self.pairs);
+        self.pairs_stale = false;
+        search.stop(&mut self.profile.neighbours);
+        self.profile.searches += 1;
+    }
+}
+
 impl<const D: usize> Stepper for Simulation<D> {
     fn kick(&mut self, dt: f64) {
         let p = &mut self.particles;
@@ -566,12 +587,7 @@ impl<const D: usize> Stepper for Simulation<D> {
 
     fn evaluate(&mut self, set: RateSet) {
         if self.pairs_stale {
-            let search = Stopwatch::start();
-            self.search
-                .update(&self.particles.x, &self.domain, &mut self.pairs);
-            self.pairs_stale = false;
-            search.stop(&mut self.profile.neighbours);
-            self.profile.searches += 1;
+            self.update_pairs();
         }
         // Rates taken after the step's drift belong to its end (kick-drift-kick's closing
         // momentum evaluation, Euler's evaluation); before it, to its start.

@@ -3,16 +3,15 @@
 //!
 //! A simulation's future depends on its particles (all columns, auxiliary ones included), the
 //! rates of its last evaluation (kick-drift-kick opens each step with the momentum rates the
-//! previous step closed with, and the after-step shift moves the particles after that
-//! evaluation, so the rates cannot be recomputed from the positions), the time and step, the
+//! previous step closed with, whose viscous part saw the half-step velocities, so the rates
+//! cannot be recomputed from the state), the time and step, the
 //! wall accelerations of the moving walls, the surface classes the last shift saw, and the
 //! monitor (its energy reference, open episodes, recorded reports and pending CFL note), with
 //! the last good state it would fall back to. The time step has no memory (it is taken from
 //! the limits at the current state). The pair list is a function of the positions (its rows
 //! sorted, the same for every search kind), so it is rebuilt at the first evaluation after a
-//! restore — except when shifting or the scheme's after-step items moved the particles after
-//! the list was made: the next step's density rate then uses that list (see
-//! `Simulation::step`), and the state holds it.
+//! restore. (After shifting or the scheme's position corrections the list is brought up to
+//! date at once, so between steps it is always the one of the current positions.)
 //!
 //! The configuration (scheme, walls, forces, integrator) is not part of the state: a restore
 //! goes into a simulation built from the same scene, and [`crate::Simulation::restore`]
@@ -20,7 +19,6 @@
 
 use crate::free_surface::SurfaceClass;
 use crate::monitor::Monitor;
-use crate::neighbours::PairList;
 use crate::particles::Particles;
 use crate::scheme::Rates;
 use crate::vector::Vector;
@@ -38,7 +36,4 @@ pub struct SimulationState<const D: usize> {
     pub wall_acceleration: Vec<Vector<D>>,
     pub surface_classes: Vec<SurfaceClass>,
     pub monitor: Monitor<D>,
-    /// The pair list, when the particles moved after it was made (shifting, after-step
-    /// items); `None` when the positions give it.
-    pub pairs: Option<PairList>,
 }

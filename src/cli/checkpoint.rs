@@ -4,7 +4,7 @@
 //! `probes.csv` at the checkpoint, the rows the plots are drawn from), and the scene it runs
 //! (the scene file's text and the command line's changes to it).
 //!
-//! # Format (version 1)
+//! # Format (version 2)
 //!
 //! | bytes | content |
 //! |---|---|
@@ -34,7 +34,10 @@ use std::path::{Path, PathBuf};
 /// The checkpoint's file name in a run's output folder.
 pub const FILE: &str = "checkpoint.bin";
 /// The format version this program writes and reads.
-pub const FORMAT_VERSION: u32 = 1;
+///
+/// Version 2 no longer holds a pair list: since the list is brought up to date after each
+/// shift, between steps it is always the one of the current positions.
+pub const FORMAT_VERSION: u32 = 2;
 const MAGIC: &[u8; 8] = b"SPHCKPT\0";
 const HEADER: usize = 24;
 

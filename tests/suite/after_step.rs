@@ -67,3 +67,37 @@ fn shifting_in_the_language_equals_the_runtime_shifting() {
         "an after-step effect switched off still moves particles: {off:e} dx"
     );
 }
+
+/// The shift moves particles after the pair list was made for them, and the list is then
+/// brought up to date, so after every step the run's pair list is the one a fresh cell-list
+/// search finds at the current positions — for the runtime's shifting and for the block's
+/// `after_step`, with the Verlet search (the default) at a skin so thin (0.02 dx) that a
+/// stale list shows within a few steps. Before, the list stayed that of the positions before
+/// the shift, and the next step's density rate summed it: the runtime's shifting on this case
+/// differed after steps 46, 47, 52 and 55–57 of 60.
+#[test]
+fn after_every_shifted_step_the_pair_list_is_that_of_the_positions() {
+    use sph_runtime::kernel::SmoothingKernel;
+    use sph_runtime::neighbours::{make_search, PairList, SearchKind};
+    for runtime in [true, false] {
+        let mut spec = taylor_green(runtime, true);
+        spec.discretisation.resolution = 24;
+        spec.discretisation.verlet_skin = Some(0.02);
+        let mut scene = spec.build().unwrap_or_else(|e| panic!("{e}"));
+        let mut fresh = make_search(SearchKind::Rebuild, scene.sim.kernel().support());
+        let mut pairs = PairList::default();
+        let mut stale = Vec::new();
+        for step in 1..=60 {
+            scene.sim.step().unwrap_or_else(|e| panic!("{e}"));
+            fresh.update(&scene.sim.particles.x, &scene.sim.domain, &mut pairs);
+            if scene.sim.pairs() != &pairs {
+                stale.push(step);
+            }
+        }
+        let by = if runtime { "runtime" } else { "language" };
+        assert!(
+            stale.is_empty(),
+            "{by} shifting: the pair list is not that of the positions after steps {stale:?}"
+        );
+    }
+}

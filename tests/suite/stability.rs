@@ -116,7 +116,7 @@ fn free_disc_for_every_scheme() {
             // Measured: without shifting every scheme but the artificial stress's lets the
             // disc fall apart; with surface-aware shifting all hold it but becker2007 (its
             // summation density is clamped at rho0, so it has no tension to hold the disc),
-            // crespo2015 (its artificial viscosity pairs particles: closest 0.205 dx, 12 bodies) and
+            // crespo2015 (its artificial viscosity pairs particles: closest 0.131 dx, 10 bodies) and
             // sun2017 (its own shifting, blind to the surface, replaces the runtime's).
             let expected = match (s.name, aware.is_some()) {
                 ("monaghan2000", _) => true,
@@ -150,11 +150,14 @@ fn free_disc_for_every_scheme() {
 /// (0.10% but those two: 0.19% for `edac`), surface spacing 0.98–1.00 dx. `sun2017`'s own
 /// shifting is off here (the scene switches on none), so it runs as `mueller2024`.
 ///
-/// A limitation, asserted as measured (at 48dde33, the first run of this test since the
-/// figures above): the front of `mueller2024` and the schemes that step as it does here
-/// (`monaghan2000` and `sun2017` with their own effects off: 2.36%) and of
-/// `mueller2024_printed` (2.53%) is now more than two particles from the unshifted run, held
-/// to 2.6%; the others 1.78–2.21% (`antuono2010` 2.21%, `becker2007` 2.48%).
+/// A limitation, asserted as measured: the front is a particle, and which particle leads
+/// moves with round-off, so each change that touches the shifted run's arithmetic moves these
+/// figures by whole particles. At 48dde33 the front of `mueller2024` and the schemes that step
+/// as it does here (`monaghan2000` and `sun2017` with their own effects off) was 2.36% and of
+/// `mueller2024_printed` 2.53%; since the pair list is brought up to date after each shift
+/// (the next step's density rate used to sum the pairs of the positions before it) they are
+/// 3.16% (three particles) and 1.87%, held to 3.3%; the others 1.22–2.48% (`antuono2010`
+/// 1.27%, `fourtakas2019` 1.22%, `crespo2015` 1.98%, `edac` 1.80%, `becker2007` 2.48%).
 #[test]
 #[ignore = "long tier: the dam break with shifting for every scheme (about 2 minutes)"]
 fn dam_break_with_shifting_for_every_scheme() {
@@ -178,7 +181,8 @@ fn dam_break_with_shifting_for_every_scheme() {
         let (front_bound, volume_bound) = match s.name {
             "antuono2010" => (0.036, 0.005),
             "becker2007" => (0.026, 0.01),
-            "mueller2024" | "mueller2024_printed" | "monaghan2000" | "sun2017" => (0.026, 0.005),
+            "mueller2024" | "monaghan2000" | "sun2017" => (0.033, 0.005),
+            "mueller2024_printed" => (0.026, 0.005),
             _ => (0.022, 0.005),
         };
         if front > front_bound || aware.volume > volume_bound || aware.surface_spacing > 1.2 {

@@ -119,7 +119,7 @@ fn hydrostatic_tank_with_hydrostatic_diffusion_stays_at_rest_to_t100() {
 
 /// Taylor–Green at Re = 10⁴, 50², the scene's Gaussian kernel, to t = 5. Measured: min pair
 /// distance 0.422 dx at t = 0.19 — below the 0.5 dx (a failure, as at 24² and 32²:
-/// the lattice is squeezed in the saddle-point strain before shifting has spread it), 0.699 dx
+/// the lattice is squeezed in the saddle-point strain before shifting has spread it), 0.690 dx
 /// after t = 1; kinetic energy and kinetic + elastic energy never rise (every step);
 /// K(5)/K(0) = 0.78 (exact 0.92); max speed 1.079 U. Asserted: everything but the early pair
 /// distance.

@@ -130,7 +130,7 @@ fn the_sliding_lid_drives_the_cavity_and_shifting_drifts_its_volume() {
     // Without shifting the closed box keeps its volume and mean density (measured +0.02%).
     assert!(still.volume.abs() < 0.002, "{still:?}");
     assert!(still.density.abs() < 0.005, "{still:?}");
-    // With δ⁺ shifting the volume drifts (measured -0.59% at t = 2): the limitation.
+    // With δ⁺ shifting the volume drifts (measured -0.51% at t = 2): the limitation.
     let shifted = run(Shift::On, 2.0);
     assert!(
         (-0.01..-0.0025).contains(&shifted.volume),
@@ -151,20 +151,20 @@ fn over_twenty_time_units_shifting_drifts_the_volume_and_the_kinetic_energy() {
     // Without shifting: the bounds hold (measured -0.09%).
     assert!(still.volume.abs() < 0.002, "{still:?}");
     assert!(still.density.abs() < 0.005, "{still:?}");
-    // Plain shifting, measured: volume -2.11%, kinetic energy 0.75 of the unshifted run's.
+    // Plain shifting, measured: volume -2.54%, kinetic energy 0.78 of the unshifted run's.
     assert!((-0.03..-0.01).contains(&shifted.volume), "{shifted:?}");
     let ratio = shifted.kinetic / still.kinetic;
     assert!(
         (0.65..0.85).contains(&ratio),
         "kinetic energy ratio {ratio}"
     );
-    // With `correct_density`, measured: volume +0.77% (the drift's sign turned, its size
-    // a third), kinetic energy 1.09 of the unshifted run's.
+    // With `correct_density`, measured: volume +0.76% (the drift's sign turned, its size
+    // a third), kinetic energy 1.08 of the unshifted run's.
     assert!((0.004..0.012).contains(&corrected.volume), "{corrected:?}");
     let ratio = corrected.kinetic / still.kinetic;
     assert!((1.0..1.2).contains(&ratio), "kinetic energy ratio {ratio}");
-    // Against Ghia et al.'s centreline (measured RMS 8.65% no shifting, 10.29% shifting,
-    // 8.28% corrected): all within 11%, and the corrected run closer than plain shifting.
+    // Against Ghia et al.'s centreline (measured RMS 8.65% no shifting, 8.70% shifting,
+    // 8.46% corrected): all within 11%, and the corrected run closer than plain shifting.
     for s in [&still, &shifted, &corrected] {
         assert!(s.ghia < 0.11, "{s:?}");
     }
@@ -187,7 +187,7 @@ fn taylor_green_volume(correct_density: bool, t: f64) -> f64 {
 fn in_a_periodic_box_the_corrected_shift_keeps_the_volume() {
     // As the initial lattice relaxes under shifting the kernel sums fall and the volume
     // with them (measured -0.70% at t = 0.25); following the kernel sums keeps it
-    // (measured -0.008%).
+    // (measured -0.005%).
     let plain = taylor_green_volume(false, 0.25);
     let corrected = taylor_green_volume(true, 0.25);
     println!(

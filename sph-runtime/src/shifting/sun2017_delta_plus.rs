@@ -54,11 +54,11 @@
 //! | | t = 2 | t = 20 | kinetic energy at t = 20 | centreline u vs Ghia et al. 1982 (RMS of U) |
 //! | --- | --- | --- | --- | --- |
 //! | no shifting | +0.02% | -0.09% | 0.01971 | 8.65% |
-//! | shifting | -0.55% | -2.11% | 0.75 × | 10.29% |
-//! | shifting, `correct_density` | +0.13% | +0.77% | 1.09 × | 8.28% |
+//! | shifting | -0.51% | -2.54% | 0.78 × | 8.70% |
+//! | shifting, `correct_density` | +0.13% | +0.76% | 1.08 × | 8.46% |
 //!
 //! In the periodic Taylor–Green box (`scenes/taylor_green.toml`, 50²) the volume goes
-//! -0.70% by t = 0.25 without the correction (the initial lattice relaxing) and -0.008% with
+//! -0.70% by t = 0.25 without the correction (the initial lattice relaxing) and -0.005% with
 //! it. What is
 //! left in the cavity is not the shift: each corrected shift keeps `rho_i - sum_j m_j W_ij`
 //! to round-off, and the drift comes from the flow's steps between shifts at a shifted
@@ -69,9 +69,9 @@
 //! non-conservative Shepard filter, -0.98%. `wall_reach = 1.5`: +0.96% at t = 3 and a
 //! particle through the corner of the lid. Velocities are not Taylor-corrected to the new
 //! position (tried: the volume at t = 2 moved from -0.59% to -0.56%). Nor is it the pair list
-//! the next step starts from (the one of the positions before the shift, see
-//! `Simulation::step_untimed`): refiltering the Verlet list at the shifted positions gave
-//! +0.76% at t = 20 with the correction and -2.54% without (tried at 200b36e).
+//! the next step starts from: the table is measured with the list brought up to date after
+//! each shift (`Simulation::step_untimed`); while the next step's density rate summed the pairs
+//! of the positions before the shift the figures were -2.11% and +0.77% at t = 20.
 
 use crate::domain::Domain;
 use crate::free_surface::{FreeSurface, SurfaceClass, SurfaceSums};
