@@ -202,8 +202,9 @@ pub trait Scheme<const D: usize>: Send + Sync {
     fn after_step(&self, _ctx: &mut AfterStepContext<'_, D>) {}
 
     /// Whether [`Self::after_step`] moves positions, so that the pair list must be updated
-    /// before the next evaluation (default: the plan has an after-step pass; a scheme without
-    /// a plan that moves positions there says so here).
+    /// before the next evaluation (default: the plan has an after-step pass; a compiled block
+    /// says whether any of its `after_step` effects is switched on, and a scheme without a
+    /// plan that moves positions there says so here).
     fn moves_after_step(&self) -> bool {
         self.plan()
             .is_some_and(|p| p.passes.iter().any(|p| p.kind == "after step"))

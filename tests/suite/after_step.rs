@@ -101,3 +101,26 @@ fn after_every_shifted_step_the_pair_list_is_that_of_the_positions() {
         );
     }
 }
+
+/// The update after the pass costs a pair-list update (a Verlet filter) per step, so it is
+/// made only when the block's `after_step` effect is on: `sun2017` with its shifting off
+/// updates the list once per step (after the drift), as a scheme without `after_step` does;
+/// with it on, twice.
+#[test]
+fn the_pair_list_is_updated_after_the_pass_only_when_it_moved_particles() {
+    for (effect, per_step) in [(false, 1), (true, 2)] {
+        let mut scene = taylor_green(false, effect)
+            .build()
+            .unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(scene.sim.scheme().moves_after_step(), effect);
+        scene.sim.reset_profile();
+        for _ in 0..10 {
+            scene.sim.step().unwrap_or_else(|e| panic!("{e}"));
+        }
+        assert_eq!(
+            scene.sim.profile().searches,
+            10 * per_step,
+            "shifting effect {effect}"
+        );
+    }
+}

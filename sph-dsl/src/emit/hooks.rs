@@ -88,7 +88,9 @@ impl Emitter<'_> {
 
     /// `after_step`: the sums of the after-step pass over the fluid rows, then each row's
     /// update (terms of switched effects guarded at run time) added to its position, wrapped
-    /// into a periodic box. `None` when the block has no `after_step` item.
+    /// into a periodic box; and `moves_after_step`, true when any of those effects is on (the
+    /// runtime then brings the pair list up to date after the pass). `None` when the block
+    /// has no `after_step` item.
     pub(super) fn after_step_fn(&mut self) -> Option<TokenStream> {
         let plan = self.plan;
         plan.rate(Storage::X)?;
@@ -120,6 +122,11 @@ impl Emitter<'_> {
             .unwrap_or_default();
         let any_on = self.effects_on(&names);
         Some(quote! {
+            #[allow(unused_parens, clippy::all)]
+            fn moves_after_step(&self) -> bool {
+                #any_on
+            }
+
             #[allow(unused_variables, unused_parens, clippy::all)]
             fn after_step(&self, ctx: &mut #rt::AfterStepContext<'_, D>) {
                 if !#any_on {
