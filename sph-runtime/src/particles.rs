@@ -34,7 +34,7 @@ pub struct Particle<const D: usize> {
 }
 
 /// Structure-of-arrays storage of fluid, wall and (later) halo particles.
-#[derive(Clone, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+#[derive(Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Particles<const D: usize> {
     pub x: Vec<Vector<D>>,
     pub u: Vec<Vector<D>>,
@@ -48,6 +48,39 @@ pub struct Particles<const D: usize> {
     pub aux: Vec<Vec<f64>>,
     n_fluid: usize,
     n_owned: usize,
+}
+
+/// `clone_from` copies into the columns' existing buffers (the monitor keeps the last good
+/// state this way every step; the derived `clone_from` allocated every column afresh, and at
+/// a few thousand particles each is large enough to be mapped and unmapped by the allocator).
+impl<const D: usize> Clone for Particles<D> {
+    fn clone(&self) -> Self {
+        Self {
+            x: self.x.clone(),
+            u: self.u.clone(),
+            ug: self.ug.clone(),
+            rho: self.rho.clone(),
+            p: self.p.clone(),
+            m: self.m.clone(),
+            id: self.id.clone(),
+            aux: self.aux.clone(),
+            n_fluid: self.n_fluid,
+            n_owned: self.n_owned,
+        }
+    }
+
+    fn clone_from(&mut self, source: &Self) {
+        self.x.clone_from(&source.x);
+        self.u.clone_from(&source.u);
+        self.ug.clone_from(&source.ug);
+        self.rho.clone_from(&source.rho);
+        self.p.clone_from(&source.p);
+        self.m.clone_from(&source.m);
+        self.id.clone_from(&source.id);
+        self.aux.clone_from(&source.aux);
+        self.n_fluid = source.n_fluid;
+        self.n_owned = source.n_owned;
+    }
 }
 
 impl<const D: usize> Particles<D> {

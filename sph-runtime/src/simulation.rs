@@ -26,7 +26,7 @@ use crate::monitor::{
     self, CflViolation, CheckInput, LimitInputs, Monitor, MonitorConfig, MonitorReport,
 };
 use crate::neighbours::{make_search, NeighbourSearch, PairList, SearchKind};
-use crate::pair_pass::Execution;
+use crate::pair_pass::{for_each_particle, Execution};
 use crate::particles::Particles;
 use crate::profile::{StepProfile, Stopwatch};
 use crate::scheme::{AfterStepContext, FieldContext, RateContext, RateSet, Rates, Scheme};
@@ -524,9 +524,10 @@ impl<const D: usize> Simulation<D> {
             return;
         }
         let p = &mut self.particles;
-        for i in p.fluid() {
-            p.p[i] = scheme.pressure(p.rho[i]);
-        }
+        let (rho, nf) = (&p.rho, p.n_fluid());
+        for_each_particle(self.config.exec, 0..nf, &mut p.p[..nf], |i, p_i| {
+            *p_i = scheme.pressure(rho[i]);
+        });
     }
 }
 
@@ -543,37 +544,39 @@ impl<const D: usize> Simulation<D> {
 }
 
 impl<const D: usize> Stepper for Simulation<D> {
+    // The particle-wise updates below run on the pair passes' execution: each particle's
+    // value depends on its own alone, so the result is the same for any thread count.
+
     fn kick(&mut self, dt: f64) {
-        let p = &mut self.particles;
-        for i in p.fluid() {
-            p.u[i] += self.rates.du[i] * dt;
-        }
+        let (p, exec, du) = (&mut self.particles, self.config.exec, &self.rates.du);
+        let nf = p.n_fluid();
+        for_each_particle(exec, 0..nf, &mut p.u[..nf], |i, u| *u += du[i] * dt);
     }
 
     fn advance_density(&mut self, dt: f64) {
-        let p = &mut self.particles;
-        for i in p.fluid() {
-            p.rho[i] += self.rates.drho[i] * dt;
-        }
+        let (p, exec, rates) = (&mut self.particles, self.config.exec, &self.rates);
+        let nf = p.n_fluid();
+        let step = |field: &mut [f64], rate: &[f64], rows: std::ops::Range<usize>| {
+            for_each_particle(exec, rows, field, |i, f| *f += rate[i] * dt);
+        };
+        step(&mut p.rho[..nf], &rates.drho, 0..nf);
         if self.scheme.evolves_pressure() {
-            for i in p.fluid() {
-                p.p[i] += self.rates.dp[i] * dt;
-            }
+            step(&mut p.p[..nf], &rates.dp, 0..nf);
         }
         if self.config.walls.walls_evolve_density() {
-            for w in p.walls() {
-                p.rho[w] += self.rates.drho[w] * dt;
-            }
+            let walls = p.walls();
+            step(&mut p.rho[walls.clone()], &rates.drho, walls);
         }
     }
 
     fn drift(&mut self, dt: f64) {
-        let p = &mut self.particles;
-        for i in p.fluid() {
-            let u = p.u[i];
-            p.x[i] += u * dt;
-            self.domain.wrap(&mut p.x[i]);
-        }
+        let (p, exec, domain) = (&mut self.particles, self.config.exec, &self.domain);
+        let nf = p.n_fluid();
+        let u = &p.u;
+        for_each_particle(exec, 0..nf, &mut p.x[..nf], |i, x| {
+            *x += u[i] * dt;
+            domain.wrap(x);
+        });
         if !self.config.moving_walls.is_empty() {
             self.config.moving_walls.drift(p, &self.domain, dt);
             // A drift ends the step (kick-drift-kick and Euler drift once): the walls take

@@ -7,12 +7,21 @@
 //! The pressure that builds up as fluid approaches repels it.
 
 use super::BoundaryContext;
+use crate::pair_pass::for_each_particle;
 use crate::particles::Particles;
 
-/// Sets wall pressure from the equation of state and a zero ghost velocity.
+/// Sets wall pressure from the equation of state and the wall's own velocity as its ghost
+/// velocity.
 pub fn apply<const D: usize>(particles: &mut Particles<D>, ctx: &BoundaryContext<'_, D>) {
-    for w in particles.walls() {
-        particles.p[w] = ctx.scheme.pressure(particles.rho[w]);
-        particles.ug[w] = particles.u[w];
-    }
+    let walls = particles.walls();
+    let (rho, u) = (&particles.rho, &particles.u);
+    for_each_particle(
+        ctx.exec,
+        walls.clone(),
+        &mut particles.p[walls.clone()],
+        |w, p| {
+            *p = ctx.scheme.pressure(rho[w]);
+        },
+    );
+    particles.ug[walls.clone()].copy_from_slice(&u[walls]);
 }
