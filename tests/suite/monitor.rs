@@ -175,6 +175,37 @@ fn a_collapsing_pair_is_named_with_its_partner() {
     assert_eq!(r.flagged_ids(), vec![20, 21]);
 }
 
+/// The report says whether the pair it names is still approaching or already moving apart
+/// (`Offender::closing_speed`, `-(u_j - u_i) . e_ij`): a pair caught after its closest
+/// approach is being pushed apart, and the terms pulling it together at that moment did not
+/// bring it there alone.
+#[test]
+fn a_pair_report_says_whether_the_pair_approaches_or_separates() {
+    for (speed, words) in [
+        (0.3, "the pair is approaching at"),
+        (-0.3, "the pair is moving apart at"),
+    ] {
+        let text = taylor_green_text("[monitor]\nmin_pair_distance = 0.2\n");
+        let mut scene = build(&text);
+        let dx = scene.dx;
+        let sim = &mut scene.sim;
+        sim.step().unwrap();
+        // Particle 20 sits 0.05 dx from particle 21 and moves towards it at `speed`
+        // (away from it when negative).
+        sim.particles.x[20] = sim.particles.x[21] + Vector2::new(0.05 * dx, 0.0);
+        sim.particles.u[20] = sim.particles.u[21] + Vector2::new(-speed, 0.0);
+        let r = stop(sim);
+        let o = &r.offenders[0];
+        assert_eq!((o.index, o.partner), (20, Some(21)));
+        let closing = o.closing_speed.expect("a pair has a closing speed");
+        assert!(
+            (closing - speed).abs() < 0.1 * speed.abs(),
+            "closing speed {closing}, set {speed}"
+        );
+        assert!(r.to_string().contains(words), "{r}");
+    }
+}
+
 #[test]
 fn energy_growth_is_caught_and_a_decaying_flow_passes() {
     let text = taylor_green_text("[monitor]\nmax_energy_growth = 0.01\n");

@@ -209,11 +209,13 @@ fn over_four_revolutions_the_free_disc_breaks_up() {
 /// with the check off every 0.05), as the issue asks. Measured: first pair below 0.05 dx at
 /// t = 2.40, stopped at t = 2.80, 0.40 later (before the pair list was brought up to date
 /// after each shift: 2.60 and 4.31, 1.71 later). The report ranks each `d(u)/dt` term by its
-/// share of the pair's closing acceleration; at this stop the pair is already moving apart,
-/// pressure pushing it (-0.28) and the viscosity resisting that (+0.076), so the report names
-/// the viscosity first: the issue's "a report naming pressure" is **not met** on this run
-/// (it was, with pressure +0.045 and viscosity -0.008, at the old stop). The test asserts the
-/// stop's time and that the report ranks both terms. A bound above 0.01 dx would stop the
+/// share of the pair's closing acceleration (each term's rate at the partner minus at the
+/// offender, from all their neighbours). At this stop the pair still approaches (at 0.0113),
+/// pressure pushes it apart (-0.28) and the viscosity pulls it together (+0.076), so the
+/// report names the viscosity first: the issue's "a report naming pressure" is **not met**
+/// on this run (it was, with pressure +0.045 and viscosity -0.008, at the old stop). The test
+/// asserts the stop's time, that the report ranks both terms and that it says the pair
+/// approaches. A bound above 0.01 dx would stop the
 /// shipped dam break, whose surge tongue brings a pair to 0.020 dx. The run without
 /// shifting is not stopped at all: its clumps hold at 0.03–0.1 dx.
 #[test]
@@ -254,6 +256,7 @@ fn the_default_monitor_stops_the_clumping_disc() {
         ranked.contains("pressure") && ranked.contains("viscosity"),
         "{report}"
     );
+    assert!(text.contains("the pair is approaching at"), "{report}");
 }
 
 /// Monaghan's (2000) artificial stress (library scheme `monaghan2000`, effect

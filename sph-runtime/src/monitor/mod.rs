@@ -333,6 +333,13 @@ impl<const D: usize> Monitor<D> {
                     field: c.field.into(),
                     value: c.value,
                     partner: partner.map(|j| p.id[j]),
+                    closing_speed: partner.filter(|_| f.check == Check::PairDistance).and_then(
+                        |j| {
+                            let d = input.ctx.domain.delta(&p.x[c.index], &p.x[j]);
+                            let r = d.norm();
+                            (r > 0.0 && r.is_finite()).then(|| -(p.u[j] - p.u[c.index]).dot(&d) / r)
+                        },
+                    ),
                     terms: match partner {
                         Some(j) if f.check == Check::PairDistance => {
                             terms::pair_breakdown(input.scheme, &input.ctx, c.index, j, c.field)

@@ -118,6 +118,11 @@ pub struct Offender {
     pub value: f64,
     /// For a pair: the id of the other particle.
     pub partner: Option<u64>,
+    /// For a pair: how fast the two approach along the line between them,
+    /// `-(u_j - u_i) . e_ij` (negative: they are moving apart, so they were closest before
+    /// the check and the terms that pull them together now did not bring them there alone).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub closing_speed: Option<f64>,
     /// The rate terms acting on this particle, at the state named by
     /// [`MonitorReport::terms_at`].
     pub terms: Terms,
@@ -309,6 +314,15 @@ impl fmt::Display for MonitorReport {
                 write!(f, " (with particle id {p})")?;
             }
             writeln!(f)?;
+            match o.closing_speed {
+                Some(v) if v < 0.0 => writeln!(
+                    f,
+                    "      the pair is moving apart at {} (it was closer before this check)",
+                    num(-v)
+                )?,
+                Some(v) => writeln!(f, "      the pair is approaching at {}", num(v))?,
+                None => {}
+            }
             match &o.terms {
                 Terms::HandWritten if hand_written => {}
                 Terms::HandWritten => {
