@@ -55,31 +55,35 @@ pub struct Particles<const D: usize> {
 /// a few thousand particles each is large enough to be mapped and unmapped by the allocator).
 impl<const D: usize> Clone for Particles<D> {
     fn clone(&self) -> Self {
-        Self {
-            x: self.x.clone(),
-            u: self.u.clone(),
-            ug: self.ug.clone(),
-            rho: self.rho.clone(),
-            p: self.p.clone(),
-            m: self.m.clone(),
-            id: self.id.clone(),
-            aux: self.aux.clone(),
-            n_fluid: self.n_fluid,
-            n_owned: self.n_owned,
-        }
+        let mut copy = Self::default();
+        copy.clone_from(self);
+        copy
     }
 
     fn clone_from(&mut self, source: &Self) {
-        self.x.clone_from(&source.x);
-        self.u.clone_from(&source.u);
-        self.ug.clone_from(&source.ug);
-        self.rho.clone_from(&source.rho);
-        self.p.clone_from(&source.p);
-        self.m.clone_from(&source.m);
-        self.id.clone_from(&source.id);
-        self.aux.clone_from(&source.aux);
-        self.n_fluid = source.n_fluid;
-        self.n_owned = source.n_owned;
+        // Every field named (no `..`): a new column fails to compile here until it is copied.
+        let Self {
+            x,
+            u,
+            ug,
+            rho,
+            p,
+            m,
+            id,
+            aux,
+            n_fluid,
+            n_owned,
+        } = source;
+        self.x.clone_from(x);
+        self.u.clone_from(u);
+        self.ug.clone_from(ug);
+        self.rho.clone_from(rho);
+        self.p.clone_from(p);
+        self.m.clone_from(m);
+        self.id.clone_from(id);
+        self.aux.clone_from(aux);
+        self.n_fluid = *n_fluid;
+        self.n_owned = *n_owned;
     }
 }
 

@@ -529,9 +529,7 @@ impl<const D: usize> Simulation<D> {
             *p_i = scheme.pressure(rho[i]);
         });
     }
-}
 
-impl<const D: usize> Simulation<D> {
     /// Brings the pair list up to date with the current positions.
     fn update_pairs(&mut self) {
         let search = Stopwatch::start();

@@ -156,17 +156,23 @@ fn periodic_axes_never_breach_the_domain() {
     assert!(scene.sim.monitor().reports().is_empty());
 }
 
-#[test]
-fn a_collapsing_pair_is_named_with_its_partner() {
+/// The Taylor–Green box with a closest-pair bound of 0.2 dx, stepped once, then particle 20
+/// put 0.05 dx from particle 21 moving towards it at `approach` (away when negative), and
+/// stepped into the monitor's stop: the report and `dx`.
+fn close_pair_report(approach: f64) -> (Box<MonitorReport>, f64) {
     let text = taylor_green_text("[monitor]\nmin_pair_distance = 0.2\n");
     let mut scene = build(&text);
     let dx = scene.dx;
     let sim = &mut scene.sim;
     sim.step().unwrap();
-    // Particle 20 sits 0.05 dx from particle 21.
     sim.particles.x[20] = sim.particles.x[21] + Vector2::new(0.05 * dx, 0.0);
-    sim.particles.u[20] = sim.particles.u[21];
-    let r = stop(sim);
+    sim.particles.u[20] = sim.particles.u[21] + Vector2::new(-approach, 0.0);
+    (stop(sim), dx)
+}
+
+#[test]
+fn a_collapsing_pair_is_named_with_its_partner() {
+    let (r, dx) = close_pair_report(0.0);
     assert_eq!((r.check, r.step), (Check::PairDistance, 2));
     let o = &r.offenders[0];
     assert_eq!((o.index, o.partner), (20, Some(21)));
@@ -185,16 +191,7 @@ fn a_pair_report_says_whether_the_pair_approaches_or_separates() {
         (0.3, "the pair is approaching at"),
         (-0.3, "the pair is moving apart at"),
     ] {
-        let text = taylor_green_text("[monitor]\nmin_pair_distance = 0.2\n");
-        let mut scene = build(&text);
-        let dx = scene.dx;
-        let sim = &mut scene.sim;
-        sim.step().unwrap();
-        // Particle 20 sits 0.05 dx from particle 21 and moves towards it at `speed`
-        // (away from it when negative).
-        sim.particles.x[20] = sim.particles.x[21] + Vector2::new(0.05 * dx, 0.0);
-        sim.particles.u[20] = sim.particles.u[21] + Vector2::new(-speed, 0.0);
-        let r = stop(sim);
+        let (r, _) = close_pair_report(speed);
         let o = &r.offenders[0];
         assert_eq!((o.index, o.partner), (20, Some(21)));
         let closing = o.closing_speed.expect("a pair has a closing speed");
