@@ -136,6 +136,7 @@ fn measure(
         per_step.push(started.elapsed());
     }
     let profile = *sim.profile();
+    let median_step = median(&mut per_step);
     let generated_wall: f64 = per_step.iter().map(Duration::as_secs_f64).sum();
     let simulated = sim.time() - t0;
     let p = &sim.particles;
@@ -171,17 +172,13 @@ fn measure(
     // After the memory line: a checkpoint holds a copy of the state while it is written.
     match checkpoint_cost(&scene, &origin) {
         Ok((bytes, mut times)) => {
-            let median = |t: &mut [Duration]| {
-                t.sort_unstable();
-                t[t.len() / 2].as_secs_f64()
-            };
             let write = median(&mut times);
             println!(
                 "checkpoint: {:.0} kB written in {:.2} ms (median of {}: state copy, CBOR, checksum, write, fsync, rename) = {:.2} median steps",
                 bytes as f64 / 1e3,
                 write * 1e3,
                 times.len(),
-                write / median(&mut per_step).max(1e-12)
+                write / median_step.max(1e-12)
             );
         }
         Err(e) => println!("checkpoint: not measured ({e})"),
@@ -189,16 +186,12 @@ fn measure(
     if origin == "builtin:dam_break" && args.scheme.is_none() {
         let resolution = scene.spec.discretisation.resolution;
         let (plain_step, plain_per_second) = plain_baseline(resolution, args);
-        let generated_step = {
-            per_step.sort_unstable();
-            per_step[per_step.len() / 2].as_secs_f64()
-        };
         println!(
             "plain baseline (sph::reference::plain_dam_break at a/dx = {resolution}, serial, run \
              after this scene; `cargo bench --bench baseline` interleaves them): median {:.3} \
              ms per step; this scene / plain: {:.2} per step, {:.2} per simulated second",
             plain_step * 1e3,
-            generated_step / plain_step,
+            median_step / plain_step,
             (generated_wall / simulated) / plain_per_second
         );
     }
@@ -210,6 +203,12 @@ fn measure(
         );
     }
     ExitCode::SUCCESS
+}
+
+/// The median of `times`, in seconds (sorts them).
+fn median(times: &mut [Duration]) -> f64 {
+    times.sort_unstable();
+    times[times.len() / 2].as_secs_f64()
 }
 
 /// The plain hand-written dam break at `resolution`, `args.warmup` then `args.steps` steps:

@@ -68,8 +68,9 @@ pub struct PlainDamBreak {
     mass: f64,
     grid: Grid,
     cell_start: Vec<u32>,
-    /// Buffers kept between steps: the sort's cursor per cell, its order, and the arrays it
-    /// permutes into.
+    /// Buffers kept between steps: each particle's cell, the sort's cursor per cell, its
+    /// order, and the arrays it permutes into.
+    cells: Vec<u32>,
     scratch_cell: Vec<u32>,
     order: Vec<u32>,
     scratch_vectors: Vec<[f64; 2]>,
@@ -167,6 +168,7 @@ impl PlainDamBreak {
                 n_cells,
             },
             cell_start: Vec::new(),
+            cells: Vec::new(),
             scratch_cell: Vec::new(),
             order: Vec::new(),
             scratch_vectors: Vec::new(),
@@ -217,12 +219,12 @@ impl PlainDamBreak {
     fn sort(&mut self) {
         let grid = self.grid;
         let nc = grid.n_cells[0] * grid.n_cells[1];
-        let cells: Vec<u32> = (self.x.iter())
-            .map(|x| {
-                let c = grid.cell_of(x);
-                (c[1] * grid.n_cells[0] + c[0]) as u32
-            })
-            .collect();
+        let mut cells = std::mem::take(&mut self.cells);
+        cells.clear();
+        cells.extend(self.x.iter().map(|x| {
+            let c = grid.cell_of(x);
+            (c[1] * grid.n_cells[0] + c[0]) as u32
+        }));
         self.cell_start.clear();
         self.cell_start.resize(nc + 1, 0);
         for &c in &cells {
@@ -255,6 +257,7 @@ impl PlainDamBreak {
         permute(&mut self.rho_old, scalars, &order);
         permute(&mut self.wall, &mut self.scratch_flags, &order);
         self.order = order;
+        self.cells = cells;
     }
 
     /// The fused pass: `du/dt` and `drho/dt` of every particle, each pair once (a cell with
@@ -344,8 +347,8 @@ impl PlainDamBreak {
         // u^{n+1} = u^{n-1} + 2 dt a^n (an Euler step u^n + dt a^n every EULER_EVERY steps),
         // x^{n+1} = x^n + dt u^n + dt^2/2 a^n; the density as the velocity.
         #[allow(clippy::manual_is_multiple_of)] // `is_multiple_of` is newer than the MSRV
-        let euler = self.steps % EULER_EVERY == 0;
-        let (lag, span) = if euler { (false, dt) } else { (true, 2.0 * dt) };
+        let lag = self.steps % EULER_EVERY != 0;
+        let span = if lag { 2.0 * dt } else { dt };
         for k in 0..self.x.len() {
             let rho_base = if lag { self.rho_old[k] } else { self.rho[k] };
             let rho_new = rho_base + span * self.drho[k];
