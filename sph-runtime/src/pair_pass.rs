@@ -10,6 +10,7 @@
 //! re-ordering) belong here, behind the same signature.
 
 use crate::neighbours::PairList;
+use crate::vector::Vector;
 use rayon::prelude::*;
 use std::ops::Range;
 
@@ -60,13 +61,8 @@ pub fn for_each_row<A, I, P>(
     I: Fn(usize) -> A + Sync,
     P: Fn(usize, usize, &mut A) + Sync,
 {
-    assert_eq!(
-        out.len(),
-        rows.len(),
-        "output length must match the row range"
-    );
     let start = rows.start;
-    let fold_chunk = |c: usize, chunk: &mut [A]| {
+    run_chunks(exec, rows, out, |c, chunk| {
         for (k, slot) in chunk.iter_mut().enumerate() {
             let i = start + c * ROW_CHUNK + k;
             let mut acc = init(i);
@@ -75,7 +71,111 @@ pub fn for_each_row<A, I, P>(
             }
             *slot = acc;
         }
-    };
+    });
+}
+
+/// A neighbour `j` of a row `i`, with the pair's geometry and the kernel at it.
+#[derive(Clone, Copy, Debug)]
+pub struct Neighbour<const D: usize> {
+    pub j: usize,
+    /// `dx_ij = x_j - x_i`, across a periodic boundary where the box has one.
+    pub dx: Vector<D>,
+    /// `r^2 = |dx_ij|^2`.
+    pub r2: f64,
+    /// `W(r)` and `F(r) = -(1/r) dW/dr`.
+    pub w: f64,
+    pub f: f64,
+}
+
+/// [`for_each_row`] for a pass that reads the kernel at each pair: the row's `dx_ij` and
+/// `r^2` are gathered first, the kernel is evaluated over the whole row in one call
+/// ([`crate::kernel::Kernel::w_f_row`]), and then `pair(i, &neighbour, acc)` folds the row in
+/// column order. The kernel's values are the same bits as one call per pair; what changes is
+/// that the fold loop holds no call, so its sums stay in registers (measured by
+/// `cargo bench --bench shifting`).
+///
+/// ```
+/// use sph_runtime::kernel::{Kernel, KernelChoice, KernelDef};
+/// use sph_runtime::neighbours::PairList;
+/// use sph_runtime::pair_pass::{for_each_row_with_kernel, Execution, Neighbourhood};
+/// use sph_runtime::{Domain, Vector2};
+///
+/// /// The kernel sums `sum_j W_ij` of two particles half a smoothing length apart.
+/// fn kernel_sums(def: &'static KernelDef) -> Vec<f64> {
+///     let x = [Vector2::new(0.0, 0.0), Vector2::new(0.5, 0.0)];
+///     let pairs = PairList::from_rows(&[vec![1u32], vec![0]]);
+///     let domain = Domain::new(Vector2::new(-1.0, -1.0), Vector2::new(2.0, 1.0));
+///     let kernel = Kernel::new(KernelChoice::of(def), 1.0, 2);
+///     let around = Neighbourhood { pairs: &pairs, domain: &domain, kernel: &kernel,
+///                                  exec: Execution::Serial };
+///     let mut sums = vec![0.0; 2];
+///     for_each_row_with_kernel(&around, &x, 0..2, &mut sums, |_| 0.0, |_, n, s| *s += n.w);
+///     sums
+/// }
+/// ```
+pub fn for_each_row_with_kernel<const D: usize, A, I, P>(
+    around: &Neighbourhood<'_, D>,
+    x: &[Vector<D>],
+    rows: Range<usize>,
+    out: &mut [A],
+    init: I,
+    pair: P,
+) where
+    A: Send,
+    I: Fn(usize) -> A + Sync,
+    P: Fn(usize, &Neighbour<D>, &mut A) + Sync,
+{
+    let start = rows.start;
+    let Neighbourhood {
+        pairs,
+        domain,
+        kernel,
+        exec,
+    } = *around;
+    run_chunks(exec, rows, out, |c, chunk| {
+        // One set of row buffers per work item, grown to its longest row.
+        let (mut dx, mut r2, mut w, mut f) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+        for (k, slot) in chunk.iter_mut().enumerate() {
+            let i = start + c * ROW_CHUNK + k;
+            let row = pairs.row(i);
+            dx.clear();
+            r2.clear();
+            for &j in row {
+                let d = domain.delta(&x[i], &x[j as usize]);
+                r2.push(d.norm_squared());
+                dx.push(d);
+            }
+            w.resize(row.len(), 0.0);
+            f.resize(row.len(), 0.0);
+            kernel.w_f_row(&r2, &mut w, &mut f);
+            let mut acc = init(i);
+            for (n, &j) in row.iter().enumerate() {
+                let neighbour = Neighbour {
+                    j: j as usize,
+                    dx: dx[n],
+                    r2: r2[n],
+                    w: w[n],
+                    f: f[n],
+                };
+                pair(i, &neighbour, &mut acc);
+            }
+            *slot = acc;
+        }
+    });
+}
+
+/// Runs `fold_chunk(c, chunk)` over the chunks of `ROW_CHUNK` rows of `out` (chunk `c` holds
+/// rows `rows.start + c * ROW_CHUNK ..`), serially or on the rayon pool.
+fn run_chunks<A, C>(exec: Execution, rows: Range<usize>, out: &mut [A], fold_chunk: C)
+where
+    A: Send,
+    C: Fn(usize, &mut [A]) + Sync,
+{
+    assert_eq!(
+        out.len(),
+        rows.len(),
+        "output length must match the row range"
+    );
     match exec {
         Execution::Serial => out
             .chunks_mut(ROW_CHUNK)

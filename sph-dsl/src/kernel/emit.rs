@@ -183,6 +183,7 @@ pub fn descriptor(item: &KernelItem, k: &Lowered, placement: Placement) -> Token
         .unwrap_or_default();
     let source = format!("kernel {} {{ {} }}", item.name, item.text);
     let eval = evaluation(k, quote!(scales), quote!(r2));
+    let eval_one = evaluation(k, quote!(scales), quote!(*r2));
     let attrs = &item.attrs;
     let head = match placement {
         Placement::Item => {
@@ -211,6 +212,14 @@ pub fn descriptor(item: &KernelItem, k: &Lowered, placement: Placement) -> Token
                     #eval
                 }
                 eval
+            },
+            eval_row: {
+                fn eval_row(scales: &#rt::kernel::Scales, r2: &[f64], w: &mut [f64], f: &mut [f64]) {
+                    for ((r2, w), f) in r2.iter().zip(w).zip(f) {
+                        (*w, *f) = #eval_one;
+                    }
+                }
+                eval_row
             },
         };
     }

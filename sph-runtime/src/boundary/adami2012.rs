@@ -17,8 +17,7 @@
 //! does not read `ug` (no viscous term active), its sum is skipped and `ug_w` is left as is.
 
 use super::BoundaryContext;
-use crate::kernel::SmoothingKernel;
-use crate::pair_pass::for_each_row;
+use crate::pair_pass::{for_each_row_with_kernel, Neighbourhood};
 use crate::particles::Particles;
 use crate::vector::Vector;
 
@@ -45,18 +44,24 @@ pub fn apply<const D: usize>(particles: &mut Particles<D>, ctx: &BoundaryContext
     let ghost = ctx.scheme.reads_ghost_velocity();
     {
         let p: &Particles<D> = particles;
-        for_each_row(
-            ctx.exec,
-            ctx.pairs,
+        let around = Neighbourhood {
+            pairs: ctx.pairs,
+            domain: ctx.domain,
+            kernel: ctx.kernel,
+            exec: ctx.exec,
+        };
+        for_each_row_with_kernel(
+            &around,
+            &p.x,
             walls.clone(),
             &mut sums,
             |_| zero,
-            |w, f, s| {
+            |_, n, s| {
+                let f = n.j;
                 if f >= nf {
                     return; // wall neighbours do not contribute
                 }
-                let dx = ctx.domain.delta(&p.x[w], &p.x[f]); // x_f - x_w
-                let wf = ctx.kernel.w(dx.norm_squared());
+                let (dx, wf) = (n.dx, n.w); // x_f - x_w
                 s.w += wf;
                 s.pw += p.p[f] * wf;
                 s.rho_r_w -= dx * (p.rho[f] * wf);

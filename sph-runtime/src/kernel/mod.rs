@@ -106,6 +106,12 @@ pub struct Scales {
 /// `(W, F)` from the scales and `r^2`: a kernel's compiled evaluation.
 pub type Eval = fn(&Scales, f64) -> (f64, f64);
 
+/// `w[k], f[k] = W, F` of `r2[k]` for every `k` of a row: the same evaluation as [`Eval`]
+/// looped over a row's neighbours, so a runtime pair pass makes one indirect call per row
+/// rather than one per pair (a call per pair spills every register the pass holds its sums
+/// in, and keeps the loop from being vectorised). The three slices have one length.
+pub type EvalRow = fn(&Scales, &[f64], &mut [f64], &mut [f64]);
+
 /// A kernel, as the compiler writes it from a kernel item.
 #[derive(Debug)]
 pub struct KernelDef {
@@ -131,6 +137,8 @@ pub struct KernelDef {
     pub source: &'static str,
     /// The compiled evaluation of [`KernelDef::pieces`].
     pub eval: Eval,
+    /// [`KernelDef::eval`] over a row of `r^2` values, bit for bit the same.
+    pub eval_row: EvalRow,
 }
 
 impl PartialEq for KernelDef {
@@ -250,6 +258,20 @@ impl Kernel {
         &self.scales
     }
 
+    /// `w[k], f[k] = W, F` of `r2[k]` for every `k`: [`SmoothingKernel::w_f`] over a row of
+    /// neighbours in one call, bit for bit the same values.
+    ///
+    /// # Panics
+    /// When the three slices differ in length.
+    #[inline]
+    pub fn w_f_row(&self, r2: &[f64], w: &mut [f64], f: &mut [f64]) {
+        assert!(
+            w.len() == r2.len() && f.len() == r2.len(),
+            "a row's r^2, W and F have one length"
+        );
+        (self.def.eval_row)(&self.scales, r2, w, f)
+    }
+
     /// True when this is the kernel `def` (at any smoothing length).
     #[inline(always)]
     pub fn is(&self, def: &'static KernelDef) -> bool {
@@ -355,6 +377,11 @@ pub(crate) mod test_kernel {
         flops: [16, 12, 20],
         source: "",
         eval: |s, r2| super::evaluate_pieces(&WENDLAND_C2, s, r2),
+        eval_row: |s, r2, w, f| {
+            for ((r2, w), f) in r2.iter().zip(w).zip(f) {
+                (*w, *f) = super::evaluate_pieces(&WENDLAND_C2, s, *r2);
+            }
+        },
     };
 
     pub fn wendland_c2() -> KernelChoice {

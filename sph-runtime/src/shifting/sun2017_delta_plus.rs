@@ -77,7 +77,7 @@ use crate::domain::Domain;
 use crate::free_surface::{FreeSurface, SurfaceClass, SurfaceSums};
 use crate::kernel::{Kernel, SmoothingKernel};
 use crate::neighbours::PairList;
-use crate::pair_pass::{for_each_row, Execution, Neighbourhood};
+use crate::pair_pass::{for_each_row, for_each_row_with_kernel, Execution, Neighbourhood};
 use crate::particles::Particles;
 use crate::vector::Vector;
 
@@ -189,7 +189,7 @@ impl Shifting {
             w_dp,
             nf,
         };
-        let sums = self.sums_with_power(&rows, around, kernel);
+        let sums = self.sums_with_power(&rows, around);
         let coef = self.beta * h * u_scale * dt;
         let cap = self.max_shift * spacing;
         let reach2 = (self.wall_reach * spacing).powi(2);
@@ -236,24 +236,22 @@ impl Shifting {
     /// [`Shifting::sums`] with the anti-clumping power: Lind's `n = 4` (the default) as two
     /// squarings, compiled as such (`powi` with an exponent known only at run time is a
     /// library call per pair).
-    fn sums_with_power<const D: usize, K: SmoothingKernel>(
+    fn sums_with_power<const D: usize>(
         &self,
         rows: &Rows<'_, D>,
         around: &Neighbourhood<'_, D>,
-        k: &K,
     ) -> Vec<Sums<D>> {
         match self.anti_clumping_n {
-            4 => self.sums(rows, around, k, |q| (q * q) * (q * q)),
-            n => self.sums(rows, around, k, |q| q.powi(n)),
+            4 => self.sums(rows, around, |q| (q * q) * (q * q)),
+            n => self.sums(rows, around, |q| q.powi(n)),
         }
     }
 
-    /// The sums of every fluid row with kernel `k`; `power(q)` is `q^n`.
-    fn sums<const D: usize, K: SmoothingKernel>(
+    /// The sums of every fluid row; `power(q)` is `q^n`.
+    fn sums<const D: usize>(
         &self,
         rows: &Rows<'_, D>,
         around: &Neighbourhood<'_, D>,
-        k: &K,
         power: impl Fn(f64) -> f64 + Sync,
     ) -> Vec<Sums<D>> {
         let Rows {
@@ -263,21 +261,18 @@ impl Shifting {
             w_dp,
             nf,
         } = *rows;
-        let domain = around.domain;
-        let support2 = k.support().powi(2);
+        let support2 = around.kernel.support().powi(2);
         let inv_w_dp = 1.0 / w_dp;
         let aware = self.free_surface.is_some();
         let mut sums = vec![Sums::<D>::default(); nf];
-        for_each_row(
-            around.exec,
-            around.pairs,
+        for_each_row_with_kernel(
+            around,
+            &p.x,
             0..nf,
             &mut sums,
             |_| Sums::default(),
-            |i, j, s| {
-                let dx = domain.delta(&p.x[i], &p.x[j]);
-                let r2 = dx.norm_squared();
-                let (w, f) = k.w_f(r2);
+            |_, n, s| {
+                let (j, dx, r2, w, f) = (n.j, n.dx, n.r2, n.w, n.f);
                 let vj = volumes[j];
                 let factor = if self.anti_clumping {
                     1.0 + self.anti_clumping_r * power(w * inv_w_dp)
@@ -330,17 +325,16 @@ fn kernel_sum_change<const D: usize>(
     let w0 = kernel.w(0.0);
     // (c_i, S_i)
     let mut sums = vec![(0.0, 0.0); nf];
-    for_each_row(
-        exec,
-        pairs,
+    for_each_row_with_kernel(
+        around,
+        &p.x,
         0..nf,
         &mut sums,
         |i| (-before[i], w0),
-        |i, j, (change, shepard)| {
-            let w = kernel.w(domain.delta(&p.x[i], &p.x[j]).norm_squared());
-            *change += p.m[j] * w;
-            if j < nf {
-                *shepard += w;
+        |_, n, (change, shepard)| {
+            *change += p.m[n.j] * n.w;
+            if n.j < nf {
+                *shepard += n.w;
             }
         },
     );
