@@ -212,3 +212,27 @@ where
             .for_each(|(k, a)| f(start + k, a)),
     }
 }
+
+/// Applies `f(k, &mut items[k])` to every item, each one a work item of its own: for work
+/// already cut into chunks (the neighbour search's rows, [`crate::neighbours`]).
+pub fn for_each_item<T, F>(exec: Execution, items: &mut [T], f: F)
+where
+    T: Send,
+    F: Fn(usize, &mut T) + Sync,
+{
+    match exec {
+        Execution::Serial => items.iter_mut().enumerate().for_each(|(k, t)| f(k, t)),
+        Execution::Parallel => items.par_iter_mut().enumerate().for_each(|(k, t)| f(k, t)),
+    }
+}
+
+/// True when `pred(i)` holds for some particle `i` of `rows`.
+pub fn any_particle<P>(exec: Execution, rows: Range<usize>, pred: P) -> bool
+where
+    P: Fn(usize) -> bool + Sync,
+{
+    match exec {
+        Execution::Serial => rows.into_iter().any(pred),
+        Execution::Parallel => rows.into_par_iter().with_min_len(ROW_CHUNK).any(&pred),
+    }
+}

@@ -146,7 +146,7 @@ impl<const D: usize> Simulation<D> {
         let mut particles = particles;
         let mut config = config;
         config.moving_walls.set_velocity(&mut particles, 0.0);
-        let search = make_search(config.search, kernel.support());
+        let search = make_search(config.search, kernel.support(), config.exec);
         let rate_passes = RatePasses::of(scheme.as_ref());
         let mut sim = Self {
             profile: StepProfile::default(),
@@ -286,7 +286,7 @@ impl<const D: usize> Simulation<D> {
         self.config.moving_walls.acceleration = state.wall_acceleration;
         self.surface_classes = state.surface_classes;
         self.monitor = state.monitor;
-        self.search = make_search(self.config.search, self.kernel.support());
+        self.search = make_search(self.config.search, self.kernel.support(), self.config.exec);
         // The pair list the positions give (rows sorted, so the same for every search) is
         // the one the run had.
         self.pairs_stale = true;

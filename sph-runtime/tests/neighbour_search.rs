@@ -12,6 +12,7 @@ use sph_runtime::neighbours::{
     brute_force, make_search, CellListRebuild, IncrementalBins, NeighbourSearch, PairList,
     SearchKind, VerletList,
 };
+use sph_runtime::pair_pass::Execution;
 use sph_runtime::{Domain, Vector};
 
 fn v2(x: f64, y: f64) -> Vector<2> {
@@ -144,7 +145,7 @@ fn rebuild_equals_brute_force_with_two_cells_on_periodic_axes() {
     assert_rebuild_exact(&x, &domain, r, "2 x 2 periodic cells");
     // The same sets through the other searches.
     for kind in [SearchKind::Incremental, SearchKind::Verlet { skin: 0.02 }] {
-        let mut s = make_search::<2>(kind, r);
+        let mut s = make_search::<2>(kind, r, Execution::Parallel);
         assert_eq!(once(s.as_mut(), &x, &domain), brute_force(&x, &domain, r));
     }
 }
@@ -191,7 +192,7 @@ fn pair_at_exactly_r_is_excluded() {
             SearchKind::Incremental,
             SearchKind::Verlet { skin: 0.03 },
         ] {
-            let mut s = make_search::<2>(kind, r);
+            let mut s = make_search::<2>(kind, r, Execution::Serial);
             assert_eq!(&once(s.as_mut(), &x, domain), expect, "{}", s.name());
         }
     }
@@ -433,10 +434,17 @@ fn make_search_builds_each_kind() {
         SearchKind::Incremental,
         SearchKind::Verlet { skin: 0.03 },
     ] {
-        let mut s = make_search::<2>(kind, r);
-        assert_eq!(s.radius(), r);
-        assert_eq!(once(s.as_mut(), &x, &domain), expect, "{}", s.name());
-        names.push(s.name());
+        for exec in [Execution::Serial, Execution::Parallel] {
+            let mut s = make_search::<2>(kind, r, exec);
+            assert_eq!(s.radius(), r);
+            assert_eq!(
+                once(s.as_mut(), &x, &domain),
+                expect,
+                "{} {exec:?}",
+                s.name()
+            );
+            names.push(s.name());
+        }
     }
     names.sort_unstable();
     names.dedup();

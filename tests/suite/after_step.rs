@@ -79,12 +79,17 @@ fn shifting_in_the_language_equals_the_runtime_shifting() {
 fn after_every_shifted_step_the_pair_list_is_that_of_the_positions() {
     use sph_runtime::kernel::SmoothingKernel;
     use sph_runtime::neighbours::{make_search, PairList, SearchKind};
+    use sph_runtime::pair_pass::Execution;
     for runtime in [true, false] {
         let mut spec = taylor_green(runtime, true);
         spec.discretisation.resolution = 24;
         spec.discretisation.verlet_skin = Some(0.02);
         let mut scene = spec.build().unwrap_or_else(|e| panic!("{e}"));
-        let mut fresh = make_search(SearchKind::Rebuild, scene.sim.kernel().support());
+        let mut fresh = make_search(
+            SearchKind::Rebuild,
+            scene.sim.kernel().support(),
+            Execution::Serial,
+        );
         let mut pairs = PairList::default();
         let mut stale = Vec::new();
         for step in 1..=60 {

@@ -56,8 +56,8 @@
 use super::row_chunks::RowChunks;
 use super::{CellGrid, NeighbourSearch, PairList};
 use crate::domain::Domain;
+use crate::pair_pass::{for_each_particle, Execution};
 use crate::vector::Vector;
-use rayon::prelude::*;
 
 /// Fills `pairs` with the candidates `row(i)` (each sorted ascending) of particles `0..n` that
 /// lie within `radius` of `x_i`, in row order, through the buffers `chunks`.
@@ -154,6 +154,13 @@ impl<const D: usize> IncrementalBins<D> {
         }
     }
 
+    /// The same search with its rows found on `exec` (parallel unless told otherwise); the
+    /// list is the same either way.
+    pub fn with_execution(mut self, exec: Execution) -> Self {
+        self.chunks.exec = exec;
+        self
+    }
+
     /// Particles whose bin changed in the last update (all of them after a full build).
     pub fn last_changed(&self) -> usize {
         self.last_changed
@@ -180,23 +187,23 @@ impl<const D: usize> IncrementalBins<D> {
         self.grid = CellGrid::new(domain, self.radius);
         self.domain = Some(domain.clone());
         let grid = &self.grid;
-        self.cell_of = x.par_iter().map(|p| grid.cell(p) as u32).collect();
+        let exec = self.chunks.exec;
+        self.cell_of = vec![0; n];
+        for_each_particle(exec, 0..n, &mut self.cell_of, |i, c| {
+            *c = grid.cell(&x[i]) as u32;
+        });
         self.members = vec![Vec::new(); grid.len()];
         for (i, &c) in self.cell_of.iter().enumerate() {
             self.members[c as usize].push(i as u32);
         }
         let members = &self.members;
-        self.candidates = (0..n)
-            .into_par_iter()
-            .map(|i| {
-                let mut row = Vec::new();
-                grid.for_each_stencil_cell(&grid.coords(&x[i]), |c| {
-                    row.extend(members[c].iter().copied().filter(|&j| j as usize != i));
-                });
-                row.sort_unstable();
-                row
-            })
-            .collect();
+        self.candidates = vec![Vec::new(); n];
+        for_each_particle(exec, 0..n, &mut self.candidates, |i, row| {
+            grid.for_each_stencil_cell(&grid.coords(&x[i]), |c| {
+                row.extend(members[c].iter().copied().filter(|&j| j as usize != i));
+            });
+            row.sort_unstable();
+        });
         self.is_changed = vec![false; n];
         self.last_changed = n;
         self.full_builds += 1;
@@ -212,12 +219,14 @@ impl<const D: usize> IncrementalBins<D> {
             new_cell,
             changed,
             is_changed,
+            chunks,
             ..
         } = self;
         // 1. New bins; the particles whose bin changed.
-        x.par_iter()
-            .map(|p| grid.cell(p) as u32)
-            .collect_into_vec(new_cell);
+        new_cell.resize(x.len(), 0);
+        for_each_particle(chunks.exec, 0..x.len(), new_cell, |i, c| {
+            *c = grid.cell(&x[i]) as u32;
+        });
         changed.clear();
         changed
             .extend((0..x.len() as u32).filter(|&i| new_cell[i as usize] != cell_of[i as usize]));

@@ -30,6 +30,7 @@ pub use rebuild::CellListRebuild;
 pub use verlet::VerletList;
 
 use crate::domain::Domain;
+use crate::pair_pass::Execution;
 use crate::vector::Vector;
 
 /// Something that keeps a [`PairList`] current as particles move.
@@ -56,11 +57,16 @@ pub enum SearchKind {
     },
 }
 
-/// Builds the neighbour search `kind` for interaction radius `radius`.
-pub fn make_search<const D: usize>(kind: SearchKind, radius: f64) -> Box<dyn NeighbourSearch<D>> {
+/// Builds the neighbour search `kind` for interaction radius `radius`, its rows found on
+/// `exec` (the list is the same for either).
+pub fn make_search<const D: usize>(
+    kind: SearchKind,
+    radius: f64,
+    exec: Execution,
+) -> Box<dyn NeighbourSearch<D>> {
     match kind {
-        SearchKind::Rebuild => Box::new(CellListRebuild::new(radius)),
-        SearchKind::Incremental => Box::new(IncrementalBins::new(radius)),
-        SearchKind::Verlet { skin } => Box::new(VerletList::new(radius, skin)),
+        SearchKind::Rebuild => Box::new(CellListRebuild::new(radius).with_execution(exec)),
+        SearchKind::Incremental => Box::new(IncrementalBins::new(radius).with_execution(exec)),
+        SearchKind::Verlet { skin } => Box::new(VerletList::new(radius, skin).with_execution(exec)),
     }
 }

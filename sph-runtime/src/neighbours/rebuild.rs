@@ -6,6 +6,7 @@
 use super::row_chunks::RowChunks;
 use super::{CellGrid, NeighbourSearch, PairList};
 use crate::domain::Domain;
+use crate::pair_pass::Execution;
 use crate::vector::Vector;
 
 /// Rebuilds the pair list from scratch at every update.
@@ -24,6 +25,13 @@ impl<const D: usize> CellListRebuild<D> {
             grid: None,
             chunks: RowChunks::default(),
         }
+    }
+
+    /// The same search with its rows found on `exec` (parallel unless told otherwise); the
+    /// list is the same either way.
+    pub fn with_execution(mut self, exec: Execution) -> Self {
+        self.chunks.exec = exec;
+        self
     }
 }
 

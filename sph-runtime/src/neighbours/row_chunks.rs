@@ -2,13 +2,14 @@
 //! one update to the next.
 //!
 //! The rows `0..n` are cut into chunks of [`CHUNK`] rows; each chunk's rows are written, in
-//! order, into that chunk's own buffer (in parallel over chunks), and the buffers are then
-//! concatenated in chunk order. The list is therefore the same for any thread count. The
+//! order, into that chunk's own buffer (over the chunks in parallel, or one after another
+//! for [`Execution::Serial`]), and the buffers are then concatenated in chunk order. The
+//! list is therefore the same for any thread count and either execution. The
 //! buffers keep their capacity between updates, so a step's search allocates nothing once
 //! the pair count has settled (it did allocate and regrow one buffer per chunk every step).
 
 use super::PairList;
-use rayon::prelude::*;
+use crate::pair_pass::{for_each_item, Execution};
 
 /// Rows per parallel work item.
 pub const CHUNK: usize = 512;
@@ -20,10 +21,11 @@ struct Chunk {
     cols: Vec<u32>,
 }
 
-/// The per-chunk buffers of a neighbour search.
+/// The per-chunk buffers of a neighbour search, and how its chunks run.
 #[derive(Clone, Debug, Default)]
 pub struct RowChunks {
     chunks: Vec<Chunk>,
+    pub exec: Execution,
 }
 
 impl RowChunks {
@@ -35,25 +37,22 @@ impl RowChunks {
     {
         let n_chunks = n.div_ceil(CHUNK);
         self.chunks.resize_with(n_chunks, Chunk::default);
-        self.chunks[..n_chunks]
-            .par_iter_mut()
-            .enumerate()
-            .for_each(|(c, chunk)| {
-                // Owned while written: pushes to a local vector compile to tighter code than
-                // pushes through `&mut chunk.cols` (measured: 40% more instructions).
-                let (mut counts, mut cols) = (
-                    std::mem::take(&mut chunk.counts),
-                    std::mem::take(&mut chunk.cols),
-                );
-                counts.clear();
-                cols.clear();
-                for i in c * CHUNK..((c + 1) * CHUNK).min(n) {
-                    let start = cols.len();
-                    row(i, &mut cols);
-                    counts.push((cols.len() - start) as u32);
-                }
-                *chunk = Chunk { counts, cols };
-            });
+        for_each_item(self.exec, &mut self.chunks[..n_chunks], |c, chunk| {
+            // Owned while written: pushes to a local vector compile to tighter code than
+            // pushes through `&mut chunk.cols` (measured: 40% more instructions).
+            let (mut counts, mut cols) = (
+                std::mem::take(&mut chunk.counts),
+                std::mem::take(&mut chunk.cols),
+            );
+            counts.clear();
+            cols.clear();
+            for i in c * CHUNK..((c + 1) * CHUNK).min(n) {
+                let start = cols.len();
+                row(i, &mut cols);
+                counts.push((cols.len() - start) as u32);
+            }
+            *chunk = Chunk { counts, cols };
+        });
         pairs.cols.clear();
         pairs.offsets.clear();
         pairs.offsets.reserve(n + 1);
@@ -88,5 +87,36 @@ mod tests {
                 .collect();
             assert_eq!(pairs, PairList::from_rows(&rows), "n = {n}");
         }
+    }
+
+    /// A serial search writes every row on the calling thread, outside the rayon pool (the
+    /// `threads = "serial"` of a scene, and serial benchmarks, mean it), and gives the list
+    /// a parallel one gives.
+    #[test]
+    fn a_serial_fill_runs_on_the_calling_thread_and_gives_the_same_list() {
+        let n = 4 * CHUNK;
+        let row = |i: usize, cols: &mut Vec<u32>| cols.extend([(i as u32 + 1) % n as u32]);
+        let mut lists = Vec::new();
+        for exec in [Execution::Serial, Execution::Parallel] {
+            let mut chunks = RowChunks {
+                exec,
+                ..RowChunks::default()
+            };
+            let pool_rows = std::sync::atomic::AtomicUsize::new(0);
+            let mut pairs = PairList::default();
+            chunks.fill(n, &mut pairs, |i, cols| {
+                if rayon::current_thread_index().is_some() {
+                    pool_rows.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                }
+                row(i, cols)
+            });
+            let on_pool = pool_rows.into_inner();
+            match exec {
+                Execution::Serial => assert_eq!(on_pool, 0, "rows written on the pool"),
+                Execution::Parallel => assert_eq!(on_pool, n, "rows written off the pool"),
+            }
+            lists.push(pairs);
+        }
+        assert_eq!(lists[0], lists[1]);
     }
 }

@@ -37,8 +37,8 @@ use super::rebuild::search_binned;
 use super::row_chunks::RowChunks;
 use super::{CellGrid, NeighbourSearch, PairList};
 use crate::domain::Domain;
+use crate::pair_pass::{any_particle, Execution};
 use crate::vector::Vector;
-use rayon::prelude::*;
 
 /// A Verlet (skin) neighbour list.
 #[derive(Clone, Debug)]
@@ -79,6 +79,13 @@ impl<const D: usize> VerletList<D> {
         }
     }
 
+    /// The same search with its rows found on `exec` (parallel unless told otherwise); the
+    /// list is the same either way.
+    pub fn with_execution(mut self, exec: Execution) -> Self {
+        self.chunks.exec = exec;
+        self
+    }
+
     /// The skin `s`.
     pub fn skin(&self) -> f64 {
         self.skin
@@ -106,9 +113,10 @@ impl<const D: usize> VerletList<D> {
         }
         let half = 0.5 * self.skin;
         let limit = half * half * (1.0 - 1e-12);
-        x.par_iter()
-            .zip(self.x_ref.par_iter())
-            .any(|(xi, x0)| domain.delta(x0, xi).norm_squared() > limit)
+        let x_ref = &self.x_ref;
+        any_particle(self.chunks.exec, 0..x.len(), |i| {
+            domain.delta(&x_ref[i], &x[i]).norm_squared() > limit
+        })
     }
 
     fn build(&mut self, x: &[Vector<D>], domain: &Domain<D>) {
