@@ -34,7 +34,7 @@
 
 use crate::kernel::SmoothingKernel;
 use crate::linalg::{inverse_or_identity, min_symmetric_eigenvalue, Matrix};
-use crate::pair_pass::{for_each_row, for_each_row_with_kernel, Neighbourhood};
+use crate::pair_pass::{for_each_row, Neighbourhood};
 use crate::particles::Particles;
 use crate::vector::Vector;
 
@@ -212,15 +212,20 @@ impl FreeSurface {
         p: &Particles<D>,
         around: &Neighbourhood<'_, D>,
     ) -> Vec<SurfacePoint<D>> {
+        let (domain, kernel) = (around.domain, around.kernel);
         let nf = p.n_fluid();
         let mut sums = vec![SurfaceSums::<D>::default(); nf];
-        for_each_row_with_kernel(
-            around,
-            &p.x,
+        for_each_row(
+            around.exec,
+            around.pairs,
             0..nf,
             &mut sums,
             |_| SurfaceSums::default(),
-            |_, n, s| s.add(&n.dx, n.f, p.volume(n.j)),
+            |i, j, s| {
+                let dx = domain.delta(&p.x[i], &p.x[j]);
+                let (_, f) = kernel.w_f(dx.norm_squared());
+                s.add(&dx, f, p.volume(j));
+            },
         );
         sums.iter().map(|s| self.classify(s)).collect()
     }

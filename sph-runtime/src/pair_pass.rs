@@ -91,8 +91,12 @@ pub struct Neighbour<const D: usize> {
 /// `r^2` are gathered first, the kernel is evaluated over the whole row in one call
 /// ([`crate::kernel::Kernel::w_f_row`]), and then `pair(i, &neighbour, acc)` folds the row in
 /// column order. The kernel's values are the same bits as one call per pair; what changes is
-/// that the fold loop holds no call, so its sums stay in registers (measured by
-/// `cargo bench --bench shifting`).
+/// that the fold loop holds no call, so its sums stay in registers. It pays only for a pass
+/// that reads the kernel at every pair and holds many sums: the shifting pass (surface-aware
+/// shifting 80-84% -> 74-76% above the unshifted step, `cargo bench --bench shifting`). A
+/// light pass is faster with a call per pair (the free-surface detection, by about 4%), and
+/// so is a pass that skips most of its pairs: Adami's wall rows, whose wall neighbours do not
+/// contribute, took 10% of a dam-break step batched against 3.2% per pair (`sph bench`).
 ///
 /// ```
 /// use sph_runtime::kernel::{Kernel, KernelChoice, KernelDef};
@@ -226,13 +230,16 @@ where
     }
 }
 
-/// True when `pred(i)` holds for some particle `i` of `rows`.
-pub fn any_particle<P>(exec: Execution, rows: Range<usize>, pred: P) -> bool
+/// True when `pred(a_i, b_i)` holds for some `i` of two per-particle columns (zipped to the
+/// shorter).
+pub fn any_zipped<T, U, P>(exec: Execution, a: &[T], b: &[U], pred: P) -> bool
 where
-    P: Fn(usize) -> bool + Sync,
+    T: Sync,
+    U: Sync,
+    P: Fn(&T, &U) -> bool + Sync,
 {
     match exec {
-        Execution::Serial => rows.into_iter().any(pred),
-        Execution::Parallel => rows.into_par_iter().with_min_len(ROW_CHUNK).any(&pred),
+        Execution::Serial => a.iter().zip(b).any(|(x, y)| pred(x, y)),
+        Execution::Parallel => a.par_iter().zip(b).any(|(x, y)| pred(x, y)),
     }
 }

@@ -17,7 +17,8 @@
 //! does not read `ug` (no viscous term active), its sum is skipped and `ug_w` is left as is.
 
 use super::BoundaryContext;
-use crate::pair_pass::{for_each_row_with_kernel, Neighbourhood};
+use crate::kernel::SmoothingKernel;
+use crate::pair_pass::for_each_row;
 use crate::particles::Particles;
 use crate::vector::Vector;
 
@@ -44,24 +45,18 @@ pub fn apply<const D: usize>(particles: &mut Particles<D>, ctx: &BoundaryContext
     let ghost = ctx.scheme.reads_ghost_velocity();
     {
         let p: &Particles<D> = particles;
-        let around = Neighbourhood {
-            pairs: ctx.pairs,
-            domain: ctx.domain,
-            kernel: ctx.kernel,
-            exec: ctx.exec,
-        };
-        for_each_row_with_kernel(
-            &around,
-            &p.x,
+        for_each_row(
+            ctx.exec,
+            ctx.pairs,
             walls.clone(),
             &mut sums,
             |_| zero,
-            |_, n, s| {
-                let f = n.j;
+            |w, f, s| {
                 if f >= nf {
                     return; // wall neighbours do not contribute
                 }
-                let (dx, wf) = (n.dx, n.w); // x_f - x_w
+                let dx = ctx.domain.delta(&p.x[w], &p.x[f]); // x_f - x_w
+                let wf = ctx.kernel.w(dx.norm_squared());
                 s.w += wf;
                 s.pw += p.p[f] * wf;
                 s.rho_r_w -= dx * (p.rho[f] * wf);

@@ -37,7 +37,7 @@ use super::rebuild::search_binned;
 use super::row_chunks::RowChunks;
 use super::{CellGrid, NeighbourSearch, PairList};
 use crate::domain::Domain;
-use crate::pair_pass::{any_particle, Execution};
+use crate::pair_pass::{any_zipped, Execution};
 use crate::vector::Vector;
 
 /// A Verlet (skin) neighbour list.
@@ -113,9 +113,8 @@ impl<const D: usize> VerletList<D> {
         }
         let half = 0.5 * self.skin;
         let limit = half * half * (1.0 - 1e-12);
-        let x_ref = &self.x_ref;
-        any_particle(self.chunks.exec, 0..x.len(), |i| {
-            domain.delta(&x_ref[i], &x[i]).norm_squared() > limit
+        any_zipped(self.chunks.exec, x, &self.x_ref, |xi, x0| {
+            domain.delta(x0, xi).norm_squared() > limit
         })
     }
 
