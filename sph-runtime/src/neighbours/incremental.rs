@@ -53,6 +53,7 @@
 //! [`IncrementalBins::last_changed`] and [`IncrementalBins::n_candidates`] report `|M|` and
 //! `|C|`, for the fraction of particles that change bin per step.
 
+use super::filter::push_within;
 use super::row_chunks::RowChunks;
 use super::{CellGrid, NeighbourSearch, PairList};
 use crate::domain::Domain;
@@ -75,13 +76,9 @@ pub(crate) fn emit_within<'a, const D: usize, F>(
     let r2 = radius * radius;
     chunks.fill(n, pairs, |i, cols| {
         let xi = &x[i];
-        // A plain loop: `extend` over a `filter` left the predicate as a call per candidate
-        // here (callgrind: about 1.4x the instructions of the update).
-        for &j in row(i) {
-            if domain.delta(xi, &x[j as usize]).norm_squared() < r2 {
-                cols.push(j);
-            }
-        }
+        push_within(cols, row(i), |j| {
+            domain.delta(xi, &x[j as usize]).norm_squared() < r2
+        });
     });
 }
 

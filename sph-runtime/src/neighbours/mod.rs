@@ -16,6 +16,7 @@
 
 pub mod brute_force;
 pub mod cell_grid;
+mod filter;
 pub mod incremental;
 pub mod pair_list;
 pub mod rebuild;

@@ -3,6 +3,7 @@
 //! Rows are found in parallel in fixed-size chunks ([`super::row_chunks`]), each row sorted by
 //! column, and the chunks concatenated in order, so the list is identical for any thread count.
 
+use super::filter::push_within;
 use super::row_chunks::RowChunks;
 use super::{CellGrid, NeighbourSearch, PairList};
 use crate::domain::Domain;
@@ -50,11 +51,9 @@ pub(crate) fn search_binned<const D: usize>(
         let start = cols.len();
         let xi = &x[i];
         grid.for_each_stencil_cell(&grid.coords(xi), |cell| {
-            for &j in grid.particles_in(cell) {
-                if j as usize != i && domain.delta(xi, &x[j as usize]).norm_squared() < r2 {
-                    cols.push(j);
-                }
-            }
+            push_within(cols, grid.particles_in(cell), |j| {
+                j as usize != i && domain.delta(xi, &x[j as usize]).norm_squared() < r2
+            });
         });
         cols[start..].sort_unstable();
     });
