@@ -428,7 +428,7 @@ impl<const D: usize> Simulation<D> {
         // between steps the list is always that of the current positions. With the Verlet
         // search (the default) this is the displacement test and the distance filter of its
         // candidates, not a new search.
-        if self.config.shifting.is_some() || self.rate_passes.after_step {
+        if self.config.shifting.is_some() || self.scheme.moves_after_step() {
             self.update_pairs();
         }
         self.time += dt;
@@ -659,8 +659,6 @@ impl<const D: usize> Stepper for Simulation<D> {
 struct RatePasses {
     density: u64,
     momentum: u64,
-    /// The scheme moves positions after each step ([`Scheme::moves_after_step`]).
-    after_step: bool,
 }
 
 impl RatePasses {
@@ -669,14 +667,12 @@ impl RatePasses {
             return RatePasses {
                 density: 1,
                 momentum: 1,
-                after_step: scheme.moves_after_step(),
             };
         };
         let count = |kind: &str| plan.passes.iter().filter(|p| p.kind == kind).count() as u64;
         RatePasses {
             density: count("density"),
             momentum: count("momentum"),
-            after_step: scheme.moves_after_step(),
         }
     }
 
