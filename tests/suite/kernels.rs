@@ -229,16 +229,22 @@ fn the_lattice_sum_is_close_to_one() {
 
 /// Each descriptor's compiled evaluation (literal coefficients, the pieces unrolled) equals
 /// the interpretation of its own data to the last bit, so the code and the data that
-/// `sph explain` shows cannot drift apart.
+/// `sph explain` shows cannot drift apart; and its row evaluation (`eval_row`, one call for a
+/// row's neighbours) gives the same bits as one call per pair.
 #[test]
 fn the_compiled_evaluation_is_the_descriptor_data() {
     for def in LIBRARY {
         let k = Kernel::new(KernelChoice::of(def), 0.37, 2);
-        for i in 0..=3000 {
-            let r2 = (1.02 * k.support() * i as f64 / 3000.0).powi(2);
+        let r2: Vec<f64> = (0..=3000)
+            .map(|i| (1.02 * k.support() * i as f64 / 3000.0).powi(2))
+            .collect();
+        let (mut w, mut f) = (vec![0.0; r2.len()], vec![0.0; r2.len()]);
+        k.w_f_row(&r2, &mut w, &mut f);
+        for (n, &r2) in r2.iter().enumerate() {
             let compiled = k.w_f(r2);
             let interpreted = sph::runtime::kernel::evaluate_pieces(def, k.scales(), r2);
             assert_eq!(compiled, interpreted, "{} at r^2 = {r2}", def.name);
+            assert_eq!((w[n], f[n]), compiled, "{}'s row at r^2 = {r2}", def.name);
         }
     }
 }

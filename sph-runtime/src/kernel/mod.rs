@@ -18,8 +18,9 @@
 //!
 //! Each descriptor carries the compiler's evaluation function ([`KernelDef::eval`]: the
 //! pieces' polynomials unrolled by Horner's rule with their coefficients as literals), which
-//! [`Kernel`] calls at a smoothing length; a scheme block emits the same code inline for its
-//! own kernel. [`evaluate_pieces`] interprets the descriptor's data instead, for tests that
+//! [`Kernel`] calls at a smoothing length, and the same code looped over a row of `r^2`
+//! values ([`KernelDef::eval_row`], for the runtime's passes that evaluate a row at a time);
+//! a scheme block emits the same code inline for its own kernel. [`evaluate_pieces`] interprets the descriptor's data instead, for tests that
 //! the two agree to the last bit. A new kernel needs no runtime code.
 
 /// A radial smoothing kernel with compact (or truncated) support.
@@ -108,8 +109,9 @@ pub type Eval = fn(&Scales, f64) -> (f64, f64);
 
 /// `w[k], f[k] = W, F` of `r2[k]` for every `k` of a row: the same evaluation as [`Eval`]
 /// looped over a row's neighbours, so a runtime pair pass makes one indirect call per row
-/// rather than one per pair (a call per pair spills every register the pass holds its sums
-/// in, and keeps the loop from being vectorised). The three slices have one length.
+/// rather than one per pair (a call per pair spills the registers the pass holds its sums in;
+/// see [`crate::pair_pass::for_each_row_with_kernel`] for where that pays). The three slices
+/// have one length.
 pub type EvalRow = fn(&Scales, &[f64], &mut [f64], &mut [f64]);
 
 /// A kernel, as the compiler writes it from a kernel item.
