@@ -129,13 +129,16 @@ impl Storage {
         ("u", Storage::U, Shape::Vector),
     ];
 
-    /// Built-in fields: name, storage, shape, unit (2D).
-    pub fn builtin() -> [(&'static str, Storage, Shape, Unit); 5] {
+    /// Built-in fields: name, storage, shape, unit in `dim` space dimensions. A volume is
+    /// `m^dim` and a mass `kg m^(dim - 3)` (in 2D, per metre of depth), so that a density is
+    /// `kg/m^3` in every dimension.
+    pub fn builtin(dim: u8) -> [(&'static str, Storage, Shape, Unit); 5] {
         let (l, m, t) = (Unit::LENGTH, Unit::MASS, Unit::TIME);
+        let d = dim as i32;
         [
             ("x", Storage::X, Shape::Vector, l),
-            ("V", Storage::V, Shape::Scalar, l.powi(2)),
-            ("m", Storage::M, Shape::Scalar, m / l),
+            ("V", Storage::V, Shape::Scalar, l.powi(d)),
+            ("m", Storage::M, Shape::Scalar, m * l.powi(d - 3)),
             ("ug", Storage::Ug, Shape::Vector, l / t),
             ("fluid", Storage::Fluid, Shape::Scalar, Unit::ONE),
         ]
@@ -171,19 +174,19 @@ pub enum Global {
 }
 
 impl Global {
-    /// Name, value, unit (2D).
-    pub fn registry() -> [(&'static str, Global, Unit); 4] {
+    /// Name, value, unit in `dim` space dimensions (`W_dp` is `m^-dim`).
+    pub fn registry(dim: u8) -> [(&'static str, Global, Unit); 4] {
         let (l, t) = (Unit::LENGTH, Unit::TIME);
         [
             ("dt", Global::Dt, t),
             ("u_max", Global::UMax, l / t),
             ("dp", Global::Dp, l),
-            ("W_dp", Global::WDp, l.powi(-2)),
+            ("W_dp", Global::WDp, l.powi(-(dim as i32))),
         ]
     }
 
     pub fn name(self) -> &'static str {
-        Self::registry()
+        Self::registry(2)
             .iter()
             .find(|g| g.1 == self)
             .map(|g| g.0)
@@ -209,9 +212,11 @@ pub enum PairTerm {
 }
 
 impl PairTerm {
-    /// The registry: name, term, shape, unit (2D), inputs.
-    pub fn registry() -> [(&'static str, PairTerm, Shape, Unit, &'static [PairTerm]); 5] {
+    /// The registry: name, term, shape, unit in `dim` space dimensions (`W` is `m^-dim`),
+    /// inputs.
+    pub fn registry(dim: u8) -> [(&'static str, PairTerm, Shape, Unit, &'static [PairTerm]); 5] {
         let l = Unit::LENGTH;
+        let d = dim as i32;
         [
             ("dx_ij", PairTerm::Dx, Shape::Vector, l, &[]),
             (
@@ -226,14 +231,14 @@ impl PairTerm {
                 "W_ij",
                 PairTerm::W,
                 Shape::Scalar,
-                l.powi(-2),
+                l.powi(-d),
                 &[PairTerm::R2],
             ),
             (
                 "gradW_ij",
                 PairTerm::GradW,
                 Shape::Vector,
-                l.powi(-3),
+                l.powi(-d - 1),
                 &[PairTerm::Dx, PairTerm::F],
             ),
         ]
@@ -243,7 +248,8 @@ impl PairTerm {
     pub fn inputs(self) -> &'static [PairTerm] {
         match self {
             PairTerm::F => &[PairTerm::R2],
-            t => Self::registry()
+            // Names and inputs are the same in every dimension; only the units differ.
+            t => Self::registry(2)
                 .iter()
                 .find(|e| e.1 == t)
                 .map(|e| e.4)
@@ -254,7 +260,7 @@ impl PairTerm {
     pub fn name(self) -> &'static str {
         match self {
             PairTerm::F => "F_ij",
-            t => Self::registry()
+            t => Self::registry(2)
                 .iter()
                 .find(|e| e.1 == t)
                 .map(|e| e.0)

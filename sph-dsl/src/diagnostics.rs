@@ -34,6 +34,16 @@ impl Diagnostics {
         self.errors.is_empty()
     }
 
+    /// Records `other`'s errors after this one's, each message after `prefix`.
+    pub fn absorb(&mut self, other: Diagnostics, prefix: &str) {
+        self.errors.extend(
+            other
+                .errors
+                .into_iter()
+                .map(|(first, last, m)| (first, last, format!("{prefix}{m}"))),
+        );
+    }
+
     /// The messages, in order (for tests).
     pub fn messages(&self) -> Vec<String> {
         self.errors.iter().map(|(_, _, m)| m.clone()).collect()

@@ -141,7 +141,8 @@ fn same_definition(a: &Item, b: &Item) -> bool {
         (Item::Pair { name: x, .. }, Item::Pair { name: y, .. }) => x == y,
         (Item::KernelItem(x), Item::KernelItem(y)) => x.name == y.name,
         (Item::Equation { target: x, .. }, Item::Equation { target: y, .. }) => x == y,
-        (Item::Conserves(_), Item::Conserves(_)) => true,
+        (Item::Conserves(_), Item::Conserves(_))
+        | (Item::Dimensions { .. }, Item::Dimensions { .. }) => true,
         (Item::Limit { kind: x, .. }, Item::Limit { kind: y, .. }) => x == y,
         (
             Item::Reproduces {

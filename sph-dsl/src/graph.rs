@@ -513,7 +513,7 @@ impl Graph {
                 .cloned()
                 .unwrap_or_else(|| format!("param#{k}")),
             Node::H => "h".into(),
-            Node::Dim => "dim".into(),
+            Node::Dim => "d".into(),
             Node::BodyForce => "body_force".into(),
             Node::W0 => "W0".into(),
             Node::Global(k) => k.name().into(),

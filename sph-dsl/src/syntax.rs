@@ -14,6 +14,8 @@
 //!            | "remove" ":" Ident ("," Ident)* ";"          (with `extends`: what to leave out)
 //!            | "conserves" ":" Ident ("," Ident)* ";"       (what the rates conserve: `momentum`)
 //!            | "limit" Ident ":" expr ";"                   (a time-step limit: `limit viscous: nu;`)
+//!            | "dimensions" ":" Int ("," Int)* ";"          (the dimensions the block is checked
+//!                                                           and compiled for; default `2, 3`)
 //!            | "reproduces" ":" Ident "(" Ident ")" "in" Ident ("," Ident)* ";"
 //!                                       (consistency: `reproduces: constant(u) in continuity;`)
 //! set       := "[" [Ident ("," Ident)*] "]"
@@ -158,6 +160,13 @@ pub enum Item {
     Limit {
         kind: Ident,
         expr: Expr,
+    },
+    /// `dimensions: 2, 3;`: the numbers of space dimensions the block is checked for (its
+    /// units, its kernel's normalisation) and may be instantiated in, each with its span;
+    /// `span` is the item's first token.
+    Dimensions {
+        dims: Vec<(u8, Span)>,
+        span: Span,
     },
 }
 
@@ -637,6 +646,41 @@ fn parse_effect_item(input: ParseStream, head: &str) -> syn::Result<Item> {
     }
 }
 
+/// `dimensions: 2, 3;`: at least one of 1, 2, 3 (whether one is repeated is the check's).
+fn parse_dimensions(input: ParseStream) -> syn::Result<Item> {
+    let span = input.parse::<Ident>()?.span();
+    input.parse::<Token![:]>()?;
+    let rest = until_semicolon(input)?;
+    let dims = syn::parse::Parser::parse2(
+        |s: ParseStream| {
+            let mut dims = Vec::new();
+            for lit in syn::punctuated::Punctuated::<LitInt, Token![,]>::parse_terminated(s)
+                .map_err(|e| {
+                    syn::Error::new(e.span(), "`dimensions` lists numbers of space dimensions, such as `dimensions: 2, 3;`")
+                })?
+            {
+                match lit.base10_parse::<u8>() {
+                    Ok(d @ 1..=3) if lit.suffix().is_empty() => dims.push((d, lit.span())),
+                    _ => {
+                        return Err(syn::Error::new(
+                            lit.span(),
+                            format!("a number of space dimensions is 1, 2 or 3, not `{lit}`"),
+                        ))
+                    }
+                }
+            }
+            if dims.is_empty() {
+                return Err(
+                    s.error("`dimensions` needs at least one number, such as `dimensions: 2;`")
+                );
+            }
+            Ok(dims)
+        },
+        rest,
+    )?;
+    Ok(Item::Dimensions { dims, span })
+}
+
 fn parse_item(input: ParseStream) -> syn::Result<Item> {
     let head: Ident = input.fork().parse()?;
     let is_derivative = |s: ParseStream| {
@@ -687,6 +731,7 @@ fn parse_item(input: ParseStream) -> syn::Result<Item> {
         {
             parse_effect_item(input, head.to_string().as_str())
         }
+        "dimensions" if input.peek2(Token![:]) => parse_dimensions(input),
         "limit" if input.peek2(Ident) => {
             input.parse::<Ident>()?;
             let kind: Ident = input.parse()?;
@@ -905,6 +950,14 @@ impl fmt::Display for SchemeDef {
                 Item::Remove(names) => writeln!(f, "    remove: {};", join(names))?,
                 Item::Conserves(names) => writeln!(f, "    conserves: {};", join(names))?,
                 Item::Limit { kind, expr } => writeln!(f, "    limit {kind}: {expr};")?,
+                Item::Dimensions { dims, .. } => writeln!(
+                    f,
+                    "    dimensions: {};",
+                    dims.iter()
+                        .map(|d| d.0.to_string())
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                )?,
                 Item::Reproduces {
                     order,
                     field,

@@ -23,7 +23,7 @@ fn replacing_one_effect_equals_the_block_written_out() {
             kernel: wendland_c2;
             param c0: m/s, rho0: kg/m^3, nu: m^2/s, delta: 1;
             field rho: kg/m^3, p: Pa, u: vec m/s;
-            pair pi_ij = 8 * dot(ug_j - u_i, dx_ij) / (r2_ij + 0.01 * h * h);
+            pair pi_ij = 2 * (d + 2) * dot(ug_j - u_i, dx_ij) / (r2_ij + 0.01 * h * h);
             p = c0 * c0 * (rho - rho0);
             effect continuity: d(rho)/dt += -rho_i * sum_j(dot(u_j - u_i, gradW_ij) * V_j);
             effect diffusion: d(rho)/dt += delta * h * c0 * sum_j(2 * (rho_j - rho_i - rho0 * dot(body_force, dx_ij) / (c0 * c0)) * dot(dx_ij, gradW_ij) / (r2_ij + 0.01 * h * h) * V_j);
@@ -57,7 +57,7 @@ fn additions_follow_the_parents_items_and_redefinitions_stay_in_place() {
             kernel: cubic_spline;
             param c0: m/s, rho0: kg/m^3, nu: m^2/s, delta: 1;
             field rho: kg/m^3, p: Pa, u: vec m/s;
-            pair pi_ij = 8 * dot(ug_j - u_i, dx_ij) / (r2_ij + 0.01 * h * h);
+            pair pi_ij = 2 * (d + 2) * dot(ug_j - u_i, dx_ij) / (r2_ij + 0.01 * h * h);
             p = c0 * c0 * (rho - rho0);
             effect continuity: d(rho)/dt += -rho_i * sum_j(dot(u_j - u_i, gradW_ij) * V_j);
             effect diffusion: d(rho)/dt += delta * h * c0 * sum_j(2 * (rho_j - rho_i) * dot(dx_ij, gradW_ij) / (r2_ij + 0.01 * h * h) * V_j);
@@ -94,7 +94,7 @@ fn removing_the_continuity_effect_and_a_parameter_trims_always_and_exclusive() {
             kernel: wendland_c2;
             param c0: m/s, rho0: kg/m^3, nu: m^2/s;
             field rho: kg/m^3, p: Pa, u: vec m/s;
-            pair pi_ij = 8 * dot(ug_j - u_i, dx_ij) / (r2_ij + 0.01 * h * h);
+            pair pi_ij = 2 * (d + 2) * dot(ug_j - u_i, dx_ij) / (r2_ij + 0.01 * h * h);
             p = c0 * c0 * (rho - rho0);
             effect pressure: d(u)/dt += -1 / rho_i * sum_j((p_j + p_i) * gradW_ij * V_j);
             effect viscosity: d(u)/dt += nu * rho0 / rho_i * sum_j(pi_ij * gradW_ij * V_j);
@@ -161,7 +161,7 @@ fn extending_a_scheme_that_extends_equals_its_items_written_out() {
             effect continuity: d(rho)/dt += sum_j(m_j * dot(u_i - u_j, gradW_ij));
             effect pressure: d(u)/dt += -sum_j(m_j * (p_i / (rho_i * rho_i) + p_j / (rho_j * rho_j)) * gradW_ij);
             effect viscosity: d(u)/dt += alpha * c0 * sum_j(m_j * select(mu_ij < 0, -mu_ij * (beta * mu_ij / c0 - 1), 0) * 2 / (rho_i + rho_j) * gradW_ij);
-            limit viscous: alpha * h * c0 / (2 * (dim + 2));
+            limit viscous: alpha * h * c0 / (2 * (d + 2));
         }
     };
     assert_eq!(expanded(extended), expanded(written_out));

@@ -43,6 +43,7 @@ pub mod simulation;
 pub mod simulation_state;
 pub mod timestep;
 pub mod vector;
+pub mod viscosity_alpha;
 pub mod wall_motion;
 
 pub use domain::Domain;
@@ -55,4 +56,4 @@ pub use scheme::{
 };
 pub use simulation::{Simulation, SimulationConfig};
 pub use simulation_state::SimulationState;
-pub use vector::{Vector, Vector2};
+pub use vector::{Dim, Vector, Vector2};

@@ -9,3 +9,10 @@ pub type Vector<const D: usize> = nalgebra::SVector<f64, D>;
 
 /// The 2D vector used by today's scenes.
 pub type Vector2 = Vector<2>;
+
+/// The number of space dimensions `D` as a type, for bounds: a compiled scheme `Name<D>`
+/// exists only where `Dim<D>` implements the scheme's dimension trait, which the compiler
+/// writes for each dimension the block was checked in (`dimensions: 2, 3;`). Using a scheme
+/// in any other dimension is a compile error that names it.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Dim<const D: usize>;

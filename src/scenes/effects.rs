@@ -119,7 +119,7 @@ pub fn resolve(spec: &SceneSpec, h: f64) -> Result<Physics, SceneError> {
             if s.params.contains_key("nu") {
                 return Err(SceneError::new(
                     key,
-                    "give either `nu` or `alpha` (which sets `nu = alpha h c0 / 8`), not both",
+                    "give either `nu` or `alpha` (which sets `nu = alpha h c0 / (2 (d + 2))`, `/ 8` in 2D), not both",
                 ));
             }
             "nu"
@@ -149,7 +149,7 @@ pub fn resolve(spec: &SceneSpec, h: f64) -> Result<Physics, SceneError> {
             }
         };
         let value = if name == "alpha" && target == "nu" {
-            value * h * spec.fluid.c0 / 8.0
+            sph_runtime::viscosity_alpha::nu_from_alpha(value, h, spec.fluid.c0, 2)
         } else {
             value
         };

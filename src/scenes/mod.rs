@@ -270,7 +270,12 @@ impl SceneSpec {
             // A scheme with an artificial viscosity `alpha` (and no `nu`) has the kinematic
             // viscosity alpha h c0 / (2 (d + 2)) (Monaghan 2005), which the scenes' measures use.
             match (physics.values.get("nu"), physics.values.get("alpha")) {
-                (None, Some(alpha)) => alpha * kernel.h() * self.fluid.c0 / 8.0,
+                (None, Some(alpha)) => sph_runtime::viscosity_alpha::nu_from_alpha(
+                    *alpha,
+                    kernel.h(),
+                    self.fluid.c0,
+                    2,
+                ),
                 _ => physics.value("nu"),
             },
         ))

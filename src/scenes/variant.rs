@@ -47,7 +47,10 @@ pub fn with_scheme(spec: &SceneSpec, scheme: &LibraryScheme) -> SceneSpec {
     let params = &mut spec.scheme.params;
     if takes("alpha") && !takes("nu") {
         if let Some(nu) = params.remove("nu") {
-            params.insert("alpha".into(), 8.0 * nu / (h * c0));
+            params.insert(
+                "alpha".into(),
+                sph_runtime::viscosity_alpha::alpha_from_nu(nu, h, c0, 2),
+            );
         }
     }
     if takes("ell") {

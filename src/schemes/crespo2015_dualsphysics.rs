@@ -27,7 +27,7 @@ sph_scheme! {
         effect pressure: d(u)/dt += -sum_j(m_j * (p_i / (rho_i * rho_i) + p_j / (rho_j * rho_j)) * gradW_ij);
         effect viscosity: d(u)/dt += alpha * c0 * sum_j(m_j * select(mu_ij < 0, mu_ij, 0) * 2 / (rho_i + rho_j) * gradW_ij);
         // Monaghan's (2005) equivalent kinematic viscosity of the artificial viscosity.
-        limit viscous: alpha * h * c0 / (2 * (dim + 2));
+        limit viscous: alpha * h * c0 / (2 * (d + 2));
     }
 }
 

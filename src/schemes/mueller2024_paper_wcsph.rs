@@ -28,7 +28,7 @@ sph_scheme! {
         kernel: wendland_c2;
         param c0: m/s, rho0: kg/m^3, nu: m^2/s, delta: 1;
         field rho: kg/m^3, p: Pa, u: vec m/s;
-        pair pi_ij = 8 * dot(ug_j - u_i, dx_ij) / (r2_ij + 0.01 * h * h);
+        pair pi_ij = 2 * (d + 2) * dot(ug_j - u_i, dx_ij) / (r2_ij + 0.01 * h * h);
         p = c0 * c0 * (rho - rho0);
         effect continuity: d(rho)/dt += -rho_i * sum_j(dot(u_j - u_i, gradW_ij) * V_j);
         effect diffusion: d(rho)/dt += delta * h * c0 * sum_j(2 * (rho_j - rho_i) * dot(dx_ij, gradW_ij) / (r2_ij + 0.01 * h * h) * V_j);

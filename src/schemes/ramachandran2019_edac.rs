@@ -10,8 +10,9 @@
 //!           + nu_e sum_j (V_i^2 + V_j^2) / m_i  rho~_ij (p_j - p_i) dx_ij.gradW_ij / (r^2 + eta^2)
 //! ```
 //!
-//! with `nu_e = edac_alpha h c0 / 8` (`edac_alpha = 0.5` in the paper for every Reynolds
-//! number tried), `rho~_ij = 2 rho_i rho_j / (rho_i + rho_j)` (the harmonic mean of
+//! with `nu_e = edac_alpha h c0 / (2 (d + 2))`, the paper's `alpha h c / 8` in 2D (Monaghan's
+//! relation between an artificial-viscosity `alpha` and a kinematic viscosity, written for
+//! `d` dimensions; `edac_alpha = 0.5` in the paper for every Reynolds number tried), `rho~_ij = 2 rho_i rho_j / (rho_i + rho_j)` (the harmonic mean of
 //! `eta_i = rho_i nu_e`) and `eta^2 = 0.01 h^2`. The pressure force is the inter-particle
 //! averaged form of Adami et al. (2013), which conserves momentum pairwise:
 //!
@@ -36,7 +37,7 @@ sph_scheme! {
         param edac_alpha: 1;
         field p: Pa;
         effect compressibility: d(p)/dt += rho_i * c0 * c0 * sum_j(m_j / rho_j * dot(u_i - u_j, gradW_ij));
-        effect damping: d(p)/dt += edac_alpha * h * c0 / 8 * sum_j((V_i * V_i + V_j * V_j) / m_i * 2 * rho_i * rho_j / (rho_i + rho_j) * (p_j - p_i) * dot(dx_ij, gradW_ij) / (r2_ij + 0.01 * h * h));
+        effect damping: d(p)/dt += edac_alpha * h * c0 / (2 * (d + 2)) * sum_j((V_i * V_i + V_j * V_j) / m_i * 2 * rho_i * rho_j / (rho_i + rho_j) * (p_j - p_i) * dot(dx_ij, gradW_ij) / (r2_ij + 0.01 * h * h));
         effect pressure: d(u)/dt += -1 / m_i * sum_j((V_i * V_i + V_j * V_j) * (rho_j * p_i + rho_i * p_j) / (rho_i + rho_j) * gradW_ij);
         always: compressibility;
         reproduces: constant(u) in continuity, compressibility, viscosity, viscosity_morris;

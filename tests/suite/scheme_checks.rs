@@ -151,7 +151,7 @@ fn the_viscous_limit_is_the_one_the_block_declares() {
     );
     let inviscid = paper.with_effects(&["gravity"]).unwrap();
     assert_eq!(inviscid.kinematic_viscosity(), 0.0);
-    // `limit viscous: alpha * h * c0 / (2 * (dim + 2));` (Monaghan 2005), in 2D and 3D.
+    // `limit viscous: alpha * h * c0 / (2 * (d + 2));` (Monaghan 2005), in 2D and 3D.
     let (alpha, c0, h) = (0.02, 20.0, 0.013);
     let value = |n: &str| match n {
         "alpha" => Some(alpha),

@@ -119,6 +119,9 @@ pub struct Checked {
     pub reproduces: Vec<super::Reproduces>,
     /// The time-step limits the block sets (`limit viscous: nu;`).
     pub limits: Vec<Limit>,
+    /// The numbers of space dimensions the block was checked for, in increasing order: the
+    /// only ones the emitted scheme can be instantiated in. The units above are the first's.
+    pub dimensions: Vec<u8>,
 }
 
 /// A quantity a block can say it conserves.
@@ -145,7 +148,7 @@ impl Conserved {
 #[derive(Clone, Debug)]
 pub struct Limit {
     pub kind: LimitKind,
-    /// A run constant (parameters, `h`, `dim`, numbers) in the kind's unit.
+    /// A run constant (parameters, `h`, `d`, numbers) in the kind's unit.
     pub expr: Typed,
     /// The parameters it reads: the limit is in force while one active effect reads them all.
     pub params: Vec<String>,
@@ -186,7 +189,15 @@ impl LimitKind {
 
 impl fmt::Display for Checked {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        writeln!(f, "scheme {} (kernel {})", self.name, self.kernel.label())?;
+        let dims: Vec<String> = self.dimensions.iter().map(|d| format!("{d}D")).collect();
+        writeln!(
+            f,
+            "scheme {} (kernel {}; checked in {}, units shown for {})",
+            self.name,
+            self.kernel.label(),
+            dims.join(", "),
+            dims.first().map(String::as_str).unwrap_or("?")
+        )?;
         for (k, p) in self.params.iter().enumerate() {
             let unit = p.unit.map(|u| u.to_string()).unwrap_or_else(|| "?".into());
             writeln!(f, "  param#{k} {}: {:?} [{unit}]", p.name, p.shape)?;

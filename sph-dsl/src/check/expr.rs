@@ -54,11 +54,15 @@ pub(super) struct Checker<'a> {
     /// Names whose definition had an error (already reported): their uses fail silently,
     /// so one mistake gives one error.
     pub(super) poisoned: BTreeSet<String>,
+    /// The number of space dimensions this pass of the check is for (the units of `V`, `m`,
+    /// `W` and `gradW` depend on it).
+    pub(super) dim: u8,
 }
 
 impl<'a> Checker<'a> {
-    /// A checker with nothing declared yet, whose uses of the names `poisoned` are silent.
-    pub(super) fn new(diag: &'a mut Diagnostics, poisoned: BTreeSet<String>) -> Self {
+    /// A checker for `dim` space dimensions with nothing declared yet, whose uses of the
+    /// names `poisoned` are silent.
+    pub(super) fn new(diag: &'a mut Diagnostics, poisoned: BTreeSet<String>, dim: u8) -> Self {
         Checker {
             diag,
             params: Vec::new(),
@@ -67,6 +71,7 @@ impl<'a> Checker<'a> {
             reads: BTreeMap::new(),
             param_reads: BTreeSet::new(),
             poisoned,
+            dim,
         }
     }
 }
@@ -74,12 +79,12 @@ impl<'a> Checker<'a> {
 impl Checker<'_> {
     fn all_names(&self) -> Vec<String> {
         let mut n: Vec<String> = self.params.iter().map(|p| p.name.to_string()).collect();
-        n.extend(["h", "dim", "pi", "body_force", "W0"].map(String::from));
+        n.extend(["h", "d", "pi", "body_force", "W0"].map(String::from));
         let field_names = self
             .fields
             .iter()
             .map(|f| f.name.to_string())
-            .chain(Storage::builtin().iter().map(|b| b.0.to_string()))
+            .chain(Storage::builtin(self.dim).iter().map(|b| b.0.to_string()))
             .collect::<Vec<_>>();
         for f in field_names {
             n.push(format!("{f}_i"));
@@ -87,7 +92,7 @@ impl Checker<'_> {
             n.push(format!("{f}_ij"));
             n.push(f);
         }
-        n.extend(PairTerm::registry().iter().map(|p| p.0.to_string()));
+        n.extend(PairTerm::registry(self.dim).iter().map(|p| p.0.to_string()));
         n.extend(self.pairs.iter().map(|p| p.0.to_string()));
         n
     }
@@ -96,7 +101,7 @@ impl Checker<'_> {
         if let Some(f) = self.fields.iter().find(|f| f.name == base) {
             return Some((f.storage, f.shape, f.unit));
         }
-        Storage::builtin()
+        Storage::builtin(self.dim)
             .iter()
             .find(|b| b.0 == base)
             .map(|b| (b.1, b.2, Some(b.3)))
@@ -122,7 +127,7 @@ impl Checker<'_> {
         }
         match s.as_str() {
             "h" => return t(TKind::H, Shape::Scalar, Locality::Const, Some(Unit::LENGTH)),
-            "dim" => return t(TKind::Dim, Shape::Scalar, Locality::Const, Some(Unit::ONE)),
+            "d" => return t(TKind::Dim, Shape::Scalar, Locality::Const, Some(Unit::ONE)),
             "body_force" => {
                 return t(
                     TKind::BodyForce,
@@ -136,7 +141,7 @@ impl Checker<'_> {
                     TKind::W0,
                     Shape::Scalar,
                     Locality::Const,
-                    Some(Unit::LENGTH.powi(-2)),
+                    Some(Unit::LENGTH.powi(-(self.dim as i32))),
                 )
             }
             "pi" => {
@@ -149,7 +154,7 @@ impl Checker<'_> {
             }
             _ => {}
         }
-        if let Some(g) = Global::registry().iter().find(|g| g.0 == s) {
+        if let Some(g) = Global::registry(self.dim).iter().find(|g| g.0 == s) {
             let of_the_run = matches!(g.1, Global::Dp | Global::WDp);
             let allowed = ctx == Context::AfterStep || (of_the_run && ctx == Context::Rate);
             if !allowed {
@@ -174,7 +179,7 @@ impl Checker<'_> {
                 let p = &self.pairs[k].1;
                 Some((TKind::UserPair(k), p.shape, p.unit))
             } else {
-                PairTerm::registry()
+                PairTerm::registry(self.dim)
                     .iter()
                     .find(|p| p.0 == s)
                     .map(|p| (TKind::Pair(p.1), p.2, Some(p.3)))

@@ -56,15 +56,106 @@ const BUILTIN_NAMES: [&str; 10] = [
     "ug",
     "fluid",
     "h",
-    "dim",
+    "d",
     "pi",
     "body_force",
     "W0",
 ];
 
-/// Checks a parsed scheme; `None` when any error was recorded in `diag`.
+/// The dimensions a block is checked for when it does not say (`dimensions: ...;`).
+pub const DEFAULT_DIMENSIONS: [u8; 2] = [2, 3];
+
+/// Checks a parsed scheme in each of the dimensions it is declared for; `None` when any
+/// error was recorded in `diag`.
+///
+/// The whole check runs once per dimension, since the units of `V`, `m`, `W` and `gradW`
+/// depend on it: the first dimension's errors are reported as they are, and only a block
+/// clean in it is checked in the others, whose errors then depend on the dimension and say
+/// which (`in 3D: ...`).
 pub fn check(def: &SchemeDef, diag: &mut Diagnostics) -> Option<Checked> {
-    let mut c = Checker::new(diag, broken_names(def));
+    let dims = dimensions(def, diag);
+    let mut checked = check_in(def, diag, dims[0])?;
+    for &d in &dims[1..] {
+        let mut other = Diagnostics::default();
+        if check_in(def, &mut other, d).is_none() {
+            diag.absorb(
+                other,
+                &format!(
+                    "in {d}D (the block is checked for {}; `dimensions: ...;` says which): ",
+                    dims_text(&dims)
+                ),
+            );
+        }
+    }
+    for &d in &dims {
+        if checked.kernel.lowered.sigma[d as usize - 1] == 0.0 {
+            let span = def
+                .items
+                .iter()
+                .find_map(|i| match i {
+                    Item::Kernel { spec, .. } => Some(spec.name.span()),
+                    Item::KernelItem(k) => Some(k.name.span()),
+                    _ => None,
+                })
+                .unwrap_or_else(|| def.name.span());
+            diag.error(
+                span,
+                format!(
+                    "kernel `{}` has no normalisation in {d}D (`sigma_{d}`), and the block is checked for {}: give the kernel `sigma_{d}`, or the block `dimensions:` without {d}",
+                    checked.kernel.lowered.name,
+                    dims_text(&dims)
+                ),
+            );
+        }
+    }
+    if !diag.is_empty() {
+        return None;
+    }
+    checked.dimensions = dims;
+    Some(checked)
+}
+
+/// `2D and 3D`, `2D`.
+fn dims_text(dims: &[u8]) -> String {
+    let names: Vec<String> = dims.iter().map(|d| format!("{d}D")).collect();
+    match names.split_last() {
+        Some((last, rest)) if !rest.is_empty() => format!("{} and {last}", rest.join(", ")),
+        _ => names.join(""),
+    }
+}
+
+/// The block's `dimensions:` item (at most one, each number once), in increasing order, or
+/// [`DEFAULT_DIMENSIONS`]; errors go to `diag` and leave the numbers that were valid.
+fn dimensions(def: &SchemeDef, diag: &mut Diagnostics) -> Vec<u8> {
+    let mut found: Option<Vec<u8>> = None;
+    for item in &def.items {
+        let Item::Dimensions { dims, span } = item else {
+            continue;
+        };
+        if found.is_some() {
+            diag.error(
+                *span,
+                "`dimensions` is given twice: list them all in one item",
+            );
+            continue;
+        }
+        let mut list = Vec::new();
+        for &(d, span) in dims {
+            if list.contains(&d) {
+                diag.error(span, format!("{d} is listed twice in `dimensions`"));
+            } else {
+                list.push(d);
+            }
+        }
+        list.sort_unstable();
+        found = Some(list);
+    }
+    found.unwrap_or_else(|| DEFAULT_DIMENSIONS.to_vec())
+}
+
+/// The check in `dim` space dimensions.
+fn check_in(def: &SchemeDef, diag: &mut Diagnostics, dim: u8) -> Option<Checked> {
+    let mut c = Checker::new(diag, broken_names(def), dim);
     // Declarations first, so that terms may use names declared below them.
     let kernel = declarations(&mut c, def);
     let stub_params: Vec<(Ident, bool)> = c
@@ -118,6 +209,7 @@ pub fn check(def: &SchemeDef, diag: &mut Diagnostics) -> Option<Checked> {
         conserves: terms.conserves,
         reproduces,
         limits: terms.limits,
+        dimensions: vec![dim],
     })
 }
 
@@ -298,7 +390,7 @@ fn pair_names<'d>(c: &mut Checker<'_>, def: &'d SchemeDef) -> Vec<(&'d Ident, &'
                 continue;
             }
             let base = &s[..s.len() - 3];
-            if PairTerm::registry().iter().any(|p| p.0 == s) || c.field(base).is_some() {
+            if PairTerm::registry(c.dim).iter().any(|p| p.0 == s) || c.field(base).is_some() {
                 let what = if c.field(base).is_some() {
                     format!(" (`{base}_i - {base}_j`)")
                 } else {
@@ -581,7 +673,7 @@ impl Terms {
             c.diag.error_range(
                 t.span,
                 t.last,
-                format!("`limit {s}` is a constant of the run: it may read parameters, `h`, `dim` and numbers, not particle values"),
+                format!("`limit {s}` is a constant of the run: it may read parameters, `h`, `d` and numbers, not particle values"),
             );
             return;
         }

@@ -83,7 +83,7 @@ pub enum TKind {
     Num(f64),
     Param(usize),
     H,
-    /// The number of space dimensions, `dim` (2 or 3).
+    /// The number of space dimensions, `d` (1, 2 or 3).
     Dim,
     /// The scene's body force per unit mass (gravity, possibly ramped in).
     BodyForce,
@@ -107,7 +107,7 @@ impl fmt::Display for Typed {
             TKind::Num(v) => write!(f, "{v}"),
             TKind::Param(k) => write!(f, "param#{k}"),
             TKind::H => write!(f, "h"),
-            TKind::Dim => write!(f, "dim"),
+            TKind::Dim => write!(f, "d"),
             TKind::BodyForce => write!(f, "body_force"),
             TKind::W0 => write!(f, "W0"),
             TKind::Global(g) => write!(f, "{}", g.name()),

@@ -245,6 +245,7 @@ pub fn emit(checked: &Checked, plan: &Plan) -> TokenStream {
     };
     let (infos, texts, ghost) = (&v.infos, &v.texts, &v.ghost);
     surface::write(&surface::Surface {
+        dimensions: &checked.dimensions,
         name,
         item_attrs: TokenStream::new(),
         vis: checked.vis.to_token_stream(),

@@ -69,6 +69,47 @@ pub struct Surface<'a> {
     pub params: Vec<Param>,
     pub consts: Consts,
     pub code: Code,
+    /// The dimensions the scheme may be instantiated in (those it was checked for).
+    pub dimensions: &'a [u8],
+}
+
+/// The trait `Dim<D>` implements for each dimension scheme `name` was checked for.
+fn dimension_trait(name: &Ident) -> Ident {
+    format_ident!("__{}Dimension", name)
+}
+
+/// `where Dim<D>: __NameDimension`, the bound on scheme `name`'s constructors and on its
+/// `Scheme<D>` impl: a use in another dimension is then one error, with the trait's message,
+/// at the call (a bound on the struct would add a second, "no function `new`").
+fn dimension_bound(name: &Ident) -> TokenStream {
+    let tr = dimension_trait(name);
+    quote!(where ::sph::__private::runtime::Dim<D>: #tr)
+}
+
+/// The scheme's dimension trait and its impls for `dims`, with the error a use in any other
+/// dimension gives.
+fn dimension_items(name: &Ident, vis: &TokenStream, dims: &[u8]) -> TokenStream {
+    let tr = dimension_trait(name);
+    let listed: Vec<String> = dims.iter().map(|d| format!("{d}D")).collect();
+    let message = format!(
+        "`{name}` is checked for {} only, not for `{{Self}}`",
+        listed.join(" and ")
+    );
+    let label = format!("`{name}` is used here in a dimension it was not checked for");
+    let note = format!(
+        "a scheme is checked (its units, its kernel's normalisation) and compiled for the dimensions its block lists in `dimensions: ...;` (default 2, 3); `{name}` lists {}",
+        listed.join(", ")
+    );
+    let impls = dims.iter().map(|&d| {
+        let d = proc_macro2::Literal::usize_unsuffixed(d as usize);
+        quote!(impl #tr for ::sph::__private::runtime::Dim<#d> {})
+    });
+    quote! {
+        #[doc(hidden)]
+        #[diagnostic::on_unimplemented(message = #message, label = #label, note = #note)]
+        #vis trait #tr {}
+        #(#impls)*
+    }
 }
 
 /// `pub const STAGES` of `name` with the given `(stage, text)` pairs.
@@ -135,6 +176,7 @@ pub fn stub(name: &Ident, params: &[(Ident, bool)]) -> TokenStream {
             hooks: TokenStream::new(),
             stages: stages_const(name, &[]),
         },
+        dimensions: &[1, 2, 3],
     };
     write(&surface)
 }
@@ -145,6 +187,9 @@ pub fn write(s: &Surface<'_>) -> TokenStream {
     let (name, vis, attrs, all) = (s.name, &s.vis, s.attrs, &s.item_attrs);
     let params_ty = format_ident!("{}Params", name);
     let name_str = name.to_string();
+    let bound = dimension_bound(name);
+    let dimension_items = dimension_items(name, vis, s.dimensions);
+    let dimensions = s.dimensions.iter().map(|&d| d as usize);
     let param_fields = s.params.iter().map(|p| {
         let n = &p.name;
         let unit = p
@@ -203,6 +248,8 @@ pub fn write(s: &Surface<'_>) -> TokenStream {
             #(#param_fields)*
         }
 
+        #dimension_items
+
         #all
         #(#attrs)*
         #[derive(Clone, Debug)]
@@ -239,6 +286,10 @@ pub fn write(s: &Surface<'_>) -> TokenStream {
             /// The kernel the scheme names.
             pub const KERNEL: #rt::kernel::KernelChoice = #kernel;
 
+            /// The numbers of space dimensions the block was checked for (`dimensions: ...;`),
+            /// the only `D` this scheme exists for.
+            pub const DIMENSIONS: &'static [usize] = &[#(#dimensions),*];
+
             /// What the block says its rates conserve (`conserves: ...;`), which the generated
             /// checks hold it to.
             pub const CONSERVES: &'static [&'static str] = #conserves;
@@ -259,12 +310,12 @@ pub fn write(s: &Surface<'_>) -> TokenStream {
 
             /// The scheme with its kernel at smoothing length `h`, the default effects on
             /// (all but the later alternatives of each `exclusive` group).
-            pub fn new(h: f64, params: #params_ty<D>) -> Self {
+            pub fn new(h: f64, params: #params_ty<D>) -> Self #bound {
                 Self::with_kernel(#rt::kernel::Kernel::new(Self::KERNEL, h, D), params)
             }
 
             /// The scheme with another kernel, the default effects on.
-            pub fn with_kernel(kernel: #rt::kernel::Kernel, params: #params_ty<D>) -> Self {
+            pub fn with_kernel(kernel: #rt::kernel::Kernel, params: #params_ty<D>) -> Self #bound {
                 let effects = Self::EFFECTS.default_set();
                 Self { params, kernel, effects, variant: Self::variant_of(effects) }
             }
@@ -319,7 +370,7 @@ pub fn write(s: &Surface<'_>) -> TokenStream {
         #stages
 
         #all
-        impl<const D: usize> #rt::Scheme<D> for #name<D> {
+        impl<const D: usize> #rt::Scheme<D> for #name<D> #bound {
             fn name(&self) -> ::std::string::String {
                 ::std::string::String::from(#name_str)
             }
