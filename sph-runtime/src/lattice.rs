@@ -1,24 +1,81 @@
-//! Particles on a square lattice: fluid blocks and wall layers for building scenes.
+//! Particles on a square (cubic) lattice: fluid blocks and wall layers for building scenes,
+//! in 2D ([`block`], [`walls`]) and in any dimension ([`block_nd`], [`walls_nd`]).
 //!
 //! A block `[x0, x0 + nx dp] x [y0, y0 + ny dp]` is filled with particles at the cell centres
 //! `x0 + (k + 1/2) dp`, so the block's edges lie half a spacing outside the outermost
 //! particles. Walls are built the same way from layers of cells outside the fluid's box, so
 //! the geometric wall surface is the box edge.
 
-use crate::vector::Vector2;
+use crate::vector::{Vector, Vector2};
 
-/// Cell-centred lattice points of the box `[min, min + n dp]` (2D).
-pub fn block(min: Vector2, nx: usize, ny: usize, dp: f64) -> Vec<Vector2> {
-    let mut pts = Vec::with_capacity(nx * ny);
-    for j in 0..ny {
-        for i in 0..nx {
-            pts.push(Vector2::new(
-                min.x + (i as f64 + 0.5) * dp,
-                min.y + (j as f64 + 0.5) * dp,
-            ));
+/// Cell-centred lattice points of the box `[min, min + n dp]` in `D` dimensions, the first
+/// axis fastest.
+///
+/// ```
+/// use sph_runtime::lattice::block_nd;
+/// use sph_runtime::Vector;
+/// let pts = block_nd(Vector::<3>::zeros(), [2, 3, 4], 0.5);
+/// assert_eq!(pts.len(), 24);
+/// assert_eq!(pts[1], Vector::<3>::new(0.75, 0.25, 0.25));
+/// ```
+pub fn block_nd<const D: usize>(min: Vector<D>, n: [usize; D], dp: f64) -> Vec<Vector<D>> {
+    let count: usize = n.iter().product();
+    (0..count)
+        .map(|k| {
+            let mut rest = k;
+            Vector::<D>::from_fn(|a, _| {
+                let c = rest % n[a];
+                rest /= n[a];
+                min[a] + (c as f64 + 0.5) * dp
+            })
+        })
+        .collect()
+}
+
+/// Wall particles in `layers` layers around the box `[min, min + n dp]` in `D` dimensions,
+/// on the sides `walled[a] = (low, high)` of each axis `a` (edges and corners filled where
+/// walled sides meet), the first axis fastest.
+///
+/// ```
+/// use sph_runtime::lattice::walls_nd;
+/// use sph_runtime::Vector;
+/// // An open-topped 2 x 2 x 2 box with one layer: 4 x 4 x 3 cells less the 2 x 2 x 2 inside.
+/// let pts = walls_nd(Vector::<3>::zeros(), [2, 2, 2], 1.0, 1, [(true, true), (true, true), (true, false)]);
+/// assert_eq!(pts.len(), 4 * 4 * 3 - 8);
+/// ```
+pub fn walls_nd<const D: usize>(
+    min: Vector<D>,
+    n: [usize; D],
+    dp: f64,
+    layers: usize,
+    walled: [(bool, bool); D],
+) -> Vec<Vector<D>> {
+    let l = layers as i64;
+    let lo: [i64; D] = std::array::from_fn(|a| if walled[a].0 { -l } else { 0 });
+    let hi: [i64; D] = std::array::from_fn(|a| n[a] as i64 + if walled[a].1 { l } else { 0 });
+    let span: [usize; D] = std::array::from_fn(|a| (hi[a] - lo[a]) as usize);
+    let count: usize = span.iter().product();
+    let mut pts = Vec::new();
+    for k in 0..count {
+        let mut rest = k;
+        let idx: [i64; D] = std::array::from_fn(|a| {
+            let c = (rest % span[a]) as i64 + lo[a];
+            rest /= span[a];
+            c
+        });
+        if (0..D).all(|a| (0..n[a] as i64).contains(&idx[a])) {
+            continue; // inside the fluid box
         }
+        pts.push(Vector::<D>::from_fn(|a, _| {
+            min[a] + (idx[a] as f64 + 0.5) * dp
+        }));
     }
     pts
+}
+
+/// Cell-centred lattice points of the box `[min, min + n dp]` (2D): [`block_nd`].
+pub fn block(min: Vector2, nx: usize, ny: usize, dp: f64) -> Vec<Vector2> {
+    block_nd(min, [nx, ny], dp)
 }
 
 /// Which sides of a rectangular container have walls.
@@ -40,23 +97,13 @@ pub fn walls(
     layers: usize,
     sides: Sides,
 ) -> Vec<Vector2> {
-    let l = layers as i64;
-    let (nx, ny) = (nx as i64, ny as i64);
-    let i_range = (if sides.left { -l } else { 0 })..(if sides.right { nx + l } else { nx });
-    let j_range = (if sides.bottom { -l } else { 0 })..(if sides.top { ny + l } else { ny });
-    let mut pts = Vec::new();
-    for j in j_range {
-        for i in i_range.clone() {
-            if (0..nx).contains(&i) && (0..ny).contains(&j) {
-                continue; // inside the fluid box
-            }
-            pts.push(Vector2::new(
-                min.x + (i as f64 + 0.5) * dp,
-                min.y + (j as f64 + 0.5) * dp,
-            ));
-        }
-    }
-    pts
+    walls_nd(
+        min,
+        [nx, ny],
+        dp,
+        layers,
+        [(sides.left, sides.right), (sides.bottom, sides.top)],
+    )
 }
 
 /// Number of wall layers needed to cover an interaction radius `radius` at spacing `dp`.

@@ -33,6 +33,10 @@ pub struct PassInfo {
 #[derive(Clone, Debug, PartialEq)]
 pub struct PlanInfo {
     pub scheme: &'static str,
+    /// The number of space dimensions the scheme runs in (its `D`).
+    pub dimension: usize,
+    /// The dimensions its block was checked for (`dimensions: ...;`).
+    pub checked_in: &'static [usize],
     /// The kernel the scheme runs with.
     pub kernel: KernelChoice,
     /// The effects switched on.
@@ -62,6 +66,13 @@ impl PlanInfo {
 impl fmt::Display for PlanInfo {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         writeln!(f, "scheme: {}", self.scheme)?;
+        let checked: Vec<String> = self.checked_in.iter().map(|d| format!("{d}D")).collect();
+        writeln!(
+            f,
+            "dimension: {}D (the block is checked for {})",
+            self.dimension,
+            checked.join(", ")
+        )?;
         writeln!(f, "active effects: {}", self.effects.join(", "))?;
         writeln!(
             f,

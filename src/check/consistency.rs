@@ -18,19 +18,19 @@
 //! and Antuono's renormalised correction makes the δ-SPH diffusion vanish for a linear `rho`,
 //! which is what keeps it from diffusing a hydrostatic column.
 
-use super::properties::{lists, rebuild, Lists, Property, ROUND_OFF};
+use super::properties::{lists, rebuild, side, Lists, Property, ROUND_OFF};
 use super::{context, prepare, random_set, RandomSet};
 use sph_runtime::kernel::SmoothingKernel;
-use sph_runtime::{Consistency, Domain, FieldOrder, Particles, Scheme, Vector2};
+use sph_runtime::{Consistency, Domain, FieldOrder, Particles, Scheme, Vector};
 
 /// Per effect of `effects`, the values of its contributions at each row of `rows`, flattened
 /// (density and velocity components in order), at the state `p` with its pair list, fields
 /// and pressures prepared (and `evolved_p` applied after).
-fn values(
-    scheme: &dyn Scheme<2>,
-    mut p: Particles<2>,
-    domain: &Domain<2>,
-    evolved_p: Option<&dyn Fn(&mut Particles<2>)>,
+fn values<const D: usize>(
+    scheme: &dyn Scheme<D>,
+    mut p: Particles<D>,
+    domain: &Domain<D>,
+    evolved_p: Option<&dyn Fn(&mut Particles<D>)>,
     rows: &[usize],
     effects: &[&str],
     dx: f64,
@@ -39,7 +39,7 @@ fn values(
     if let Some(set) = evolved_p {
         set(&mut p);
     }
-    let ctx = context(&p, &pairs, domain, Vector2::zeros(), false, dx);
+    let ctx = context(&p, &pairs, domain, Vector::<D>::zeros(), false, dx);
     let mut out = vec![vec![Vec::new(); rows.len()]; effects.len()];
     for (r, &i) in rows.iter().enumerate() {
         for t in scheme.contributions(&ctx, i) {
@@ -54,19 +54,19 @@ fn values(
 /// The fluid of `l` with `field` (`rho` or `u`) set from `scalar` or `vector` at each
 /// position and the other fields uniform (see the module docs). A claimed pressure is set
 /// after the equation of state, in [`rows`].
-fn state(
-    l: &Lists,
+fn state<const D: usize>(
+    l: &Lists<D>,
     rho0: f64,
     field: &str,
-    scalar: impl Fn(Vector2) -> f64,
-    vector: impl Fn(Vector2) -> Vector2,
-) -> Lists {
+    scalar: impl Fn(Vector<D>) -> f64,
+    vector: impl Fn(Vector<D>) -> Vector<D>,
+) -> Lists<D> {
     let mut s = Lists {
         fluid: l.fluid.clone(),
         walls: Vec::new(),
     };
     for q in &mut s.fluid {
-        q.u = Vector2::zeros();
+        q.u = Vector::<D>::zeros();
         q.rho = 1.01 * rho0;
         match field {
             "rho" => q.rho = scalar(q.x),
@@ -79,7 +79,7 @@ fn state(
 
 /// The rows of `claims` for `scheme` at spacing `dx`: one per claimed effect that is active
 /// (an effect switched off has no terms to check; `sph check` runs every catalogued set).
-pub fn rows(scheme: &dyn Scheme<2>, dx: f64) -> Vec<Property> {
+pub fn rows<const D: usize>(scheme: &dyn Scheme<D>, dx: f64) -> Vec<Property> {
     let claims: &[Consistency] = scheme.reproduces();
     if claims.is_empty() {
         return Vec::new();
@@ -94,7 +94,7 @@ pub fn rows(scheme: &dyn Scheme<2>, dx: f64) -> Vec<Property> {
             FieldOrder::Constant => (
                 RandomSet {
                     seed: 12,
-                    n: 14,
+                    n: side(14, D),
                     periodic: true,
                 },
                 true,
@@ -102,7 +102,7 @@ pub fn rows(scheme: &dyn Scheme<2>, dx: f64) -> Vec<Property> {
             FieldOrder::Linear => (
                 RandomSet {
                     seed: 13,
-                    n: 24,
+                    n: side(24, D),
                     periodic: false,
                 },
                 false,
@@ -119,11 +119,11 @@ pub fn rows(scheme: &dyn Scheme<2>, dx: f64) -> Vec<Property> {
             domain
         } else {
             Domain::new(
-                Vector2::new(-2.0, -2.0) * size,
-                Vector2::new(3.0, 3.0) * size,
+                Vector::<D>::repeat(-2.0 * size),
+                Vector::<D>::repeat(3.0 * size),
             )
         };
-        let centre = Vector2::new(0.5, 0.5) * size;
+        let centre = Vector::<D>::repeat(0.5 * size);
         let rows: Vec<usize> = (0..free.fluid.len())
             .filter(|&i| {
                 let x = free.fluid[i].x;
@@ -132,30 +132,37 @@ pub fn rows(scheme: &dyn Scheme<2>, dx: f64) -> Vec<Property> {
             .collect();
         // The field: constant, or linear along a fixed direction and with a fixed gradient.
         let linear = claim.order == FieldOrder::Linear;
-        let along = Vector2::new(0.6, 0.8);
-        let scalar = |f0: f64, x: Vector2| {
+        // A unit direction: (0.6, 0.8) in 2D, (0.48, 0.64, 0.6) in 3D.
+        let along = match D {
+            3 => Vector::<D>::from_fn(|a, _| [0.48, 0.64, 0.6][a]),
+            _ => Vector::<D>::from_fn(|a, _| [0.6, 0.8][a % 2]),
+        };
+        let scalar = |f0: f64, x: Vector<D>| {
             if linear {
                 f0 * (1.0 + 0.02 * along.dot(&(x - centre)) / size)
             } else {
                 1.02 * f0
             }
         };
-        let vector = |x: Vector2| {
+        // A linear velocity field `G y` with a fixed, non-symmetric gradient `G` (in 3D, the
+        // 2D one in the first two axes, and `z` sheared in and out of them).
+        const G: [[f64; 3]; 3] = [[0.3, -0.7, 0.4], [0.5, 0.2, -0.1], [-0.6, 0.3, 0.1]];
+        let vector = |x: Vector<D>| {
             if linear {
                 let y = (x - centre) / size;
-                Vector2::new(0.3 * y.x - 0.7 * y.y, 0.5 * y.x + 0.2 * y.y)
+                Vector::<D>::from_fn(|a, _| (0..D).map(|b| G[a][b] * y[b]).sum())
             } else {
-                Vector2::new(0.8, -0.5)
+                Vector::<D>::from_fn(|a, _| [0.8, -0.5, 0.3][a])
             }
         };
         let claimed = state(&free, rho0, claim.field, |x| scalar(rho0, x), vector);
-        let set_p = |q: &mut Particles<2>| {
+        let set_p = |q: &mut Particles<D>| {
             for i in q.fluid() {
                 q.p[i] = scalar(p0, q.x[i]);
             }
         };
-        let evolved_p: Option<&dyn Fn(&mut Particles<2>)> =
-            (claim.field == "p").then_some(&set_p as &dyn Fn(&mut Particles<2>));
+        let evolved_p: Option<&dyn Fn(&mut Particles<D>)> =
+            (claim.field == "p").then_some(&set_p as &dyn Fn(&mut Particles<D>));
         let a = values(
             scheme,
             rebuild(&claimed),

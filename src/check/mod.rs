@@ -12,7 +12,9 @@ use rand_chacha::ChaCha8Rng;
 use sph_runtime::kernel::SmoothingKernel;
 use sph_runtime::neighbours::{CellListRebuild, NeighbourSearch, PairList};
 use sph_runtime::pair_pass::Execution;
-use sph_runtime::{Domain, Particle, Particles, RateContext, RateSet, Rates, Scheme, Vector2};
+use sph_runtime::{
+    Domain, Particle, Particles, RateContext, RateSet, Rates, Scheme, Vector, Vector2,
+};
 use std::fmt;
 
 pub mod catalog;
@@ -57,61 +59,92 @@ pub const DEFAULT_SETS: [RandomSet; 4] = [
     },
 ];
 
-/// Builds a set at spacing `dx` and reference density `rho0` (pressures left at zero).
-pub fn random_set(set: RandomSet, dx: f64, rho0: f64) -> (Particles<2>, Domain<2>) {
+/// The body force the checks apply in `D` dimensions: gravity, `-9.81` along the last axis
+/// (`y` in 2D, `z` in 3D), the vertical of every set here.
+pub fn gravity<const D: usize>() -> Vector<D> {
+    let mut g = Vector::<D>::zeros();
+    g[D - 1] = -9.81;
+    g
+}
+
+/// The `D` lattice indices of the `k`-th point of an `n`-per-side lattice (the first axis
+/// fastest).
+pub(crate) fn lattice_index<const D: usize>(k: usize, n: usize) -> [usize; D] {
+    let mut idx = [0; D];
+    let mut rest = k;
+    for a in idx.iter_mut() {
+        *a = rest % n;
+        rest /= n;
+    }
+    idx
+}
+
+/// Builds a set at spacing `dx` and reference density `rho0` (pressures left at zero) in
+/// `D` dimensions: `n^D` jittered fluid particles, and for a set with walls three layers of
+/// wall particles below them along the last axis (`n^(D-1)` per layer).
+pub fn random_set<const D: usize>(set: RandomSet, dx: f64, rho0: f64) -> (Particles<D>, Domain<D>) {
     let mut rng = ChaCha8Rng::seed_from_u64(set.seed);
     let n = set.n;
+    let mass = rho0 * dx.powi(D as i32);
     let mut fluid = Vec::new();
-    for j in 0..n {
-        for i in 0..n {
-            let jitter = Vector2::new(rng.gen_range(-0.3..0.3), rng.gen_range(-0.3..0.3));
-            let x = (Vector2::new(i as f64 + 0.5, j as f64 + 0.5) + jitter) * dx;
-            let u = Vector2::new(rng.gen_range(-1.0..1.0), rng.gen_range(-1.0..1.0));
-            let rho = rho0 * rng.gen_range(0.98..1.02);
-            fluid.push(Particle {
-                x,
-                u,
-                rho,
-                p: 0.0,
-                m: rho0 * dx * dx,
-            });
-        }
+    for k in 0..n.pow(D as u32) {
+        let idx = lattice_index::<D>(k, n);
+        let jitter = Vector::<D>::from_fn(|_, _| rng.gen_range(-0.3..0.3));
+        let x = (Vector::<D>::from_fn(|a, _| idx[a] as f64 + 0.5) + jitter) * dx;
+        let u = Vector::<D>::from_fn(|_, _| rng.gen_range(-1.0..1.0));
+        let rho = rho0 * rng.gen_range(0.98..1.02);
+        fluid.push(Particle {
+            x,
+            u,
+            rho,
+            p: 0.0,
+            m: mass,
+        });
     }
     let mut walls = Vec::new();
     if !set.periodic {
-        for j in 0..3 {
-            for i in 0..n {
-                let x = Vector2::new((i as f64 + 0.5) * dx, -(j as f64 + 0.5) * dx);
+        for layer in 0..3 {
+            for k in 0..n.pow(D as u32 - 1) {
+                let idx = lattice_index::<D>(k, n);
+                let x = Vector::<D>::from_fn(|a, _| {
+                    if a == D - 1 {
+                        -(layer as f64 + 0.5) * dx
+                    } else {
+                        (idx[a] as f64 + 0.5) * dx
+                    }
+                });
                 let rho = rho0 * rng.gen_range(0.99..1.01);
                 walls.push(Particle {
                     x,
-                    u: Vector2::zeros(),
+                    u: Vector::<D>::zeros(),
                     rho,
                     p: 0.0,
-                    m: rho0 * dx * dx,
+                    m: mass,
                 });
             }
         }
     }
     let mut p = Particles::new(&fluid, &walls);
     for w in p.walls() {
-        p.ug[w] = Vector2::new(rng.gen_range(-0.5..0.5), rng.gen_range(-0.5..0.5));
+        p.ug[w] = Vector::<D>::from_fn(|_, _| rng.gen_range(-0.5..0.5));
     }
     let l = n as f64 * dx;
     let domain = if set.periodic {
-        Domain::new(Vector2::zeros(), Vector2::new(l, l)).with_periodic([true, true])
+        Domain::new(Vector::<D>::zeros(), Vector::<D>::repeat(l)).with_periodic([true; D])
     } else {
-        Domain::new(Vector2::new(0.0, -3.0 * dx), Vector2::new(l, l))
+        let mut min = Vector::<D>::zeros();
+        min[D - 1] = -3.0 * dx;
+        Domain::new(min, Vector::<D>::repeat(l))
     };
     (p, domain)
 }
 
 /// The state a step computes its rates at: the pair list of `p`, its fields by summation,
 /// and pressures from `scheme`'s equation of state.
-pub(crate) fn prepare(
-    scheme: &dyn Scheme<2>,
-    p: &mut Particles<2>,
-    domain: &Domain<2>,
+pub(crate) fn prepare<const D: usize>(
+    scheme: &dyn Scheme<D>,
+    p: &mut Particles<D>,
+    domain: &Domain<D>,
 ) -> PairList {
     let mut pairs = PairList::default();
     CellListRebuild::new(scheme.kernel().support()).update(&p.x, domain, &mut pairs);
@@ -128,14 +161,14 @@ pub(crate) fn prepare(
 }
 
 /// What a scheme sees at `p` with body force `g` (serial, every rate).
-pub(crate) fn context<'a>(
-    p: &'a Particles<2>,
+pub(crate) fn context<'a, const D: usize>(
+    p: &'a Particles<D>,
     pairs: &'a PairList,
-    domain: &'a Domain<2>,
-    g: Vector2,
+    domain: &'a Domain<D>,
+    g: Vector<D>,
     walls_evolve: bool,
     dx: f64,
-) -> RateContext<'a, 2> {
+) -> RateContext<'a, D> {
     RateContext {
         particles: p,
         pairs,

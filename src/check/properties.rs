@@ -21,7 +21,7 @@
 
 use super::{context, prepare, random_set, RandomSet};
 use sph_runtime::kernel::SmoothingKernel;
-use sph_runtime::{Domain, Particle, Particles, Rates, Scheme, Vector2};
+use sph_runtime::{Domain, Particle, Particles, Rates, Scheme, Vector};
 use std::fmt;
 
 /// Round-off bound of the invariance checks (relative).
@@ -98,12 +98,12 @@ impl fmt::Display for PropertyReport {
 
 /// A set's particles as lists (fluid, walls) with the walls' ghost velocities, to rebuild it
 /// transformed.
-pub(super) struct Lists {
-    pub(super) fluid: Vec<Particle<2>>,
-    pub(super) walls: Vec<(Particle<2>, Vector2)>,
+pub(super) struct Lists<const D: usize> {
+    pub(super) fluid: Vec<Particle<D>>,
+    pub(super) walls: Vec<(Particle<D>, Vector<D>)>,
 }
 
-pub(super) fn lists(p: &Particles<2>) -> Lists {
+pub(super) fn lists<const D: usize>(p: &Particles<D>) -> Lists<D> {
     let at = |i: usize| Particle {
         x: p.x[i],
         u: p.u[i],
@@ -117,8 +117,8 @@ pub(super) fn lists(p: &Particles<2>) -> Lists {
     }
 }
 
-pub(super) fn rebuild(l: &Lists) -> Particles<2> {
-    let walls: Vec<Particle<2>> = l.walls.iter().map(|w| w.0).collect();
+pub(super) fn rebuild<const D: usize>(l: &Lists<D>) -> Particles<D> {
+    let walls: Vec<Particle<D>> = l.walls.iter().map(|w| w.0).collect();
     let mut p = Particles::new(&l.fluid, &walls);
     for (k, w) in p.walls().zip(&l.walls) {
         p.ug[k] = w.1;
@@ -127,13 +127,13 @@ pub(super) fn rebuild(l: &Lists) -> Particles<2> {
 }
 
 /// Every rate of `scheme` at `p`, walls evolving their density when there are walls.
-fn all_rates(
-    scheme: &dyn Scheme<2>,
-    mut p: Particles<2>,
-    domain: &Domain<2>,
-    g: Vector2,
+fn all_rates<const D: usize>(
+    scheme: &dyn Scheme<D>,
+    mut p: Particles<D>,
+    domain: &Domain<D>,
+    g: Vector<D>,
     dx: f64,
-) -> Rates<2> {
+) -> Rates<D> {
     let pairs = prepare(scheme, &mut p, domain);
     let mut out = Rates::zeros(p.len());
     let walls_evolve = p.n_fluid() < p.len();
@@ -143,12 +143,12 @@ fn all_rates(
 
 /// `max_i |a_i - b_i| / max_i |a_i|` over the rates of rows `rows` (both fields, every
 /// component), with `b` indexed through `map` and its vectors turned back by `back`.
-fn difference(
-    a: &Rates<2>,
-    b: &Rates<2>,
+fn difference<const D: usize>(
+    a: &Rates<D>,
+    b: &Rates<D>,
     rows: std::ops::Range<usize>,
     map: impl Fn(usize) -> usize,
-    back: impl Fn(Vector2) -> Vector2,
+    back: impl Fn(Vector<D>) -> Vector<D>,
 ) -> f64 {
     let (mut drho, mut drho_scale, mut du, mut du_scale) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
     for i in rows {
@@ -173,8 +173,12 @@ fn permutation(n: usize, seed: u64) -> Vec<usize> {
 
 /// `l` with every position, velocity and ghost velocity mapped by `f` (a rigid motion's
 /// linear part is applied to velocities by `turn`).
-fn moved(l: &Lists, at: impl Fn(Vector2) -> Vector2, turn: impl Fn(Vector2) -> Vector2) -> Lists {
-    let m = |q: &Particle<2>| Particle {
+fn moved<const D: usize>(
+    l: &Lists<D>,
+    at: impl Fn(Vector<D>) -> Vector<D>,
+    turn: impl Fn(Vector<D>) -> Vector<D>,
+) -> Lists<D> {
+    let m = |q: &Particle<D>| Particle {
         x: at(q.x),
         u: turn(q.u),
         ..*q
@@ -185,19 +189,38 @@ fn moved(l: &Lists, at: impl Fn(Vector2) -> Vector2, turn: impl Fn(Vector2) -> V
     }
 }
 
+/// `v` turned by `angle` in the plane of the first two axes (the others unchanged).
+fn turned<const D: usize>(v: Vector<D>, (c, s): (f64, f64)) -> Vector<D> {
+    let mut w = v;
+    w[0] = c * v[0] - s * v[1];
+    w[1] = s * v[0] + c * v[1];
+    w
+}
+
+/// The particles per side of the random sets in `D` dimensions: `n2` in 2D, and in 3D a
+/// side with about as many neighbours inside the support and a few thousand particles.
+pub(super) fn side(n2: usize, dim: usize) -> usize {
+    match dim {
+        3 => (n2 * 2).div_ceil(3),
+        _ => n2,
+    }
+}
+
 /// Renumbering, translation, rotation and rest, then momentum per effect (see the module docs),
-/// for `scheme` at particle spacing `dx` (its kernel's `h` is its own).
-pub fn properties(scheme: &dyn Scheme<2>, dx: f64) -> PropertyReport {
+/// for `scheme` at particle spacing `dx` (its kernel's `h` is its own), in the dimension `D`
+/// the scheme is built for. Rotations turn the first two axes; gravity is along the last
+/// ([`super::gravity`]).
+pub fn properties<const D: usize>(scheme: &dyn Scheme<D>, dx: f64) -> PropertyReport {
     let rho0 = scheme.rho0();
-    let g = Vector2::new(0.0, -9.81);
+    let g = super::gravity::<D>();
     let walls = RandomSet {
         seed: 11,
-        n: 14,
+        n: side(14, D),
         periodic: false,
     };
     let periodic = RandomSet {
         seed: 12,
-        n: 14,
+        n: side(14, D),
         periodic: true,
     };
     let mut rows = Vec::new();
@@ -236,7 +259,7 @@ pub fn properties(scheme: &dyn Scheme<2>, dx: f64) -> PropertyReport {
     let (p, domain) = random_set(walls, dx, rho0);
     let l = lists(&p);
     let a = all_rates(scheme, rebuild(&l), &domain, g, dx);
-    let shift = Vector2::new(3.37, -1.61) * dx;
+    let shift = Vector::<D>::from_fn(|a, _| [3.37, -1.61, 0.73][a % 3]) * dx;
     let shifted_domain =
         Domain::new(domain.min + shift, domain.max + shift).with_periodic(domain.periodic);
     let b = all_rates(
@@ -253,13 +276,12 @@ pub fn properties(scheme: &dyn Scheme<2>, dx: f64) -> PropertyReport {
 
     // A quarter turn (exact in floating point) of the set with walls, gravity and domain
     // turned with it.
-    let quarter = |v: Vector2| Vector2::new(-v.y, v.x);
-    let back = |v: Vector2| Vector2::new(v.y, -v.x);
-    let turned_domain = Domain::new(
-        Vector2::new(-domain.max.y, domain.min.x),
-        Vector2::new(-domain.min.y, domain.max.x),
-    )
-    .with_periodic([domain.periodic[1], domain.periodic[0]]);
+    let quarter = |v: Vector<D>| turned(v, (0.0, 1.0));
+    let back = |v: Vector<D>| turned(v, (0.0, -1.0));
+    let (mut lo, mut hi, mut periodic_axes) = (domain.min, domain.max, domain.periodic);
+    (lo[0], lo[1], hi[0], hi[1]) = (-domain.max[1], domain.min[0], -domain.min[1], domain.max[0]);
+    periodic_axes.swap(0, 1);
+    let turned_domain = Domain::new(lo, hi).with_periodic(periodic_axes);
     let b = all_rates(
         scheme,
         rebuild(&moved(&l, quarter, quarter)),
@@ -275,12 +297,12 @@ pub fn properties(scheme: &dyn Scheme<2>, dx: f64) -> PropertyReport {
     };
     let size = domain.lengths().norm();
     let far = Domain::new(
-        Vector2::new(-2.0, -2.0) * size,
-        Vector2::new(2.0, 2.0) * size,
+        Vector::<D>::repeat(-2.0 * size),
+        Vector::<D>::repeat(2.0 * size),
     );
     let (c, s) = (0.3f64.cos(), 0.3f64.sin());
-    let turn = |v: Vector2| Vector2::new(c * v.x - s * v.y, s * v.x + c * v.y);
-    let unturn = |v: Vector2| Vector2::new(c * v.x + s * v.y, -s * v.x + c * v.y);
+    let turn = |v: Vector<D>| turned(v, (c, s));
+    let unturn = |v: Vector<D>| turned(v, (c, -s));
     let a = all_rates(scheme, rebuild(&free), &far, g, dx);
     let b = all_rates(
         scheme,
@@ -294,24 +316,27 @@ pub fn properties(scheme: &dyn Scheme<2>, dx: f64) -> PropertyReport {
 
     // Rest: a regular periodic lattice, uniformly compressed by 1% (so that the pressure is
     // not zero and its sum must cancel), no flow, no body force.
-    let n = 16;
-    let lattice: Vec<Particle<2>> = (0..n * n)
-        .map(|k| Particle {
-            x: Vector2::new((k % n) as f64 + 0.5, (k / n) as f64 + 0.5) * dx,
-            u: Vector2::zeros(),
-            rho: 1.01 * rho0,
-            p: 0.0,
-            m: rho0 * dx * dx,
+    let n = side(16, D);
+    let lattice: Vec<Particle<D>> = (0..n.pow(D as u32))
+        .map(|k| {
+            let idx = super::lattice_index::<D>(k, n);
+            Particle {
+                x: Vector::<D>::from_fn(|a, _| idx[a] as f64 + 0.5) * dx,
+                u: Vector::<D>::zeros(),
+                rho: 1.01 * rho0,
+                p: 0.0,
+                m: rho0 * dx.powi(D as i32),
+            }
         })
         .collect();
     let l_box = n as f64 * dx;
     let box_domain =
-        Domain::new(Vector2::zeros(), Vector2::new(l_box, l_box)).with_periodic([true, true]);
+        Domain::new(Vector::<D>::zeros(), Vector::<D>::repeat(l_box)).with_periodic([true; D]);
     let r = all_rates(
         scheme,
         Particles::new(&lattice, &[]),
         &box_domain,
-        Vector2::zeros(),
+        Vector::<D>::zeros(),
         dx,
     );
     let (c0, h) = (scheme.sound_speed(), scheme.kernel().h());
@@ -325,14 +350,14 @@ pub fn properties(scheme: &dyn Scheme<2>, dx: f64) -> PropertyReport {
     // Momentum per effect, on the periodic set without body force.
     let (mut p, domain) = random_set(periodic, dx, rho0);
     let pairs = prepare(scheme, &mut p, &domain);
-    let ctx = context(&p, &pairs, &domain, Vector2::zeros(), false, dx);
-    let mut sums: Vec<(String, Vector2, f64)> = Vec::new();
+    let ctx = context(&p, &pairs, &domain, Vector::<D>::zeros(), false, dx);
+    let mut sums: Vec<(String, Vector<D>, f64)> = Vec::new();
     for i in p.fluid() {
         for t in scheme.contributions(&ctx, i) {
             if t.field != "u" {
                 continue;
             }
-            let v = Vector2::new(t.value[0], t.value[1]) * p.m[i];
+            let v = Vector::<D>::from_fn(|a, _| t.value[a]) * p.m[i];
             match sums.iter_mut().find(|s| s.0 == t.effect) {
                 Some(s) => {
                     s.1 += v;

@@ -59,7 +59,7 @@ use super::two_values::optional_two;
 use super::{Panel, SceneError};
 use serde::Deserialize;
 use sph_runtime::kernel::SmoothingKernel;
-use sph_runtime::{Domain, Particles, Simulation, Vector2};
+use sph_runtime::{Domain, Particles, Simulation, Vector, Vector2};
 
 /// What a probe measures.
 #[derive(Clone, Copy, Debug, Deserialize, PartialEq, Eq)]
@@ -102,11 +102,11 @@ pub type WallBody = (String, std::ops::Range<usize>);
 
 /// The Shepard interpolant at `x` of `value(j)` over the fluid particles, or NaN where none
 /// is within `kernel`'s support.
-pub fn shepard(
-    p: &Particles<2>,
-    domain: &Domain<2>,
+pub fn shepard<const D: usize>(
+    p: &Particles<D>,
+    domain: &Domain<D>,
     kernel: &impl SmoothingKernel,
-    x: Vector2,
+    x: Vector<D>,
     value: impl Fn(usize) -> f64,
 ) -> f64 {
     let (num, den) = sums(p, domain, kernel, x, value);
@@ -118,11 +118,11 @@ pub fn shepard(
 }
 
 /// `(sum_j value_j W_j V_j, sum_j W_j V_j)` over the fluid particles near `x`.
-fn sums(
-    p: &Particles<2>,
-    domain: &Domain<2>,
+fn sums<const D: usize>(
+    p: &Particles<D>,
+    domain: &Domain<D>,
     kernel: &impl SmoothingKernel,
-    x: Vector2,
+    x: Vector<D>,
     value: impl Fn(usize) -> f64,
 ) -> (f64, f64) {
     let (mut num, mut den) = (0.0, 0.0);

@@ -44,9 +44,10 @@ macro_rules! library_scheme {
     };
 }
 
-/// Builds a scheme from a kernel, parameter values by name and an effect set.
-pub type Constructor =
-    fn(Kernel, &dyn Fn(&str) -> Option<f64>, EffectSet) -> Result<Box<dyn Scheme<2>>, String>;
+/// Builds a scheme in `D` dimensions from a kernel, parameter values by name and an effect
+/// set.
+pub type Constructor<const D: usize> =
+    fn(Kernel, &dyn Fn(&str) -> Option<f64>, EffectSet) -> Result<Box<dyn Scheme<D>>, String>;
 
 /// One scheme of the library.
 pub struct LibraryScheme {
@@ -63,8 +64,13 @@ pub struct LibraryScheme {
     /// What its block says it conserves (`conserves: momentum;`): the property tests check
     /// `sum_i m_i du_i/dt = 0` for a scheme that conserves momentum.
     pub conserves: &'static [&'static str],
+    /// The numbers of space dimensions its block is checked for (`dimensions: ...;`).
+    pub dimensions: &'static [usize],
     /// The scheme with `kernel`, the parameter values `value` gives, and the effects `set`.
-    pub build: Constructor,
+    pub build: Constructor<2>,
+    /// The same in 3D (every library block is checked for 2D and 3D, which the library
+    /// suite asserts).
+    pub build_3d: Constructor<3>,
 }
 
 impl LibraryScheme {
@@ -77,6 +83,19 @@ impl LibraryScheme {
     ) -> Result<Box<dyn Scheme<2>>, String> {
         (self.build)(
             Kernel::new(self.kernel, h, 2),
+            value,
+            self.effects.default_set(),
+        )
+    }
+
+    /// [`LibraryScheme::build_default`] in 3D: its own kernel with the 3D normalisation.
+    pub fn build_default_3d(
+        &self,
+        h: f64,
+        value: &dyn Fn(&str) -> Option<f64>,
+    ) -> Result<Box<dyn Scheme<3>>, String> {
+        (self.build_3d)(
+            Kernel::new(self.kernel, h, 3),
             value,
             self.effects.default_set(),
         )
@@ -94,8 +113,17 @@ macro_rules! library_entry {
             effects: &$ty::<2>::EFFECTS,
             params: $params::<2>::NAMES,
             conserves: $ty::<2>::CONSERVES,
+            dimensions: $ty::<2>::DIMENSIONS,
             build: |kernel, value, set| {
-                let params = $params::from_fn(|n| value(n))
+                let params = $params::<2>::from_fn(|n| value(n))
+                    .map_err(|n| format!("no value for the parameter `{n}`"))?;
+                let scheme = $ty::with_kernel(kernel, params)
+                    .with_effect_set(set)
+                    .map_err(|e| e.to_string())?;
+                Ok(Box::new(scheme))
+            },
+            build_3d: |kernel, value, set| {
+                let params = $params::<3>::from_fn(|n| value(n))
                     .map_err(|n| format!("no value for the parameter `{n}`"))?;
                 let scheme = $ty::with_kernel(kernel, params)
                     .with_effect_set(set)

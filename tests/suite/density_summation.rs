@@ -44,7 +44,7 @@ fn summed_density_feeds_the_momentum_pass() {
             periodic: false,
         },
     ] {
-        let (mut p, domain) = random_set(set, dx, rho0);
+        let (mut p, domain) = random_set::<2>(set, dx, rho0);
         let mut pairs = PairList::default();
         CellListRebuild::new(scheme.kernel().support()).update(&p.x, &domain, &mut pairs);
         let before = p.clone();

@@ -31,6 +31,7 @@ mod stability;
 mod stability_guard;
 mod stability_long;
 mod study;
+mod validation_3d;
 mod validation_buchner;
 mod validation_cavity;
 mod validation_central_force;
@@ -42,6 +43,7 @@ mod validation_poiseuille;
 mod validation_rotating_disc;
 mod validation_taylor_green;
 mod variants;
+mod viscous_laplacian;
 
 /// The blocks that must compile in a user's crate (the passing half of the macro's UI
 /// tests; the failing half is `tests/ui.rs`): each compiles as part of this crate, which

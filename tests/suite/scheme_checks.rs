@@ -31,6 +31,70 @@ fn every_library_scheme_has_the_properties_of_a_correct_scheme() {
     }
 }
 
+/// The effect sets the 3D check runs for `table`: the default one, and the one with the
+/// last alternative of every `exclusive` group (`diffusion_fluid`, `viscosity_morris`), so
+/// that every effect of the library is on in one of them.
+fn sets_3d(table: &sph_runtime::effects::EffectTable) -> Vec<sph_runtime::effects::EffectSet> {
+    let names: Vec<&str> = table
+        .effects
+        .iter()
+        .map(|e| e.name)
+        .filter(|n| {
+            table
+                .exclusive
+                .iter()
+                .all(|g| !g.contains(n) || g.last() == Some(n))
+        })
+        .collect();
+    let alternatives = table
+        .select(&names)
+        .expect("one effect of each group is a valid set");
+    let mut sets = vec![table.default_set()];
+    if alternatives != sets[0] {
+        sets.push(alternatives);
+    }
+    sets
+}
+
+#[test]
+fn every_library_scheme_has_the_properties_of_a_correct_scheme_in_3d() {
+    // The same report as in 2D, on the 3D random sets (`sph::check::properties` is generic in
+    // the dimension: 10^3 particles with three wall layers below along z, a periodic 10^3 box,
+    // an 11^3 lattice at rest, a free 16^3 patch for the consistency claims).
+    for s in sph::schemes::library() {
+        assert_eq!(s.dimensions, [2, 3], "{}", s.name);
+        for set in sets_3d(s.effects) {
+            let scheme = (s.build_3d)(
+                sph_runtime::kernel::Kernel::new(s.kernel, CHECK_H, 3),
+                &sph::check::catalog::value,
+                set,
+            )
+            .unwrap();
+            let effects = set.names(s.effects).join(", ");
+            let report = properties(scheme.as_ref(), CHECK_DX);
+            assert!(report.holds(), "{} [{effects}] in 3D:\n{report}", s.name);
+            let conserving = report.conserving(1e-12);
+            for r in &report.rows {
+                if let Some(effect) = r.name.strip_prefix("momentum: ") {
+                    assert!(
+                        conserving.contains(&effect),
+                        "{} in 3D: {effect}\n{report}",
+                        s.name
+                    );
+                }
+            }
+            assert!(report.momentum("pressure").is_some(), "{}", s.name);
+            // The consistency claims were checked, not skipped.
+            let claims = report
+                .rows
+                .iter()
+                .filter(|r| r.name.starts_with("reproduces"))
+                .count();
+            assert!(claims > 0 || scheme.reproduces().is_empty(), "{}", s.name);
+        }
+    }
+}
+
 sph_scheme! {
     /// Defects a check must catch: a force that depends on where the particle is (breaks
     /// translation), a density source with no flow (breaks rest), a pressure gradient in
@@ -97,6 +161,31 @@ fn each_defect_fails_the_property_it_breaks_and_only_that() {
         "the p_j form conserves momentum? {residual}"
     );
     assert!(pressure.to_string().contains("says `conserves: momentum`"));
+}
+
+#[test]
+fn in_3d_each_defect_fails_the_property_it_breaks() {
+    let in_3d = |effects: &[&str]| {
+        let params = DefectiveParams::<3> {
+            c0: 20.0,
+            rho0: 1000.0,
+            omega: 2.0,
+        };
+        let scheme = Defective::<3>::new(CHECK_H, params)
+            .with_effects(effects)
+            .unwrap();
+        properties(&scheme, CHECK_DX)
+    };
+    let clean = in_3d(&["continuity"]);
+    assert!(clean.holds(), "{clean}");
+    let anchored = in_3d(&["anchored"]);
+    assert!(row(&anchored, "translation") > 1e-3, "{anchored}");
+    assert!(row(&anchored, "renumbering") < 1e-10, "{anchored}");
+    let source = in_3d(&["source"]);
+    assert!(row(&source, "rest") > 1e-3, "{source}");
+    let pressure = in_3d(&["pressure"]);
+    assert!(pressure.momentum("pressure").unwrap() > 1e-3, "{pressure}");
+    assert!(!pressure.holds(), "{pressure}");
 }
 
 #[test]
@@ -195,7 +284,7 @@ fn consistency_claims_hold_where_the_form_is_exact_and_fail_where_it_is_not() {
         assert!(row(&paper, name) < 1e-12, "{name}\n{paper}");
     }
     // The overclaimed block fails exactly its two false rows, far above round-off.
-    let scheme = Overclaimed::new(
+    let scheme = Overclaimed::<2>::new(
         CHECK_H,
         OverclaimedParams {
             c0: 20.0,

@@ -457,6 +457,8 @@ pub fn write(s: &Surface<'_>) -> TokenStream {
             fn plan(&self) -> ::core::option::Option<#rt::plan_info::PlanInfo> {
                 ::core::option::Option::Some(#rt::plan_info::PlanInfo {
                     scheme: #name_str,
+                    dimension: D,
+                    checked_in: Self::DIMENSIONS,
                     kernel: self.kernel.choice(),
                     effects: self.effects.names(&Self::EFFECTS),
                     specialised: self.is_specialised(),
