@@ -3,8 +3,9 @@
 //! A unit is written `kg/m^3`, `m^2/s`, `Pa`, `1` (dimensionless): factors separated by `*` or
 //! `/`, each `/` dividing by the next factor only, each factor a symbol with an optional
 //! integer power. Symbols: `m`, `kg`, `s`, and the derived `Pa = kg m^-1 s^-2`,
-//! `N = kg m s^-2`, `J = kg m^2 s^-2`, `W = kg m^2 s^-3`. Units are checked for 2D, where a
-//! volume `V` is an area (`m^2`) and a kernel `W` is `m^-2`.
+//! `N = kg m s^-2`, `J = kg m^2 s^-2`, `W = kg m^2 s^-3`. The units of the built-in values
+//! depend on the number of space dimensions `d` the block is checked in (`crate::check`
+//! runs once per dimension): a volume `V` is `m^d` and a kernel `W` is `m^-d`.
 //!
 //! An exponent is an `i8`. `*`, `/` and [`Unit::powi`] are for units known to stay in range
 //! (the built-in ones); a unit a block writes or computes goes through [`Unit::checked_mul`],

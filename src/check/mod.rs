@@ -3,7 +3,8 @@
 //! effect by effect ([`terms`]).
 //!
 //! Each set is a jittered lattice of fluid particles with random velocities and densities,
-//! either in a periodic box or above two layers of wall particles (whose ghost velocities are
+//! in 2D or 3D (the functions are generic in the dimension `D`), either in a periodic box or
+//! above three layers of wall particles along the last axis (whose ghost velocities are
 //! random too, as a wall model would set them). For every set both schemes compute all rates
 //! from the same state; the difference per field is `max_i |a_i - b_i| / max_i |a_i|`.
 
