@@ -6,9 +6,20 @@
 //!   `rho0 g (H - z)`, RMS relative to `rho0 g H`, and `max |u| / sqrt(g H)`.
 //!   The fast tier runs `dx = H/10` with the 2D scene's bounds (3%, 1.5%); the long tier
 //!   `dx = H/20` with the 1% on the pressure.
+//! - **Taylor–Green vortex extruded along z**: the 2D field `u = -U cos(kx) sin(ky)`,
+//!   `v = U sin(kx) cos(ky)`, `w = 0`, uniform in `z`, in a box periodic in all three axes,
+//!   is an exact solution of the 3D Navier–Stokes equations with the 2D decay
+//!   `exp(-8 pi^2 nu t / L^2)`. The same code runs it in `D = 2` and `D = 3` at the same
+//!   resolution, and the 3D run must be as accurate as the 2D one.
 
 use sph::scenes::tank_3d::{pressure_error, tank, G};
+use sph::schemes::{Mueller2024, Mueller2024Params};
+use sph_runtime::lattice::block_nd;
+use sph_runtime::neighbours::SearchKind;
 use sph_runtime::pair_pass::Execution;
+use sph_runtime::shifting::Shifting;
+use sph_runtime::{Domain, Particle, Particles, Simulation, SimulationConfig, Vector};
+use std::f64::consts::PI;
 
 /// The tank at `n` per depth run to `t sqrt(g/H) = 20`: the pressure error at 3 and 20,
 /// `max |u| / sqrt(g H)` at 20 and its largest value over `[15, 20]`.
@@ -61,4 +72,100 @@ fn a_3d_tank_at_h_over_20_is_hydrostatic_to_one_percent() {
     let (_, e20, u20, _) = run_tank(20);
     assert!(e20 < 0.01, "pressure error at T=20: {e20}");
     assert!(u20 < 0.015, "max |u| / sqrt(gH) at T=20: {u20}");
+}
+
+/// The Taylor–Green vortex at `$n` particles across the unit box (`Re = 100`, `c0 = 10 U`,
+/// the paper's scheme with Wendland C2 at `h = 1.3 dx`, δ⁺ shifting with anti-clumping) in
+/// `$d` dimensions, in 3D extruded over `$nz` layers along a periodic `z`; run to `t = 1`:
+/// the velocity's relative L2 error against the analytic field at the particles, and
+/// `max |u|` over the analytic `U e^{bt}`.
+macro_rules! taylor_green {
+    ($d:literal, $n:expr, $nz:expr) => {{
+        let n: usize = $n;
+        let dx = 1.0 / n as f64;
+        let (u0, nu, c0, rho0) = (1.0, 0.01, 10.0, 1.0);
+        let k = 2.0 * PI;
+        let scheme = Mueller2024::<$d>::new(
+            1.3 * dx,
+            Mueller2024Params {
+                c0,
+                rho0,
+                nu,
+                delta: 0.1,
+            },
+        )
+        .with_effects(&["diffusion", "viscosity"])
+        .unwrap();
+        let mut cells = [n; $d];
+        let mut max = Vector::<$d>::repeat(1.0);
+        if $d == 3 {
+            cells[$d - 1] = $nz;
+            max[$d - 1] = $nz as f64 * dx;
+        }
+        let fluid: Vec<Particle<$d>> = block_nd(Vector::<$d>::zeros(), cells, dx)
+            .into_iter()
+            .map(|x| {
+                let mut u = Vector::<$d>::zeros();
+                u[0] = -u0 * (k * x[0]).cos() * (k * x[1]).sin();
+                u[1] = u0 * (k * x[0]).sin() * (k * x[1]).cos();
+                let p = -rho0 * u0 * u0 * ((2.0 * k * x[0]).cos() + (2.0 * k * x[1]).cos()) / 4.0;
+                let rho = rho0 + p / (c0 * c0);
+                Particle {
+                    x,
+                    u,
+                    rho,
+                    p,
+                    m: rho * dx.powi($d),
+                }
+            })
+            .collect();
+        let domain = Domain::new(Vector::<$d>::zeros(), max).with_periodic([true; $d]);
+        let mut config = SimulationConfig::<$d>::new(dx);
+        // No free-surface detection in a periodic box (as the scenes do): left on, it
+        // misclassifies interior particles and holds their shifting back (measured at 20 per
+        // side: velocity error 25% in 2D and 45% in 3D with it, 17% and 24% without).
+        config.shifting = Some(Shifting {
+            free_surface: None,
+            ..Shifting::default()
+        });
+        config.search = SearchKind::Verlet { skin: 0.5 * dx };
+        let mut sim = Simulation::new(
+            Particles::new(&fluid, &[]),
+            domain,
+            Box::new(scheme),
+            config,
+        )
+        .unwrap();
+        sim.run_to(1.0).unwrap();
+        let a = u0 * (-8.0 * PI * PI * nu * sim.time()).exp();
+        let (mut num, mut den) = (0.0f64, 0.0f64);
+        for i in sim.particles.fluid() {
+            let x = sim.particles.x[i];
+            let mut exact = Vector::<$d>::zeros();
+            exact[0] = -a * (k * x[0]).cos() * (k * x[1]).sin();
+            exact[1] = a * (k * x[0]).sin() * (k * x[1]).cos();
+            num += (sim.particles.u[i] - exact).norm_squared();
+            den += exact.norm_squared();
+        }
+        ((num / den).sqrt(), sim.particles.max_speed() / a)
+    }};
+}
+
+/// At 30 per side (3D: 30 x 30 x 8, 7 200 particles) the extruded vortex decays as the 2D
+/// one: measured velocity error 15.6% (2D) and 17.0% (3D), amplitude 0.919 and 0.917. The
+/// issue's 2% at `t = 1` is not met at this resolution and kernel in either dimension (the
+/// 2D scene, 50 per side with the Gaussian cut at 3h, is held to 5%): a limitation the
+/// README states.
+#[test]
+fn the_extruded_taylor_green_vortex_decays_as_in_2d() {
+    let (e2, a2) = taylor_green!(2, 30, 8);
+    let (e3, a3) = taylor_green!(3, 30, 8);
+    println!(
+        "Taylor-Green at t = 1, 30 per side: velocity L2 error 2D {:.2}%, 3D (30x30x8) {:.2}%; max|u| over the exact 2D {a2:.3}, 3D {a3:.3}",
+        100.0 * e2,
+        100.0 * e3
+    );
+    assert!((a3 - a2).abs() < 0.02, "amplitude 3D {a3} against 2D {a2}");
+    assert!(e3 < 1.2 * e2, "error 3D {e3} against 2D {e2}");
+    assert!(e3 < 0.2, "error 3D {e3}");
 }
