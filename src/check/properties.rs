@@ -21,6 +21,7 @@
 
 use super::{context, prepare, random_set, RandomSet};
 use sph_runtime::kernel::SmoothingKernel;
+use sph_runtime::lattice::block_nd;
 use sph_runtime::{Domain, Particle, Particles, Rates, Scheme, Vector};
 use std::fmt;
 
@@ -317,16 +318,14 @@ pub fn properties<const D: usize>(scheme: &dyn Scheme<D>, dx: f64) -> PropertyRe
     // Rest: a regular periodic lattice, uniformly compressed by 1% (so that the pressure is
     // not zero and its sum must cancel), no flow, no body force.
     let n = side(16, D);
-    let lattice: Vec<Particle<D>> = (0..n.pow(D as u32))
-        .map(|k| {
-            let idx = super::lattice_index::<D>(k, n);
-            Particle {
-                x: Vector::<D>::from_fn(|a, _| idx[a] as f64 + 0.5) * dx,
-                u: Vector::<D>::zeros(),
-                rho: 1.01 * rho0,
-                p: 0.0,
-                m: rho0 * dx.powi(D as i32),
-            }
+    let lattice: Vec<Particle<D>> = block_nd(Vector::<D>::zeros(), [n; D], dx)
+        .into_iter()
+        .map(|x| Particle {
+            x,
+            u: Vector::<D>::zeros(),
+            rho: 1.01 * rho0,
+            p: 0.0,
+            m: rho0 * dx.powi(D as i32),
         })
         .collect();
     let l_box = n as f64 * dx;

@@ -19,6 +19,7 @@
 use sph::check::catalog::{CHECK_DX, CHECK_H, PAPER_PARAMS};
 use sph::schemes::{Mueller2024, Mueller2024Params};
 use sph_runtime::kernel::SmoothingKernel;
+use sph_runtime::lattice::block_nd;
 use sph_runtime::neighbours::{CellListRebuild, NeighbourSearch, PairList};
 use sph_runtime::pair_pass::Execution;
 use sph_runtime::{Domain, Particle, Particles, RateContext, RateSet, Scheme, Vector};
@@ -33,14 +34,9 @@ fn amplitude<const D: usize>(scheme: &dyn Scheme<D>, effect: &str, nu: f64) -> f
     let (dx, rho0) = (CHECK_DX, PAPER_PARAMS.rho0);
     let l = N as f64 * dx;
     let k = 2.0 * std::f64::consts::PI / l;
-    let fluid: Vec<Particle<D>> = (0..N.pow(D as u32))
-        .map(|n| {
-            let mut rest = n;
-            let x = Vector::<D>::from_fn(|_, _| {
-                let c = rest % N;
-                rest /= N;
-                (c as f64 + 0.5) * dx
-            });
+    let fluid: Vec<Particle<D>> = block_nd(Vector::<D>::zeros(), [N; D], dx)
+        .into_iter()
+        .map(|x| {
             let mut u = Vector::<D>::zeros();
             u[0] = U * (k * x[D - 1]).sin();
             Particle {
