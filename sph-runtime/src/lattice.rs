@@ -22,14 +22,26 @@ pub fn block_nd<const D: usize>(min: Vector<D>, n: [usize; D], dp: f64) -> Vec<V
     let count: usize = n.iter().product();
     (0..count)
         .map(|k| {
-            let mut rest = k;
-            Vector::<D>::from_fn(|a, _| {
-                let c = rest % n[a];
-                rest /= n[a];
-                min[a] + (c as f64 + 0.5) * dp
-            })
+            let c = cell(k, n);
+            Vector::<D>::from_fn(|a, _| min[a] + (c[a] as f64 + 0.5) * dp)
         })
         .collect()
+}
+
+/// The indices of the `k`-th cell of a box of `n[a]` cells along each axis `a`, the first
+/// axis fastest: the order of [`block_nd`] and [`walls_nd`].
+///
+/// ```
+/// use sph_runtime::lattice::cell;
+/// assert_eq!(cell(7, [2, 3, 4]), [1, 0, 1]);
+/// ```
+pub fn cell<const D: usize>(k: usize, n: [usize; D]) -> [usize; D] {
+    let mut rest = k;
+    std::array::from_fn(|a| {
+        let c = rest % n[a];
+        rest /= n[a];
+        c
+    })
 }
 
 /// Wall particles in `layers` layers around the box `[min, min + n dp]` in `D` dimensions,
@@ -57,12 +69,8 @@ pub fn walls_nd<const D: usize>(
     let count: usize = span.iter().product();
     let mut pts = Vec::new();
     for k in 0..count {
-        let mut rest = k;
-        let idx: [i64; D] = std::array::from_fn(|a| {
-            let c = (rest % span[a]) as i64 + lo[a];
-            rest /= span[a];
-            c
-        });
+        let c = cell(k, span);
+        let idx: [i64; D] = std::array::from_fn(|a| c[a] as i64 + lo[a]);
         if (0..D).all(|a| (0..n[a] as i64).contains(&idx[a])) {
             continue; // inside the fluid box
         }

@@ -11,6 +11,7 @@
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use sph_runtime::kernel::SmoothingKernel;
+use sph_runtime::lattice::cell;
 use sph_runtime::neighbours::{CellListRebuild, NeighbourSearch, PairList};
 use sph_runtime::pair_pass::Execution;
 use sph_runtime::{
@@ -68,18 +69,6 @@ pub fn gravity<const D: usize>() -> Vector<D> {
     g
 }
 
-/// The `D` lattice indices of the `k`-th point of an `n`-per-side lattice (the first axis
-/// fastest).
-pub(crate) fn lattice_index<const D: usize>(k: usize, n: usize) -> [usize; D] {
-    let mut idx = [0; D];
-    let mut rest = k;
-    for a in idx.iter_mut() {
-        *a = rest % n;
-        rest /= n;
-    }
-    idx
-}
-
 /// Builds a set at spacing `dx` and reference density `rho0` (pressures left at zero) in
 /// `D` dimensions: `n^D` jittered fluid particles, and for a set with walls three layers of
 /// wall particles below them along the last axis (`n^(D-1)` per layer).
@@ -89,7 +78,7 @@ pub fn random_set<const D: usize>(set: RandomSet, dx: f64, rho0: f64) -> (Partic
     let mass = rho0 * dx.powi(D as i32);
     let mut fluid = Vec::new();
     for k in 0..n.pow(D as u32) {
-        let idx = lattice_index::<D>(k, n);
+        let idx = cell(k, [n; D]);
         let jitter = Vector::<D>::from_fn(|_, _| rng.gen_range(-0.3..0.3));
         let x = (Vector::<D>::from_fn(|a, _| idx[a] as f64 + 0.5) + jitter) * dx;
         let u = Vector::<D>::from_fn(|_, _| rng.gen_range(-1.0..1.0));
@@ -106,7 +95,7 @@ pub fn random_set<const D: usize>(set: RandomSet, dx: f64, rho0: f64) -> (Partic
     if !set.periodic {
         for layer in 0..3 {
             for k in 0..n.pow(D as u32 - 1) {
-                let idx = lattice_index::<D>(k, n);
+                let idx = cell(k, [n; D]);
                 let x = Vector::<D>::from_fn(|a, _| {
                     if a == D - 1 {
                         -(layer as f64 + 0.5) * dx

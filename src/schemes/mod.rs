@@ -114,22 +114,22 @@ macro_rules! library_entry {
             params: $params::<2>::NAMES,
             conserves: $ty::<2>::CONSERVES,
             dimensions: $ty::<2>::DIMENSIONS,
-            build: |kernel, value, set| {
-                let params = $params::<2>::from_fn(|n| value(n))
-                    .map_err(|n| format!("no value for the parameter `{n}`"))?;
-                let scheme = $ty::with_kernel(kernel, params)
-                    .with_effect_set(set)
-                    .map_err(|e| e.to_string())?;
-                Ok(Box::new(scheme))
-            },
-            build_3d: |kernel, value, set| {
-                let params = $params::<3>::from_fn(|n| value(n))
-                    .map_err(|n| format!("no value for the parameter `{n}`"))?;
-                let scheme = $ty::with_kernel(kernel, params)
-                    .with_effect_set(set)
-                    .map_err(|e| e.to_string())?;
-                Ok(Box::new(scheme))
-            },
+            build: library_constructor!($ty, $params, 2),
+            build_3d: library_constructor!($ty, $params, 3),
+        }
+    };
+}
+
+/// The [`Constructor`] in `$d` dimensions of the block that defines `$ty` and `$params`.
+macro_rules! library_constructor {
+    ($ty:ident, $params:ident, $d:literal) => {
+        |kernel, value, set| {
+            let params = $params::<$d>::from_fn(|n| value(n))
+                .map_err(|n| format!("no value for the parameter `{n}`"))?;
+            let scheme = $ty::<$d>::with_kernel(kernel, params)
+                .with_effect_set(set)
+                .map_err(|e| e.to_string())?;
+            Ok(Box::new(scheme))
         }
     };
 }
