@@ -26,7 +26,7 @@ fn build(c: &mut Criterion) {
     let g = &spec.geometry;
     let params = spec.scheme_params().expect("params");
     let dx = spec.dx();
-    let n = bodies::build(&spec, g, dx, &params)
+    let n = bodies::build::<2>(&spec, g, dx, &params)
         .expect("builds")
         .layout
         .particles
@@ -38,7 +38,7 @@ fn build(c: &mut Criterion) {
         .sample_size(10)
         .measurement_time(Duration::from_secs(20));
     group.bench_function("bodies", |b| {
-        b.iter(|| bodies::build(&spec, g, dx, &params).expect("builds"))
+        b.iter(|| bodies::build::<2>(&spec, g, dx, &params).expect("builds"))
     });
     group.bench_function("scene", |b| b.iter(|| spec.build().expect("builds")));
     group.finish();
@@ -51,7 +51,7 @@ fn probes(c: &mut Criterion) {
         .map(|k| ProbeSpec {
             name: format!("p{k}"),
             quantity: Quantity::Pressure,
-            at: Some([0.2 + 0.16 * k as f64, 0.5]),
+            at: Some(vec![0.2 + 0.16 * k as f64, 0.5]),
             from: None,
             to: None,
             points: None,

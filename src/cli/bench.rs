@@ -23,8 +23,8 @@
 use super::checkpoint::{self, Checkpoint, CheckpointError, OutputCursor, SceneIdentity};
 use super::run::{print_warnings, scene_source, with_scheme_named, DEFAULT_SCENE};
 use crate::reference::plain_dam_break::PlainDamBreak;
-use crate::scenes::load::{build_parsed, parse_scene};
-use crate::scenes::spec::ThreadsSpec;
+use crate::scenes::load::{build_parsed_in, parse_scene};
+use crate::scenes::spec::{SceneSpec, ThreadsSpec};
 use crate::scenes::Scene;
 use crate::Error;
 use clap::Args;
@@ -76,14 +76,33 @@ pub fn bench(args: &BenchArgs) -> Result<ExitCode, Error> {
         None => None,
     };
     let start_rss = memory().map(|m| m.rss);
-    let scene = prepare(args)?;
+    let (spec, text, origin) = prepare(args)?;
+    match spec.dimension {
+        3 => bench_in::<3>(&spec, &text, origin, args, pool, start_rss),
+        _ => bench_in::<2>(&spec, &text, origin, args, pool, start_rss),
+    }
+}
+
+/// Builds the `D`-dimensional scene of `spec` and measures it (in `pool` if given).
+fn bench_in<const D: usize>(
+    spec: &SceneSpec,
+    text: &str,
+    origin: String,
+    args: &BenchArgs,
+    pool: Option<rayon::ThreadPool>,
+    start_rss: Option<u64>,
+) -> Result<ExitCode, Error> {
+    let scene = build_parsed_in::<D>(spec, text, &origin)?;
+    print_warnings(&scene, text, &origin);
+    let scene = (scene, origin);
     Ok(match pool {
         Some(pool) => pool.install(|| measure(scene, args, start_rss)),
         None => measure(scene, args, start_rss),
     })
 }
 
-fn prepare(args: &BenchArgs) -> Result<(Scene, String), Error> {
+/// The scene's text, its name for errors, and its spec with the command line's replacements.
+fn prepare(args: &BenchArgs) -> Result<(SceneSpec, String, String), Error> {
     let (text, origin) = scene_source(args.scene.as_deref().unwrap_or(DEFAULT_SCENE))?;
     let mut spec = parse_scene(&text, &origin)?;
     if let Some(r) = args.resolution {
@@ -103,13 +122,11 @@ fn prepare(args: &BenchArgs) -> Result<(Scene, String), Error> {
         Some(_) => spec.run.threads = ThreadsSpec::Parallel,
         None => {}
     }
-    let scene = build_parsed(&spec, &text, &origin)?;
-    print_warnings(&scene, &text, &origin);
-    Ok((scene, origin))
+    Ok((spec, text, origin))
 }
 
-fn measure(
-    (mut scene, origin): (Scene, String),
+fn measure<const D: usize>(
+    (mut scene, origin): (Scene<D>, String),
     args: &BenchArgs,
     start_rss: Option<u64>,
 ) -> ExitCode {
@@ -231,7 +248,10 @@ fn plain_baseline(resolution: usize, args: &BenchArgs) -> (f64, f64) {
 
 /// The size of the scene's checkpoint and the wall time of five writes (into the system's
 /// temporary folder, as `sph run` writes one: see [`super::checkpoint::write`]).
-fn checkpoint_cost(scene: &Scene, origin: &str) -> Result<(usize, Vec<Duration>), CheckpointError> {
+fn checkpoint_cost<const D: usize>(
+    scene: &Scene<D>,
+    origin: &str,
+) -> Result<(usize, Vec<Duration>), CheckpointError> {
     let path = std::env::temp_dir().join(format!("sph-bench-{}.bin", std::process::id()));
     let mut times = Vec::new();
     let mut bytes = 0;

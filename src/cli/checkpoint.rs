@@ -43,12 +43,12 @@ const HEADER: usize = 24;
 
 /// A run's checkpoint (see the module docs).
 #[derive(Clone, Debug, Serialize, Deserialize)]
-pub struct Checkpoint {
+pub struct Checkpoint<const D: usize = 2> {
     /// The program that wrote it (`sph 0.1.0`).
     pub program: String,
     pub scene: SceneIdentity,
-    pub state: SimulationState<2>,
-    pub output: OutputCursor,
+    pub state: SimulationState<D>,
+    pub output: OutputCursor<D>,
     /// `probes.csv`'s cursor, for a scene with probes.
     pub probes: Option<ProbeCursor>,
 }
@@ -81,7 +81,7 @@ impl SceneIdentity {
 
 /// Where the frames and `diagnostics.csv` stood at the checkpoint.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub struct OutputCursor {
+pub struct OutputCursor<const D: usize = 2> {
     /// Frames written (`frame_00000.vtu` to `frame_{frames-1}`).
     pub frames: usize,
     /// The `.pvd`'s `(time, file)` entries.
@@ -92,7 +92,7 @@ pub struct OutputCursor {
     pub rows: Vec<Vec<f64>>,
     pub last_frame_time: f64,
     /// The frame `frame.png` will show, when `--png-at` chose one: distance, time, state.
-    pub png_frame: Option<(f64, f64, Particles<2>)>,
+    pub png_frame: Option<(f64, f64, Particles<D>)>,
     pub progress: Progress,
 }
 
@@ -135,7 +135,7 @@ fn error(path: &Path, problem: impl Into<String>) -> CheckpointError {
 }
 
 /// The header and the payload of `checkpoint` (see the module docs).
-fn parts(checkpoint: &Checkpoint) -> ([u8; HEADER], Vec<u8>) {
+fn parts<const D: usize>(checkpoint: &Checkpoint<D>) -> ([u8; HEADER], Vec<u8>) {
     let mut payload = Vec::new();
     ciborium::into_writer(checkpoint, &mut payload)
         .expect("a checkpoint always encodes: its types have no map with non-string keys");
@@ -148,14 +148,20 @@ fn parts(checkpoint: &Checkpoint) -> ([u8; HEADER], Vec<u8>) {
 }
 
 /// The bytes of `checkpoint` as the file holds them (see the module docs).
-pub fn encode(checkpoint: &Checkpoint) -> Vec<u8> {
+pub fn encode<const D: usize>(checkpoint: &Checkpoint<D>) -> Vec<u8> {
     let (header, payload) = parts(checkpoint);
     [&header[..], &payload].concat()
 }
 
 /// The checkpoint in `bytes`, read from `path`; `Err` names what is wrong (not a checkpoint,
 /// another format version, truncated, a checksum that does not match, an undecodable payload).
-pub fn decode(bytes: &[u8], path: &Path) -> Result<Checkpoint, CheckpointError> {
+pub fn decode<const D: usize>(bytes: &[u8], path: &Path) -> Result<Checkpoint<D>, CheckpointError> {
+    ciborium::from_reader(checked_payload(bytes, path)?)
+        .map_err(|e| error(path, format!("cannot decode the checkpoint: {e}")))
+}
+
+/// The payload of `bytes` once its header is checked (see [`decode`]).
+fn checked_payload<'a>(bytes: &'a [u8], path: &Path) -> Result<&'a [u8], CheckpointError> {
     if bytes.len() < HEADER || &bytes[..8] != MAGIC {
         return Err(error(
             path,
@@ -199,18 +205,35 @@ pub fn decode(bytes: &[u8], path: &Path) -> Result<Checkpoint, CheckpointError> 
             ),
         ));
     }
-    ciborium::from_reader(payload)
-        .map_err(|e| error(path, format!("cannot decode the checkpoint: {e}")))
+    Ok(payload)
 }
 
-/// Reads the checkpoint at `path`.
-pub fn read(path: &Path) -> Result<Checkpoint, CheckpointError> {
+/// Reads the checkpoint of a `D`-dimensional run at `path`.
+pub fn read<const D: usize>(path: &Path) -> Result<Checkpoint<D>, CheckpointError> {
     let bytes = std::fs::read(path).map_err(|e| error(path, format!("cannot read: {e}")))?;
     decode(&bytes, path)
 }
 
+/// What a checkpoint says of its run before its state is read: the program and the scene
+/// (whose `dimension` says how to read the state).
+#[derive(Deserialize)]
+struct Head {
+    scene: SceneIdentity,
+}
+
+/// The scene of the checkpoint at `path`, read with the same checks as [`read`].
+pub fn read_scene(path: &Path) -> Result<SceneIdentity, CheckpointError> {
+    let bytes = std::fs::read(path).map_err(|e| error(path, format!("cannot read: {e}")))?;
+    let head: Head = ciborium::from_reader(checked_payload(&bytes, path)?)
+        .map_err(|e| error(path, format!("cannot decode the checkpoint: {e}")))?;
+    Ok(head.scene)
+}
+
 /// Writes `checkpoint` to `path` atomically (see the module docs).
-pub fn write(path: &Path, checkpoint: &Checkpoint) -> Result<(), CheckpointError> {
+pub fn write<const D: usize>(
+    path: &Path,
+    checkpoint: &Checkpoint<D>,
+) -> Result<(), CheckpointError> {
     let (header, payload) = parts(checkpoint);
     let mut part = path.as_os_str().to_owned();
     part.push(".part");

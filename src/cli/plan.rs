@@ -3,7 +3,8 @@
 //! estimate of flops and bytes per pair and per step, and the time-step limits that apply.
 
 use super::run::{print_warnings, scene_source, DEFAULT_SCENE};
-use crate::scenes::load::{build_parsed, parse_scene};
+use crate::scenes::load::{build_parsed_in, parse_scene};
+use crate::scenes::spec::SceneSpec;
 use clap::Args;
 use std::process::ExitCode;
 
@@ -22,11 +23,25 @@ pub fn plan(args: &PlanArgs) -> Result<ExitCode, crate::Error> {
     let arg = args.scene.as_deref().unwrap_or(DEFAULT_SCENE);
     let (text, origin) = scene_source(arg)?;
     let spec = parse_scene(&text, &origin)?;
-    let scene = build_parsed(&spec, &text, &origin)?;
+    match spec.dimension {
+        3 => plan_in::<3>(args, &spec, &text, &origin),
+        _ => plan_in::<2>(args, &spec, &text, &origin),
+    }
+}
+
+/// [`plan`] for a scene of `D` dimensions.
+fn plan_in<const D: usize>(
+    args: &PlanArgs,
+    spec: &SceneSpec,
+    text: &str,
+    origin: &str,
+) -> Result<ExitCode, crate::Error> {
+    let (text, origin) = (text.to_owned(), origin.to_owned());
+    let scene = build_parsed_in::<D>(spec, &text, &origin)?;
     print_warnings(&scene, &text, &origin);
     let sim = &scene.sim;
     let p = &sim.particles;
-    println!("scene: {} ({origin})", scene.spec.name);
+    println!("scene: {} ({origin}), {D}D", scene.spec.name);
     println!(
         "particles: {} fluid, {} wall; pairs now: {}",
         p.n_fluid(),
@@ -34,11 +49,17 @@ pub fn plan(args: &PlanArgs) -> Result<ExitCode, crate::Error> {
         sim.pairs.len()
     );
     for b in &scene.bodies {
+        let velocity = |u: &[String]| {
+            let c: Vec<String> = (u.iter().zip(["u", "v", "w"]))
+                .map(|(e, c)| format!("{c} = {e}"))
+                .collect();
+            c.join(", ")
+        };
         let motion = match &b.velocity {
-            Some([u, v]) if b.sliding => {
-                format!(", sliding at u = {u}, v = {v} (particles fixed)")
+            Some(u) if b.sliding => {
+                format!(", sliding at {} (particles fixed)", velocity(u))
             }
-            Some([u, v]) => format!(", moving at u = {u}, v = {v}"),
+            Some(u) => format!(", moving at {}", velocity(u)),
             None => String::new(),
         };
         println!(
@@ -48,7 +69,7 @@ pub fn plan(args: &PlanArgs) -> Result<ExitCode, crate::Error> {
     }
     for probe in &scene.probes.probes {
         let s = &probe.spec;
-        let place = match (s.at, s.from, s.to, &s.body) {
+        let place = match (&s.at, &s.from, &s.to, &s.body) {
             (Some(at), _, _, _) => format!("at {at:?}"),
             (_, Some(a), Some(b), _) => format!("from {a:?} to {b:?}"),
             (_, _, _, Some(body)) => format!("on the wall body `{body}`"),

@@ -31,7 +31,7 @@
 
 use super::checkpoint::{self, Checkpoint, OutputCursor, ProbeCursor, Progress, SceneIdentity};
 use crate::scenes::builtin::{builtin, builtin_names};
-use crate::scenes::load::{build_parsed, located_warnings, parse_scene};
+use crate::scenes::load::{build_parsed_in, located_warnings, parse_scene};
 use crate::scenes::probes::Probes;
 use crate::scenes::spec::SceneSpec;
 use crate::scenes::{Scene, SceneMeasure};
@@ -119,8 +119,8 @@ struct Settings {
 impl Settings {
     /// The settings of a run of `scene`, its checkpoint policy from the scene and `identity`'s
     /// command-line changes (`Err` for a count or time that is not positive).
-    fn new(
-        scene: &Scene,
+    fn new<const D: usize>(
+        scene: &Scene<D>,
         identity: SceneIdentity,
         name: String,
         png_field: FrameField,
@@ -174,24 +174,46 @@ impl CheckpointPolicy {
 }
 
 /// A run ready to go: its scene built (and restored, on `--resume`), its settings, its folder.
-struct Started {
-    scene: Scene,
+struct Started<const D: usize> {
+    scene: Scene<D>,
     settings: Settings,
     dir: PathBuf,
-    resume: Option<Checkpoint>,
+    resume: Option<Checkpoint<D>>,
 }
 
 /// Runs `sph run`; see the module documentation for exit codes and files. A run the
 /// monitor stopped is exit code 1, its report already printed.
 pub fn run(args: &RunArgs) -> Result<ExitCode, Error> {
+    let text = match &args.resume {
+        Some(dir) => {
+            checkpoint::read_scene(&dir.join(checkpoint::FILE)).map(|s| (s.text, s.origin))
+        }
+        None => Ok(scene_source(
+            args.scene.as_deref().unwrap_or(DEFAULT_SCENE),
+        )?),
+    };
+    // The scene's dimension picks the code that runs it; a scene or checkpoint that cannot
+    // be read is reported by that code.
+    let dimension = text
+        .ok()
+        .and_then(|(text, origin)| parse_scene(&text, &origin).ok())
+        .map_or(2, |spec| spec.dimension);
+    match dimension {
+        3 => run_in::<3>(args),
+        _ => run_in::<2>(args),
+    }
+}
+
+/// [`run`] for a scene of `D` dimensions.
+fn run_in<const D: usize>(args: &RunArgs) -> Result<ExitCode, Error> {
     let Started {
         mut scene,
         settings,
         dir,
         resume,
     } = match &args.resume {
-        Some(dir) => resume(args, dir)?,
-        None => start(args)?,
+        Some(dir) => resume::<D>(args, dir)?,
+        None => start::<D>(args)?,
     };
     match execute(&settings, &mut scene, &dir, resume)? {
         Outcome::Finished => Ok(ExitCode::SUCCESS),
@@ -201,7 +223,7 @@ pub fn run(args: &RunArgs) -> Result<ExitCode, Error> {
 
 /// A new run: the scene built with the command line's changes, its folder made ready (see
 /// [`super::output_folder`]).
-fn start(args: &RunArgs) -> Result<Started, Error> {
+fn start<const D: usize>(args: &RunArgs) -> Result<Started<D>, Error> {
     let (text, origin) = scene_source(args.scene.as_deref().unwrap_or(DEFAULT_SCENE))?;
     let identity = SceneIdentity {
         origin,
@@ -233,7 +255,7 @@ fn start(args: &RunArgs) -> Result<Started, Error> {
 /// `--resume DIR`: the checkpoint read, the scene it names built again and restored to it;
 /// `Err` names the checkpoint and what is wrong (missing, damaged, another version, a scene
 /// that changed or no longer builds the same particles). Writes nothing.
-fn resume(args: &RunArgs, dir: &Path) -> Result<Started, Error> {
+fn resume<const D: usize>(args: &RunArgs, dir: &Path) -> Result<Started<D>, Error> {
     let path = dir.join(checkpoint::FILE);
     if !path.exists() {
         return Err(Error::input(
@@ -243,7 +265,7 @@ fn resume(args: &RunArgs, dir: &Path) -> Result<Started, Error> {
              folder)",
         ));
     }
-    let checkpoint = checkpoint::read(&path)?;
+    let checkpoint = checkpoint::read::<D>(&path)?;
     let mut identity = checkpoint.scene.clone();
     if let Some(scene) = &args.scene {
         let (text, origin) = scene_source(scene)?;
@@ -301,7 +323,7 @@ fn field_name(field: FrameField) -> String {
 }
 
 /// Parses and builds the scene `identity` names, with its changes. Writes nothing.
-fn prepare(identity: &SceneIdentity) -> Result<(Scene, String), Error> {
+fn prepare<const D: usize>(identity: &SceneIdentity) -> Result<(Scene<D>, String), Error> {
     let (text, origin) = (&identity.text, &identity.origin);
     let mut spec = parse_scene(text, origin)?;
     if let Some(t) = identity.end_time {
@@ -327,7 +349,7 @@ fn prepare(identity: &SceneIdentity) -> Result<(Scene, String), Error> {
     if identity.max_particles.is_some() {
         spec.run.max_particles = identity.max_particles;
     }
-    let scene = build_parsed(&spec, text, origin)?;
+    let scene = build_parsed_in::<D>(&spec, text, origin)?;
     print_warnings(&scene, text, origin);
     let name = file_name_safe(&scene.spec.name);
     Ok((scene, name))
@@ -343,7 +365,7 @@ pub(crate) fn with_scheme_named(spec: &SceneSpec, name: &str) -> Result<SceneSpe
 }
 
 /// Prints the scene's warnings to stderr, each with its place in the file.
-pub(crate) fn print_warnings(scene: &Scene, text: &str, origin: &str) {
+pub(crate) fn print_warnings<const D: usize>(scene: &Scene<D>, text: &str, origin: &str) {
     for w in located_warnings(scene, text, origin) {
         eprintln!("{}", w.render_warning());
     }
@@ -402,7 +424,7 @@ enum Outcome {
 }
 
 /// The frames, the collection and the diagnostics of a run.
-struct Output {
+struct Output<const D: usize> {
     dir: PathBuf,
     pvd: PvdCollection,
     csv: csv::Writer<std::fs::File>,
@@ -414,11 +436,11 @@ struct Output {
     rows: Vec<Vec<f64>>,
     /// The frame `frame.png` will show: wanted time, then `(distance, time, particles)`.
     png_at: Option<f64>,
-    png_frame: Option<(f64, f64, Particles<2>)>,
+    png_frame: Option<(f64, f64, Particles<D>)>,
 }
 
 /// `diagnostics.csv`'s header: the run's columns, then the scene measure's.
-fn diagnostics_header(measure: &dyn SceneMeasure) -> Vec<String> {
+fn diagnostics_header<const D: usize>(measure: &dyn SceneMeasure<D>) -> Vec<String> {
     let mut header: Vec<String> = [
         "step",
         "t",
@@ -461,11 +483,11 @@ fn written(csv: &mut csv::Writer<std::fs::File>) -> Result<u64> {
     Ok(csv.get_ref().metadata()?.len())
 }
 
-impl Output {
+impl<const D: usize> Output<D> {
     fn create(
         dir: &Path,
         name: &str,
-        measure: &dyn SceneMeasure,
+        measure: &dyn SceneMeasure<D>,
         png_at: Option<f64>,
     ) -> Result<Self> {
         std::fs::create_dir_all(dir)
@@ -495,9 +517,9 @@ impl Output {
     fn resume(
         dir: &Path,
         name: &str,
-        measure: &dyn SceneMeasure,
+        measure: &dyn SceneMeasure<D>,
         png_at: Option<f64>,
-        cursor: OutputCursor,
+        cursor: OutputCursor<D>,
     ) -> Result<Self> {
         let csv = csv::Writer::from_writer(cut_back(
             &dir.join("diagnostics.csv"),
@@ -529,7 +551,7 @@ impl Output {
     }
 
     /// Where the output stands, for a checkpoint.
-    fn cursor(&mut self, progress: Progress) -> Result<OutputCursor> {
+    fn cursor(&mut self, progress: Progress) -> Result<OutputCursor<D>> {
         Ok(OutputCursor {
             frames: self.frames,
             pvd: self.pvd.entries().to_vec(),
@@ -542,7 +564,7 @@ impl Output {
     }
 
     /// Writes a frame, its diagnostics row and its `.pvd` entry, in that order.
-    fn frame(&mut self, sim: &Simulation<2>, measure: &dyn SceneMeasure, dt: f64) -> Result<()> {
+    fn frame(&mut self, sim: &Simulation<D>, measure: &dyn SceneMeasure<D>, dt: f64) -> Result<()> {
         let start = Instant::now();
         let file = format!("frame_{:05}.vtu", self.frames);
         let path = self.dir.join(&file);
@@ -616,7 +638,11 @@ struct ProbeLog {
 
 impl ProbeLog {
     /// The log, or `None` for a scene without probes.
-    fn create(dir: &Path, probes: &Probes, interval: f64) -> Result<Option<Self>> {
+    fn create<const D: usize>(
+        dir: &Path,
+        probes: &Probes<D>,
+        interval: f64,
+    ) -> Result<Option<Self>> {
         if probes.is_empty() {
             return Ok(None);
         }
@@ -636,7 +662,12 @@ impl ProbeLog {
     }
 
     /// The log as the checkpoint `cursor` left it (`probes.csv` cut back to its length then).
-    fn resume(dir: &Path, probes: &Probes, interval: f64, cursor: ProbeCursor) -> Result<Self> {
+    fn resume<const D: usize>(
+        dir: &Path,
+        probes: &Probes<D>,
+        interval: f64,
+        cursor: ProbeCursor,
+    ) -> Result<Self> {
         let csv = csv::Writer::from_writer(cut_back(&dir.join("probes.csv"), cursor.bytes)?);
         let mut header = vec!["t".to_string()];
         header.extend(probes.names());
@@ -659,7 +690,12 @@ impl ProbeLog {
     }
 
     /// Writes a row when the simulation has reached the next probe time (or `force`).
-    fn sample(&mut self, sim: &Simulation<2>, probes: &Probes, force: bool) -> Result<()> {
+    fn sample<const D: usize>(
+        &mut self,
+        sim: &Simulation<D>,
+        probes: &Probes<D>,
+        force: bool,
+    ) -> Result<()> {
         let t = sim.time();
         let due = t >= self.next as f64 * self.interval * (1.0 - 1e-12);
         if !(due || force) || self.rows.last().is_some_and(|r| r[0] == t) {
@@ -689,11 +725,11 @@ fn progress_bar(quiet: bool) -> ProgressBar {
     bar
 }
 
-fn execute(
+fn execute<const D: usize>(
     settings: &Settings,
-    scene: &mut Scene,
+    scene: &mut Scene<D>,
     dir: &Path,
-    resume: Option<Checkpoint>,
+    resume: Option<Checkpoint<D>>,
 ) -> Result<Outcome> {
     let name = settings.name.as_str();
     let end = scene.spec.run.end_time;
@@ -878,11 +914,11 @@ fn execute(
 
 /// Writes the run's checkpoint (see [`checkpoint`]): the simulation's state and where the
 /// output files stand now. Its time counts as output time.
-fn save(
+fn save<const D: usize>(
     settings: &Settings,
-    sim: &Simulation<2>,
+    sim: &Simulation<D>,
     dir: &Path,
-    out: &mut Output,
+    out: &mut Output<D>,
     probes: Option<&mut ProbeLog>,
     progress: Progress,
 ) -> Result<()> {
@@ -907,7 +943,7 @@ struct Rate {
 }
 
 impl Rate {
-    fn since(sim: &Simulation<2>, steps_before: u64, pairs: u64) -> Self {
+    fn since<const D: usize>(sim: &Simulation<D>, steps_before: u64, pairs: u64) -> Self {
         Rate {
             steps: sim.steps() - steps_before,
             pairs,
@@ -917,7 +953,7 @@ impl Rate {
 
 /// `flagged` values for the owned particles: 2 for the report's worst offender, 1 for the
 /// others it lists and their pair partners.
-fn flags(sim: &Simulation<2>, report: &MonitorReport) -> Vec<u8> {
+fn flags<const D: usize>(sim: &Simulation<D>, report: &MonitorReport) -> Vec<u8> {
     let p = &sim.particles;
     let mut flags = vec![0u8; p.owned().len()];
     let ids = report.flagged_ids();
@@ -935,10 +971,10 @@ fn flags(sim: &Simulation<2>, report: &MonitorReport) -> Vec<u8> {
 }
 
 /// Writes `report.txt` (the stopping report, then the warnings) and `report.json`.
-fn write_report(
+fn write_report<const D: usize>(
     dir: &Path,
     name: &str,
-    sim: &Simulation<2>,
+    sim: &Simulation<D>,
     stopped: Option<&MonitorReport>,
 ) -> Result<()> {
     let warnings: Vec<&MonitorReport> = sim.monitor().warnings().collect();
@@ -974,12 +1010,12 @@ fn write_report(
     Ok(())
 }
 
-fn summary(
-    sim: &Simulation<2>,
+fn summary<const D: usize>(
+    sim: &Simulation<D>,
     wall: Duration,
     output: Duration,
     rate: Rate,
-    out: &Output,
+    out: &Output<D>,
     png: Option<f64>,
 ) {
     let s = wall.as_secs_f64().max(1e-9);

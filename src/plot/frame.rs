@@ -33,7 +33,7 @@ impl FrameField {
         }
     }
 
-    fn value(self, p: &Particles<2>, i: usize) -> f64 {
+    fn value<const D: usize>(self, p: &Particles<D>, i: usize) -> f64 {
         match self {
             FrameField::Speed => p.u[i].norm(),
             FrameField::Pressure => p.p[i],
@@ -59,20 +59,24 @@ const BOTTOM: u32 = 50;
 const TITLE: u32 = 40;
 const BAR: u32 = 150;
 
-/// Draws `particles` (spacing `dx`) into the PNG `path`.
-pub fn draw_frame(
+/// Draws `particles` (spacing `dx`) into the PNG `path`: the plane in 2D; in 3D the side
+/// view along y (x against z, every particle projected, the fluid drawn over the walls).
+pub fn draw_frame<const D: usize>(
     path: &Path,
-    particles: &Particles<2>,
+    particles: &Particles<D>,
     dx: f64,
     label: &FrameLabel,
 ) -> Result<()> {
     register_fonts();
+    // The picture's axes: x, and the vertical (y in 2D, z in 3D).
+    let axes = [0, D - 1];
+    let at = |i: usize| (particles.x[i][axes[0]], particles.x[i][axes[1]]);
     let finite = |i: &usize| particles.x[*i].iter().all(|c| c.is_finite());
     let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
     for i in particles.owned().filter(finite) {
-        for c in 0..2 {
-            lo[c] = lo[c].min(particles.x[i][c]);
-            hi[c] = hi[c].max(particles.x[i][c]);
+        for (c, &a) in axes.iter().enumerate() {
+            lo[c] = lo[c].min(particles.x[i][a]);
+            hi[c] = hi[c].max(particles.x[i][a]);
         }
     }
     if lo[0] > hi[0] {
@@ -128,7 +132,7 @@ pub fn draw_frame(
         .configure_mesh()
         .disable_mesh()
         .x_desc("x [m]")
-        .y_desc("y [m]")
+        .y_desc(if D == 3 { "z [m]" } else { "y [m]" })
         .label_style(text(13))
         .axis_desc_style(text(15))
         .draw()?;
@@ -138,16 +142,12 @@ pub fn draw_frame(
         particles
             .walls()
             .filter(finite)
-            .map(|i| Circle::new((particles.x[i][0], particles.x[i][1]), radius, grey)),
+            .map(|i| Circle::new(at(i), radius, grey)),
     )?;
     chart.draw_series(particles.fluid().filter(finite).map(|i| {
         let v = label.field.value(particles, i);
         let colour = viridis((v - vmin) / (vmax - vmin));
-        Circle::new(
-            (particles.x[i][0], particles.x[i][1]),
-            radius,
-            colour.filled(),
-        )
+        Circle::new(at(i), radius, colour.filled())
     }))?;
 
     let mut bar = ChartBuilder::on(&right)

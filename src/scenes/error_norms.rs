@@ -10,7 +10,7 @@
 //! The first two compare the vectors (direction included); the third compares speeds only,
 //! as a decay measure does.
 
-use sph_runtime::{Particles, Vector2};
+use sph_runtime::{Particles, Vector};
 
 /// The three norms of [the module](self).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -22,7 +22,10 @@ pub struct VelocityErrors {
 
 /// The norms of `p`'s fluid velocities against `exact` at the particles' positions; NaN
 /// where the exact field is zero everywhere.
-pub fn velocity_errors(p: &Particles<2>, exact: impl Fn(&Vector2) -> Vector2) -> VelocityErrors {
+pub fn velocity_errors<const D: usize>(
+    p: &Particles<D>,
+    exact: impl Fn(&Vector<D>) -> Vector<D>,
+) -> VelocityErrors {
     let (mut d2, mut e2, mut dmax, mut emax, mut ds, mut es) = (0.0, 0.0, 0.0f64, 0.0f64, 0.0, 0.0);
     for i in p.fluid() {
         let e = exact(&p.x[i]);

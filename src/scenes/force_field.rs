@@ -1,5 +1,6 @@
-//! The scene's position-dependent body force: `fluid.force = [fx, fy]`, two expressions of
-//! `x`, `y`, `t`, and optionally `fluid.force_potential = "phi"`, its potential per unit mass
+//! The scene's position-dependent body force: `fluid.force = [fx, fy]` (`[fx, fy, fz]` in
+//! 3D), expressions of `x`, `y` (`z`), `t`, and optionally `fluid.force_potential = "phi"`,
+//! its potential per unit mass
 //! (`f = -grad phi`), which lets the energy check and `sph_runtime::energy` count the work
 //! the force does (a central force `f = -k r` has `phi = k (x^2 + y^2) / 2`).
 //!
@@ -12,27 +13,28 @@ use super::bodies::VectorExpr;
 use super::SceneError;
 use crate::expr::Expr;
 use sph_runtime::force_field::ForceField;
-use sph_runtime::{Particles, Vector2};
+use sph_runtime::{Particles, Vector};
 use std::collections::BTreeMap;
 
 /// `fluid.force` with its potential, if given.
 #[derive(Debug)]
-pub struct ForceExpr {
-    force: VectorExpr,
+pub struct ForceExpr<const D: usize> {
+    force: VectorExpr<D>,
     potential: Option<Expr>,
 }
 
-impl ForceExpr {
+impl<const D: usize> ForceExpr<D> {
     /// Parses `force` (at `fluid.force`) and `potential` (at `fluid.force_potential`).
     pub fn parse(
-        force: &[String; 2],
+        force: &[String],
         potential: Option<&String>,
         constants: &BTreeMap<String, f64>,
     ) -> Result<Self, SceneError> {
         let force = VectorExpr::parse(force, "fluid.force", constants)?;
         let potential = potential
             .map(|text| {
-                Expr::parse(text, &["x", "y", "t"], constants).map_err(|e| {
+                let names = [&super::components::AXES[..D], &["t"]].concat();
+                Expr::parse(text, &names, constants).map_err(|e| {
                     SceneError::new("fluid.force_potential", e.message).at_offset(e.offset)
                 })
             })
@@ -41,20 +43,23 @@ impl ForceExpr {
     }
 }
 
-impl ForceField<2> for ForceExpr {
-    fn force(&self, x: &Vector2, t: f64) -> Vector2 {
+impl<const D: usize> ForceField<D> for ForceExpr<D> {
+    fn force(&self, x: &Vector<D>, t: f64) -> Vector<D> {
         self.force.at(x, t)
     }
-    fn potential(&self, x: &Vector2, t: f64) -> Option<f64> {
-        self.potential.as_ref().map(|e| e.eval(&[x.x, x.y, t]))
+    fn potential(&self, x: &Vector<D>, t: f64) -> Option<f64> {
+        let mut v = [0.0; 4];
+        v[..D].copy_from_slice(x.as_slice());
+        v[D] = t;
+        self.potential.as_ref().map(|e| e.eval(&v[..=D]))
     }
 }
 
 /// Checks `-grad phi = f` for `field` at the fluid particles of `p` at `t = 0` (see the
 /// module docs; nothing to check for a field without a potential). `dx` sets the step.
-pub fn check_potential(
-    field: &dyn ForceField<2>,
-    p: &Particles<2>,
+pub fn check_potential<const D: usize>(
+    field: &dyn ForceField<D>,
+    p: &Particles<D>,
     dx: f64,
 ) -> Result<(), SceneError> {
     let Some(first) = p.fluid().next() else {
@@ -64,7 +69,7 @@ pub fn check_potential(
         return Ok(());
     }
     let step = 1e-3 * dx;
-    let phi = |x: Vector2| field.potential(&x, 0.0).unwrap_or(f64::NAN);
+    let phi = |x: Vector<D>| field.potential(&x, 0.0).unwrap_or(f64::NAN);
     let scale = p
         .fluid()
         .map(|i| field.force(&p.x[i], 0.0).norm())
@@ -72,22 +77,34 @@ pub fn check_potential(
         .max(f64::MIN_POSITIVE);
     for i in p.fluid() {
         let x = p.x[i];
-        let (ex, ey) = (Vector2::new(step, 0.0), Vector2::new(0.0, step));
-        let minus_grad = -Vector2::new(
-            (phi(x + ex) - phi(x - ex)) / (2.0 * step),
-            (phi(x + ey) - phi(x - ey)) / (2.0 * step),
-        );
+        let minus_grad = -Vector::<D>::from_fn(|k, _| {
+            let mut e = Vector::<D>::zeros();
+            e[k] = step;
+            (phi(x + e) - phi(x - e)) / (2.0 * step)
+        });
         let f = field.force(&x, 0.0);
         let miss = (minus_grad - f).norm();
         if miss.is_nan() || miss > 1e-4 * scale {
             return Err(SceneError::new(
                 "fluid.force_potential",
                 format!(
-                    "is not the potential of `fluid.force`: at ({:.6}, {:.6}) -grad phi = ({:.6e}, {:.6e}) but the force is ({:.6e}, {:.6e})",
-                    x.x, x.y, minus_grad.x, minus_grad.y, f.x, f.y
+                    "is not the potential of `fluid.force`: at {} -grad phi = {} but the force is {}",
+                    fixed(&x), sci(&minus_grad), sci(&f)
                 ),
             ));
         }
     }
     Ok(())
+}
+
+/// `(x, y)` with six decimals.
+fn fixed<const D: usize>(x: &Vector<D>) -> String {
+    let c: Vec<String> = x.iter().map(|c| format!("{c:.6}")).collect();
+    format!("({})", c.join(", "))
+}
+
+/// `(x, y)` in scientific notation with six decimals.
+fn sci<const D: usize>(x: &Vector<D>) -> String {
+    let c: Vec<String> = x.iter().map(|c| format!("{c:.6e}")).collect();
+    format!("({})", c.join(", "))
 }

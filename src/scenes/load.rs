@@ -226,12 +226,25 @@ pub fn build_scene_file(path: &Path) -> Result<Scene, SceneFileError> {
 /// Builds an already parsed `spec` (perhaps changed since, e.g. a new end time), mapping a
 /// [`SceneError`] to its place in `text`, the source `spec` was parsed from.
 pub fn build_parsed(spec: &SceneSpec, text: &str, origin: &str) -> Result<Scene, SceneFileError> {
-    spec.build()
+    build_parsed_in::<2>(spec, text, origin)
+}
+
+/// [`build_parsed`] for a scene of `D` dimensions ([`SceneSpec::build_in`]).
+pub fn build_parsed_in<const D: usize>(
+    spec: &SceneSpec,
+    text: &str,
+    origin: &str,
+) -> Result<Scene<D>, SceneFileError> {
+    spec.build_in::<D>()
         .map_err(|e| locate_scene_error(text, origin, &e))
 }
 
 /// The scene's warnings, each pointed at its key in `text` (the scene's source).
-pub fn located_warnings(scene: &Scene, text: &str, origin: &str) -> Vec<SceneFileError> {
+pub fn located_warnings<const D: usize>(
+    scene: &Scene<D>,
+    text: &str,
+    origin: &str,
+) -> Vec<SceneFileError> {
     scene
         .warnings
         .iter()

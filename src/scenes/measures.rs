@@ -5,10 +5,10 @@
 //!
 //! | `type` | parameters | columns | file |
 //! | --- | --- | --- | --- |
-//! | `hydrostatic_pressure` | `x` (the vertical line), `depth` (H, the surface above y = 0) | `t_sqrt_g_over_H`, `pressure_rms_error`, `max_speed_over_sqrt_gH` | [`super::centre_line_pressure`] |
-//! | `surge_front` | `column_width` (a), `column_height` (H) of a column at the left wall `x = 0` | `T_sqrt_g_over_a`, `front_over_a`, `height_over_H` | [`super::surge_front`] |
-//! | `taylor_green` | `length` (L, the periodic box's side), `u0` (U; nu from the scheme, rho0 from the fluid) | `max_speed_ratio`, `velocity_l2_error` | [`super::taylor_green`] |
-//! | `poiseuille_profile` | `width` (L, walls at y = 0 and L; F from `fluid.gravity`, nu from the scheme) | `profile_l2_error`, `centre_velocity` | [`super::poiseuille_profile`] |
+//! | `hydrostatic_pressure` | `x` (the vertical line; and `y` in 3D), `depth` (H, the surface above the floor at 0) | `t_sqrt_g_over_H`, `pressure_rms_error`, `max_speed_over_sqrt_gH` | [`super::centre_line_pressure`] |
+//! | `surge_front` | `column_width` (a), `column_height` (H) of a column at the left wall `x = 0` (in 3D as wide as the tank) | `T_sqrt_g_over_a`, `front_over_a`, `height_over_H` | [`super::surge_front`] |
+//! | `taylor_green` | `length` (L, the periodic box's side; in 3D extruded along z), `u0` (U; nu from the scheme, rho0 from the fluid) | `max_speed_ratio`, `velocity_l2_error` | [`super::taylor_green`] |
+//! | `poiseuille_profile` | `width` (L, walls at y = 0 and L, in 3D periodic in x and z; F from `fluid.gravity`, nu from the scheme) | `profile_l2_error`, `centre_velocity` | [`super::poiseuille_profile`] |
 //!
 //! ```toml
 //! [[measures]]
@@ -31,8 +31,14 @@ use sph_runtime::{Simulation, SimulationConfig};
 #[derive(Clone, Debug, Deserialize, PartialEq)]
 #[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
 pub enum MeasureSpec {
-    /// Fluid at rest under gravity: the pressure on the line `x` against `rho0 g (H - y)`.
-    HydrostaticPressure { x: f64, depth: f64 },
+    /// Fluid at rest under gravity: the pressure on the vertical line at `x` (at `(x, y)` in
+    /// 3D) against `rho0 g (H - height)`.
+    HydrostaticPressure {
+        x: f64,
+        depth: f64,
+        #[serde(default)]
+        y: Option<f64>,
+    },
     /// Channel flow driven along x between walls at `y = 0` and `y = width`: the layer
     /// profile against the series solution from rest.
     PoiseuilleProfile { width: f64 },
@@ -50,8 +56,15 @@ impl MeasureSpec {
     /// What `sph plan` says of it.
     pub fn describe(&self) -> String {
         match self {
-            MeasureSpec::HydrostaticPressure { x, depth } => format!(
+            MeasureSpec::HydrostaticPressure { x, depth, y: None } => format!(
                 "hydrostatic_pressure: the pressure on x = {x} against rho0 g ({depth} - y)"
+            ),
+            MeasureSpec::HydrostaticPressure {
+                x,
+                depth,
+                y: Some(y),
+            } => format!(
+                "hydrostatic_pressure: the pressure on x = {x}, y = {y} against rho0 g ({depth} - z)"
             ),
             MeasureSpec::SurgeFront {
                 column_width,
@@ -70,24 +83,44 @@ impl MeasureSpec {
 }
 
 /// The scene's measures: nothing, one, or several side by side.
-pub fn build(
+pub fn build<const D: usize>(
     spec: &SceneSpec,
-    config: &SimulationConfig<2>,
+    config: &SimulationConfig<D>,
     params: &PaperWcsph,
     dx: f64,
-) -> Result<Box<dyn SceneMeasure>, SceneError> {
+) -> Result<Box<dyn SceneMeasure<D>>, SceneError> {
     let kernel = params.kernel;
-    let mut built: Vec<Box<dyn SceneMeasure>> = Vec::new();
+    let mut built: Vec<Box<dyn SceneMeasure<D>>> = Vec::new();
     for (k, m) in spec.measures.iter().enumerate() {
         let key = |field: &str| format!("measures.{k}.{field}");
         built.push(match m {
-            MeasureSpec::HydrostaticPressure { x, depth } => {
+            MeasureSpec::HydrostaticPressure { x, depth, y } => {
                 positive(&key("depth"), *depth)?;
                 if !x.is_finite() {
                     return Err(SceneError::new(key("x"), "must be a finite number"));
                 }
-                Box::new(CentreLinePressure {
+                let y = match (D, y) {
+                    (3, Some(y)) if y.is_finite() => *y,
+                    (3, Some(_)) => {
+                        return Err(SceneError::new(key("y"), "must be a finite number"))
+                    }
+                    (3, None) => {
+                        return Err(SceneError::new(
+                            key("y"),
+                            "a 3D scene's vertical line needs its `y` as well as its `x`",
+                        ))
+                    }
+                    (_, Some(_)) => {
+                        return Err(SceneError::new(
+                            key("y"),
+                            "in a 2D scene the line is vertical at `x`: no `y`",
+                        ))
+                    }
+                    (_, None) => 0.0,
+                };
+                Box::new(CentreLinePressure::<D> {
                     x: *x,
+                    y,
                     depth: *depth,
                     rho0: spec.fluid.rho0,
                     g: downward_gravity(spec, "hydrostatic_pressure measure")?,
@@ -127,8 +160,8 @@ pub fn build(
                         "the Poiseuille profile needs a viscosity `nu`",
                     ));
                 }
-                let force = match spec.fluid.gravity {
-                    Some([f, gy]) if gy == 0.0 && f != 0.0 => f,
+                let force = match spec.fluid.gravity.as_deref() {
+                    Some([f, rest @ ..]) if *f != 0.0 && rest.iter().all(|&c| c == 0.0) => *f,
                     _ => return Err(SceneError::new(
                         "fluid.gravity",
                         "the Poiseuille profile needs the driving force along x, e.g. [2e-4, 0.0]",
@@ -152,16 +185,16 @@ pub fn build(
 }
 
 /// Several measures, their columns one after the other.
-pub struct MeasureList(pub Vec<Box<dyn SceneMeasure>>);
+pub struct MeasureList<const D: usize = 2>(pub Vec<Box<dyn SceneMeasure<D>>>);
 
-impl SceneMeasure for MeasureList {
+impl<const D: usize> SceneMeasure<D> for MeasureList<D> {
     fn as_any(&self) -> &dyn std::any::Any {
         self
     }
     fn names(&self) -> Vec<String> {
         self.0.iter().flat_map(|m| m.names()).collect()
     }
-    fn values(&self, sim: &Simulation<2>) -> Vec<f64> {
+    fn values(&self, sim: &Simulation<D>) -> Vec<f64> {
         self.0.iter().flat_map(|m| m.values(sim)).collect()
     }
     fn panels(&self) -> Vec<Panel> {

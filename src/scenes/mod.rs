@@ -15,6 +15,7 @@
 pub mod bodies;
 pub mod builtin;
 pub mod centre_line_pressure;
+pub mod components;
 pub mod effects;
 pub mod error_norms;
 pub mod force_field;
@@ -30,7 +31,6 @@ pub mod spec;
 pub mod surge_front;
 pub mod tank_3d;
 pub mod taylor_green;
-pub mod two_values;
 pub mod variant;
 
 use crate::reference::{LoopReference, MatrixReference, PaperWcsph};
@@ -46,7 +46,7 @@ use sph_runtime::neighbours::SearchKind;
 use sph_runtime::pair_pass::Execution;
 use sph_runtime::shifting::Shifting;
 use sph_runtime::timestep::TimestepConfig;
-use sph_runtime::{Domain, Particles, Scheme, Simulation, SimulationConfig, Vector2};
+use sph_runtime::{Domain, Particles, Scheme, Simulation, SimulationConfig};
 
 /// A problem with a scene's values, naming the key (dotted path, e.g. `fluid.c0`);
 /// [`load::locate_scene_error`] finds the key's line and column in the file.
@@ -76,13 +76,13 @@ impl SceneError {
 }
 
 /// A scene's own measurements, written as extra columns of `diagnostics.csv`.
-pub trait SceneMeasure: Send {
+pub trait SceneMeasure<const D: usize = 2>: Send {
     /// The measure as `Any`, so callers can reach its concrete type (see [`Scene::measure_as`]).
     fn as_any(&self) -> &dyn std::any::Any;
     /// Column names.
     fn names(&self) -> Vec<String>;
     /// Values at the simulation's current state, one per name.
-    fn values(&self, sim: &Simulation<2>) -> Vec<f64>;
+    fn values(&self, sim: &Simulation<D>) -> Vec<f64>;
     /// The panels of `diagnostics.png`: which columns of `diagnostics.csv` to draw against
     /// which, and what they should follow.
     fn panels(&self) -> Vec<Panel> {
@@ -117,27 +117,27 @@ pub enum Reference {
 }
 
 /// Particles and box made by a geometry.
-pub struct Layout {
-    pub particles: Particles<2>,
-    pub domain: Domain<2>,
+pub struct Layout<const D: usize = 2> {
+    pub particles: Particles<D>,
+    pub domain: Domain<D>,
 }
 
-/// A scene ready to run.
-pub struct Scene {
+/// A scene ready to run, in `D` dimensions (the scene's `dimension`).
+pub struct Scene<const D: usize = 2> {
     pub spec: SceneSpec,
     /// Particle spacing.
     pub dx: f64,
-    pub sim: Simulation<2>,
-    pub measure: Box<dyn SceneMeasure>,
+    pub sim: Simulation<D>,
+    pub measure: Box<dyn SceneMeasure<D>>,
     /// The scene's `[[probes]]`, written to `probes.csv`.
-    pub probes: probes::Probes,
+    pub probes: probes::Probes<D>,
     /// Each body's particle count.
     pub bodies: Vec<bodies::BodyCount>,
     /// What the scene's checks found that does not stop it (an unused parameter, ...).
     pub warnings: Vec<SceneError>,
 }
 
-impl Scene {
+impl<const D: usize> Scene<D> {
     /// The scene's measure as its concrete type, e.g. `scene.measure_as::<CentreLinePressure>()`.
     pub fn measure_as<T: 'static>(&self) -> Option<&T> {
         self.measure.as_any().downcast_ref()
@@ -178,7 +178,9 @@ impl SceneSpec {
 
     /// Whether the scene can have a free surface: its domain is not periodic both ways.
     pub fn has_free_surface(&self) -> bool {
-        (self.geometry.domain.as_ref()).is_none_or(|d| d.periodic.iter().any(|&p| !p))
+        (self.geometry.domain.as_ref()).is_none_or(|d| {
+            (d.periodic.as_ref()).is_none_or(|periodic| periodic.iter().any(|&p| !p))
+        })
     }
 
     /// Particle spacing.
@@ -186,9 +188,21 @@ impl SceneSpec {
         self.reference_length() / self.discretisation.resolution as f64
     }
 
-    /// The kernel the scene asks for, at `h = h_over_dx dx` (each value it is made of checked:
-    /// a kernel needs a positive, finite `h`).
+    /// The scene's dimension, checked: 2 or 3.
+    pub fn dimension(&self) -> Result<usize, SceneError> {
+        match self.dimension {
+            2 | 3 => Ok(self.dimension),
+            d => Err(SceneError::new(
+                "dimension",
+                format!("must be 2 or 3, got {d}"),
+            )),
+        }
+    }
+
+    /// The kernel the scene asks for, at `h = h_over_dx dx`, normalised in the scene's
+    /// dimension (each value it is made of checked: a kernel needs a positive, finite `h`).
     pub fn kernel(&self) -> Result<Kernel, SceneError> {
+        let dim = self.dimension()?;
         positive("geometry.reference_length", self.geometry.reference_length)?;
         let d = &self.discretisation;
         if d.resolution == 0 {
@@ -224,10 +238,10 @@ impl SceneSpec {
                 ))
             }
         };
-        if def.sigma[1] <= 0.0 {
+        if def.sigma[dim - 1] <= 0.0 {
             return Err(SceneError::new(
                 "discretisation.kernel",
-                format!("the kernel `{}` is not normalised in 2D", def.name),
+                format!("the kernel `{}` is not normalised in {dim}D", def.name),
             ));
         }
         // A pair is kept while |dx_ij| < R = support h: with R <= dx, no particle of the
@@ -244,7 +258,7 @@ impl SceneSpec {
                 ),
             ));
         }
-        Ok(Kernel::new(choice, h, 2))
+        Ok(Kernel::new(choice, h, dim))
     }
 
     /// The scene's effects and parameters, checked (see [`effects`]).
@@ -275,19 +289,22 @@ impl SceneSpec {
                     *alpha,
                     kernel.h(),
                     self.fluid.c0,
-                    2,
+                    self.dimension,
                 ),
                 _ => physics.value("nu"),
             },
         ))
     }
 
-    /// The simulation settings.
-    pub fn config(&self) -> Result<SimulationConfig<2>, SceneError> {
+    /// The simulation settings in `D` dimensions.
+    pub fn config<const D: usize>(&self) -> Result<SimulationConfig<D>, SceneError> {
         self.config_for(&self.physics()?)
     }
 
-    fn config_for(&self, physics: &Physics) -> Result<SimulationConfig<2>, SceneError> {
+    fn config_for<const D: usize>(
+        &self,
+        physics: &Physics,
+    ) -> Result<SimulationConfig<D>, SceneError> {
         let dx = self.dx();
         let mut c = SimulationConfig::new(dx);
         let i = &self.integrator;
@@ -315,15 +332,18 @@ impl SceneSpec {
                 "must be zero or positive",
             ));
         }
-        let g = self.fluid.gravity.unwrap_or([0.0, 0.0]);
+        let g = match &self.fluid.gravity {
+            Some(g) => components::vector::<D>("fluid.gravity", g)?,
+            None => sph_runtime::Vector::<D>::zeros(),
+        };
         if !g.iter().all(|v| v.is_finite()) {
             return Err(SceneError::new(
                 "fluid.gravity",
-                format!("must be a vector of finite numbers, got {g:?}"),
+                format!("must be a vector of finite numbers, got {:?}", g.as_slice()),
             ));
         }
         c.body_force = BodyForce {
-            g: Vector2::new(g[0], g[1]),
+            g,
             ramp_time: self.fluid.gravity_ramp,
         };
         let applied = physics
@@ -365,7 +385,7 @@ impl SceneSpec {
         c.monitor = self.monitor_config()?;
         if let Some(force) = &self.fluid.force {
             let constants = bodies::scene_constants(self, dx)?;
-            let field = force_field::ForceExpr::parse(
+            let field = force_field::ForceExpr::<D>::parse(
                 force,
                 self.fluid.force_potential.as_ref(),
                 &constants,
@@ -400,7 +420,7 @@ impl SceneSpec {
     /// The run-time monitor's settings from `[monitor]` (and the older `run.density_band`).
     /// The box fluid must stay in is the domain's (for the tanks, opened at the top when the
     /// scene is assembled).
-    pub fn monitor_config(&self) -> Result<MonitorConfig<2>, SceneError> {
+    pub fn monitor_config<const D: usize>(&self) -> Result<MonitorConfig<D>, SceneError> {
         let m = &self.monitor;
         if m.every == 0 {
             return Err(SceneError::new("monitor.every", "must be at least 1"));
@@ -438,9 +458,11 @@ impl SceneSpec {
         })
     }
 
-    /// Checks every value and builds the scene with the scheme `[scheme]` names. Nothing is
-    /// written anywhere. Warnings (see [`effects`]) are in [`Scene::warnings`].
+    /// Checks every value and builds a 2D scene with the scheme `[scheme]` names. Nothing is
+    /// written anywhere. Warnings (see [`effects`]) are in [`Scene::warnings`]. A 3D scene
+    /// is built by [`SceneSpec::build_3d`].
     pub fn build(&self) -> Result<Scene, SceneError> {
+        self.expect_dimension(2)?;
         let physics = self.physics()?;
         let params = self.params_for(&physics)?;
         let scheme: Box<dyn Scheme<2>> = match self.scheme.implementation {
@@ -460,10 +482,76 @@ impl SceneSpec {
         self.assemble(scheme, physics)
     }
 
+    /// Checks every value and builds a 3D scene (`dimension = 3`) with the library scheme
+    /// `[scheme]` names (in 3D only the generated schemes run: the hand-written references
+    /// are 2D).
+    pub fn build_3d(&self) -> Result<Scene<3>, SceneError> {
+        self.expect_dimension(3)?;
+        let physics = self.physics()?;
+        let params = self.params_for(&physics)?;
+        let scheme: Box<dyn Scheme<3>> = match self.scheme.implementation {
+            Implementation::Loop | Implementation::Matrix => {
+                return Err(SceneError::new(
+                    "scheme.implementation",
+                    "the hand-written references (`loop`, `matrix`) are 2D; a 3D scene runs `generated`",
+                ))
+            }
+            Implementation::Generated => {
+                let entry = find_scheme(&self.scheme.name)
+                    .ok_or_else(|| SceneError::new("scheme.name", "not a library scheme"))?;
+                (entry.build_3d)(
+                    params.kernel,
+                    &|n| physics.values.get(n).copied(),
+                    physics.set,
+                )
+                .map_err(|e| SceneError::new("scheme", e))?
+            }
+        };
+        self.assemble(scheme, physics)
+    }
+
+    /// [`SceneSpec::build`] or [`SceneSpec::build_3d`] as `D` says, for code generic in the
+    /// dimension (an error at `dimension` when the scene is not `D`-dimensional).
+    pub fn build_in<const D: usize>(&self) -> Result<Scene<D>, SceneError> {
+        let built: Box<dyn std::any::Any> = match D {
+            2 => Box::new(self.build()?),
+            3 => Box::new(self.build_3d()?),
+            _ => {
+                return Err(SceneError::new(
+                    "dimension",
+                    format!("must be 2 or 3, not {D}"),
+                ))
+            }
+        };
+        Ok(*built
+            .downcast::<Scene<D>>()
+            .expect("the scene built is the one of D dimensions"))
+    }
+
+    /// An error at `dimension` unless the scene is `want`-dimensional.
+    fn expect_dimension(&self, want: usize) -> Result<(), SceneError> {
+        let dim = self.dimension()?;
+        if dim == want {
+            return Ok(());
+        }
+        Err(SceneError::new(
+            "dimension",
+            format!(
+                "the scene is {dim}D; it is built by `{}`",
+                if dim == 3 { "build_3d" } else { "build" }
+            ),
+        ))
+    }
+
     /// Builds the scene's particles and settings around a scheme of the caller's (e.g. one
-    /// written with `sph_scheme!`). The scene's `[fluid]` values still set up the initial state
-    /// (`rho0`, gravity) and the wall layers (from the scheme's kernel radius).
-    pub fn build_with(&self, scheme: Box<dyn Scheme<2>>) -> Result<Scene, SceneError> {
+    /// written with `sph_scheme!`), in the scene's dimension `D`. The scene's `[fluid]`
+    /// values still set up the initial state (`rho0`, gravity) and the wall layers (from the
+    /// scheme's kernel radius).
+    pub fn build_with<const D: usize>(
+        &self,
+        scheme: Box<dyn Scheme<D>>,
+    ) -> Result<Scene<D>, SceneError> {
+        self.expect_dimension(D)?;
         self.assemble(scheme, self.physics()?)
     }
 
@@ -487,7 +575,11 @@ impl SceneSpec {
         out
     }
 
-    fn assemble(&self, scheme: Box<dyn Scheme<2>>, physics: Physics) -> Result<Scene, SceneError> {
+    fn assemble<const D: usize>(
+        &self,
+        scheme: Box<dyn Scheme<D>>,
+        physics: Physics,
+    ) -> Result<Scene<D>, SceneError> {
         if self.name.trim().is_empty() {
             return Err(SceneError::new(
                 "name",
@@ -517,9 +609,9 @@ impl SceneSpec {
         let mut warnings = physics.warnings;
         warnings.extend(self.range_warnings());
         let g = &self.geometry;
-        let built = bodies::build(self, g, dx, &params)?;
+        let built = bodies::build::<D>(self, g, dx, &params)?;
         warnings.extend(built.warnings);
-        let measure = measures::build(self, &config, &params, dx)?;
+        let measure = measures::build::<D>(self, &config, &params, dx)?;
         let (layout, wall_bodies) = (built.layout, built.wall_bodies);
         let probes = probes::Probes::new(&self.probes, &layout.domain, dx, &wall_bodies)?;
         let mut particles = layout.particles;
@@ -534,7 +626,7 @@ impl SceneSpec {
                 particles.rho[i] = scheme.density(particles.p[i]);
             }
             if built.mass_from_density[i] {
-                particles.m[i] = particles.rho[i] * dx * dx;
+                particles.m[i] = particles.rho[i] * dx.powi(D as i32);
             }
         }
         let mut config = config;
@@ -564,13 +656,27 @@ impl SceneSpec {
     }
 }
 
-/// The magnitude of a gravity pointing straight down, or an error naming `fluid.gravity`.
+/// The magnitude of a gravity pointing straight down (along `-y` in 2D, `-z` in 3D), or an
+/// error naming `fluid.gravity`.
 pub(crate) fn downward_gravity(spec: &SceneSpec, scene: &str) -> Result<f64, SceneError> {
-    match spec.fluid.gravity {
-        Some([gx, gy]) if gx == 0.0 && gy < 0.0 => Ok(-gy),
+    match spec.fluid.gravity.as_deref() {
+        Some([rest @ .., down])
+            if rest.len() + 1 == spec.dimension
+                && rest.iter().all(|&c| c == 0.0)
+                && *down < 0.0 =>
+        {
+            Ok(-down)
+        }
         _ => Err(SceneError::new(
             "fluid.gravity",
-            format!("the {scene} needs gravity pointing down, e.g. [0.0, -9.81]"),
+            format!(
+                "the {scene} needs gravity pointing down, e.g. {}",
+                if spec.dimension == 3 {
+                    "[0.0, 0.0, -9.81]"
+                } else {
+                    "[0.0, -9.81]"
+                }
+            ),
         )),
     }
 }

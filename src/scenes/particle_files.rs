@@ -2,19 +2,19 @@
 //! [`ParticleFileSpec`]). The format follows the path's extension (in any case):
 //!
 //! - **`.csv`**: a header row naming the columns, `#` comments, then one particle per row.
-//!   `columns = { x = .., y = .., u = .., v = .., p = .. }` (required) names the columns:
-//!   positions from `x` and `y`; for fluid also the velocity from `u`, `v` and the pressure
-//!   from `p` (each 0 where no column is named), the density following from the pressure by
-//!   the scheme's equation of state; walls take only `x` and `y` and start at rest with
-//!   `rho = rho0`, `p = 0`. Every mass is `rho0 dx^2`.
+//!   `columns = { x = .., y = .., u = .., v = .., p = .. }` (required; `z` and `w` too in
+//!   3D) names the columns: positions from `x`, `y` (and `z`); for fluid also the velocity
+//!   from `u`, `v` (`w`) and the pressure from `p` (each 0 where no column is named), the
+//!   density following from the pressure by the scheme's equation of state; walls take only
+//!   the positions and start at rest with `rho = rho0`, `p = 0`. Every mass is `rho0 dx^d`.
 //! - **`.vtu`**: a frame written by this program (`sph_runtime::output::vtu`), so that a run
 //!   can start from another run's frame. It names its own arrays, so `columns` is refused.
 //!   Taken are the particles whose point-data `kind` is the entry's `role` (0 fluid, 1
-//!   wall), in file order, with their position (the points; every `z` must be 0: a 2D scene
-//!   reads 2D frames), for fluid their `velocity` (walls start at rest, as CSV walls do: a
+//!   wall), in file order, with their position (the points; in a 2D scene every `z` must be
+//!   0: a 2D scene reads 2D frames), for fluid their `velocity` (walls start at rest, as CSV walls do: a
 //!   wall's velocity comes from the wall model or from a moving wall body), and their
 //!   `density` and `mass` as written (a continued run keeps its state; masses are not reset
-//!   to `rho0 dx^2`). The `pressure` array is not read: each particle's pressure is
+//!   to `rho0 dx^d`). The `pressure` array is not read: each particle's pressure is
 //!   recomputed from its density, `p = c0^2 (rho - rho0)` ([`PaperWcsph::pressure`], the
 //!   inverse of the `density(p)` that CSV bodies go through), so that `p` and `rho` agree.
 //!   The file's own `pressure` would not do: the runtime applies the equation of state at
@@ -27,13 +27,13 @@
 //! Errors name `{key}.path` (an unreadable file, a missing array, a value that is not a
 //! finite number, with its row or particle index, no particle of the wanted kind),
 //! `{key}.columns` (missing for a CSV, given for a `.vtu`) or `{key}.columns.FIELD` (a
-//! column the CSV lacks, a wall given more than `x` and `y`).
+//! column the CSV lacks, a wall given more than positions, `z` or `w` in a 2D scene).
 
 use super::spec::{ParticleColumns, ParticleFileSpec, Role, SceneSpec};
 use super::SceneError;
 use crate::reference::PaperWcsph;
 use sph_runtime::output::vtu::{read_vtu, KIND_FLUID, KIND_WALL};
-use sph_runtime::{Particle, Vector2};
+use sph_runtime::{Particle, Vector};
 use std::path::{Path, PathBuf};
 use vtkio::model::{Attribute, DataSet, UnstructuredGridPiece};
 
@@ -47,13 +47,13 @@ pub fn keeps_density(file: &ParticleFileSpec) -> bool {
 
 /// The particles of the entry `file` (at `key`, e.g. `geometry.particles.0`), read from the
 /// `.csv` or `.vtu` its path names.
-pub fn read(
+pub fn read<const D: usize>(
     spec: &SceneSpec,
     file: &ParticleFileSpec,
     key: &str,
     params: &PaperWcsph,
     dx: f64,
-) -> Result<Vec<Particle<2>>, SceneError> {
+) -> Result<Vec<Particle<D>>, SceneError> {
     let path = match &spec.base_dir {
         Some(dir) => dir.join(&file.path),
         None => PathBuf::from(&file.path),
@@ -69,7 +69,7 @@ pub fn read(
                     "a CSV particle file needs `columns = { x = ..., y = ... }`",
                 )
             })?;
-            read_csv(&path, columns, file.role, key, params, dx)
+            read_csv::<D>(&path, columns, file.role, key, params, dx)
         }
         Some("vtu") => {
             if file.columns.is_some() {
@@ -78,7 +78,7 @@ pub fn read(
                     "a .vtu names its own arrays (`velocity`, `density`, `mass`, `kind`): leave out `columns`",
                 ));
             }
-            read_vtu_frame(&path, file.role, key, params)
+            read_vtu_frame::<D>(&path, file.role, key, params)
         }
         other => Err(SceneError::new(
             format!("{key}.path"),
@@ -96,16 +96,16 @@ pub fn read(
     }
 }
 
-/// The particles of a CSV with a header row: positions from its `x`, `y` columns, for fluid
-/// also `u`, `v`, `p` (each 0 where no column is named), masses `rho0 dx^2`.
-fn read_csv(
+/// The particles of a CSV with a header row: positions from its `x`, `y` (`z`) columns, for
+/// fluid also `u`, `v` (`w`), `p` (each 0 where no column is named), masses `rho0 dx^d`.
+fn read_csv<const D: usize>(
     path: &Path,
     c: &ParticleColumns,
     role: Role,
     key: &str,
     params: &PaperWcsph,
     dx: f64,
-) -> Result<Vec<Particle<2>>, SceneError> {
+) -> Result<Vec<Particle<D>>, SceneError> {
     let mut reader = csv::ReaderBuilder::new()
         .comment(Some(b'#'))
         .trim(csv::Trim::All)
@@ -132,20 +132,35 @@ fn read_csv(
         ));
     }
     let wall = role == Role::Wall;
+    // The slots: positions 0..3, velocities 3..6, pressure 6.
     let wanted = [
         ("x", Some(&c.x)),
         ("y", Some(&c.y)),
+        ("z", c.z.as_ref()),
         ("u", c.u.as_ref()),
         ("v", c.v.as_ref()),
+        ("w", c.w.as_ref()),
         ("p", c.p.as_ref()),
     ];
-    let mut index = [None; 5];
+    if D == 3 && c.z.is_none() {
+        return Err(SceneError::new(
+            format!("{key}.columns"),
+            "a 3D scene's particle file needs a `z` column: `columns = { x = ..., y = ..., z = ... }`",
+        ));
+    }
+    let mut index = [None; 7];
     for (slot, (field, name)) in wanted.iter().enumerate() {
         let Some(name) = name else { continue };
-        if wall && slot >= 2 {
+        if D == 2 && (slot == 2 || slot == 5) {
             return Err(SceneError::new(
                 format!("{key}.columns.{field}"),
-                "a wall's velocity and pressure come from the wall model: only `x` and `y`",
+                "the scene is 2D (`dimension = 2`): no z component",
+            ));
+        }
+        if wall && slot >= 3 {
+            return Err(SceneError::new(
+                format!("{key}.columns.{field}"),
+                "a wall's velocity and pressure come from the wall model: only positions",
             ));
         }
         index[slot] = Some(header.iter().position(|h| h == *name).ok_or_else(|| {
@@ -159,13 +174,13 @@ fn read_csv(
             )
         })?);
     }
-    let m = params.rho0 * dx * dx;
+    let m = params.rho0 * dx.powi(D as i32);
     let mut out = Vec::new();
     for (row, record) in reader.records().enumerate() {
         let record = record.map_err(|e| {
             SceneError::new(format!("{key}.path"), format!("{}: {e}", path.display()))
         })?;
-        let mut value = [0.0; 5];
+        let mut value = [0.0; 7];
         for (slot, col) in index.iter().enumerate() {
             let Some(col) = col else { continue };
             let text = record.get(*col).unwrap_or("");
@@ -185,10 +200,10 @@ fn read_csv(
                     )
                 })?;
         }
-        let [x, y, u, v, p] = value;
+        let p = value[6];
         out.push(Particle {
-            x: Vector2::new(x, y),
-            u: Vector2::new(u, v),
+            x: Vector::<D>::from_fn(|k, _| value[k]),
+            u: Vector::<D>::from_fn(|k, _| value[3 + k]),
             rho: if wall { params.rho0 } else { params.density(p) },
             p,
             m,
@@ -216,12 +231,12 @@ struct Frame {
 }
 
 /// The particles of `role` in a `.vtu` frame (see the module's documentation).
-fn read_vtu_frame(
+fn read_vtu_frame<const D: usize>(
     path: &Path,
     role: Role,
     key: &str,
     params: &PaperWcsph,
-) -> Result<Vec<Particle<2>>, SceneError> {
+) -> Result<Vec<Particle<D>>, SceneError> {
     let path_key = format!("{key}.path");
     let error = |message: String| SceneError::new(path_key.clone(), message);
     let shown = path.display();
@@ -256,10 +271,11 @@ fn read_vtu_frame(
         frame.mass.extend(array("mass", 1)?);
         frame.kind.extend(array("kind", 1)?);
     }
-    for (what, values) in [
+    let flat = [
         ("the points", &frame.points),
         ("`velocity`", &frame.velocity),
-    ] {
+    ];
+    for (what, values) in flat.into_iter().filter(|_| D == 2) {
         if let Some((i, z)) = values
             .chunks(3)
             .map(|c| c[2])
@@ -305,18 +321,14 @@ fn read_vtu_frame(
                 }
             })
         };
-        let x = Vector2::new(
-            finite("points", frame.points[3 * i])?,
-            finite("points", frame.points[3 * i + 1])?,
-        );
-        let u = if fluid {
-            Vector2::new(
-                finite("velocity", frame.velocity[3 * i])?,
-                finite("velocity", frame.velocity[3 * i + 1])?,
-            )
-        } else {
-            Vector2::zeros()
-        };
+        let mut x = Vector::<D>::zeros();
+        let mut u = Vector::<D>::zeros();
+        for k in 0..D {
+            x[k] = finite("points", frame.points[3 * i + k])?;
+            if fluid {
+                u[k] = finite("velocity", frame.velocity[3 * i + k])?;
+            }
+        }
         let rho = positive("density", frame.density[i])?;
         let m = positive("mass", frame.mass[i])?;
         out.push(Particle {

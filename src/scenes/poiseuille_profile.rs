@@ -10,7 +10,8 @@
 //! "poiseuille_profile"`, `width = L`; `F` is the x component of `fluid.gravity`, `nu` the
 //! scheme's): the mean `u_x` of each lattice layer compared with the series at the layer's
 //! centre, as a relative L2 error `sqrt(sum_k (u_k - u(y_k, t))^2 / sum_k u(y_k, t)^2)`, and
-//! the centre-line velocity.
+//! the centre-line velocity. In 3D the channel lies between the planes `y = 0` and `y = L`,
+//! periodic in `x` and `z`, and the solution is the same.
 
 use super::{Panel, Reference, SceneMeasure};
 use sph_runtime::{Particles, Simulation};
@@ -43,12 +44,12 @@ impl PoiseuilleSeries {
     }
 
     /// `(y_k, mean u_x of layer k)` for each lattice layer.
-    pub fn profile(&self, p: &Particles<2>) -> Vec<(f64, f64)> {
+    pub fn profile<const D: usize>(&self, p: &Particles<D>) -> Vec<(f64, f64)> {
         let mut sum = vec![0.0; self.layers];
         let mut count = vec![0usize; self.layers];
         for i in p.fluid() {
-            let k = ((p.x[i].y / self.dx).floor().max(0.0) as usize).min(self.layers - 1);
-            sum[k] += p.u[i].x;
+            let k = ((p.x[i][1] / self.dx).floor().max(0.0) as usize).min(self.layers - 1);
+            sum[k] += p.u[i][0];
             count[k] += 1;
         }
         (0..self.layers)
@@ -66,12 +67,12 @@ impl PoiseuilleSeries {
     }
 
     /// The mean `u_x` of the fluid within half a spacing of the centre line `y = L/2`.
-    pub fn centre_velocity(&self, p: &Particles<2>) -> f64 {
+    pub fn centre_velocity<const D: usize>(&self, p: &Particles<D>) -> f64 {
         let mid = 0.5 * self.width;
         let (sum, n) = p
             .fluid()
-            .filter(|&i| (p.x[i].y - mid).abs() <= 0.5 * self.dx)
-            .fold((0.0, 0usize), |(s, n), i| (s + p.u[i].x, n + 1));
+            .filter(|&i| (p.x[i][1] - mid).abs() <= 0.5 * self.dx)
+            .fold((0.0, 0usize), |(s, n), i| (s + p.u[i][0], n + 1));
         if n > 0 {
             sum / n as f64
         } else {
@@ -80,7 +81,7 @@ impl PoiseuilleSeries {
     }
 
     /// Relative L2 error of the layer profile against the series at time `t`.
-    pub fn l2_error(&self, p: &Particles<2>, t: f64) -> f64 {
+    pub fn l2_error<const D: usize>(&self, p: &Particles<D>, t: f64) -> f64 {
         let (mut num, mut den) = (0.0, 0.0);
         for (y, u) in self.profile(p) {
             let e = self.velocity(y, t);
@@ -91,14 +92,14 @@ impl PoiseuilleSeries {
     }
 }
 
-impl SceneMeasure for PoiseuilleSeries {
+impl<const D: usize> SceneMeasure<D> for PoiseuilleSeries {
     fn as_any(&self) -> &dyn std::any::Any {
         self
     }
     fn names(&self) -> Vec<String> {
         vec!["profile_l2_error".into(), "centre_velocity".into()]
     }
-    fn values(&self, sim: &Simulation<2>) -> Vec<f64> {
+    fn values(&self, sim: &Simulation<D>) -> Vec<f64> {
         vec![
             self.l2_error(&sim.particles, sim.time()),
             self.centre_velocity(&sim.particles),

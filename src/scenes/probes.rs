@@ -8,7 +8,8 @@
 //! ```
 //!
 //! of the pressure (`quantity = "pressure"`, one column `NAME`) or the velocity
-//! (`quantity = "velocity"`, columns `NAME_u` and `NAME_v`), distances taken through periodic
+//! (`quantity = "velocity"`, columns `NAME_u` and `NAME_v`, and `NAME_w` in 3D), distances
+//! taken through periodic
 //! axes. Walls are left out, so a probe next to a wall reads the fluid, not the wall's
 //! extrapolated values; a probe with no fluid particle in reach reads NaN (it is in air).
 //!
@@ -18,12 +19,13 @@
 //! An **elevation gauge** (`quantity = "elevation"`, `from` below, `to` above) reports where
 //! along the segment the fluid fraction `phi(x) = sum_j W(x - x_j) V_j` (1 inside the fluid,
 //! 1/2 on a flat free surface, 0 in air) last falls below 1/2, scanning from `from` at a
-//! quarter of a particle spacing and interpolating linearly: the `y` of that point (for a
-//! vertical gauge, the surface's height). A gauge entirely in air reads `from`'s `y`, one
-//! entirely in fluid `to`'s.
+//! quarter of a particle spacing and interpolating linearly: the height (`y`, or `z` in 3D)
+//! of that point (for a vertical gauge, the surface's height). A gauge entirely in air reads
+//! `from`'s height, one entirely in fluid `to`'s.
 //!
 //! A **wall-force probe** (`quantity = "force"`, `body = "NAME"` of a wall body) reports the
-//! force the fluid's pressure exerts on that body, per unit depth, columns `NAME_x`, `NAME_y`:
+//! force the fluid's pressure exerts on that body (per unit depth in 2D), columns `NAME_x`,
+//! `NAME_y` (and `NAME_z` in 3D):
 //! the reaction to the pressure term of the library's schemes, `(p_i + p_j)` form, summed
 //! over the pairs of a fluid particle `i` and a wall particle `j` of the body,
 //!
@@ -55,11 +57,11 @@
 //! to = [1.0, 1.2]
 //! ```
 
-use super::two_values::optional_two;
+use super::components::{optional_components, vector, AXES};
 use super::{Panel, SceneError};
 use serde::Deserialize;
 use sph_runtime::kernel::SmoothingKernel;
-use sph_runtime::{Domain, Particles, Simulation, Vector, Vector2};
+use sph_runtime::{Domain, Particles, Simulation, Vector};
 
 /// What a probe measures.
 #[derive(Clone, Copy, Debug, Deserialize, PartialEq, Eq)]
@@ -82,13 +84,13 @@ pub struct ProbeSpec {
     pub name: String,
     pub quantity: Quantity,
     /// A point probe's place, in the scene's units.
-    #[serde(default, deserialize_with = "optional_two")]
-    pub at: Option<[f64; 2]>,
+    #[serde(default, deserialize_with = "optional_components")]
+    pub at: Option<Vec<f64>>,
     /// A line probe's or a gauge's ends.
-    #[serde(default, deserialize_with = "optional_two")]
-    pub from: Option<[f64; 2]>,
-    #[serde(default, deserialize_with = "optional_two")]
-    pub to: Option<[f64; 2]>,
+    #[serde(default, deserialize_with = "optional_components")]
+    pub from: Option<Vec<f64>>,
+    #[serde(default, deserialize_with = "optional_components")]
+    pub to: Option<Vec<f64>>,
     /// A line probe's number of points (at least 2).
     #[serde(default)]
     pub points: Option<usize>,
@@ -139,24 +141,24 @@ fn sums<const D: usize>(
 
 /// Where a probe measures.
 #[derive(Clone, Debug, PartialEq)]
-enum Place {
-    Point(Vector2),
-    Line(Vec<Vector2>),
-    Gauge(Vector2, Vector2),
+enum Place<const D: usize> {
+    Point(Vector<D>),
+    Line(Vec<Vector<D>>),
+    Gauge(Vector<D>, Vector<D>),
     /// The wall particles (indices into the particles) of a wall-force probe's body.
     Body(std::ops::Range<usize>),
 }
 
 /// One checked probe.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Probe {
+pub struct Probe<const D: usize = 2> {
     pub spec: ProbeSpec,
-    place: Place,
+    place: Place<D>,
 }
 
-impl Probe {
-    /// Its columns of `probes.csv`: `NAME` (with `_k` per point of a line, and `_u`, `_v` for
-    /// velocity).
+impl<const D: usize> Probe<D> {
+    /// Its columns of `probes.csv`: `NAME` (with `_k` per point of a line, and `_u`, `_v`
+    /// (`_w`) for velocity, `_x`, `_y` (`_z`) for a force).
     fn columns(&self) -> Vec<String> {
         let bases = match &self.place {
             Place::Line(xs) => (0..xs.len())
@@ -167,11 +169,11 @@ impl Probe {
         match self.spec.quantity {
             Quantity::Velocity => bases
                 .into_iter()
-                .flat_map(|b| [format!("{b}_u"), format!("{b}_v")])
+                .flat_map(|b| ["u", "v", "w"][..D].iter().map(move |c| format!("{b}_{c}")))
                 .collect(),
             Quantity::Force => bases
                 .into_iter()
-                .flat_map(|b| [format!("{b}_x"), format!("{b}_y")])
+                .flat_map(|b| AXES[..D].iter().map(move |c| format!("{b}_{c}")))
                 .collect(),
             _ => bases,
         }
@@ -180,25 +182,21 @@ impl Probe {
 
 /// A scene's probes, checked.
 #[derive(Clone, Debug, Default)]
-pub struct Probes {
-    pub probes: Vec<Probe>,
+pub struct Probes<const D: usize = 2> {
+    pub probes: Vec<Probe<D>>,
     /// The scene's particle spacing (a gauge scans at a quarter of it).
     spacing: f64,
 }
 
-fn v(a: [f64; 2]) -> Vector2 {
-    Vector2::new(a[0], a[1])
-}
-
-impl Probes {
+impl<const D: usize> Probes<D> {
     /// Checks names (unique, non-empty), shapes (a point, or a segment) and places (finite,
     /// inside `domain`); a wall-force probe's body must be one of `walls`.
     pub fn new(
         specs: &[ProbeSpec],
-        domain: &Domain<2>,
+        domain: &Domain<D>,
         spacing: f64,
         walls: &[WallBody],
-    ) -> Result<Probes, SceneError> {
+    ) -> Result<Probes<D>, SceneError> {
         let mut probes = Vec::with_capacity(specs.len());
         for (k, s) in specs.iter().enumerate() {
             let key = |field: &str| format!("probes.{k}.{field}");
@@ -214,17 +212,22 @@ impl Probes {
                     format!("another probe is already called `{}`", s.name),
                 ));
             }
-            let inside = |field: &str, p: [f64; 2]| {
-                let ok = (0..2)
-                    .all(|a| p[a].is_finite() && p[a] >= domain.min[a] && p[a] <= domain.max[a]);
+            let inside = |field: &str, p: &Vec<f64>| {
+                let x = vector::<D>(&key(field), p)?;
+                let ok = (0..D)
+                    .all(|a| x[a].is_finite() && x[a] >= domain.min[a] && x[a] <= domain.max[a]);
                 if ok {
-                    Ok(v(p))
+                    Ok(x)
                 } else {
+                    let sides: Vec<String> = (0..D)
+                        .map(|a| format!("[{}, {}]", domain.min[a], domain.max[a]))
+                        .collect();
                     Err(SceneError::new(
                         key(field),
                         format!(
-                            "the probe `{}`'s `{field}` {p:?} is outside the domain [{}, {}] x [{}, {}]",
-                            s.name, domain.min.x, domain.max.x, domain.min.y, domain.max.y
+                            "the probe `{}`'s `{field}` {p:?} is outside the domain {}",
+                            s.name,
+                            sides.join(" x ")
                         ),
                     ))
                 }
@@ -235,7 +238,7 @@ impl Probes {
                     "a wall-force probe (`quantity = \"force\"`) names its wall `body`, and only it does",
                 ));
             }
-            let place = match (s.at, s.from, s.to, s.quantity) {
+            let place = match (&s.at, &s.from, &s.to, s.quantity) {
                 (None, None, None, Quantity::Force) => {
                     let name = s.body.as_deref().unwrap_or_default();
                     let range = walls
@@ -347,13 +350,14 @@ impl Probes {
     }
 
     /// The probes' readings now, one per name.
-    pub fn values(&self, sim: &Simulation<2>) -> Vec<f64> {
+    pub fn values(&self, sim: &Simulation<D>) -> Vec<f64> {
         let (p, d, k) = (&sim.particles, &sim.domain, sim.kernel());
         let mut out = Vec::new();
-        let read = |out: &mut Vec<f64>, x: Vector2, q: Quantity| match q {
+        let read = |out: &mut Vec<f64>, x: Vector<D>, q: Quantity| match q {
             Quantity::Velocity => {
-                out.push(shepard(p, d, k, x, |j| p.u[j].x));
-                out.push(shepard(p, d, k, x, |j| p.u[j].y));
+                for c in 0..D {
+                    out.push(shepard(p, d, k, x, |j| p.u[j][c]));
+                }
             }
             _ => out.push(shepard(p, d, k, x, |j| p.p[j])),
         };
@@ -366,7 +370,7 @@ impl Probes {
                 Place::Gauge(a, b) => out.push(self.elevation(p, d, k, *a, *b)),
                 Place::Body(walls) => {
                     let f = wall_force(sim, walls.clone());
-                    out.extend([f.x, f.y]);
+                    out.extend(f.iter());
                 }
             }
         }
@@ -376,11 +380,11 @@ impl Probes {
     /// The gauge reading from `a` to `b` (see the module docs).
     fn elevation(
         &self,
-        p: &Particles<2>,
-        d: &Domain<2>,
+        p: &Particles<D>,
+        d: &Domain<D>,
         k: &impl SmoothingKernel,
-        a: Vector2,
-        b: Vector2,
+        a: Vector<D>,
+        b: Vector<D>,
     ) -> f64 {
         let length = (b - a).norm();
         let step = 0.25 * self.spacing;
@@ -399,14 +403,14 @@ impl Probes {
         if prev.1 >= 0.5 {
             crossing = length;
         }
-        a.y + (b.y - a.y) * crossing / length
+        a[D - 1] + (b[D - 1] - a[D - 1]) * crossing / length
     }
 }
 
 /// The pressure force of the fluid on the wall particles `walls` (see the module docs).
-fn wall_force(sim: &Simulation<2>, walls: std::ops::Range<usize>) -> Vector2 {
+fn wall_force<const D: usize>(sim: &Simulation<D>, walls: std::ops::Range<usize>) -> Vector<D> {
     let (p, d, k) = (&sim.particles, &sim.domain, sim.kernel());
-    let mut force = Vector2::zeros();
+    let mut force = Vector::<D>::zeros();
     for i in p.fluid().take(sim.pairs.n_rows()) {
         for &j in sim.pairs.row(i) {
             let j = j as usize;

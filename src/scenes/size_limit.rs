@@ -1,10 +1,13 @@
 //! The size of a scene before it is built: the particle count its bodies will give, estimated
-//! from their shapes' areas and perimeters, against a limit from the machine's memory.
+//! from their shapes' areas and perimeters (volumes and surfaces in 3D), against a limit from
+//! the machine's memory.
 //!
-//! A fluid body gives about `A / dx²` particles (its area `A` over a lattice cell), a wall
-//! body about `P d / dx² + 4 d² / dx²` with `P` the shape's perimeter and `d = layers dx`
-//! the depth of its layers (exact for a rectangle's outside layers, a little over for a
-//! circle's), or at most its area for layers inside. Unions and differences count all their
+//! A fluid body gives about `A / dx^d` particles (its area or volume `A` over a lattice
+//! cell), a wall body about `(P d + 4 d²) / dx²` in 2D, with `P` the shape's perimeter and
+//! `d = layers dx` the depth of its layers, and `(S d + 4 d² E + 8 d³) / dx³` in 3D, with
+//! `S` the shape's surface and `E` the sum of its bounding box's three sides (both exact for
+//! a box's outside layers, a little over for a circle's or a sphere's), or at most its area
+//! (volume) for layers inside. Unions and differences count all their
 //! parts, so the estimate is never much below the count. A run holds about
 //! [`BYTES_PER_PARTICLE`] per particle (measured by `sph bench dam_break --resolution 160
 //! --threads 1`, 2.5·10⁴ particles with the paper's scheme: 877 B, and 1198 B while a
@@ -35,18 +38,25 @@ pub fn default_limit() -> (u64, f64) {
     ((0.5 * memory / BYTES_PER_PARTICLE) as u64, memory)
 }
 
-/// The particles a body will give at spacing `dx` with `layers` wall layers (see the module
-/// docs).
-pub fn body_estimate(body: &BodySpec, dx: f64, layers: usize) -> f64 {
-    let cells = |area: f64| area / (dx * dx);
+/// The particles a body of a scene of `dimension` dimensions will give at spacing `dx` with
+/// `layers` wall layers (see the module docs), for a checked shape.
+pub fn body_estimate(body: &BodySpec, dx: f64, layers: usize, dimension: usize) -> f64 {
+    let cells = |measure: f64| measure / dx.powi(dimension as i32);
+    let shape = &body.shape;
     match body.role {
-        Role::Fluid => cells(body.shape.area()),
+        Role::Fluid => cells(shape.measure()),
         Role::Wall => {
             let depth = layers as f64 * dx;
-            let band = body.shape.perimeter() * depth;
+            let band = shape.boundary_measure() * depth;
+            let corners = if dimension == 3 {
+                let (lo, hi) = shape.bounds::<3>();
+                4.0 * depth * depth * (hi - lo).sum() + 8.0 * depth.powi(3)
+            } else {
+                4.0 * depth * depth
+            };
             match body.side {
-                WallSide::Inside => cells(band.min(body.shape.area())),
-                WallSide::Outside => cells(band + 4.0 * depth * depth),
+                WallSide::Inside => cells(band.min(shape.measure())),
+                WallSide::Outside => cells(band + corners),
             }
         }
     }
@@ -72,8 +82,8 @@ pub const BYTES_PER_CELL: f64 = 8.0;
 /// `radius` (as `sph_runtime::neighbours::CellGrid` makes it: `ceil(L/R)` on a closed axis,
 /// `floor(L/R)` on a periodic one, at least one), as a float so that a huge box cannot
 /// overflow the count.
-pub fn grid_cells(domain: &Domain<2>, radius: f64) -> f64 {
-    (0..2)
+pub fn grid_cells<const D: usize>(domain: &Domain<D>, radius: f64) -> f64 {
+    (0..D)
         .map(|a| {
             let l = (domain.max[a] - domain.min[a]) / radius;
             let n = if domain.periodic[a] {
@@ -88,8 +98,8 @@ pub fn grid_cells(domain: &Domain<2>, radius: f64) -> f64 {
 
 /// Refuses a domain whose neighbour-search grid would not fit the memory the particle limit
 /// allows (a box far larger than its bodies: every step's search visits each cell).
-pub fn check_grid(
-    domain: &Domain<2>,
+pub fn check_grid<const D: usize>(
+    domain: &Domain<D>,
     radius: f64,
     max_particles: Option<u64>,
 ) -> Result<(), SceneError> {

@@ -4,7 +4,7 @@
 //! times are in the scene's own units (SI for the shipped scenes, unless a scene says
 //! otherwise); see each scene's file for its geometry and measure.
 
-use super::two_values::{optional_two, two};
+use super::components::{components, optional_components};
 use serde::Deserialize;
 use std::collections::BTreeMap;
 
@@ -14,6 +14,10 @@ use std::collections::BTreeMap;
 pub struct SceneSpec {
     /// Name used for output folders and reports.
     pub name: String,
+    /// 2 or 3 (default 2): every point, vector and shape of the scene has this many
+    /// components, and the scheme runs in this dimension.
+    #[serde(default = "two_dimensions")]
+    pub dimension: usize,
     /// One-line description.
     #[serde(default)]
     pub description: String,
@@ -43,6 +47,10 @@ pub struct SceneSpec {
     /// to it; the current folder when the scene has no file).
     #[serde(skip)]
     pub base_dir: Option<std::path::PathBuf>,
+}
+
+fn two_dimensions() -> usize {
+    2
 }
 
 /// A case built from bodies: `[[geometry.bodies]]` entries, each a shape filled with fluid or
@@ -92,8 +100,8 @@ pub struct ParticleFileSpec {
     pub role: Role,
     /// The `.csv` or `.vtu` file, relative to the scene file's folder.
     pub path: String,
-    /// CSV only (and required there): which columns hold what, `x` and `y` (required), `u`,
-    /// `v` and `p` (fluid; default 0). A `.vtu` names its own arrays and refuses it.
+    /// CSV only (and required there): which columns hold what, `x` and `y` (and `z` in 3D;
+    /// required), `u`, `v` (and `w` in 3D) and `p` (fluid; default 0). A `.vtu` names its own arrays and refuses it.
     #[serde(default)]
     pub columns: Option<ParticleColumns>,
 }
@@ -105,9 +113,13 @@ pub struct ParticleColumns {
     pub x: String,
     pub y: String,
     #[serde(default)]
+    pub z: Option<String>,
+    #[serde(default)]
     pub u: Option<String>,
     #[serde(default)]
     pub v: Option<String>,
+    #[serde(default)]
+    pub w: Option<String>,
     #[serde(default)]
     pub p: Option<String>,
 }
@@ -116,20 +128,21 @@ pub struct ParticleColumns {
 #[derive(Clone, Debug, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct DomainSpec {
-    #[serde(deserialize_with = "two")]
-    pub min: [f64; 2],
-    #[serde(deserialize_with = "two")]
-    pub max: [f64; 2],
-    /// Periodic axes, `[x, y]`.
-    #[serde(default, deserialize_with = "two")]
-    pub periodic: [bool; 2],
+    #[serde(deserialize_with = "components")]
+    pub min: Vec<f64>,
+    #[serde(deserialize_with = "components")]
+    pub max: Vec<f64>,
+    /// Periodic axes, `[x, y]` (`[x, y, z]` in 3D; default none).
+    #[serde(default, deserialize_with = "optional_components")]
+    pub periodic: Option<Vec<bool>>,
     /// Sides the fluid may leave through without the monitor stopping the run (a tank's
     /// open top: `open = ["top"]`).
     #[serde(default)]
     pub open: Vec<BoxSide>,
 }
 
-/// A side of an axis-aligned box.
+/// A side of an axis-aligned box: `left`/`right` along x, `bottom`/`top` along the vertical
+/// (y in 2D, z in 3D), and in 3D `front`/`back` along y.
 #[derive(Clone, Copy, Debug, Deserialize, PartialEq, Eq)]
 #[serde(rename_all = "snake_case")]
 pub enum BoxSide {
@@ -137,6 +150,23 @@ pub enum BoxSide {
     Right,
     Bottom,
     Top,
+    Front,
+    Back,
+}
+
+impl BoxSide {
+    /// The side's axis in `dimension` dimensions and whether it is the axis' upper end, or
+    /// `None` for `front`/`back` in 2D.
+    pub fn axis(self, dimension: usize) -> Option<(usize, bool)> {
+        match self {
+            BoxSide::Left => Some((0, false)),
+            BoxSide::Right => Some((0, true)),
+            BoxSide::Bottom => Some((dimension - 1, false)),
+            BoxSide::Top => Some((dimension - 1, true)),
+            BoxSide::Front => (dimension == 3).then_some((1, false)),
+            BoxSide::Back => (dimension == 3).then_some((1, true)),
+        }
+    }
 }
 
 /// What a body is made of.
@@ -165,16 +195,17 @@ pub struct BodySpec {
     pub name: String,
     pub role: Role,
     pub shape: super::shapes::Shape,
-    /// Fluid: initial velocity `[u, v]`, expressions of `x`, `y` (default at rest).
-    #[serde(default, deserialize_with = "optional_two")]
-    pub velocity: Option<[String; 2]>,
-    /// Fluid: initial pressure, an expression of `x`, `y` (default 0); the density follows
+    /// Fluid: initial velocity `[u, v]` (`[u, v, w]` in 3D), expressions of `x`, `y` (and
+    /// `z`; default at rest).
+    #[serde(default, deserialize_with = "optional_components")]
+    pub velocity: Option<Vec<String>>,
+    /// Fluid: initial pressure, an expression of `x`, `y` (and `z`; default 0); the density follows
     /// from the scheme's equation of state.
     #[serde(default)]
     pub pressure: Option<String>,
-    /// Fluid: each particle's mass, `rho0` (default: `m = rho0 dx^2`) or `density`
-    /// (`m = rho dx^2` with the initial density from the scheme's equation of state, so every
-    /// particle starts with the volume `dx^2`, as in a periodic box with a pressure field).
+    /// Fluid: each particle's mass, `rho0` (default: `m = rho0 dx^d`) or `density`
+    /// (`m = rho dx^d` with the initial density from the scheme's equation of state, so every
+    /// particle starts with the volume `dx^d`, as in a periodic box with a pressure field).
     #[serde(default)]
     pub mass: MassRule,
     /// Wall: the number of particle layers (default: enough for the kernel's support).
@@ -199,10 +230,10 @@ pub struct BodySpec {
 #[derive(Clone, Copy, Debug, Default, Deserialize, PartialEq, Eq)]
 #[serde(rename_all = "snake_case")]
 pub enum MassRule {
-    /// `m = rho0 dx^2`: the volumes `m / rho` follow the initial pressure.
+    /// `m = rho0 dx^d`: the volumes `m / rho` follow the initial pressure.
     #[default]
     Rho0,
-    /// `m = rho dx^2`: every volume starts at `dx^2`.
+    /// `m = rho dx^d`: every volume starts at `dx^d`.
     Density,
 }
 
@@ -260,16 +291,16 @@ pub struct Fluid {
     /// Artificial sound speed (also the scheme's parameter `c0`).
     pub c0: f64,
     /// Gravity vector (default none); read by the effect `gravity`.
-    #[serde(default, deserialize_with = "optional_two")]
-    pub gravity: Option<[f64; 2]>,
+    #[serde(default, deserialize_with = "optional_components")]
+    pub gravity: Option<Vec<f64>>,
     /// Gravity ramp time (0: applied at once).
     #[serde(default)]
     pub gravity_ramp: f64,
     /// A force per unit mass that depends on position and time, `[fx, fy]` as expressions of
     /// `x`, `y`, `t` (and the geometry's constants), added to the fluid's momentum rates
     /// besides `gravity` (e.g. a central force `["-k*x", "-k*y"]`).
-    #[serde(default, deserialize_with = "optional_two")]
-    pub force: Option<[String; 2]>,
+    #[serde(default, deserialize_with = "optional_components")]
+    pub force: Option<Vec<String>>,
     /// The potential per unit mass of `force` (`force = -grad phi`), an expression of `x`,
     /// `y`, `t`: the energy check and the reported energy then count the force's work.
     #[serde(default)]

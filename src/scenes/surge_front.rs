@@ -7,6 +7,9 @@
 //! that the front starts at exactly `a`), the residual column height at the left wall
 //! `(max y_i over x_i < 2 dx, + dx/2) / H`, and the dimensionless time `T = t sqrt(g/a)` — the
 //! right scaling for the square column (`n = 1` in Martin & Moyce's `T = n t sqrt(g/a)`).
+//!
+//! In 3D the column fills the tank's width along y and the height is along z: the front is
+//! still the largest `x`, the residual height the largest `z` at the left wall.
 
 use super::{Panel, Reference, SceneMeasure};
 use sph_runtime::{Particles, Simulation};
@@ -22,20 +25,20 @@ pub struct SurgeFront {
 
 impl SurgeFront {
     /// `x_front / a`.
-    pub fn front(&self, p: &Particles<2>) -> f64 {
+    pub fn front<const D: usize>(&self, p: &Particles<D>) -> f64 {
         let xmax = p
             .fluid()
-            .map(|i| p.x[i].x)
+            .map(|i| p.x[i][0])
             .fold(f64::NEG_INFINITY, f64::max);
         (xmax + 0.5 * self.dx) / self.a
     }
 
     /// Residual column height at the left wall over the initial height.
-    pub fn residual_height(&self, p: &Particles<2>) -> f64 {
+    pub fn residual_height<const D: usize>(&self, p: &Particles<D>) -> f64 {
         let ymax = p
             .fluid()
-            .filter(|&i| p.x[i].x < 2.0 * self.dx)
-            .map(|i| p.x[i].y)
+            .filter(|&i| p.x[i][0] < 2.0 * self.dx)
+            .map(|i| p.x[i][D - 1])
             .fold(0.0, f64::max);
         (ymax + 0.5 * self.dx) / self.height
     }
@@ -61,7 +64,7 @@ pub fn front_errors(history: &[(f64, f64)]) -> Vec<(f64, f64)> {
         .collect()
 }
 
-impl SceneMeasure for SurgeFront {
+impl<const D: usize> SceneMeasure<D> for SurgeFront {
     fn as_any(&self) -> &dyn std::any::Any {
         self
     }
@@ -72,7 +75,7 @@ impl SceneMeasure for SurgeFront {
             "height_over_H".into(),
         ]
     }
-    fn values(&self, sim: &Simulation<2>) -> Vec<f64> {
+    fn values(&self, sim: &Simulation<D>) -> Vec<f64> {
         let p = &sim.particles;
         vec![
             self.dimensionless_time(sim.time()),

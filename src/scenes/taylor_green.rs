@@ -12,9 +12,11 @@
 //! `u0`; `nu` from the scheme) gives at time `t`: `max |u| / (U e^{bt})` and the relative L2
 //! error of the velocity field at the particles' current positions,
 //! `sqrt(sum_i |u_i - u_exact(x_i, t)|^2 / sum_i |u_exact(x_i, t)|^2)`.
+//!
+//! In 3D the vortex is extruded along a periodic `z`: the same field in `(x, y)`, `w = 0`.
 
 use super::{Panel, Reference, SceneMeasure};
-use sph_runtime::{Particles, Simulation, Vector2};
+use sph_runtime::{Particles, Simulation, Vector};
 use std::f64::consts::PI;
 
 /// The analytic Taylor–Green solution.
@@ -33,20 +35,20 @@ impl TaylorGreen {
     }
 
     /// Velocity at `x`, time `t`.
-    pub fn velocity(&self, x: &Vector2, t: f64) -> Vector2 {
+    pub fn velocity<const D: usize>(&self, x: &Vector<D>, t: f64) -> Vector<D> {
         let k = 2.0 * PI / self.length;
         let a = self.u0 * (self.decay_rate() * t).exp();
-        Vector2::new(
-            -a * (k * x.x).cos() * (k * x.y).sin(),
-            a * (k * x.x).sin() * (k * x.y).cos(),
-        )
+        let mut u = Vector::<D>::zeros();
+        u[0] = -a * (k * x[0]).cos() * (k * x[1]).sin();
+        u[1] = a * (k * x[0]).sin() * (k * x[1]).cos();
+        u
     }
 
     /// Pressure at `x`, time `t`.
-    pub fn pressure(&self, x: &Vector2, t: f64) -> f64 {
+    pub fn pressure<const D: usize>(&self, x: &Vector<D>, t: f64) -> f64 {
         let k = 4.0 * PI / self.length;
         let a = self.u0 * (self.decay_rate() * t).exp();
-        -self.rho0 * a * a * ((k * x.x).cos() + (k * x.y).cos()) / 4.0
+        -self.rho0 * a * a * ((k * x[0]).cos() + (k * x[1]).cos()) / 4.0
     }
 
     /// `max |u|` of the exact field, `U e^{bt}`.
@@ -55,12 +57,12 @@ impl TaylorGreen {
     }
 
     /// `max_i |u_i| / (U e^{bt})`.
-    pub fn max_speed_ratio(&self, p: &Particles<2>, t: f64) -> f64 {
+    pub fn max_speed_ratio<const D: usize>(&self, p: &Particles<D>, t: f64) -> f64 {
         p.max_speed() / self.max_speed(t)
     }
 
     /// Relative L2 error of the velocity at the particles.
-    pub fn l2_error(&self, p: &Particles<2>, t: f64) -> f64 {
+    pub fn l2_error<const D: usize>(&self, p: &Particles<D>, t: f64) -> f64 {
         let (mut num, mut den) = (0.0, 0.0);
         for i in p.fluid() {
             let e = self.velocity(&p.x[i], t);
@@ -71,14 +73,14 @@ impl TaylorGreen {
     }
 }
 
-impl SceneMeasure for TaylorGreen {
+impl<const D: usize> SceneMeasure<D> for TaylorGreen {
     fn as_any(&self) -> &dyn std::any::Any {
         self
     }
     fn names(&self) -> Vec<String> {
         vec!["max_speed_ratio".into(), "velocity_l2_error".into()]
     }
-    fn values(&self, sim: &Simulation<2>) -> Vec<f64> {
+    fn values(&self, sim: &Simulation<D>) -> Vec<f64> {
         vec![
             self.max_speed_ratio(&sim.particles, sim.time()),
             self.l2_error(&sim.particles, sim.time()),

@@ -154,7 +154,7 @@ pub fn case_names() -> Vec<&'static str> {
 }
 
 fn gravity(s: &SceneSpec) -> f64 {
-    s.fluid.gravity.map_or(9.81, |g| g[1].abs().max(g[0].abs()))
+    (s.fluid.gravity.as_ref()).map_or(9.81, |g| g.iter().fold(0.0, |m, c| c.abs().max(m)))
 }
 
 struct TaylorGreenObserver {

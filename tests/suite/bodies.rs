@@ -70,7 +70,7 @@ fn pressure_probes_read_rho_g_depth_at_t_sqrt_g_over_h_20() {
         .filter(|s| s.name.starts_with("p_") && s.at.is_some())
     {
         let k = names.iter().position(|n| *n == spec.name).unwrap();
-        let y = spec.at.unwrap()[1];
+        let y = spec.at.as_ref().unwrap()[1];
         let exact = rho0 * g * (depth - y);
         let error = (values[k] - exact) / exact;
         println!(

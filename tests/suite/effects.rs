@@ -101,7 +101,7 @@ fn viscosity_off_equals_nu_zero() {
 fn gravity_off_equals_g_zero() {
     // The Taylor-Green box has no walls and needs no hydrostatic initial state.
     off_equals_zero("taylor_green", "gravity", &[], &|s| {
-        s.fluid.gravity = Some([0.0, 0.0]);
+        s.fluid.gravity = Some(vec![0.0, 0.0]);
     });
 }
 

@@ -5,7 +5,8 @@
 
 use proptest::prelude::*;
 use sph::scenes::builtin::BUILTIN;
-use sph::scenes::load::{build_parsed, parse_scene};
+use sph::scenes::load::{build_parsed_in, parse_scene};
+use sph::scenes::spec::SceneSpec;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 const NUMBERS: [&str; 10] = [
@@ -116,15 +117,23 @@ proptest! {
             let Ok(mut spec) = parse_scene(&text, &origin) else { return };
             // Bounded, so that a mutated resolution is refused rather than built for minutes.
             spec.run.max_particles = Some(20_000);
-            if let Ok(mut scene) = build_parsed(&spec, &text, &origin) {
-                for _ in 0..2 {
-                    if scene.sim.step().is_err() {
-                        break;
-                    }
-                }
+            match spec.dimension {
+                3 => build_and_step::<3>(&spec, &text, &origin),
+                _ => build_and_step::<2>(&spec, &text, &origin),
             }
         }));
         prop_assert!(outcome.is_ok(), "a panic on the mutated `{name}`:\n{text}");
+    }
+}
+
+/// Builds the scene in `D` dimensions and, if it builds, takes two steps (either may fail).
+fn build_and_step<const D: usize>(spec: &SceneSpec, text: &str, origin: &str) {
+    if let Ok(mut scene) = build_parsed_in::<D>(spec, text, origin) {
+        for _ in 0..2 {
+            if scene.sim.step().is_err() {
+                break;
+            }
+        }
     }
 }
 

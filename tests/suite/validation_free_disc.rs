@@ -295,7 +295,7 @@ fn the_free_discs_m2_mode_grows_as_linear_theory_says() {
     let seeded = |eps: f64| {
         let mut spec = stressed_disc();
         spec.geometry.constants.insert("E".into(), eps);
-        spec.geometry.bodies[0].velocity = Some(["-W*y + E*x".into(), "W*x - E*y".into()]);
+        spec.geometry.bodies[0].velocity = Some(vec!["-W*y + E*x".into(), "W*x - E*y".into()]);
         spec
     };
     let mut scene = seeded(eps).build().unwrap();

@@ -26,7 +26,7 @@ pub type Series = Vec<(f64, f64)>;
 /// Runs a dam-break scene (a = 0.1 m) to T = t sqrt(g/a) = 2.6 and compares its surge front
 /// with Martin & Moyce (1952): `(T, relative error)` at the data's times in [0.5, 2.5], and
 /// the front history `(T, x/a)`.
-pub fn surge_front_errors(scene: &mut Scene) -> (Series, Series) {
+pub fn surge_front_errors<const D: usize>(scene: &mut Scene<D>) -> (Series, Series) {
     let (a, g) = (0.1, 9.81);
     let measure = SurgeFront {
         a,

@@ -41,11 +41,11 @@ pub fn long_tank_dam_break(resolution: usize) -> SceneSpec {
         .find(|b| b.name == "tank")
         .expect("a tank");
     tank.shape = Shape::Rectangle {
-        min: [0.0, 0.0],
-        max: [0.4, 0.3],
+        min: vec![0.0, 0.0],
+        max: vec![0.4, 0.3],
     };
     if let Some(d) = g.domain.as_mut() {
-        d.max = [0.45, 0.3];
+        d.max = vec![0.45, 0.3];
     }
     spec
 }
@@ -63,7 +63,7 @@ fn dam_break_sizes(spec: &SceneSpec) -> (f64, f64) {
         .expect("a surge_front measure");
     let g = &spec.geometry;
     let tank = g.bodies.iter().find(|b| b.name == "tank").expect("a tank");
-    let Shape::Rectangle { max, .. } = tank.shape else {
+    let Shape::Rectangle { max, .. } = &tank.shape else {
         panic!("the tank is a rectangle")
     };
     (a, max[0])

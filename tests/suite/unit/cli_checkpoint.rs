@@ -73,7 +73,7 @@ fn a_checkpoint_reads_back_to_the_bit() {
 fn damaged_checkpoints_are_refused_by_name() {
     let bytes = encode(&checkpoint());
     let path = Path::new("run/checkpoint.bin");
-    let problem = |b: &[u8]| decode(b, path).expect_err("refused").to_string();
+    let problem = |b: &[u8]| decode::<2>(b, path).expect_err("refused").to_string();
 
     let mut flipped = bytes.clone();
     let k = bytes.len() / 2;
@@ -120,6 +120,6 @@ fn a_failed_write_keeps_the_previous_checkpoint() {
         "the .part is removed"
     );
     assert_eq!(std::fs::read(&path).unwrap(), before);
-    assert_eq!(read(&path).expect("still readable").output.frames, 1);
+    assert_eq!(read::<2>(&path).expect("still readable").output.frames, 1);
     std::fs::remove_dir_all(&dir).ok();
 }

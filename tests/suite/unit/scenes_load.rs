@@ -2,6 +2,7 @@
 
 use sph::scenes::builtin::{builtin, BUILTIN};
 use sph::scenes::load::*;
+use sph::scenes::spec::SceneSpec;
 
 const SCENE: &str = r#"name = "tiny"
 
@@ -405,10 +406,9 @@ fn the_size_estimate_is_at_most_one_percent_below_the_particle_count_and_half_ag
         if !spec.geometry.particles.is_empty() {
             continue; // particles from files are not estimated
         }
-        let built = build_parsed(&spec, text, name).expect("builds");
-        let count = built.sim.particles.len() as f64;
+        let count = particle_count(&spec, text, name).expect("builds") as f64;
         spec.run.max_particles = Some(1);
-        let e = build_parsed(&spec, text, name).err().expect("refused at 1");
+        let e = particle_count(&spec, text, name).expect_err("refused at 1");
         let message = e.to_string();
         let estimate: f64 = message
             .split("about ")
@@ -420,8 +420,16 @@ fn the_size_estimate_is_at_most_one_percent_below_the_particle_count_and_half_ag
         println!("{name}: estimate {estimate:.4e}, particles {count}, ratio {ratio:.3}");
         assert!((0.99..1.5).contains(&ratio), "{name}: {ratio}");
         spec.run.max_particles = Some(count as u64 * 2);
-        assert!(build_parsed(&spec, text, name).is_ok(), "{name}");
+        assert!(particle_count(&spec, text, name).is_ok(), "{name}");
     }
+}
+
+/// The particle count of the scene `spec` builds, in the dimension it states.
+fn particle_count(spec: &SceneSpec, text: &str, name: &str) -> Result<usize, SceneFileError> {
+    Ok(match spec.dimension {
+        3 => build_parsed_in::<3>(spec, text, name)?.sim.particles.len(),
+        _ => build_parsed(spec, text, name)?.sim.particles.len(),
+    })
 }
 
 /// The drawing rustc gives an error: the message, ` --> file:line:column`, the line with the
