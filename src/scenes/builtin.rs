@@ -1,7 +1,7 @@
 //! The scene files shipped in `scenes/`, embedded in the binary.
 
 /// `(name, TOML text)` of every built-in scene; the first is the default.
-pub const BUILTIN: [(&str, &str); 12] = [
+pub const BUILTIN: [(&str, &str); 13] = [
     ("dam_break", include_str!("../../scenes/dam_break.toml")),
     (
         "hydrostatic_tank",
@@ -40,6 +40,10 @@ pub const BUILTIN: [(&str, &str); 12] = [
     (
         "rotating_free_disc",
         include_str!("../../scenes/rotating_free_disc.toml"),
+    ),
+    (
+        "dam_break_3d",
+        include_str!("../../scenes/dam_break_3d.toml"),
     ),
 ];
 

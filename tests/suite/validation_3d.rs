@@ -11,6 +11,10 @@
 //!   is an exact solution of the 3D Navier–Stokes equations with the 2D decay
 //!   `exp(-8 pi^2 nu t / L^2)`. The same code runs it in `D = 2` and `D = 3` at the same
 //!   resolution, and the 3D run must be as accurate as the 2D one.
+//! - **Dam break in 3D** (`scenes/dam_break_3d.toml`, read from the scene file): a square
+//!   column as wide as the tank, its surge front against Martin & Moyce (1952) over
+//!   `T = t sqrt(g/a)` in [0.5, 2.5], mean relative error within the 12%. The fast
+//!   tier runs `a/dx = 10` (the scene ships 20).
 
 use sph::scenes::tank_3d::{pressure_error, tank, G};
 use sph::schemes::{Mueller2024, Mueller2024Params};
@@ -20,6 +24,8 @@ use sph_runtime::pair_pass::Execution;
 use sph_runtime::shifting::Shifting;
 use sph_runtime::{Domain, Particle, Particles, Simulation, SimulationConfig, Vector};
 use std::f64::consts::PI;
+
+use crate::common;
 
 /// The tank at `n` per depth run to `t sqrt(g/H) = 20`: the pressure error at 3 and 20,
 /// `max |u| / sqrt(g H)` at 20 and its largest value over `[15, 20]`.
@@ -168,4 +174,40 @@ fn the_extruded_taylor_green_vortex_decays_as_in_2d() {
     assert!((a3 - a2).abs() < 0.02, "amplitude 3D {a3} against 2D {a2}");
     assert!(e3 < 1.2 * e2, "error 3D {e3} against 2D {e2}");
     assert!(e3 < 0.2, "error 3D {e3}");
+}
+
+/// The scene file's 3D dam break at `a/dx = 10` (1 000 fluid particles): the surge front
+/// against Martin & Moyce within the 12% on average, and below Ritter's frictionless
+/// front speed `2 sqrt(g a)`. Measured: mean 5.3% (the scene's `a/dx = 20`: 3.9%), the
+/// front lagging by up to 11.5% at `T = 2.4` (the side walls are no-slip, as the floor).
+#[test]
+fn the_3d_dam_break_front_follows_martin_and_moyce() {
+    let mut spec = common::scene("dam_break_3d");
+    assert_eq!(spec.dimension, 3);
+    spec.discretisation.resolution = 10;
+    let mut scene = spec.build_3d().expect("the 3D scene builds");
+    let (errors, history) = common::surge_front_errors(&mut scene);
+    let mean = errors.iter().map(|e| e.1.abs()).sum::<f64>() / errors.len() as f64;
+    let speed = errors
+        .iter()
+        .map(|&(t, _)| {
+            (sph::data::interpolate(&history, t + 0.05)
+                - sph::data::interpolate(&history, t - 0.05))
+                / 0.1
+        })
+        .fold(0.0, f64::max);
+    for (t, e) in &errors {
+        println!("dam_break_3d T = {t:.2}: front error {:+.1}%", 100.0 * e);
+    }
+    println!(
+        "dam_break_3d a/dx = 10 ({} particles): mean |error| {:.1}%, max front speed {speed:.2} sqrt(g a)",
+        scene.sim.particles.len(),
+        100.0 * mean
+    );
+    assert!(errors.len() >= 10);
+    assert!(mean < 0.12, "mean front error {mean}");
+    assert!(
+        speed < 2.0,
+        "front speed {speed} sqrt(g a) exceeds Ritter's bound"
+    );
 }
