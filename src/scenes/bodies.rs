@@ -123,7 +123,7 @@ pub fn build<const D: usize>(
             .unwrap_or_else(|| super::wall_layers(params, dx));
         estimate += size_limit::body_estimate(body, dx, layers, D);
     }
-    size_limit::check(estimate, dx, spec.run.max_particles)?;
+    size_limit::check(estimate, dx, spec.run.max_particles, D)?;
     for (k, body) in g.bodies.iter().enumerate() {
         let key = format!("geometry.bodies.{k}");
         let points = match body.role {

@@ -8,20 +8,32 @@
 //! `S` the shape's surface and `E` the sum of its bounding box's three sides (both exact for
 //! a box's outside layers, a little over for a circle's or a sphere's), or at most its area
 //! (volume) for layers inside. Unions and differences count all their
-//! parts, so the estimate is never much below the count. A run holds about
-//! [`BYTES_PER_PARTICLE`] per particle (measured by `sph bench dam_break --resolution 160
-//! --threads 1`, 2.5·10⁴ particles with the paper's scheme: 877 B, and 1198 B while a
-//! checkpoint is written, which copies the state), and the default limit is the particle count that fills
-//! half the machine's memory (`MemTotal` of `/proc/meminfo`; 8 GB where it cannot be read).
+//! parts, so the estimate is never much below the count. A box's outside layers with `open`
+//! sides are counted exactly: the lattice cells of the box grown by `d` on each closed side,
+//! less the box. A run holds about [`bytes_per_particle`] per particle: 1200 B in 2D
+//! (measured by `sph bench dam_break --resolution 160 --threads 1`, 2.5·10⁴ particles with
+//! the paper's scheme: 877 B, and 1198 B while a checkpoint is written, which copies the
+//! state), 2000 B in 3D (a particle has about 60 pairs, not 20: `sph bench dam_break_3d
+//! --resolution 28 --threads 1`, 9.5·10⁴ particles, 1457 B and 1822 B while a checkpoint is
+//! written; 1538 B at `--resolution 76`, 9.6·10⁵ particles), and the default limit is the
+//! particle count that fills half the machine's memory (`MemTotal` of `/proc/meminfo`; 8 GB
+//! where it cannot be read).
 //! `run.max_particles` in the scene, or `--max-particles` on the command line, replaces it.
 
+use super::shapes::Shape;
 use super::spec::{BodySpec, Role, WallSide};
 use super::SceneError;
 use sph_runtime::Domain;
 
-/// Memory a run holds per particle, in bytes (particles, pair list, rates, monitor copy, and
-/// the copy a checkpoint makes while it is written).
-pub const BYTES_PER_PARTICLE: f64 = 1200.0;
+/// Memory a run of `dimension` dimensions holds per particle, in bytes (particles, pair
+/// list, rates, monitor copy, and the copy a checkpoint makes while it is written).
+pub fn bytes_per_particle(dimension: usize) -> f64 {
+    if dimension == 3 {
+        2000.0
+    } else {
+        1200.0
+    }
+}
 
 /// The machine's memory in bytes, if it can be read.
 fn machine_memory() -> Option<f64> {
@@ -31,11 +43,14 @@ fn machine_memory() -> Option<f64> {
     Some(kb * 1024.0)
 }
 
-/// The default limit: the particles that fill half of the machine's memory, and the memory
-/// it was taken from.
-pub fn default_limit() -> (u64, f64) {
+/// The default limit in `dimension` dimensions: the particles that fill half of the
+/// machine's memory, and the memory it was taken from.
+pub fn default_limit(dimension: usize) -> (u64, f64) {
     let memory = machine_memory().unwrap_or(8e9);
-    ((0.5 * memory / BYTES_PER_PARTICLE) as u64, memory)
+    (
+        (0.5 * memory / bytes_per_particle(dimension)) as u64,
+        memory,
+    )
 }
 
 /// The particles a body of a scene of `dimension` dimensions will give at spacing `dx` with
@@ -47,6 +62,9 @@ pub fn body_estimate(body: &BodySpec, dx: f64, layers: usize, dimension: usize) 
         Role::Fluid => cells(shape.measure()),
         Role::Wall => {
             let depth = layers as f64 * dx;
+            if let (WallSide::Outside, Shape::Rectangle { min, max }) = (body.side, shape) {
+                return cells(outside_box_layers(body, min, max, depth, dimension));
+            }
             let band = shape.boundary_measure() * depth;
             let corners = if dimension == 3 {
                 let (lo, hi) = shape.bounds::<3>();
@@ -62,13 +80,37 @@ pub fn body_estimate(body: &BodySpec, dx: f64, layers: usize, dimension: usize) 
     }
 }
 
+/// The volume (area) of a box's outside layers of depth `depth`: the box grown by `depth`
+/// on each side that is not `open`, less the box.
+fn outside_box_layers(
+    body: &BodySpec,
+    min: &[f64],
+    max: &[f64],
+    depth: f64,
+    dimension: usize,
+) -> f64 {
+    let open: Vec<(usize, bool)> = body.open.iter().filter_map(|s| s.axis(dimension)).collect();
+    let grown = |a: usize, upper: bool| {
+        if open.contains(&(a, upper)) {
+            0.0
+        } else {
+            depth
+        }
+    };
+    let outer: f64 = (0..dimension)
+        .map(|a| max[a] - min[a] + grown(a, false) + grown(a, true))
+        .product();
+    let inner: f64 = (0..dimension).map(|a| max[a] - min[a]).product();
+    outer - inner
+}
+
 /// `bytes` in GB, or in MB below one GB (a small scene over a small limit is not "0.0 GB").
 /// The particle limit and where it comes from.
-fn limit(max_particles: Option<u64>) -> (u64, String) {
+fn limit(max_particles: Option<u64>, dimension: usize) -> (u64, String) {
     match max_particles {
         Some(n) => (n, "`run.max_particles`".to_owned()),
         None => {
-            let (n, memory) = default_limit();
+            let (n, memory) = default_limit(dimension);
             (n, format!("half of this machine's {:.1} GB", memory / 1e9))
         }
     }
@@ -104,8 +146,8 @@ pub fn check_grid<const D: usize>(
     max_particles: Option<u64>,
 ) -> Result<(), SceneError> {
     let cells = grid_cells(domain, radius);
-    let (limit, why) = limit(max_particles);
-    let allowed = limit as f64 * BYTES_PER_PARTICLE;
+    let (limit, why) = limit(max_particles, D);
+    let allowed = limit as f64 * bytes_per_particle(D);
     if cells.is_finite() && cells * BYTES_PER_CELL <= allowed {
         return Ok(());
     }
@@ -132,8 +174,14 @@ fn memory_size(bytes: f64) -> String {
 
 /// Refuses an estimate above the limit (`max_particles`, or the default), at the key
 /// `discretisation.resolution`, naming both.
-pub fn check(estimate: f64, dx: f64, max_particles: Option<u64>) -> Result<(), SceneError> {
-    let (limit, why) = limit(max_particles);
+pub fn check(
+    estimate: f64,
+    dx: f64,
+    max_particles: Option<u64>,
+    dimension: usize,
+) -> Result<(), SceneError> {
+    let (limit, why) = limit(max_particles, dimension);
+    let bytes = bytes_per_particle(dimension);
     if estimate <= limit as f64 {
         return Ok(());
     }
@@ -141,9 +189,9 @@ pub fn check(estimate: f64, dx: f64, max_particles: Option<u64>) -> Result<(), S
         "discretisation.resolution",
         format!(
             "the bodies come to about {estimate:.3e} particles at dx = {dx:e} (about {} at \
-             {BYTES_PER_PARTICLE} B each), above the limit of {limit} particles ({why}); lower \
+             {bytes} B each), above the limit of {limit} particles ({why}); lower \
              the resolution, or raise the limit with `run.max_particles` or `--max-particles`",
-            memory_size(estimate * BYTES_PER_PARTICLE)
+            memory_size(estimate * bytes)
         ),
     ))
 }

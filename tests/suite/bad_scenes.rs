@@ -186,7 +186,7 @@ fn run_all(jobs: &[(&BadScene, &str)], scratch: &Path) -> Vec<Outcome> {
 /// machine to machine) replaced by words.
 fn readme_message(stderr: &str) -> String {
     let dir = format!("{}/", corpus_dir().display());
-    let (limit, memory) = sph::scenes::size_limit::default_limit();
+    let (limit, memory) = sph::scenes::size_limit::default_limit(2);
     let mut lines = stderr.lines();
     let first = lines.next().unwrap_or_default();
     let message = first.strip_prefix("error: ").unwrap_or(first);

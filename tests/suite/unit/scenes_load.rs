@@ -397,7 +397,7 @@ fn a_scene_too_large_for_the_machine_is_refused_before_it_is_built() {
 
 /// The estimate the limit is checked against is at most 1% below the count the bodies give
 /// (a lattice fill of a circle rounds) and
-/// at most 1.5 times above it (open sides and overlaps are not subtracted), for
+/// at most 1.5 times above it (overlaps, and the open sides of shapes other than boxes, are not subtracted), for
 /// every built-in scene made of bodies (read back from the refusal at a limit of one).
 #[test]
 fn the_size_estimate_is_at_most_one_percent_below_the_particle_count_and_half_again_above() {
