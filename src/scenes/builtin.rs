@@ -1,7 +1,7 @@
 //! The scene files shipped in `scenes/`, embedded in the binary.
 
 /// `(name, TOML text)` of every built-in scene; the first is the default.
-pub const BUILTIN: [(&str, &str); 13] = [
+pub const BUILTIN: [(&str, &str); 14] = [
     ("dam_break", include_str!("../../scenes/dam_break.toml")),
     (
         "hydrostatic_tank",
@@ -44,6 +44,10 @@ pub const BUILTIN: [(&str, &str); 13] = [
     (
         "dam_break_3d",
         include_str!("../../scenes/dam_break_3d.toml"),
+    ),
+    (
+        "poiseuille_3d",
+        include_str!("../../scenes/poiseuille_3d.toml"),
     ),
 ];
 

@@ -66,17 +66,18 @@ impl PoiseuilleSeries {
             .collect()
     }
 
-    /// The mean `u_x` of the fluid within half a spacing of the centre line `y = L/2`.
+    /// `u_x` on the centre line `y = L/2`: the layer means of [`Self::profile`] interpolated
+    /// linearly between the two layers whose centres straddle it (with an odd number of
+    /// layers, the middle layer's mean). Against the parabola the interpolation reads low by
+    /// `u_max (dx / L)^2`, 0.25% at `L/dx = 20`.
     pub fn centre_velocity<const D: usize>(&self, p: &Particles<D>) -> f64 {
-        let mid = 0.5 * self.width;
-        let (sum, n) = p
-            .fluid()
-            .filter(|&i| (p.x[i][1] - mid).abs() <= 0.5 * self.dx)
-            .fold((0.0, 0usize), |(s, n), i| (s + p.u[i][0], n + 1));
-        if n > 0 {
-            sum / n as f64
-        } else {
-            f64::NAN
+        let profile = self.profile(p);
+        let s = (0.5 * self.width / self.dx - 0.5).max(0.0);
+        let k = (s.floor() as usize).min(self.layers - 1);
+        let w = s - k as f64;
+        match profile.get(k + 1) {
+            Some(&(_, above)) => (1.0 - w) * profile[k].1 + w * above,
+            None => profile[k].1,
         }
     }
 
