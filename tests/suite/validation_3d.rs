@@ -181,17 +181,16 @@ fn the_extruded_taylor_green_vortex_decays_as_in_2d() {
     assert!(e3 < 0.2, "error 3D {e3}");
 }
 
-/// The scene file's 3D dam break at `a/dx = 10` (1 000 fluid particles): the surge front
-/// against Martin & Moyce within the 12% on average, and below Ritter's frictionless
-/// front speed `2 sqrt(g a)`. Measured: mean 5.3% (the scene's `a/dx = 20`: 3.9%), the
-/// front lagging by up to 11.5% at `T = 2.4` (the side walls are no-slip, as the floor).
-#[test]
-fn the_3d_dam_break_front_follows_martin_and_moyce() {
+/// The scene file's 3D dam break at `a/dx = resolution`, run to `T = 2.6`: the mean relative
+/// front error against Martin & Moyce over `T` in [0.5, 2.5], and the largest front speed
+/// over that window in units of `sqrt(g a)` (a finite difference over `dT = 0.1`).
+fn dam_break_3d(resolution: usize) -> (f64, f64) {
     let mut spec = common::scene("dam_break_3d");
     assert_eq!(spec.dimension, 3);
-    spec.discretisation.resolution = 10;
+    spec.discretisation.resolution = resolution;
     let mut scene = spec.build_3d().expect("the 3D scene builds");
     let (errors, history) = common::surge_front_errors(&mut scene);
+    assert!(errors.len() >= 10);
     let mean = errors.iter().map(|e| e.1.abs()).sum::<f64>() / errors.len() as f64;
     let speed = errors
         .iter()
@@ -202,14 +201,39 @@ fn the_3d_dam_break_front_follows_martin_and_moyce() {
         })
         .fold(0.0, f64::max);
     for (t, e) in &errors {
-        println!("dam_break_3d T = {t:.2}: front error {:+.1}%", 100.0 * e);
+        println!(
+            "dam_break_3d a/dx = {resolution}, T = {t:.2}: front error {:+.1}%",
+            100.0 * e
+        );
     }
     println!(
-        "dam_break_3d a/dx = 10 ({} particles): mean |error| {:.1}%, max front speed {speed:.2} sqrt(g a)",
+        "dam_break_3d a/dx = {resolution} ({} particles): mean |error| {:.1}%, max front speed {speed:.2} sqrt(g a)",
         scene.sim.particles.len(),
         100.0 * mean
     );
-    assert!(errors.len() >= 10);
+    (mean, speed)
+}
+
+/// The fast tier's 3D dam break, `a/dx = 10` (1 000 fluid particles): the surge front against
+/// Martin & Moyce within the 12% on average, and below Ritter's frictionless front
+/// speed `2 sqrt(g a)`. Measured: mean 5.3%, the front lagging by up to 11.5% at `T = 2.4`
+/// (the side walls are no-slip, as the floor).
+#[test]
+fn the_3d_dam_break_front_follows_martin_and_moyce() {
+    let (mean, speed) = dam_break_3d(10);
+    assert!(mean < 0.12, "mean front error {mean}");
+    assert!(
+        speed < 2.0,
+        "front speed {speed} sqrt(g a) exceeds Ritter's bound"
+    );
+}
+
+/// The long tier's 3D dam break at the scene's own `a/dx = 20` (8 000 fluid, 38 508 wall
+/// particles): the same bounds.
+#[test]
+#[ignore = "long tier: about 175 s"]
+fn the_3d_dam_break_at_a_over_20_follows_martin_and_moyce() {
+    let (mean, speed) = dam_break_3d(20);
     assert!(mean < 0.12, "mean front error {mean}");
     assert!(
         speed < 2.0,
