@@ -34,7 +34,7 @@ pub mod taylor_green;
 pub mod variant;
 
 use crate::reference::{LoopReference, MatrixReference, PaperWcsph};
-use crate::schemes::find_scheme;
+use crate::schemes::{find_scheme, Constructor, LibraryScheme};
 use effects::Physics;
 use spec::*;
 use sph_runtime::body_force::BodyForce;
@@ -469,14 +469,7 @@ impl SceneSpec {
             Implementation::Loop => Box::new(LoopReference::new(params)),
             Implementation::Matrix => Box::new(MatrixReference::new(params)),
             Implementation::Generated => {
-                let entry = find_scheme(&self.scheme.name)
-                    .ok_or_else(|| SceneError::new("scheme.name", "not a library scheme"))?;
-                (entry.build)(
-                    params.kernel,
-                    &|n| physics.values.get(n).copied(),
-                    physics.set,
-                )
-                .map_err(|e| SceneError::new("scheme", e))?
+                self.library_scheme(|entry| entry.build, params.kernel, &physics)?
             }
         };
         self.assemble(scheme, physics)
@@ -497,14 +490,7 @@ impl SceneSpec {
                 ))
             }
             Implementation::Generated => {
-                let entry = find_scheme(&self.scheme.name)
-                    .ok_or_else(|| SceneError::new("scheme.name", "not a library scheme"))?;
-                (entry.build_3d)(
-                    params.kernel,
-                    &|n| physics.values.get(n).copied(),
-                    physics.set,
-                )
-                .map_err(|e| SceneError::new("scheme", e))?
+                self.library_scheme(|entry| entry.build_3d, params.kernel, &physics)?
             }
         };
         self.assemble(scheme, physics)
@@ -526,6 +512,20 @@ impl SceneSpec {
         Ok(*built
             .downcast::<Scene<D>>()
             .expect("the scene built is the one of D dimensions"))
+    }
+
+    /// The library scheme `[scheme] name` names, built by its constructor for `D` dimensions
+    /// (`pick` chooses it) with `kernel`, the scene's parameter values and effect set.
+    fn library_scheme<const D: usize>(
+        &self,
+        pick: impl FnOnce(&LibraryScheme) -> Constructor<D>,
+        kernel: Kernel,
+        physics: &Physics,
+    ) -> Result<Box<dyn Scheme<D>>, SceneError> {
+        let entry = find_scheme(&self.scheme.name)
+            .ok_or_else(|| SceneError::new("scheme.name", "not a library scheme"))?;
+        pick(&entry)(kernel, &|n| physics.values.get(n).copied(), physics.set)
+            .map_err(|e| SceneError::new("scheme", e))
     }
 
     /// An error at `dimension` unless the scene is `want`-dimensional.

@@ -533,6 +533,58 @@ fn a_vtu_frame_of_a_run_is_read_back_as_its_fluid_and_walls() {
     std::fs::remove_dir_all(&dir).ok();
 }
 
+/// A 3D run's frame, written as `sph run` writes frames, is a 3D scene's fluid and walls
+/// again, every coordinate (z included) and velocity as written.
+#[test]
+fn a_3d_frame_is_read_back_as_a_3d_scenes_fluid_and_walls() {
+    let text = builtin("dam_break_3d")
+        .unwrap()
+        .replace("resolution = 20", "resolution = 6");
+    let mut first = sph::scenes::load::build_parsed_in::<3>(
+        &sph::scenes::load::parse_scene(&text, "dam_break_3d").unwrap(),
+        &text,
+        "dam_break_3d",
+    )
+    .unwrap();
+    for _ in 0..5 {
+        first.sim.step().unwrap();
+    }
+    let old = &first.sim.particles;
+    assert!(old.fluid().any(|i| old.u[i][2] != 0.0 && old.x[i][2] > 0.0));
+    let dir = fresh_dir("vtu-3d");
+    sph_runtime::output::vtu::write_vtu(&dir.join("frame.vtu"), old).unwrap();
+
+    let entries =
+        entry("column", "fluid", "frame.vtu", "") + &entry("tank", "wall", "frame.vtu", "");
+    let case = with_entries(&text, &entries);
+    let path = dir.join("case.toml");
+    std::fs::write(&path, &case).unwrap();
+    let spec = sph::scenes::load::load_scene(&path).unwrap();
+    let scene = sph::scenes::load::build_parsed_in::<3>(&spec, &case, "case.toml")
+        .unwrap_or_else(|e| panic!("{e}"));
+    let new = &scene.sim.particles;
+    assert_eq!(
+        (new.n_fluid(), new.walls().len()),
+        (old.n_fluid(), old.walls().len())
+    );
+    for (a, b) in new.owned().zip(old.owned()) {
+        assert_eq!((new.x[a], new.m[a]), (old.x[b], old.m[b]), "particle {b}");
+    }
+    for (a, b) in new.fluid().zip(old.fluid()) {
+        assert_eq!(
+            (new.u[a], new.rho[a]),
+            (old.u[b], old.rho[b]),
+            "particle {b}"
+        );
+    }
+    // The same frame is not a 2D scene's: its particles have a z.
+    let flat = with_entries(builtin("dam_break").unwrap(), &entries);
+    let e = build_in(&dir, &flat)
+        .err()
+        .expect("a 3D frame in a 2D scene is refused");
+    assert_eq!(e.key.as_deref(), Some("geometry.particles.0.path"), "{e}");
+}
+
 #[test]
 fn bad_particle_file_entries_are_refused_at_their_key() {
     let dir = fresh_dir("vtu-refused");

@@ -192,14 +192,7 @@ fn dam_break_3d(resolution: usize) -> (f64, f64) {
     let (errors, history) = common::surge_front_errors(&mut scene);
     assert!(errors.len() >= 10);
     let mean = errors.iter().map(|e| e.1.abs()).sum::<f64>() / errors.len() as f64;
-    let speed = errors
-        .iter()
-        .map(|&(t, _)| {
-            (sph::data::interpolate(&history, t + 0.05)
-                - sph::data::interpolate(&history, t - 0.05))
-                / 0.1
-        })
-        .fold(0.0, f64::max);
+    let speed = common::front_speed(&errors, &history);
     for (t, e) in &errors {
         println!(
             "dam_break_3d a/dx = {resolution}, T = {t:.2}: front error {:+.1}%",
@@ -242,21 +235,17 @@ fn the_3d_dam_break_at_a_over_20_follows_martin_and_moyce() {
 }
 
 /// The scene file's 3D channel at `L/dx = 20` (2 000 fluid particles between two plates of
-/// 400 each): measured 0.97% at `t = 0.05 L^2/nu`, 1.26% steady (the 2D scene: 1.37%),
-/// and the centre-line velocity within 2% of the series'.
+/// 400 each): measured 0.86% at `t = 0.1 L^2/nu` and 1.26% steady (the 2D scene: 0.90% and
+/// 1.37%), and the centre-line velocity within 2% of the series'.
 #[test]
 fn the_3d_poiseuille_profile_follows_the_series() {
     let spec = common::scene("poiseuille_3d");
     assert_eq!(spec.dimension, 3);
     let mut scene = spec.build_3d().expect("the 3D scene builds");
+    let (early, steady) = common::poiseuille_errors(&mut scene);
     let series = *scene
         .measure_as::<PoiseuilleSeries>()
         .expect("the channel measures its profile");
-    let viscous_time = 1.0e-3f64.powi(2) / 1.0e-6;
-    scene.sim.run_to(0.1 * viscous_time).unwrap();
-    let early = series.l2_error(&scene.sim.particles, scene.sim.time());
-    scene.sim.run_to(viscous_time).unwrap();
-    let steady = series.l2_error(&scene.sim.particles, scene.sim.time());
     let centre = series.centre_velocity(&scene.sim.particles);
     let exact = series.velocity(0.5e-3, scene.sim.time());
     println!(

@@ -15,15 +15,7 @@ fn surge_front_follows_martin_and_moyce() {
     let mean = errors.iter().map(|e| e.1.abs()).sum::<f64>() / errors.len() as f64;
     let behind = errors.iter().map(|e| e.1).fold(f64::INFINITY, f64::min);
     let ahead = errors.iter().map(|e| e.1).fold(f64::NEG_INFINITY, f64::max);
-    // Front speed over the window, in units of sqrt(g a), from a finite difference over dT = 0.1.
-    let speed = errors
-        .iter()
-        .map(|&(t, _)| {
-            (sph::data::interpolate(&history, t + 0.05)
-                - sph::data::interpolate(&history, t - 0.05))
-                / 0.1
-        })
-        .fold(0.0, f64::max);
+    let speed = common::front_speed(&errors, &history);
     for (t, e) in &errors {
         println!("dam_break T = {t:.2}: front error {:+.1}%", 100.0 * e);
     }

@@ -11,16 +11,7 @@ use sph::scenes::spec::{SceneSpec, WallModelName, Walls};
 
 /// Runs the channel and returns the profile errors at t = 0.1 L^2/nu and t = L^2/nu.
 fn errors(spec: &SceneSpec) -> (f64, f64) {
-    let mut scene = spec.build().unwrap();
-    let series = *scene
-        .measure_as::<PoiseuilleSeries>()
-        .expect("the channel measures its profile");
-    let viscous_time = 1.0e-3f64.powi(2) / 1.0e-6;
-    scene.sim.run_to(0.1 * viscous_time).unwrap();
-    let early = series.l2_error(&scene.sim.particles, scene.sim.time());
-    scene.sim.run_to(viscous_time).unwrap();
-    let steady = series.l2_error(&scene.sim.particles, scene.sim.time());
-    (early, steady)
+    common::poiseuille_errors(&mut spec.build().unwrap())
 }
 
 #[test]

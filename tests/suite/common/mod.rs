@@ -4,6 +4,7 @@
 pub mod stability;
 
 use sph::scenes::builtin::builtin;
+use sph::scenes::poiseuille_profile::PoiseuilleSeries;
 use sph::scenes::spec::SceneSpec;
 use sph::scenes::surge_front::SurgeFront;
 use sph::scenes::Scene;
@@ -46,6 +47,32 @@ pub fn surge_front_errors<const D: usize>(scene: &mut Scene<D>) -> (Series, Seri
         })
         .unwrap();
     (sph::scenes::surge_front::front_errors(&history), history)
+}
+
+/// The largest front speed over the times of `errors`, in units of `sqrt(g a)`, from a finite
+/// difference of the front `history` `(T, x/a)` over `dT = 0.1`.
+pub fn front_speed(errors: &Series, history: &Series) -> f64 {
+    errors
+        .iter()
+        .map(|&(t, _)| {
+            (sph::data::interpolate(history, t + 0.05) - sph::data::interpolate(history, t - 0.05))
+                / 0.1
+        })
+        .fold(0.0, f64::max)
+}
+
+/// Runs a Poiseuille channel scene (`L = 1 mm`, `nu = 1e-6`) and returns its profile errors
+/// against the series at `t = 0.1 L^2/nu` and `t = L^2/nu` (steady).
+pub fn poiseuille_errors<const D: usize>(scene: &mut Scene<D>) -> (f64, f64) {
+    let series = *scene
+        .measure_as::<PoiseuilleSeries>()
+        .expect("the channel measures its profile");
+    let viscous_time = 1.0e-3f64.powi(2) / 1.0e-6;
+    scene.sim.run_to(0.1 * viscous_time).unwrap();
+    let early = series.l2_error(&scene.sim.particles, scene.sim.time());
+    scene.sim.run_to(viscous_time).unwrap();
+    let steady = series.l2_error(&scene.sim.particles, scene.sim.time());
+    (early, steady)
 }
 
 /// Largest `|rho_i / rho0 - 1|` over fluid particles.
