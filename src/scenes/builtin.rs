@@ -1,7 +1,7 @@
 //! The scene files shipped in `scenes/`, embedded in the binary.
 
 /// `(name, TOML text)` of every built-in scene; the first is the default.
-pub const BUILTIN: [(&str, &str); 14] = [
+pub const BUILTIN: [(&str, &str); 15] = [
     ("dam_break", include_str!("../../scenes/dam_break.toml")),
     (
         "hydrostatic_tank",
@@ -48,6 +48,10 @@ pub const BUILTIN: [(&str, &str); 14] = [
     (
         "poiseuille_3d",
         include_str!("../../scenes/poiseuille_3d.toml"),
+    ),
+    (
+        "taylor_green_3d",
+        include_str!("../../scenes/taylor_green_3d.toml"),
     ),
 ];
 
