@@ -1,5 +1,5 @@
 //! A step in 3D against a step in 2D (issue 17): the 3D hydrostatic tank
-//! (`sph::scenes::tank_3d`, `dx = H/20`: 8 000 fluid and 8 652 wall particles) and the 2D
+//! (the scene `hydrostatic_tank_3d`, `dx = H/20`: 8 000 fluid and 8 652 wall particles) and the 2D
 //! scene `hydrostatic_tank` at `resolution = 64` (8 192 fluid particles), both serial, after
 //! 200 steps of gravity ramp. Besides criterion's figures the bench prints, for 200 more
 //! steps of each taken in turn, the median time per step, particle-steps per second, stored
@@ -10,7 +10,6 @@
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use sph::scenes::spec::{SceneSpec, ThreadsSpec};
-use sph_runtime::pair_pass::Execution;
 use std::time::Instant;
 
 /// One simulation of either dimension, stepped and profiled.
@@ -44,11 +43,14 @@ fn three_d(c: &mut Criterion) {
     let mut spec = SceneSpec::builtin("hydrostatic_tank").expect("built-in");
     spec.discretisation.resolution = 64;
     spec.run.threads = ThreadsSpec::Serial;
+    let mut spec_3d = SceneSpec::builtin("hydrostatic_tank_3d").expect("built-in");
+    spec_3d.discretisation.resolution = 20;
+    spec_3d.run.threads = ThreadsSpec::Serial;
     let mut runs: Vec<(&str, Box<dyn Stepped>)> = vec![
         ("2d_tank_64", Box::new(spec.build().expect("builds").sim)),
         (
             "3d_tank_20",
-            Box::new(sph::scenes::tank_3d::tank(20, Execution::Serial)),
+            Box::new(spec_3d.build_3d().expect("builds").sim),
         ),
     ];
     for (_, sim) in runs.iter_mut() {

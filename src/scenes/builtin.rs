@@ -1,7 +1,7 @@
 //! The scene files shipped in `scenes/`, embedded in the binary.
 
 /// `(name, TOML text)` of every built-in scene; the first is the default.
-pub const BUILTIN: [(&str, &str); 15] = [
+pub const BUILTIN: [(&str, &str); 16] = [
     ("dam_break", include_str!("../../scenes/dam_break.toml")),
     (
         "hydrostatic_tank",
@@ -52,6 +52,10 @@ pub const BUILTIN: [(&str, &str); 15] = [
     (
         "taylor_green_3d",
         include_str!("../../scenes/taylor_green_3d.toml"),
+    ),
+    (
+        "hydrostatic_tank_3d",
+        include_str!("../../scenes/hydrostatic_tank_3d.toml"),
     ),
 ];
 

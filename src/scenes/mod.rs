@@ -29,7 +29,6 @@ pub mod size_limit;
 pub mod source_map;
 pub mod spec;
 pub mod surge_front;
-pub mod tank_3d;
 pub mod taylor_green;
 pub mod variant;
 
