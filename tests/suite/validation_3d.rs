@@ -22,7 +22,6 @@
 //!   `t = 0.1 L^2/nu`, as the 2D scene is held.
 
 use sph::scenes::centre_line_pressure::CentreLinePressure;
-use sph::scenes::poiseuille_profile::PoiseuilleSeries;
 use sph::schemes::{Mueller2024, Mueller2024Params};
 use sph_runtime::lattice::block_nd;
 use sph_runtime::neighbours::SearchKind;
@@ -253,21 +252,17 @@ fn the_3d_poiseuille_profile_follows_the_series() {
     let spec = common::scene("poiseuille_3d");
     assert_eq!(spec.dimension, 3);
     let mut scene = spec.build_3d().expect("the 3D scene builds");
-    let (early, steady) = common::poiseuille_errors(&mut scene);
-    let series = *scene
-        .measure_as::<PoiseuilleSeries>()
-        .expect("the channel measures its profile");
-    let centre = series.centre_velocity(&scene.sim.particles);
-    let exact = series.velocity(0.5e-3, scene.sim.time());
+    let (early, steady, centre) = common::poiseuille_errors(&mut scene);
     println!(
-        "poiseuille_3d L/dx = 20: L2 error {:.2}% at t = 0.1 L^2/nu, {:.2}% steady; centre velocity {centre:.4e} against {exact:.4e}",
+        "poiseuille_3d L/dx = 20: L2 error {:.2}% at t = 0.1 L^2/nu, {:.2}% steady; centre-line velocity {:+.2}% off the series",
         100.0 * early,
-        100.0 * steady
+        100.0 * steady,
+        100.0 * centre
     );
     assert!(early < 0.05, "profile error at t = 0.1 L^2/nu: {early}");
     assert!(steady < 0.02, "steady profile error {steady} (bound 2%)");
     assert!(
-        ((centre - exact) / exact).abs() < 0.02,
-        "centre velocity {centre} against {exact}"
+        centre.abs() < 0.02,
+        "centre-line velocity {centre} off the series"
     );
 }

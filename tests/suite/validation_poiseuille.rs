@@ -11,7 +11,8 @@ use sph::scenes::spec::{SceneSpec, WallModelName, Walls};
 
 /// Runs the channel and returns the profile errors at t = 0.1 L^2/nu and t = L^2/nu.
 fn errors(spec: &SceneSpec) -> (f64, f64) {
-    common::poiseuille_errors(&mut spec.build().unwrap())
+    let (early, steady, _) = common::poiseuille_errors(&mut spec.build().unwrap());
+    (early, steady)
 }
 
 #[test]
@@ -41,9 +42,14 @@ fn series_matches_the_reference_table() {
 #[test]
 fn adami_walls_and_morris_viscosity_match_the_series() {
     let spec = common::scene("poiseuille");
-    let (early, steady) = errors(&spec);
+    let (early, steady, centre) = common::poiseuille_errors(&mut spec.build().unwrap());
     println!(
-        "poiseuille Adami + Morris: L2 error {early:.4} at t = 0.1 L^2/nu, {steady:.4} steady"
+        "poiseuille Adami + Morris: L2 error {early:.4} at t = 0.1 L^2/nu, {steady:.4} steady; centre-line velocity {:+.2}% off the series",
+        100.0 * centre
+    );
+    assert!(
+        centre.abs() < 0.02,
+        "centre-line velocity {centre} off the series"
     );
 
     let mut dbc = spec.clone();

@@ -62,8 +62,9 @@ pub fn front_speed(errors: &Series, history: &Series) -> f64 {
 }
 
 /// Runs a Poiseuille channel scene (`L = 1 mm`, `nu = 1e-6`) and returns its profile errors
-/// against the series at `t = 0.1 L^2/nu` and `t = L^2/nu` (steady).
-pub fn poiseuille_errors<const D: usize>(scene: &mut Scene<D>) -> (f64, f64) {
+/// against the series at `t = 0.1 L^2/nu` and `t = L^2/nu` (steady), and the relative error
+/// of the centre-line velocity at the end.
+pub fn poiseuille_errors<const D: usize>(scene: &mut Scene<D>) -> (f64, f64, f64) {
     let series = *scene
         .measure_as::<PoiseuilleSeries>()
         .expect("the channel measures its profile");
@@ -72,7 +73,9 @@ pub fn poiseuille_errors<const D: usize>(scene: &mut Scene<D>) -> (f64, f64) {
     let early = series.l2_error(&scene.sim.particles, scene.sim.time());
     scene.sim.run_to(viscous_time).unwrap();
     let steady = series.l2_error(&scene.sim.particles, scene.sim.time());
-    (early, steady)
+    let exact = series.velocity(0.5 * series.width, scene.sim.time());
+    let centre = (series.centre_velocity(&scene.sim.particles) - exact) / exact;
+    (early, steady, centre)
 }
 
 /// Largest `|rho_i / rho0 - 1|` over fluid particles.
