@@ -100,6 +100,27 @@ fn plan_in<const D: usize>(
         flops * pairs / 1e6,
         bytes * pairs / 1e6
     );
+    if let Some(s) = &sim.config.shifting {
+        let clumping = if s.anti_clumping {
+            format!("R = {}, n = {}", s.anti_clumping_r, s.anti_clumping_n)
+        } else {
+            "off".into()
+        };
+        let surface = if s.free_surface.is_some() {
+            "detection on (particles it finds on a surface stay, those near one slide along it)"
+        } else {
+            "detection off (every particle shifts fully)"
+        };
+        let passes = if s.correct_density {
+            "three more pair passes (the shift and the density correction's two)"
+        } else {
+            "one more pair pass"
+        };
+        println!(
+            "shifting after each step: δ⁺ (Sun et al. 2017), beta {}, anti-clumping {clumping}, free-surface {surface}; {passes} and a pair-list update per step",
+            s.beta
+        );
+    }
     let limits = sim.dt_limits();
     let viscous = if limits.viscous.is_finite() {
         format!("{:.3e} s", limits.viscous)

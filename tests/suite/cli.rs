@@ -289,12 +289,19 @@ fn plan_prints_the_active_effects_passes_and_costs_of_a_scene() {
     assert!(text.contains("per pair (estimate):"), "{text}");
     // No walls and no gravity in the periodic box: nothing about them in the plan.
     assert!(!text.contains("gravity"), "{text}");
+    // Its `[shifting]` (anti-clumping on, no surface in a periodic box) is said; the
+    // channel has none.
+    assert!(
+        text.contains("shifting after each step: δ⁺ (Sun et al. 2017), beta 4, anti-clumping R = 0.2, n = 4, free-surface detection off"),
+        "{text}"
+    );
     let poiseuille = String::from_utf8_lossy(&sph(&["plan", "poiseuille"]).stdout).to_string();
     assert!(
         poiseuille.contains("sums of: pressure, viscosity_morris"),
         "{poiseuille}"
     );
     assert!(!poiseuille.contains("diffusion"), "{poiseuille}");
+    assert!(!poiseuille.contains("shifting"), "{poiseuille}");
 
     // A scene with an unused parameter plans, and warns with the file and line.
     let dir = temp_dir("plan");
