@@ -191,10 +191,11 @@ fn the_extruded_taylor_green_vortex_decays_as_in_2d() {
     assert!(e3 < 0.2, "error 3D {e3}");
 }
 
-/// The scene file's 3D dam break at `a/dx = resolution`, run to `T = 2.6`: the mean relative
-/// front error against Martin & Moyce over `T` in [0.5, 2.5], and the largest front speed
-/// over that window in units of `sqrt(g a)` (a finite difference over `dT = 0.1`).
-fn dam_break_3d(resolution: usize) -> (f64, f64) {
+/// Runs the scene file's 3D dam break at `a/dx = resolution` to `T = 2.6` and asserts the
+/// issue's bounds: the mean relative front error against Martin & Moyce over `T` in
+/// [0.5, 2.5] within 12%, and the largest front speed over that window (a finite difference
+/// over `dT = 0.1`) below Ritter's frictionless `2 sqrt(g a)`.
+fn dam_break_3d_follows_martin_and_moyce(resolution: usize) {
     let mut spec = common::scene("dam_break_3d");
     assert_eq!(spec.dimension, 3);
     spec.discretisation.resolution = resolution;
@@ -214,7 +215,11 @@ fn dam_break_3d(resolution: usize) -> (f64, f64) {
         scene.sim.particles.len(),
         100.0 * mean
     );
-    (mean, speed)
+    assert!(mean < 0.12, "mean front error {mean}");
+    assert!(
+        speed < 2.0,
+        "front speed {speed} sqrt(g a) exceeds Ritter's bound"
+    );
 }
 
 /// The fast tier's 3D dam break, `a/dx = 10` (1 000 fluid particles): the surge front against
@@ -223,12 +228,7 @@ fn dam_break_3d(resolution: usize) -> (f64, f64) {
 /// (the side walls are no-slip, as the floor).
 #[test]
 fn the_3d_dam_break_front_follows_martin_and_moyce() {
-    let (mean, speed) = dam_break_3d(10);
-    assert!(mean < 0.12, "mean front error {mean}");
-    assert!(
-        speed < 2.0,
-        "front speed {speed} sqrt(g a) exceeds Ritter's bound"
-    );
+    dam_break_3d_follows_martin_and_moyce(10);
 }
 
 /// The long tier's 3D dam break at the scene's own `a/dx = 20` (8 000 fluid, 38 508 wall
@@ -236,12 +236,7 @@ fn the_3d_dam_break_front_follows_martin_and_moyce() {
 #[test]
 #[ignore = "long tier: about 175 s"]
 fn the_3d_dam_break_at_a_over_20_follows_martin_and_moyce() {
-    let (mean, speed) = dam_break_3d(20);
-    assert!(mean < 0.12, "mean front error {mean}");
-    assert!(
-        speed < 2.0,
-        "front speed {speed} sqrt(g a) exceeds Ritter's bound"
-    );
+    dam_break_3d_follows_martin_and_moyce(20);
 }
 
 /// The scene file's 3D channel at `L/dx = 20` (2 000 fluid particles between two plates of
