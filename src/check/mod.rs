@@ -37,6 +37,18 @@ pub struct RandomSet {
     pub periodic: bool,
 }
 
+impl RandomSet {
+    /// The set as [`compare`] and [`compare_terms`] build it in `dimension` dimensions: in
+    /// 3D with two thirds as many particles per side (rounded up), so that the largest of
+    /// [`DEFAULT_SETS`] stays at 17³ = 4913 fluid particles.
+    pub fn sized_for(self, dimension: usize) -> Self {
+        Self {
+            n: properties::side(self.n, dimension),
+            ..self
+        }
+    }
+}
+
 /// The sets `sph check` uses: several sizes, with walls and with periodic axes.
 pub const DEFAULT_SETS: [RandomSet; 4] = [
     RandomSet {
@@ -171,22 +183,24 @@ pub(crate) fn context<'a, const D: usize>(
     }
 }
 
-/// The body force of [`rates`], [`compare`] and [`against_library`]: gravity, `(0, -9.81)`.
+/// The body force of [`rates`], [`compare`] and [`against_library`] in 2D: gravity,
+/// `(0, -9.81)` ([`gravity`] in any dimension).
 pub const GRAVITY: Vector2 = Vector2::new(0.0, -9.81);
 
-/// All rates of `scheme` for a state of particle spacing `dx`, with body force [`GRAVITY`].
-pub fn rates(
-    scheme: &dyn Scheme<2>,
-    p: &Particles<2>,
+/// All rates of `scheme` for a state of particle spacing `dx` in `D` dimensions, with body
+/// force [`gravity`] (`-9.81` along the last axis).
+pub fn rates<const D: usize>(
+    scheme: &dyn Scheme<D>,
+    p: &Particles<D>,
     pairs: &PairList,
-    domain: &Domain<2>,
+    domain: &Domain<D>,
     walls_evolve: bool,
     dx: f64,
-) -> Rates<2> {
+) -> Rates<D> {
     let mut out = Rates::zeros(p.len());
     let ctx = RateContext {
         exec: Execution::Parallel,
-        ..context(p, pairs, domain, GRAVITY, walls_evolve, dx)
+        ..context(p, pairs, domain, gravity::<D>(), walls_evolve, dx)
     };
     scheme.rates(&ctx, &mut out);
     out
@@ -210,6 +224,8 @@ fn relative(a: &[f64], b: &[f64]) -> f64 {
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct CheckReport {
     pub sets: usize,
+    /// The dimension of the sets (2 or 3).
+    pub dimension: usize,
     pub drho: f64,
     pub du: f64,
     pub pressure: f64,
@@ -226,8 +242,8 @@ impl fmt::Display for CheckReport {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         writeln!(
             f,
-            "{} random sets (walls and periodic), largest relative difference per field:",
-            self.sets
+            "{} random {}D sets (walls and periodic), largest relative difference per field:",
+            self.sets, self.dimension
         )?;
         writeln!(f, "  d(rho)/dt  {:.3e}", self.drho)?;
         writeln!(f, "  d(u)/dt    {:.3e}", self.du)?;
@@ -235,22 +251,23 @@ impl fmt::Display for CheckReport {
     }
 }
 
-/// Compares `scheme` with `reference` on `sets` at spacing `dx` (the kernel is the scheme's),
-/// with walls that evolve their density (so wall rows are compared too) and body force
-/// [`GRAVITY`].
-pub fn compare(
-    scheme: &dyn Scheme<2>,
-    reference: &dyn Scheme<2>,
+/// Compares `scheme` with `reference` on `sets` ([`RandomSet::sized_for`] `D`) at spacing
+/// `dx` in `D` dimensions (the kernel is the scheme's), with walls that evolve their density (so wall rows are compared too)
+/// and body force [`gravity`].
+pub fn compare<const D: usize>(
+    scheme: &dyn Scheme<D>,
+    reference: &dyn Scheme<D>,
     sets: &[RandomSet],
     dx: f64,
 ) -> CheckReport {
     let mut report = CheckReport {
         sets: sets.len(),
+        dimension: D,
         ..CheckReport::default()
     };
     let rho0 = reference.rho0();
     for &set in sets {
-        let (mut p, domain) = random_set(set, dx, rho0);
+        let (mut p, domain) = random_set::<D>(set.sized_for(D), dx, rho0);
         for i in 0..p.len() {
             p.p[i] = reference.pressure(p.rho[i]);
         }
@@ -265,7 +282,7 @@ pub fn compare(
         report.drho = report
             .drho
             .max(relative(&a.drho[rows.clone()], &b.drho[rows]));
-        for c in 0..2 {
+        for c in 0..D {
             let ac: Vec<f64> = p.fluid().map(|i| a.du[i][c]).collect();
             let bc: Vec<f64> = p.fluid().map(|i| b.du[i][c]).collect();
             report.du = report.du.max(relative(&ac, &bc));
@@ -274,11 +291,22 @@ pub fn compare(
     report
 }
 
-/// Compares `scheme` with the catalog entry `name` ([`crate::check::catalog`]) on
-/// [`DEFAULT_SETS`] at the catalog's spacing: build `scheme` at
+/// Compares `scheme` with the catalog entry `name` ([`crate::check::catalog`]) on 2D
+/// [`DEFAULT_SETS`] at the catalog's spacing, with body force [`GRAVITY`] (the catalog's
+/// entries have their `gravity` effect on): build `scheme` at
 /// [`crate::check::catalog::CHECK_H`] with [`crate::check::catalog::value`] for the
-/// comparison to mean anything. Errors name an unknown entry.
+/// comparison to mean anything. Errors name an unknown entry. In 3D:
+/// [`against_library_in`].
 pub fn against_library(scheme: &dyn Scheme<2>, name: &str) -> Result<CheckReport, crate::Error> {
+    against_library_in::<2>(scheme, name)
+}
+
+/// [`against_library`] in `D` dimensions: the entry built in `D`, the sets `D`-dimensional,
+/// the body force [`gravity`].
+pub fn against_library_in<const D: usize>(
+    scheme: &dyn Scheme<D>,
+    name: &str,
+) -> Result<CheckReport, crate::Error> {
     use crate::check::catalog;
     let entry = catalog::find(name).ok_or_else(|| {
         crate::Error::unknown(
@@ -289,7 +317,7 @@ pub fn against_library(scheme: &dyn Scheme<2>, name: &str) -> Result<CheckReport
     })?;
     Ok(compare(
         scheme,
-        (entry.make)().as_ref(),
+        entry.make_in::<D>().as_ref(),
         &DEFAULT_SETS,
         catalog::CHECK_DX,
     ))

@@ -4,7 +4,7 @@
 //! would otherwise build by hand to see where a variant departs from a library scheme.
 
 use super::{context, prepare, random_set, RandomSet};
-use sph_runtime::{Contribution, Scheme, Vector2};
+use sph_runtime::{Contribution, Scheme, Vector};
 use std::fmt;
 
 /// One effect's difference on one rate.
@@ -63,29 +63,30 @@ impl fmt::Display for TermTable {
 }
 
 /// Every fluid particle's terms (by effect and field) of `scheme` on `set`.
-fn terms(
-    scheme: &dyn Scheme<2>,
+fn terms<const D: usize>(
+    scheme: &dyn Scheme<D>,
     set: RandomSet,
     dx: f64,
     rho0: f64,
-    body_force: Vector2,
+    body_force: Vector<D>,
 ) -> Vec<Vec<Contribution>> {
-    let (mut p, domain) = random_set(set, dx, rho0);
+    let (mut p, domain) = random_set::<D>(set.sized_for(D), dx, rho0);
     let pairs = prepare(scheme, &mut p, &domain);
     let ctx = context(&p, &pairs, &domain, body_force, false, dx);
     p.fluid().map(|i| scheme.contributions(&ctx, i)).collect()
 }
 
-/// Compares `a` with `b` effect by effect on `sets` at spacing `dx` with body force
-/// `body_force` (each at its own equation of state; the density field is shared, at `a`'s
-/// `rho0`). A term of one effect that the other scheme splits differently shows as a
+/// Compares `a` with `b` effect by effect on `sets` ([`RandomSet::sized_for`] `D`) at
+/// spacing `dx` in `D` dimensions with
+/// body force `body_force` (each at its own equation of state; the density field is shared,
+/// at `a`'s `rho0`). A term of one effect that the other scheme splits differently shows as a
 /// difference of that effect, and an effect only one has is listed apart.
-pub fn compare_terms(
-    a: &dyn Scheme<2>,
-    b: &dyn Scheme<2>,
+pub fn compare_terms<const D: usize>(
+    a: &dyn Scheme<D>,
+    b: &dyn Scheme<D>,
     sets: &[RandomSet],
     dx: f64,
-    body_force: Vector2,
+    body_force: Vector<D>,
 ) -> TermTable {
     let mut table = TermTable::default();
     let (ka, kb) = (a.kernel().choice(), b.kernel().choice());

@@ -70,7 +70,7 @@ pub fn explain(args: &ExplainArgs) -> ExitCode {
     match find(name) {
         Some(e) => match &args.stage {
             Some(stage) => {
-                let scheme = (e.make)();
+                let scheme = e.make();
                 match scheme.stages().iter().find(|(s, _)| s == stage) {
                     Some((_, text)) => {
                         println!("{text}");

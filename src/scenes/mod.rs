@@ -33,7 +33,7 @@ pub mod taylor_green;
 pub mod variant;
 
 use crate::reference::{LoopReference, MatrixReference, PaperWcsph};
-use crate::schemes::{find_scheme, Constructor, LibraryScheme};
+use crate::schemes::find_scheme;
 use effects::Physics;
 use spec::*;
 use sph_runtime::body_force::BodyForce;
@@ -359,6 +359,24 @@ impl SceneSpec {
             if let Some(u) = s.velocity_scale {
                 positive("shifting.velocity_scale", u)?;
             }
+            if !(s.anti_clumping_r.is_finite() && s.anti_clumping_r >= 0.0) {
+                return Err(SceneError::new(
+                    "shifting.anti_clumping_r",
+                    format!(
+                        "must be zero or a positive number (Lind's R, default 0.2), got {}",
+                        s.anti_clumping_r
+                    ),
+                ));
+            }
+            if !(1..=16).contains(&s.anti_clumping_n) {
+                return Err(SceneError::new(
+                    "shifting.anti_clumping_n",
+                    format!(
+                        "must be a whole number from 1 to 16 (Lind's n, default 4), got {}",
+                        s.anti_clumping_n
+                    ),
+                ));
+            }
             if !(s.wall_reach.is_finite() && s.wall_reach >= 0.0) {
                 return Err(SceneError::new(
                     "shifting.wall_reach",
@@ -372,6 +390,8 @@ impl SceneSpec {
         c.shifting = self.shifting.as_ref().map(|s| Shifting {
             beta: s.beta,
             anti_clumping: s.anti_clumping,
+            anti_clumping_r: s.anti_clumping_r,
+            anti_clumping_n: s.anti_clumping_n,
             velocity_scale: s.velocity_scale,
             free_surface: s
                 .free_surface
@@ -459,71 +479,45 @@ impl SceneSpec {
 
     /// Checks every value and builds a 2D scene with the scheme `[scheme]` names. Nothing is
     /// written anywhere. Warnings (see [`effects`]) are in [`Scene::warnings`]. A 3D scene
-    /// is built by [`SceneSpec::build_3d`].
+    /// is built by [`SceneSpec::build_3d`], either by [`SceneSpec::build_in`].
     pub fn build(&self) -> Result<Scene, SceneError> {
-        self.expect_dimension(2)?;
+        self.build_in::<2>()
+    }
+
+    /// [`SceneSpec::build`] for a 3D scene (`dimension = 3`).
+    pub fn build_3d(&self) -> Result<Scene<3>, SceneError> {
+        self.build_in::<3>()
+    }
+
+    /// Checks every value and builds the scene in `D` dimensions, for code generic in the
+    /// dimension: an error at `dimension` when the scene is not `D`-dimensional. The scheme
+    /// is the library's generated one or, with `implementation = "loop"` / `"matrix"`, a
+    /// hand-written reference (both are written for any `D`).
+    pub fn build_in<const D: usize>(&self) -> Result<Scene<D>, SceneError> {
+        self.expect_dimension(D)?;
         let physics = self.physics()?;
         let params = self.params_for(&physics)?;
-        let scheme: Box<dyn Scheme<2>> = match self.scheme.implementation {
+        let scheme: Box<dyn Scheme<D>> = match self.scheme.implementation {
             Implementation::Loop => Box::new(LoopReference::new(params)),
             Implementation::Matrix => Box::new(MatrixReference::new(params)),
-            Implementation::Generated => {
-                self.library_scheme(|entry| entry.build, params.kernel, &physics)?
-            }
+            Implementation::Generated => self.library_scheme(params.kernel, &physics)?,
         };
         self.assemble(scheme, physics)
-    }
-
-    /// Checks every value and builds a 3D scene (`dimension = 3`) with the library scheme
-    /// `[scheme]` names (in 3D only the generated schemes run: the hand-written references
-    /// are 2D).
-    pub fn build_3d(&self) -> Result<Scene<3>, SceneError> {
-        self.expect_dimension(3)?;
-        let physics = self.physics()?;
-        let params = self.params_for(&physics)?;
-        let scheme: Box<dyn Scheme<3>> = match self.scheme.implementation {
-            Implementation::Loop | Implementation::Matrix => {
-                return Err(SceneError::new(
-                    "scheme.implementation",
-                    "the hand-written references (`loop`, `matrix`) are 2D; a 3D scene runs `generated`",
-                ))
-            }
-            Implementation::Generated => {
-                self.library_scheme(|entry| entry.build_3d, params.kernel, &physics)?
-            }
-        };
-        self.assemble(scheme, physics)
-    }
-
-    /// [`SceneSpec::build`] or [`SceneSpec::build_3d`] as `D` says, for code generic in the
-    /// dimension (an error at `dimension` when the scene is not `D`-dimensional).
-    pub fn build_in<const D: usize>(&self) -> Result<Scene<D>, SceneError> {
-        let built: Box<dyn std::any::Any> = match D {
-            2 => Box::new(self.build()?),
-            3 => Box::new(self.build_3d()?),
-            _ => {
-                return Err(SceneError::new(
-                    "dimension",
-                    format!("must be 2 or 3, not {D}"),
-                ))
-            }
-        };
-        Ok(*built
-            .downcast::<Scene<D>>()
-            .expect("the scene built is the one of D dimensions"))
     }
 
     /// The library scheme `[scheme] name` names, built by its constructor for `D` dimensions
-    /// (`pick` chooses it) with `kernel`, the scene's parameter values and effect set.
+    /// with `kernel`, the scene's parameter values and effect set.
     fn library_scheme<const D: usize>(
         &self,
-        pick: impl FnOnce(&LibraryScheme) -> Constructor<D>,
         kernel: Kernel,
         physics: &Physics,
     ) -> Result<Box<dyn Scheme<D>>, SceneError> {
         let entry = find_scheme(&self.scheme.name)
             .ok_or_else(|| SceneError::new("scheme.name", "not a library scheme"))?;
-        pick(&entry)(kernel, &|n| physics.values.get(n).copied(), physics.set)
+        let build = entry
+            .constructor::<D>()
+            .ok_or_else(|| SceneError::new("dimension", format!("must be 2 or 3, not {D}")))?;
+        build(kernel, &|n| physics.values.get(n).copied(), physics.set)
             .map_err(|e| SceneError::new("scheme", e))
     }
 

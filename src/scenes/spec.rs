@@ -376,6 +376,11 @@ pub enum IntegratorName {
 #[serde(deny_unknown_fields, default)]
 pub struct ShiftingSpec {
     pub anti_clumping: bool,
+    /// `R` of Lind's anti-clumping factor `1 + R (W_ij / W(dx))^n` (default 0.2, Lind et al.
+    /// 2012; the Taylor–Green scenes use 1.6, see their files).
+    pub anti_clumping_r: f64,
+    /// `n` of the anti-clumping factor, a positive integer (default 4).
+    pub anti_clumping_n: i32,
     pub beta: f64,
     /// Fixed velocity scale (default: the current largest speed).
     pub velocity_scale: Option<f64>,
@@ -397,6 +402,8 @@ impl Default for ShiftingSpec {
         let d = sph_runtime::shifting::Shifting::default();
         Self {
             anti_clumping: d.anti_clumping,
+            anti_clumping_r: d.anti_clumping_r,
+            anti_clumping_n: d.anti_clumping_n,
             beta: d.beta,
             velocity_scale: d.velocity_scale,
             free_surface: None,

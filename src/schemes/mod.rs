@@ -50,6 +50,7 @@ pub type Constructor<const D: usize> =
     fn(Kernel, &dyn Fn(&str) -> Option<f64>, EffectSet) -> Result<Box<dyn Scheme<D>>, String>;
 
 /// One scheme of the library.
+#[derive(Clone, Copy)]
 pub struct LibraryScheme {
     pub name: &'static str,
     /// The paper it implements, in a few words.
@@ -74,31 +75,47 @@ pub struct LibraryScheme {
 }
 
 impl LibraryScheme {
-    /// The scheme with its own kernel at smoothing length `h`, the parameter values `value`
-    /// gives and its default effects.
-    pub fn build_default(
+    /// Its constructor for `D` dimensions: [`LibraryScheme::build`] for 2,
+    /// [`LibraryScheme::build_3d`] for 3, `None` for any other `D`.
+    pub fn constructor<const D: usize>(&self) -> Option<Constructor<D>> {
+        let both: [&dyn std::any::Any; 2] = [&self.build, &self.build_3d];
+        both.into_iter()
+            .find_map(|c| c.downcast_ref::<Constructor<D>>().copied())
+    }
+
+    /// The scheme in `D` dimensions with its own kernel at smoothing length `h` (normalised
+    /// for `D`), the parameter values `value` gives and its default effects.
+    pub fn build_default_in<const D: usize>(
         &self,
         h: f64,
         value: &dyn Fn(&str) -> Option<f64>,
-    ) -> Result<Box<dyn Scheme<2>>, String> {
-        (self.build)(
-            Kernel::new(self.kernel, h, 2),
+    ) -> Result<Box<dyn Scheme<D>>, String> {
+        let build = self
+            .constructor::<D>()
+            .ok_or_else(|| format!("`{}` is built in 2D and 3D, not in {D}D", self.name))?;
+        build(
+            Kernel::new(self.kernel, h, D),
             value,
             self.effects.default_set(),
         )
     }
 
-    /// [`LibraryScheme::build_default`] in 3D: its own kernel with the 3D normalisation.
+    /// [`LibraryScheme::build_default_in`] in 2D.
+    pub fn build_default(
+        &self,
+        h: f64,
+        value: &dyn Fn(&str) -> Option<f64>,
+    ) -> Result<Box<dyn Scheme<2>>, String> {
+        self.build_default_in::<2>(h, value)
+    }
+
+    /// [`LibraryScheme::build_default_in`] in 3D.
     pub fn build_default_3d(
         &self,
         h: f64,
         value: &dyn Fn(&str) -> Option<f64>,
     ) -> Result<Box<dyn Scheme<3>>, String> {
-        (self.build_3d)(
-            Kernel::new(self.kernel, h, 3),
-            value,
-            self.effects.default_set(),
-        )
+        self.build_default_in::<3>(h, value)
     }
 }
 

@@ -58,8 +58,8 @@ fn the_renormalised_gradient_of_a_linear_field_is_exact_and_its_diffusion_vanish
         n: 16,
         periodic: false,
     };
-    let delta_sph = (catalog::find("antuono2010").unwrap().make)();
-    let mc = (catalog::find("mueller2024").unwrap().make)();
+    let delta_sph = catalog::find("antuono2010").unwrap().make();
+    let mc = catalog::find("mueller2024").unwrap().make();
     let (mut p, _) = random_set(set, catalog::CHECK_DX, RHO0);
     let a = linear_density(&mut p);
     let corrected = diffusion(delta_sph.as_ref(), &mut p, set);
@@ -88,7 +88,7 @@ fn the_renormalised_gradient_of_a_linear_field_is_exact_and_its_diffusion_vanish
 
 #[test]
 fn isolated_and_coincident_particles_get_finite_gradients() {
-    let scheme = (catalog::find("antuono2010").unwrap().make)();
+    let scheme = catalog::find("antuono2010").unwrap().make();
     let particle = |x: Vector2, rho: f64| sph_runtime::Particle {
         x,
         u: Vector2::zeros(),
@@ -134,7 +134,7 @@ fn without_its_diffusion_the_gradient_pass_is_skipped() {
         n: 12,
         periodic: false,
     };
-    let on = (catalog::find("antuono2010").unwrap().make)();
+    let on = catalog::find("antuono2010").unwrap().make();
     let scheme = sph::schemes::Antuono2010::new(
         catalog::CHECK_H,
         sph::schemes::Antuono2010Params::from_fn(catalog::value).unwrap(),

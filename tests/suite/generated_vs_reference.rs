@@ -1,10 +1,11 @@
 //! The paper's scheme compiled from its `sph_scheme!` block computes the same rates as the
 //! hand-written loop and matrix references (1e-12 relative, random sets with walls and
-//! periodic axes), and over 200 steps of the dam break the positions agree to 1e-9.
+//! periodic axes), in 2D and in 3D, and over 200 steps of the dam break (and 100 of the 3D
+//! tank) the positions agree to 1e-9.
 
 use crate::common;
 
-use sph::check::catalog::{paper, paper_block, CHECK_H};
+use sph::check::catalog::{catalog, paper, paper_block, paper_block_3d, paper_in, CHECK_H};
 use sph::check::{compare, DEFAULT_SETS};
 use sph::reference::{Diffusion, LoopReference, MatrixReference, PaperWcsph, Viscosity};
 use sph::schemes::{Mueller2024AsPrinted, Mueller2024AsPrintedParams};
@@ -115,6 +116,51 @@ fn generated_rates_equal_both_references() {
     }
 }
 
+/// Every catalog entry with a hand-written reference (the paper's block with each effect set
+/// a reference covers, and the printed variant) against both references on the 3D sets:
+/// the `2(d + 2)` of the viscous term, the kernels' 3D normalisation and the third
+/// component of every vector, checked as in 2D.
+#[test]
+fn generated_rates_equal_both_references_in_3d() {
+    let mut checked = 0;
+    for e in catalog() {
+        let Some(params) = e.reference else { continue };
+        let generated = e.make_in::<3>();
+        for reference in [
+            &LoopReference::new(params(3)) as &dyn Scheme<3>,
+            &MatrixReference::new(params(3)),
+        ] {
+            let report = compare(generated.as_ref(), reference, &DEFAULT_SETS, DX);
+            println!("{} vs {} in 3D:\n{report}", e.name, reference.name());
+            assert_eq!(report.dimension, 3);
+            assert!(
+                report.worst() < 1e-12,
+                "{} vs {}: {report}",
+                e.name,
+                reference.name()
+            );
+        }
+        checked += 1;
+    }
+    assert_eq!(checked, 4, "the catalog's entries with a reference");
+}
+
+/// Negative controls in 3D: the reference with the kernel normalised for 2D, and the 3D
+/// block against the fluid-only diffusion reference, both differ.
+#[test]
+fn in_3d_a_mismatched_reference_is_detected() {
+    let wendland = KernelChoice::of(&sph::kernels::WENDLAND_C2);
+    let generated = paper_block_3d(wendland, &["diffusion", "viscosity", "gravity"]);
+    let visc = Viscosity::Paper { nu: 1e-3 };
+    let mut flat = paper_in(3, wendland, true, visc);
+    flat.kernel = Kernel::new(wendland, CHECK_H, 2);
+    let report = compare(&generated, &LoopReference::new(flat), &DEFAULT_SETS, DX);
+    assert!(report.du > 1e-3, "a 2D-normalised kernel in 3D: {report}");
+    let fluid_only = LoopReference::new(paper_in(3, wendland, false, visc));
+    let report = compare(&generated, &fluid_only, &DEFAULT_SETS, DX);
+    assert!(report.drho > 1e-6, "{report}");
+}
+
 #[test]
 fn a_mismatched_reference_is_detected() {
     // Negative control: diffusion with walls against a fluid-only reference must differ.
@@ -158,5 +204,35 @@ fn dam_break_positions_agree_over_200_steps() {
             .fold(0.0, f64::max);
     println!("dam break, 200 steps: generated vs loop positions differ by {:.3e} relative (largest displacement {moved:.3e})", diff / scale);
     assert!(moved > 1e-4, "the particles must have moved");
+    assert!(diff / scale < 1e-9);
+}
+
+/// The 3D tank (`scenes/hydrostatic_tank_3d.toml`, H/dx = 8) run by the hand-written loop
+/// reference (`implementation = "loop"`) and by the generated scheme: after 100 steps the
+/// positions agree to 1e-9 relative.
+#[test]
+fn the_3d_tank_positions_agree_over_100_steps() {
+    use sph::scenes::spec::Implementation;
+    let mut runs = Vec::new();
+    for implementation in [Implementation::Loop, Implementation::Generated] {
+        let mut spec = common::scene("hydrostatic_tank_3d");
+        spec.discretisation.resolution = 8;
+        spec.scheme.implementation = implementation;
+        let mut scene = spec.build_3d().unwrap_or_else(|e| panic!("{e}"));
+        for _ in 0..100 {
+            scene.sim.step().unwrap();
+        }
+        runs.push(scene.sim.particles);
+    }
+    let (a, b) = (&runs[0], &runs[1]);
+    let scale = a.x.iter().map(|x| x.norm()).fold(0.0, f64::max);
+    let diff =
+        a.x.iter()
+            .zip(&b.x)
+            .map(|(x, y)| (x - y).norm())
+            .fold(0.0, f64::max);
+    let speed = a.u.iter().map(|u| u.norm()).fold(0.0, f64::max);
+    println!("3D tank, 100 steps: generated vs loop positions differ by {:.3e} relative (largest speed {speed:.3e} m/s)", diff / scale);
+    assert!(speed > 1e-6, "the particles must have moved");
     assert!(diff / scale < 1e-9);
 }

@@ -1,6 +1,6 @@
 //! The hand-written loop and the literal matrix formulation of the paper's scheme compute the
 //! same rates to 1e-12 relative on seeded random particle sets, with walls and with periodic
-//! axes, for every combination of diffusion and viscosity options.
+//! axes, for every combination of diffusion and viscosity options, in 2D and in 3D.
 
 use sph::check::{random_set, rates, RandomSet};
 use sph::reference::{Diffusion, LoopReference, MatrixReference, PaperWcsph, Viscosity};
@@ -15,12 +15,13 @@ fn rel(a: impl Iterator<Item = f64> + Clone, b: impl Iterator<Item = f64>) -> f6
     a.zip(b).fold(0.0f64, |m, (x, y)| m.max((x - y).abs())) / scale
 }
 
-#[test]
-fn loop_and_matrix_references_agree() {
+/// The largest relative difference between the two references over every option, in `D`
+/// dimensions; panics at the first one above 1e-12.
+fn references_agree<const D: usize>() -> f64 {
     let mut worst: f64 = 0.0;
     for set in sph::check::DEFAULT_SETS {
         let seed = set.seed;
-        let (mut p, domain) = random_set(set, 0.1, 1000.0);
+        let (mut p, domain) = random_set::<D>(set.sized_for(D), 0.1, 1000.0);
         for kernel_kind in [
             KernelChoice {
                 def: &sph::kernels::GAUSSIAN,
@@ -28,7 +29,7 @@ fn loop_and_matrix_references_agree() {
             },
             KernelChoice::of(&sph::kernels::WENDLAND_C2),
         ] {
-            let kernel = Kernel::new(kernel_kind, 0.13, 2);
+            let kernel = Kernel::new(kernel_kind, 0.13, D);
             let mut pairs = PairList::default();
             CellListRebuild::new(sph_runtime::kernel::SmoothingKernel::support(&kernel))
                 .update(&p.x, &domain, &mut pairs);
@@ -75,12 +76,12 @@ fn loop_and_matrix_references_agree() {
                             rows.clone().map(|i| a.drho[i]),
                             rows.clone().map(|i| b.drho[i]),
                         );
-                        let e_u = (0..2)
+                        let e_u = (0..D)
                             .map(|c| {
                                 rel(p.fluid().map(|i| a.du[i][c]), p.fluid().map(|i| b.du[i][c]))
                             })
                             .fold(0.0, f64::max);
-                        assert!(e_rho < 1e-12 && e_u < 1e-12, "seed {seed} {kernel_kind:?} {viscosity:?} {diffusion:?}: drho {e_rho:e}, du {e_u:e}");
+                        assert!(e_rho < 1e-12 && e_u < 1e-12, "{D}D seed {seed} {kernel_kind:?} {viscosity:?} {diffusion:?}: drho {e_rho:e}, du {e_u:e}");
                         assert!(
                             a.drho[rows].iter().any(|&v| v != 0.0),
                             "density rates must not be trivially zero"
@@ -91,12 +92,24 @@ fn loop_and_matrix_references_agree() {
             }
         }
     }
-    println!("loop vs matrix reference: largest relative difference {worst:e}");
+    worst
+}
+
+#[test]
+fn loop_and_matrix_references_agree() {
+    let worst = references_agree::<2>();
+    println!("loop vs matrix reference in 2D: largest relative difference {worst:e}");
+}
+
+#[test]
+fn loop_and_matrix_references_agree_in_3d() {
+    let worst = references_agree::<3>();
+    println!("loop vs matrix reference in 3D: largest relative difference {worst:e}");
 }
 
 #[test]
 fn split_passes_equal_the_fused_pass() {
-    let (mut p, domain) = random_set(
+    let (mut p, domain) = random_set::<2>(
         RandomSet {
             seed: 7,
             n: 15,

@@ -11,7 +11,7 @@ use sph::sph_scheme;
 #[test]
 fn every_library_scheme_has_the_properties_of_a_correct_scheme() {
     for e in catalog() {
-        let scheme = (e.make)();
+        let scheme = e.make();
         // Every library block says it conserves momentum, so `holds` judges it too.
         assert_eq!(scheme.conserves(), ["momentum"], "{}", e.name);
         let report = properties(scheme.as_ref(), CHECK_DX);
@@ -193,8 +193,8 @@ fn the_effect_table_finds_the_one_effect_a_variant_changes() {
     // fourtakas2019 is the paper's scheme with another diffusion term.
     let (a, b) = (find("fourtakas2019").unwrap(), find("mueller2024").unwrap());
     let table = compare_terms(
-        (a.make)().as_ref(),
-        (b.make)().as_ref(),
+        a.make().as_ref(),
+        b.make().as_ref(),
         &DEFAULT_SETS,
         CHECK_DX,
         GRAVITY,
@@ -219,8 +219,8 @@ fn the_effect_table_finds_the_one_effect_a_variant_changes() {
     assert!(table.only_first.is_empty() && table.only_second.is_empty());
     // Without gravity the correction vanishes: the same table is zero throughout.
     let still = compare_terms(
-        (a.make)().as_ref(),
-        (b.make)().as_ref(),
+        a.make().as_ref(),
+        b.make().as_ref(),
         &DEFAULT_SETS,
         CHECK_DX,
         sph_runtime::Vector2::zeros(),
@@ -271,11 +271,11 @@ sph_scheme! {
 fn consistency_claims_hold_where_the_form_is_exact_and_fail_where_it_is_not() {
     // δ-SPH's renormalised correction: no diffusion of a linear density, to round-off.
     let delta = find("antuono2010").expect("in the catalog");
-    let report = properties((delta.make)().as_ref(), CHECK_DX);
+    let report = properties(delta.make().as_ref(), CHECK_DX);
     let exact = row(&report, "reproduces linear(rho): diffusion");
     assert!(exact < 1e-12, "{report}");
     // The paper's claims hold (the catalog test checks `holds` for every scheme).
-    let paper = properties((find("mueller2024").unwrap().make)().as_ref(), CHECK_DX);
+    let paper = properties(find("mueller2024").unwrap().make().as_ref(), CHECK_DX);
     for name in [
         "reproduces constant(u): continuity",
         "reproduces constant(u): viscosity",

@@ -1,6 +1,5 @@
-//! The library's schemes in three dimensions, from the 3D scene files and through the Rust
-//! API (`Name::<3>`), on the runtime's generic particles, cell grid, Verlet list, Adami walls
-//! and monitor.
+//! The library's schemes in three dimensions, from the 3D scene files, on the runtime's
+//! generic particles, cell grid, Verlet list, Adami walls, shifting and monitor.
 //!
 //! - **Hydrostatic tank** (`scenes/hydrostatic_tank_3d.toml`): water at rest in an open box,
 //!   gravity ramped in. At `t sqrt(g/H) = 20` the pressure on the vertical centre line against
@@ -10,8 +9,9 @@
 //! - **Taylor–Green vortex extruded along z**: the 2D field `u = -U cos(kx) sin(ky)`,
 //!   `v = U sin(kx) cos(ky)`, `w = 0`, uniform in `z`, in a box periodic in all three axes,
 //!   is an exact solution of the 3D Navier–Stokes equations with the 2D decay
-//!   `exp(-8 pi^2 nu t / L^2)`. The same code runs it in `D = 2` and `D = 3` at the same
-//!   resolution, and the 3D run must be as accurate as the 2D one.
+//!   `exp(-8 pi^2 nu t / L^2)` (`scenes/taylor_green_3d.toml`). The fast tier runs the 2D
+//!   and 3D scenes at 20 per side, and the 3D run must be as accurate as the 2D one; the
+//!   long tier runs the scene as it ships, 50 x 50 x 10, to the 2% at `t = 1`.
 //! - **Dam break in 3D** (`scenes/dam_break_3d.toml`, read from the scene file): a square
 //!   column as wide as the tank, its surge front against Martin & Moyce (1952) over
 //!   `T = t sqrt(g/a)` in [0.5, 2.5], mean relative error within the 12%. The fast
@@ -22,12 +22,7 @@
 //!   `t = 0.1 L^2/nu`, as the 2D scene is held.
 
 use sph::scenes::centre_line_pressure::CentreLinePressure;
-use sph::schemes::{Mueller2024, Mueller2024Params};
-use sph_runtime::lattice::block_nd;
-use sph_runtime::neighbours::SearchKind;
-use sph_runtime::shifting::Shifting;
-use sph_runtime::{Domain, Particle, Particles, Simulation, SimulationConfig, Vector};
-use std::f64::consts::PI;
+use sph_runtime::Simulation;
 
 use crate::common;
 
@@ -95,100 +90,61 @@ fn a_3d_tank_at_h_over_20_is_hydrostatic_to_one_percent() {
     );
 }
 
-/// The Taylor–Green vortex at `$n` particles across the unit box (`Re = 100`, `c0 = 10 U`,
-/// the paper's scheme with Wendland C2 at `h = 1.3 dx`, δ⁺ shifting with anti-clumping) in
-/// `$d` dimensions, in 3D extruded over `$nz` layers along a periodic `z`; run to `t = 1`:
-/// the velocity's relative L2 error against the analytic field at the particles, and
-/// `max |u|` over the analytic `U e^{bt}`.
-macro_rules! taylor_green {
-    ($d:literal, $n:expr, $nz:expr) => {{
-        let n: usize = $n;
-        let dx = 1.0 / n as f64;
-        let (u0, nu, c0, rho0) = (1.0, 0.01, 10.0, 1.0);
-        let k = 2.0 * PI;
-        let scheme = Mueller2024::<$d>::new(
-            1.3 * dx,
-            Mueller2024Params {
-                c0,
-                rho0,
-                nu,
-                delta: 0.1,
-            },
-        )
-        .with_effects(&["diffusion", "viscosity"])
-        .unwrap();
-        let mut cells = [n; $d];
-        let mut max = Vector::<$d>::repeat(1.0);
-        if $d == 3 {
-            cells[$d - 1] = $nz;
-            max[$d - 1] = $nz as f64 * dx;
-        }
-        let fluid: Vec<Particle<$d>> = block_nd(Vector::<$d>::zeros(), cells, dx)
-            .into_iter()
-            .map(|x| {
-                let mut u = Vector::<$d>::zeros();
-                u[0] = -u0 * (k * x[0]).cos() * (k * x[1]).sin();
-                u[1] = u0 * (k * x[0]).sin() * (k * x[1]).cos();
-                let p = -rho0 * u0 * u0 * ((2.0 * k * x[0]).cos() + (2.0 * k * x[1]).cos()) / 4.0;
-                let rho = rho0 + p / (c0 * c0);
-                Particle {
-                    x,
-                    u,
-                    rho,
-                    p,
-                    m: rho * dx.powi($d),
-                }
-            })
-            .collect();
-        let domain = Domain::new(Vector::<$d>::zeros(), max).with_periodic([true; $d]);
-        let mut config = SimulationConfig::<$d>::new(dx);
-        // No free-surface detection in a periodic box (as the scenes do): left on, it
-        // misclassifies interior particles and holds their shifting back (measured at 20 per
-        // side: velocity error 25% in 2D and 45% in 3D with it, 17% and 24% without).
-        config.shifting = Some(Shifting {
-            free_surface: None,
-            ..Shifting::default()
-        });
-        config.search = SearchKind::Verlet { skin: 0.5 * dx };
-        let mut sim = Simulation::new(
-            Particles::new(&fluid, &[]),
-            domain,
-            Box::new(scheme),
-            config,
-        )
-        .unwrap();
-        sim.run_to(1.0).unwrap();
-        let a = u0 * (-8.0 * PI * PI * nu * sim.time()).exp();
-        let (mut num, mut den) = (0.0f64, 0.0f64);
-        for i in sim.particles.fluid() {
-            let x = sim.particles.x[i];
-            let mut exact = Vector::<$d>::zeros();
-            exact[0] = -a * (k * x[0]).cos() * (k * x[1]).sin();
-            exact[1] = a * (k * x[0]).sin() * (k * x[1]).cos();
-            num += (sim.particles.u[i] - exact).norm_squared();
-            den += exact.norm_squared();
-        }
-        ((num / den).sqrt(), sim.particles.max_speed() / a)
-    }};
+/// The Taylor–Green scene in `D` dimensions at `resolution` per side, run to `t = 1`: the
+/// velocity's relative L2 error against the analytic field and `max |u|` over the analytic
+/// amplitude (the scene's `taylor_green` measure). In 3D the scene file's box, 0.2 deep
+/// (10 spacings at its resolution of 50), is made `depth` deep.
+fn taylor_green<const D: usize>(resolution: usize, depth: f64) -> (f64, f64) {
+    let name = if D == 3 {
+        "taylor_green_3d"
+    } else {
+        "taylor_green"
+    };
+    let text = sph::scenes::builtin::builtin(name).unwrap();
+    let text = text.replace("0.2]", &format!("{depth}]"));
+    let mut spec = sph::scenes::load::parse_scene(&text, name).unwrap_or_else(|e| panic!("{e}"));
+    spec.discretisation.resolution = resolution;
+    // Both dimensions with the 3D scene's anti-clumping factor (the 2D scene ships R = 0.2).
+    spec.shifting.as_mut().unwrap().anti_clumping_r = 1.6;
+    let mut scene = spec.build_in::<D>().unwrap_or_else(|e| panic!("{e}"));
+    let tg = *scene
+        .measure_as::<sph::scenes::taylor_green::TaylorGreen>()
+        .expect("the scene measures its Taylor-Green field");
+    scene.sim.run_to(1.0).unwrap();
+    let t = scene.sim.time();
+    (
+        tg.l2_error(&scene.sim.particles, t),
+        tg.max_speed_ratio(&scene.sim.particles, t),
+    )
 }
 
-/// At 30 per side (3D: 30 x 30 x 8, 7 200 particles) the extruded vortex decays as the 2D
-/// one: measured velocity error 15.6% (2D) and 17.0% (3D), amplitude 0.919 and 0.917. The
-/// issue's 2% at `t = 1` is not met at this resolution and kernel in either dimension (the
-/// 2D scene, 50 per side with the Gaussian cut at 3h, is held to 5%): a limitation the
-/// README states.
+/// At 20 per side (3D: 20 x 20 x 10, 4 000 particles) the extruded vortex decays as the 2D
+/// one with the same settings: measured velocity error 3.0% (2D) and 2.6% (3D).
 #[test]
 fn the_extruded_taylor_green_vortex_decays_as_in_2d() {
-    let (e2, a2) = taylor_green!(2, 30, 8);
-    let (e3, a3) = taylor_green!(3, 30, 8);
+    let (e2, a2) = taylor_green::<2>(20, 0.2);
+    let (e3, a3) = taylor_green::<3>(20, 0.5);
     println!(
-        "Taylor-Green at t = 1, 30 per side: velocity L2 error 2D {:.2}%, 3D (30x30x8) {:.2}%; max|u| over the exact 2D {a2:.3}, 3D {a3:.3}",
+        "Taylor-Green at t = 1, 20 per side, R = 1.6: velocity L2 error 2D {:.2}%, 3D (20x20x10) {:.2}%; max|u| over the exact 2D {a2:.3}, 3D {a3:.3}",
         100.0 * e2,
         100.0 * e3
     );
     assert!((a3 - a2).abs() < 0.02, "amplitude 3D {a3} against 2D {a2}");
     assert!(e3 < 1.2 * e2, "error 3D {e3} against 2D {e2}");
-    assert!(e3 < 0.2, "error 3D {e3}");
+    assert!(e3 < 0.05, "error 3D {e3}");
+}
+
+/// The scene file as it ships, 50 x 50 x 10 (25 000 particles): the 2% at `t = 1`.
+#[test]
+#[ignore = "long tier: about 10 minutes on 2 cores"]
+fn the_extruded_taylor_green_scene_is_within_two_percent() {
+    let (e3, a3) = taylor_green::<3>(50, 0.2);
+    println!(
+        "taylor_green_3d (50x50x10) at t = 1: velocity L2 error {:.2}%, max|u| over the exact {a3:.4}",
+        100.0 * e3
+    );
+    assert!(e3 < 0.02, "error {e3}");
+    assert!((a3 - 1.0).abs() < 0.02, "amplitude {a3}");
 }
 
 /// Runs the scene file's 3D dam break at `a/dx = resolution` to `T = 2.6` and asserts the

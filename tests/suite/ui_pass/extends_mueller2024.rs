@@ -35,7 +35,7 @@ fn only_the_replaced_effect_differs_from_the_parent() {
     let parent = find("mueller2024").unwrap();
     let table = compare_terms(
         &scheme(),
-        (parent.make)().as_ref(),
+        parent.make().as_ref(),
         &DEFAULT_SETS,
         CHECK_DX,
         GRAVITY,
