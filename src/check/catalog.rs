@@ -237,7 +237,6 @@ pub fn catalog() -> Vec<Entry> {
         if entries.iter().any(|e| e.name == scheme.name) {
             continue;
         }
-        let (two, three) = (scheme.clone(), scheme.clone());
         entries.push(Entry {
             name: scheme.name,
             summary: scheme.summary,
@@ -245,11 +244,12 @@ pub fn catalog() -> Vec<Entry> {
             reference: None,
             scheme: Maker::new(
                 move || {
-                    two.build_default(CHECK_H, &value)
+                    scheme
+                        .build_default(CHECK_H, &value)
                         .expect("the catalog's values cover every library parameter")
                 },
                 move || {
-                    three
+                    scheme
                         .build_default_3d(CHECK_H, &value)
                         .expect("the catalog's values cover every library parameter")
                 },
