@@ -2,7 +2,7 @@
 //! `sph study report` read a study's `study.csv`. See [`crate::study`].
 //!
 //! ```text
-//! sph study [--quick] [--cases a,b] [--out DIR] [--repeats N] [--quiet]
+//! sph study [--plan quick|full|3d | --quick] [--cases a,b] [--out DIR] [--repeats N] [--quiet]
 //! sph study recommend --case CASE --error E [--out DIR]
 //! sph study report [--out DIR]
 //! ```
@@ -10,7 +10,7 @@
 use crate::format::{percent, seconds};
 use crate::study::analysis::recommend;
 use crate::study::case::{case, case_names};
-use crate::study::plan::{Run, StudyPlan};
+use crate::study::plan::{Run, StudyPlan, PLAN_NAMES};
 use crate::study::record::{self, Row};
 use crate::study::report;
 use crate::study::runner::{run_plan, Progress};
@@ -28,18 +28,26 @@ use std::process::ExitCode;
 pub struct StudyArgs {
     #[command(subcommand)]
     pub action: Option<StudyAction>,
-    /// The quick plan (minutes): three small resolutions per case, a few configurations.
-    #[arg(long)]
+    /// The quick plan (minutes): three small resolutions per case, a few configurations
+    /// (the same as `--plan quick`).
+    #[arg(long, conflicts_with = "plan")]
     pub quick: bool,
+    /// The plan: `full` (the default; hours), `quick` (minutes) or `3d` (the 3D cases, about
+    /// an hour on two cores).
+    #[arg(long, value_name = "NAME")]
+    pub plan: Option<String>,
     /// Only these cases (comma-separated: taylor_green, poiseuille, hydrostatic_tank,
-    /// dam_break).
+    /// dam_break; in the 3d plan taylor_green_3d, poiseuille_3d, hydrostatic_tank_3d,
+    /// dam_break_3d).
     #[arg(long, value_delimiter = ',', value_name = "A,B")]
     pub cases: Vec<String>,
-    /// Output folder with `study.csv` and the plots (default: `out/study`, or
-    /// `out/study-quick` with `--quick`). Runs the file already has are not repeated.
+    /// Output folder with `study.csv` and the plots (default: `out/study` for the full plan,
+    /// `out/study-quick` and `out/study-3d` for the others). Runs the file already has are not
+    /// repeated.
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
-    /// Timed runs per thread count, of which the median is kept (default: the plan's, 3).
+    /// Timed runs per thread count, of which the median is kept (default: the plan's: 3, or 1
+    /// for the 3d plan).
     #[arg(long, value_name = "N")]
     pub repeats: Option<usize>,
     /// No progress bar and no line per run; the summary is still printed.
@@ -90,12 +98,28 @@ pub fn study(args: &StudyArgs) -> Result<ExitCode, Error> {
     Ok(ExitCode::SUCCESS)
 }
 
-fn run_cmd(args: &StudyArgs) -> Result<(), Error> {
-    let mut plan = if args.quick {
-        StudyPlan::quick()
-    } else {
-        StudyPlan::full()
+/// The plan `--plan` or `--quick` names (`full` without either).
+fn chosen_plan(args: &StudyArgs) -> Result<StudyPlan, Error> {
+    let name = match (&args.plan, args.quick) {
+        (Some(name), _) => name.as_str(),
+        (None, true) => "quick",
+        (None, false) => "full",
     };
+    StudyPlan::named(name).ok_or_else(|| Error::unknown("plan", name, PLAN_NAMES.iter().copied()))
+}
+
+/// Where a plan's study goes by default: `out/study` for the full plan, else
+/// `out/study-<plan>`.
+fn default_out(plan: &str) -> PathBuf {
+    if plan == "full" {
+        PathBuf::from("out/study")
+    } else {
+        PathBuf::from(format!("out/study-{plan}"))
+    }
+}
+
+fn run_cmd(args: &StudyArgs) -> Result<(), Error> {
+    let mut plan = chosen_plan(args)?;
     if !args.cases.is_empty() {
         plan = plan.only_cases(&args.cases)?;
     }
@@ -105,13 +129,7 @@ fn run_cmd(args: &StudyArgs) -> Result<(), Error> {
         }
         plan.repeats = n;
     }
-    let dir = args.out.clone().unwrap_or_else(|| {
-        PathBuf::from(if args.quick {
-            "out/study-quick"
-        } else {
-            "out/study"
-        })
-    });
+    let dir = args.out.clone().unwrap_or_else(|| default_out(&plan.name));
     let mut progress = Bar::new(args.quiet);
     let (rows, summary) = run_plan(&plan, &dir, &mut progress)?;
     progress.finish();

@@ -13,9 +13,7 @@
 //!
 //! Resolution is not an axis: every configuration runs at each of its case's levels.
 
-use crate::scenes::spec::{
-    IntegratorName, SceneSpec, SearchName, ShiftingSpec, WallModelName, Walls,
-};
+use crate::scenes::spec::{IntegratorName, SceneSpec, SearchName, WallModelName, Walls};
 use crate::scenes::variant::with_scheme;
 use crate::schemes::{find_scheme, scheme_names};
 
@@ -272,7 +270,8 @@ fn apply_shifting(s: &mut SceneSpec, v: &str) -> Result<(), Refusal> {
         return refuse("the scheme shifts particles itself (its `shifting` effect)");
     }
     s.shifting = match v {
-        "on" => Some(ShiftingSpec::default()),
+        // the scene's own settings where it shifts already (e.g. taylor_green_3d's R = 1.6)
+        "on" => Some(s.shifting.take().unwrap_or_default()),
         "off" => None,
         _ => return refuse(format!("`{v}` is neither on nor off")),
     };

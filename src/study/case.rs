@@ -1,5 +1,6 @@
 //! The cases a study measures: scenes with a known answer, each with the errors it records
-//! ([`METRICS`]) and the one that ranks its configurations (its headline error).
+//! ([`METRICS`](super::metric::METRICS)) and the one that ranks its configurations (its
+//! headline error).
 //!
 //! | case | scene | end | headline error | other errors |
 //! | --- | --- | --- | --- | --- |
@@ -7,6 +8,16 @@
 //! | `poiseuille` | Poiseuille channel from rest | `t nu/L² = 1` (steady) | `u_l2` against the series solution at each particle | `u_linf`, `speed_l1`, `profile_l2` |
 //! | `hydrostatic_tank` | tank at rest, gravity ramped in | `t sqrt(g/H) = 20` | `pressure_rms`: centre-line pressure against `rho g (H - y)`, relative to `rho g H` | `u_linf` = `max |u| / sqrt(g H)` |
 //! | `dam_break` | square column collapse | `t sqrt(g/a) = 2.6` | `front_mean`: mean `|x_front - x_MM| / x_MM` over Martin & Moyce's points in `T` ∈ [0.5, 2.5] | `front_max`, `front_bias` (signed mean) |
+//!
+//! Each has a 3D twin measured the same way, to the same end, with the same errors:
+//! `taylor_green_3d` (the vortex extruded along a periodic `z`, 0.2 L deep),
+//! `poiseuille_3d` (the channel periodic in `x` and `z`, each L/2 long),
+//! `hydrostatic_tank_3d` (a W × W × H tank, the pressure on the vertical centre line
+//! against `rho g (H - z)`) and `dam_break_3d` (the column spanning the tank's width).
+//!
+//! A case names *what* it measures ([`Measured`]); the observer of a run is made for the
+//! scene's dimension by [`Measured::observer`], so a 3D case is one more [`CASES`] entry
+//! naming its scene and dimension, not another observer.
 //!
 //! The decay-rate error fits `ln K(t) = c + 2 b' t` to the kinetic energy sampled every step
 //! from `t = 0.1 t_end` on (the acoustic transient of the initial pressure field is over by
@@ -21,13 +32,97 @@ use crate::scenes::spec::SceneSpec;
 use crate::scenes::surge_front::{front_errors, SurgeFront};
 use crate::scenes::taylor_green::TaylorGreen;
 use crate::scenes::Scene;
-use sph_runtime::{Simulation, Vector2};
+use sph_runtime::{Simulation, Vector};
 
-/// What a case measures during a run: [`Observer::sample`] after every step, then
-/// [`Observer::finish`] at the end time.
-pub trait Observer {
-    fn sample(&mut self, sim: &Simulation<2>);
-    fn finish(&self, sim: &Simulation<2>) -> Errors;
+/// What a case measures during a run in `D` dimensions: [`Observer::sample`] after every
+/// step, then [`Observer::finish`] at the end time.
+pub trait Observer<const D: usize> {
+    fn sample(&mut self, sim: &Simulation<D>);
+    fn finish(&self, sim: &Simulation<D>) -> Errors;
+}
+
+/// The quantity a case measures against its exact answer: it decides the case's unit of
+/// time and its observer, in either dimension.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Measured {
+    /// The decaying Taylor–Green field and its kinetic energy (`[[measures]] type =
+    /// "taylor_green"`).
+    TaylorGreen,
+    /// The Poiseuille start-up against its series solution (`"poiseuille_profile"`).
+    Poiseuille,
+    /// The centre-line pressure of a tank at rest (`"hydrostatic_pressure"`).
+    HydrostaticTank,
+    /// The surge front of a collapsing column (`"surge_front"`).
+    DamBreak,
+}
+
+impl Measured {
+    /// The unit of time in the scene's units (`L/U`, `L²/nu`, `sqrt(H/g)`, `sqrt(a/g)`);
+    /// 1 when the scene lacks the measure.
+    pub fn time_unit(self, s: &SceneSpec) -> f64 {
+        match (self, s.measures.first()) {
+            (Self::TaylorGreen, Some(MeasureSpec::TaylorGreen { length, u0 })) => length / u0,
+            // L² / nu, with the scene's nu
+            (Self::Poiseuille, Some(MeasureSpec::PoiseuilleProfile { width })) => {
+                width * width / s.scheme.params.get("nu").copied().unwrap_or(1e-6)
+            }
+            (Self::HydrostaticTank, Some(MeasureSpec::HydrostaticPressure { depth, .. })) => {
+                (depth / gravity(s)).sqrt()
+            }
+            (Self::DamBreak, Some(MeasureSpec::SurgeFront { column_width, .. })) => {
+                (column_width / gravity(s)).sqrt()
+            }
+            _ => 1.0,
+        }
+    }
+
+    /// How the unit of time is written (`t U/L`).
+    pub fn time_label(self) -> &'static str {
+        match self {
+            Self::TaylorGreen => "t U/L",
+            Self::Poiseuille => "t nu/L²",
+            Self::HydrostaticTank => "t sqrt(g/H)",
+            Self::DamBreak => "t sqrt(g/a)",
+        }
+    }
+
+    /// The observer of one run of `scene`, or why the scene cannot be observed (it lacks
+    /// the measure this quantity reads).
+    pub fn observer<const D: usize>(
+        self,
+        scene: &Scene<D>,
+    ) -> Result<Box<dyn Observer<D>>, String> {
+        let missing = |what: &str| {
+            format!(
+                "the scene `{}` has no `[[measures]] type = \"{what}\"`, which the case reads",
+                scene.spec.name
+            )
+        };
+        Ok(match self {
+            Self::TaylorGreen => Box::new(TaylorGreenObserver {
+                tg: *scene
+                    .measure_as::<TaylorGreen>()
+                    .ok_or_else(|| missing("taylor_green"))?,
+                energy: Vec::new(),
+            }),
+            Self::Poiseuille => Box::new(PoiseuilleObserver {
+                series: *scene
+                    .measure_as::<PoiseuilleSeries>()
+                    .ok_or_else(|| missing("poiseuille_profile"))?,
+            }),
+            Self::HydrostaticTank => Box::new(TankObserver {
+                probe: *scene
+                    .measure_as::<CentreLinePressure<D>>()
+                    .ok_or_else(|| missing("hydrostatic_pressure"))?,
+            }),
+            Self::DamBreak => Box::new(DamBreakObserver {
+                front: *scene
+                    .measure_as::<SurgeFront>()
+                    .ok_or_else(|| missing("surge_front"))?,
+                history: Vec::new(),
+            }),
+        })
+    }
 }
 
 /// A case with a known answer.
@@ -36,104 +131,112 @@ pub struct Case {
     pub name: &'static str,
     /// The built-in scene it starts from (the study's baseline configuration).
     pub scene: &'static str,
+    /// The scene's dimension, 2 or 3 (what the scene file states; the runner builds the
+    /// scene in the dimension its file says, this is for the plots and summaries).
+    pub dimension: usize,
     /// What is compared with what, for the README and plots.
     pub about: &'static str,
     /// The error that ranks configurations (Pareto front, `recommend`).
     pub headline: &'static str,
     /// The end time in the case's time unit (see [`Case::time_unit`]).
     pub end: f64,
-    /// The case's unit of time in the scene's units (`L/U`, `L²/nu`, `sqrt(H/g)`, ...).
-    pub time_unit: fn(&SceneSpec) -> f64,
-    /// How the unit of time is written (`t U/L`).
-    pub time_label: &'static str,
-    /// The observer of one run.
-    pub observer: fn(&Scene) -> Box<dyn Observer>,
+    /// What the case measures: its unit of time and its observer.
+    pub measured: Measured,
 }
 
-/// Every case, in the order a study runs them.
+impl Case {
+    /// The case's unit of time in the scene's units (`L/U`, `L²/nu`, `sqrt(H/g)`, ...).
+    pub fn time_unit(&self, s: &SceneSpec) -> f64 {
+        self.measured.time_unit(s)
+    }
+
+    /// How the unit of time is written (`t U/L`).
+    pub fn time_label(&self) -> &'static str {
+        self.measured.time_label()
+    }
+
+    /// The observer of one run of `scene` (see [`Measured::observer`]).
+    pub fn observer<const D: usize>(
+        &self,
+        scene: &Scene<D>,
+    ) -> Result<Box<dyn Observer<D>>, String> {
+        self.measured.observer(scene)
+    }
+}
+
+/// Every case, in the order a study runs them: the 2D cases, then their 3D twins.
 pub const CASES: &[Case] = &[
     Case {
         name: "taylor_green",
         scene: "taylor_green",
+        dimension: 2,
         about: "Taylor–Green vortex at Re = 100 against the analytic decaying field",
         headline: "speed_l1",
         end: 2.0,
-        time_unit: |s| match s.measures.first() {
-            Some(MeasureSpec::TaylorGreen { length, u0 }) => length / u0,
-            _ => 1.0,
-        },
-        time_label: "t U/L",
-        observer: |scene| {
-            let tg = *scene
-                .measure_as::<TaylorGreen>()
-                .expect("the Taylor–Green scene measures a TaylorGreen");
-            Box::new(TaylorGreenObserver {
-                tg,
-                energy: Vec::new(),
-            })
-        },
+        measured: Measured::TaylorGreen,
     },
     Case {
         name: "poiseuille",
         scene: "poiseuille",
+        dimension: 2,
         about: "Poiseuille flow from rest against the series solution of Morris et al. (1997)",
         headline: "u_l2",
         end: 1.0,
-        time_unit: |s| match s.measures.first() {
-            // L² / nu, with the scene's nu
-            Some(MeasureSpec::PoiseuilleProfile { width }) => {
-                width * width / s.scheme.params.get("nu").copied().unwrap_or(1e-6)
-            }
-            _ => 1.0,
-        },
-        time_label: "t nu/L²",
-        observer: |scene| {
-            let series = *scene
-                .measure_as::<PoiseuilleSeries>()
-                .expect("the Poiseuille scene measures a PoiseuilleSeries");
-            Box::new(PoiseuilleObserver { series })
-        },
+        measured: Measured::Poiseuille,
     },
     Case {
         name: "hydrostatic_tank",
         scene: "hydrostatic_tank",
+        dimension: 2,
         about: "water at rest in a tank against rho g (H - y)",
         headline: "pressure_rms",
         end: 20.0,
-        time_unit: |s| match s.measures.first() {
-            Some(MeasureSpec::HydrostaticPressure { depth, .. }) => (depth / gravity(s)).sqrt(),
-            _ => 1.0,
-        },
-        time_label: "t sqrt(g/H)",
-        observer: |scene| {
-            let probe = *scene
-                .measure_as::<CentreLinePressure>()
-                .expect("the tank scene measures a CentreLinePressure");
-            Box::new(TankObserver { probe })
-        },
+        measured: Measured::HydrostaticTank,
     },
     Case {
         name: "dam_break",
         scene: "dam_break",
+        dimension: 2,
         about: "square column collapse against Martin & Moyce's (1952) surge front",
         headline: "front_mean",
         end: 2.6,
-        time_unit: |s| match s.measures.first() {
-            Some(MeasureSpec::SurgeFront { column_width, .. }) => {
-                (column_width / gravity(s)).sqrt()
-            }
-            _ => 1.0,
-        },
-        time_label: "t sqrt(g/a)",
-        observer: |scene| {
-            let front = *scene
-                .measure_as::<SurgeFront>()
-                .expect("the dam-break scene measures a SurgeFront");
-            Box::new(DamBreakObserver {
-                front,
-                history: Vec::new(),
-            })
-        },
+        measured: Measured::DamBreak,
+    },
+    Case {
+        name: "taylor_green_3d",
+        scene: "taylor_green_3d",
+        dimension: 3,
+        about: "Taylor–Green vortex at Re = 100 extruded along a periodic z, against the analytic decaying field",
+        headline: "speed_l1",
+        end: 2.0,
+        measured: Measured::TaylorGreen,
+    },
+    Case {
+        name: "poiseuille_3d",
+        scene: "poiseuille_3d",
+        dimension: 3,
+        about: "Poiseuille flow from rest in 3D (periodic x and z) against the series solution of Morris et al. (1997)",
+        headline: "u_l2",
+        end: 1.0,
+        measured: Measured::Poiseuille,
+    },
+    Case {
+        name: "hydrostatic_tank_3d",
+        scene: "hydrostatic_tank_3d",
+        dimension: 3,
+        about: "water at rest in a 3D tank against rho g (H - z) on the vertical centre line",
+        headline: "pressure_rms",
+        end: 20.0,
+        measured: Measured::HydrostaticTank,
+    },
+    Case {
+        name: "dam_break_3d",
+        scene: "dam_break_3d",
+        dimension: 3,
+        about: "square column collapse across a 3D tank against Martin & Moyce's (1952) surge front",
+        headline: "front_mean",
+        end: 2.6,
+        measured: Measured::DamBreak,
     },
 ];
 
@@ -153,6 +256,12 @@ pub fn case_names() -> Vec<&'static str> {
     CASES.iter().map(|c| c.name).collect()
 }
 
+/// The dimension of the case called `name` (2 for a name no case has: rows of an older
+/// study were all 2D).
+pub fn dimension_of(name: &str) -> usize {
+    case(name).map_or(2, |c| c.dimension)
+}
+
 fn gravity(s: &SceneSpec) -> f64 {
     (s.fluid.gravity.as_ref()).map_or(9.81, |g| g.iter().fold(0.0, |m, c| c.abs().max(m)))
 }
@@ -163,13 +272,13 @@ struct TaylorGreenObserver {
     energy: Vec<(f64, f64)>,
 }
 
-impl Observer for TaylorGreenObserver {
-    fn sample(&mut self, sim: &Simulation<2>) {
+impl<const D: usize> Observer<D> for TaylorGreenObserver {
+    fn sample(&mut self, sim: &Simulation<D>) {
         self.energy
             .push((sim.time(), sim.particles.kinetic_energy()));
     }
 
-    fn finish(&self, sim: &Simulation<2>) -> Errors {
+    fn finish(&self, sim: &Simulation<D>) -> Errors {
         let t = sim.time();
         let e = velocity_errors(&sim.particles, |x| self.tg.velocity(x, t));
         let mut errors = Errors::new();
@@ -194,13 +303,16 @@ struct PoiseuilleObserver {
     series: PoiseuilleSeries,
 }
 
-impl Observer for PoiseuilleObserver {
-    fn sample(&mut self, _: &Simulation<2>) {}
+impl<const D: usize> Observer<D> for PoiseuilleObserver {
+    fn sample(&mut self, _: &Simulation<D>) {}
 
-    fn finish(&self, sim: &Simulation<2>) -> Errors {
+    fn finish(&self, sim: &Simulation<D>) -> Errors {
         let t = sim.time();
+        // The flow is along x and depends on y only, in 2D and 3D.
         let e = velocity_errors(&sim.particles, |x| {
-            Vector2::new(self.series.velocity(x.y, t), 0.0)
+            let mut u = Vector::<D>::zeros();
+            u[0] = self.series.velocity(x[1], t);
+            u
         });
         let mut errors = Errors::new();
         errors.set("u_l2", e.l2);
@@ -211,14 +323,14 @@ impl Observer for PoiseuilleObserver {
     }
 }
 
-struct TankObserver {
-    probe: CentreLinePressure,
+struct TankObserver<const D: usize> {
+    probe: CentreLinePressure<D>,
 }
 
-impl Observer for TankObserver {
-    fn sample(&mut self, _: &Simulation<2>) {}
+impl<const D: usize> Observer<D> for TankObserver<D> {
+    fn sample(&mut self, _: &Simulation<D>) {}
 
-    fn finish(&self, sim: &Simulation<2>) -> Errors {
+    fn finish(&self, sim: &Simulation<D>) -> Errors {
         let mut errors = Errors::new();
         errors.set(
             "pressure_rms",
@@ -235,15 +347,15 @@ struct DamBreakObserver {
     history: Vec<(f64, f64)>,
 }
 
-impl Observer for DamBreakObserver {
-    fn sample(&mut self, sim: &Simulation<2>) {
+impl<const D: usize> Observer<D> for DamBreakObserver {
+    fn sample(&mut self, sim: &Simulation<D>) {
         self.history.push((
             self.front.dimensionless_time(sim.time()),
             self.front.front(&sim.particles),
         ));
     }
 
-    fn finish(&self, _: &Simulation<2>) -> Errors {
+    fn finish(&self, _: &Simulation<D>) -> Errors {
         let e = front_errors(&self.history);
         let mut errors = Errors::new();
         if !e.is_empty() {

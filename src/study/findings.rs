@@ -5,7 +5,9 @@
 //! section with it, so no number there is typed by hand.
 //!
 //! Comparisons are between *matched* runs: two rows of one case at one resolution whose
-//! axes are equal but for the one compared.
+//! axes are equal but for the one compared. The 3D cases (a `3d` study's rows) appear in the
+//! same tables under their own names, never matched with a 2D case; a study without them
+//! writes exactly what it wrote before they existed.
 
 use super::analysis::{recommend, Convergence};
 use super::case::case;
@@ -82,11 +84,27 @@ fn comparison(out: &mut String, rows: &[Row], axis: &str, a: &str, b: &str) -> u
     n
 }
 
-/// The cases whose configurations' orders the findings list.
-const ORDER_CASES: [&str; 2] = ["taylor_green", "poiseuille"];
+/// The cases whose configurations' orders the findings list (a case the study has no rows
+/// of is left out, so a 2D study's findings list only the 2D cases).
+const ORDER_CASES: [&str; 4] = [
+    "taylor_green",
+    "poiseuille",
+    "taylor_green_3d",
+    "poiseuille_3d",
+];
 
 /// The cases the 1% question is asked of.
-const TARGET_CASES: [&str; 3] = ["taylor_green", "poiseuille", "hydrostatic_tank"];
+const TARGET_CASES: [&str; 6] = [
+    "taylor_green",
+    "poiseuille",
+    "hydrostatic_tank",
+    "taylor_green_3d",
+    "poiseuille_3d",
+    "hydrostatic_tank_3d",
+];
+
+/// The cases whose runs with shifting off and on the findings compare.
+const SHIFTING_CASES: [&str; 2] = ["taylor_green", "taylor_green_3d"];
 
 /// The error the cheapest-configuration question asks for.
 pub const TARGET: f64 = 0.01;
@@ -138,7 +156,7 @@ pub fn markdown(rows: &[Row]) -> String {
     );
     let tg: Vec<Row> = rows
         .iter()
-        .filter(|r| r.case == "taylor_green")
+        .filter(|r| SHIFTING_CASES.contains(&r.case.as_str()))
         .cloned()
         .collect();
     comparison(&mut out, &tg, "shifting", "off", "on");

@@ -11,6 +11,11 @@
 //! error ([`analysis`], [`summary`]), the pictures (`plots`, feature `plots`) and the README's
 //! findings ([`findings`]).
 //!
+//! Cases are 2D or 3D: each run's scene is built and stepped in the dimension its file states,
+//! through one generic step loop, and a 3D case is the 2D one's measure on a 3D scene
+//! (`taylor_green_3d`, `poiseuille_3d`, `hydrostatic_tank_3d`, `dam_break_3d`; the `3d` plan,
+//! [`plan::StudyPlan::three_d`], runs them).
+//!
 //! ```no_run
 //! use sph::study::{plan::StudyPlan, report, runner::{run_plan, Progress}};
 //! # struct Quiet;

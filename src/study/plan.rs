@@ -1,9 +1,10 @@
 //! What a study runs: for each case, a list of configurations (the baseline scene, and the
 //! baseline with one or more axes set otherwise), each at a list of resolutions.
 //!
-//! Two plans ship: [`StudyPlan::quick`] (every case at three small resolutions, a few
-//! configurations; minutes) and [`StudyPlan::full`] (every axis the case can take, one at a
-//! time around the baseline, at three or four resolutions; hours). Each run is timed
+//! Three plans ship: [`StudyPlan::quick`] (every 2D case at three small resolutions, a few
+//! configurations; minutes), [`StudyPlan::full`] (every axis the 2D case can take, one at a
+//! time around the baseline, at three or four resolutions; hours) and [`StudyPlan::three_d`]
+//! (the 3D cases at resolutions their periodic axes allow; about an hour). Each run is timed
 //! `repeats` times at each thread count of `threads` (0 standing for all the machine's
 //! threads), and the median kept.
 
@@ -100,7 +101,7 @@ impl CasePlan {
 /// A whole study.
 #[derive(Clone, Debug)]
 pub struct StudyPlan {
-    /// `quick`, `full`, or a test's own name (the `plan` column).
+    /// `quick`, `full`, `3d`, or a test's own name (the `plan` column).
     pub name: String,
     pub cases: Vec<CasePlan>,
     /// Timed runs per thread count (the median is kept).
@@ -108,6 +109,9 @@ pub struct StudyPlan {
     /// Thread counts each run is timed at; 0 is all the machine's threads.
     pub threads: Vec<usize>,
 }
+
+/// The names of the shipped plans ([`StudyPlan::named`]).
+pub const PLAN_NAMES: &[&str] = &["quick", "full", "3d"];
 
 /// The schemes of the library other than the baseline's.
 const OTHER_SCHEMES: &[&str] = &[
@@ -202,11 +206,49 @@ impl StudyPlan {
         }
     }
 
-    /// The plan called `name` (`quick` or `full`).
+    /// About an hour on two cores: the four 3D cases, each baseline at small resolutions, and
+    /// Taylor–Green with shifting off. One timed run per thread count (`repeats = 1`: three
+    /// would triple the hour, and the runs last seconds to minutes, where the 2D plans'
+    /// repeats guard sub-second runs against noise), on one thread and on all, so that the
+    /// `deterministic` column still compares the two.
+    ///
+    /// The levels keep every periodic axis a whole number of spacings and at least twice the
+    /// kernel's reach (the Gaussian cut at 3h with `h = 1.3 dx`: 7.8 dx); a level that breaks
+    /// either is recorded `invalid:` with the scene's message. So:
+    ///
+    /// - `taylor_green_3d` is 0.2 L deep along a periodic z: its resolution is a multiple of 5
+    ///   and at least 40. It runs at 40 and 45 (12 800 and 18 225 particles), with shifting on
+    ///   (the baseline) and off, to `t U/L = 1` (the scene file's own end) rather than the
+    ///   case's 2. Measured on two cores: the baseline at 40 to `t U/L = 1` takes 10.5 min
+    ///   (one thread and two); the four runs about 47 min. To `t U/L = 2` the baseline at 45
+    ///   alone would take about 34 min and at 50 about 50 min.
+    /// - `poiseuille_3d` is L/2 long in x and z: its resolution is even and at least 16. It
+    ///   runs at 16, 20 and 24: 5 min in all (the viscous step limit, `dt ∝ dx²`, makes each
+    ///   level about 2.5 times the last).
+    /// - `hydrostatic_tank_3d` and `dam_break_3d` have no periodic axis; they run at 8, 10 and
+    ///   12: about 2.5 min each.
+    pub fn three_d() -> Self {
+        Self {
+            name: "3d".into(),
+            cases: vec![
+                CasePlan::new("taylor_green_3d", &[40, 45])
+                    .until(1.0)
+                    .vary("shifting", &["off"]),
+                CasePlan::new("poiseuille_3d", &[16, 20, 24]),
+                CasePlan::new("hydrostatic_tank_3d", &[8, 10, 12]),
+                CasePlan::new("dam_break_3d", &[8, 10, 12]),
+            ],
+            repeats: 1,
+            threads: vec![1, 0],
+        }
+    }
+
+    /// The plan called `name` (one of [`PLAN_NAMES`]: `quick`, `full`, `3d`).
     pub fn named(name: &str) -> Option<Self> {
         match name {
             "quick" => Some(Self::quick()),
             "full" => Some(Self::full()),
+            "3d" => Some(Self::three_d()),
             _ => None,
         }
     }
@@ -247,7 +289,7 @@ impl StudyPlan {
                 for &level in config.levels.as_deref().unwrap_or(&cp.levels) {
                     let spec = applied.clone().map(|mut s| {
                         s.discretisation.resolution = level;
-                        s.run.end_time = end * (cp.case.time_unit)(&s);
+                        s.run.end_time = end * cp.case.time_unit(&s);
                         s
                     });
                     runs.push(Run {

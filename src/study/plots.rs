@@ -4,9 +4,11 @@
 //!   finished run, coloured by the axis its configuration varies, the Pareto front joined
 //!   and each of its runs labelled;
 //! - `convergence_<case>.png`: the headline error against resolution for each configuration
-//!   measured at two or more resolutions, with its fitted order `p` ([`Convergence`]);
+//!   measured at two or more resolutions, with its fitted order `p`
+//!   ([`Convergence`](super::analysis::Convergence));
 //! - `time_per_particle_step.png`: the wall time per particle and step against the number
-//!   of particles, for every case, on one thread and on all;
+//!   of particles, for every case, on one thread and on all (the 2D and the 3D cases in
+//!   panels side by side when the study has both);
 //! - `pareto_front.md`: the front of every case as a markdown table.
 
 use super::analysis::pareto_front;
@@ -210,14 +212,25 @@ fn draw_convergence(path: &Path, name: &str, rows: &[&Row]) -> Result<()> {
     Ok(())
 }
 
+/// The time per particle-step: one panel, or a 2D and a 3D panel side by side (on one
+/// time axis) when the rows have both. A 3D particle has other neighbour counts
+/// (`(4/3) pi r³` against `pi r²` within the kernel's reach of `r` spacings) and other
+/// shares of wall particles than a 2D one, so the two are not drawn as one cloud.
 fn draw_cost(path: &Path, rows: &[Row]) -> Result<()> {
     let per = |r: &Row, wall: Option<f64>| {
         let work = r.particles as f64 * r.steps as f64;
         wall.filter(|_| work > 0.0 && r.ok()).map(|w| w / work)
     };
-    let root = BitMapBackend::new(path, (1000, 650)).into_drawing_area();
+    let mut dims: Vec<usize> = [2, 3]
+        .into_iter()
+        .filter(|&d| rows.iter().any(|r| r.dimension() == d))
+        .collect();
+    if dims.is_empty() {
+        dims.push(2);
+    }
+    let width = 1000 * dims.len() as u32;
+    let root = BitMapBackend::new(path, (width, 650)).into_drawing_area();
     root.fill(&WHITE)?;
-    let xr = log_range(rows.iter().map(|r| r.particles as f64), 1.3);
     let yr = log_range(
         rows.iter()
             .flat_map(|r| [per(r, r.wall_s_1), per(r, r.wall_s_all)])
@@ -225,29 +238,43 @@ fn draw_cost(path: &Path, rows: &[Row]) -> Result<()> {
         1.5,
     );
     let threads = rows.iter().map(|r| r.threads_all).max().unwrap_or(1);
-    let mut chart = log_log(
-        &root,
-        "wall time per particle and step",
-        ("particles (fluid and wall)", xr),
-        ("seconds per particle-step", yr),
-    )?;
-    for (k, (name, of)) in by_case(rows).into_iter().enumerate() {
-        let colour = category_colour(k);
-        chart
-            .draw_series(of.iter().filter_map(|r| {
-                per(r, r.wall_s_1).map(|y| Circle::new((r.particles as f64, y), 4, colour.filled()))
-            }))?
-            .label(format!("{name}, 1 thread"))
-            .legend(move |(x, y)| Circle::new((x + 8, y), 4, colour.filled()));
-        chart
-            .draw_series(of.iter().filter_map(|r| {
-                per(r, r.wall_s_all)
-                    .map(|y| Circle::new((r.particles as f64, y), 4, colour.stroke_width(1)))
-            }))?
-            .label(format!("{name}, {threads} threads"))
-            .legend(move |(x, y)| Circle::new((x + 8, y), 4, colour.stroke_width(1)));
+    let areas = root.split_evenly((1, dims.len()));
+    for (area, &d) in areas.iter().zip(&dims) {
+        let of: Vec<Row> = rows
+            .iter()
+            .filter(|r| dims.len() == 1 || r.dimension() == d)
+            .cloned()
+            .collect();
+        let title = match (dims.len(), d) {
+            (1, 2) => "wall time per particle and step".to_string(),
+            _ => format!("wall time per particle and step, {d}D cases"),
+        };
+        let xr = log_range(of.iter().map(|r| r.particles as f64), 1.3);
+        let mut chart = log_log(
+            area,
+            &title,
+            ("particles (fluid and wall)", xr),
+            ("seconds per particle-step", yr.clone()),
+        )?;
+        for (k, (name, of)) in by_case(&of).into_iter().enumerate() {
+            let colour = category_colour(k);
+            chart
+                .draw_series(of.iter().filter_map(|r| {
+                    per(r, r.wall_s_1)
+                        .map(|y| Circle::new((r.particles as f64, y), 4, colour.filled()))
+                }))?
+                .label(format!("{name}, 1 thread"))
+                .legend(move |(x, y)| Circle::new((x + 8, y), 4, colour.filled()));
+            chart
+                .draw_series(of.iter().filter_map(|r| {
+                    per(r, r.wall_s_all)
+                        .map(|y| Circle::new((r.particles as f64, y), 4, colour.stroke_width(1)))
+                }))?
+                .label(format!("{name}, {threads} threads"))
+                .legend(move |(x, y)| Circle::new((x + 8, y), 4, colour.stroke_width(1)));
+        }
+        legend(&mut chart)?;
     }
-    legend(&mut chart)?;
     root.present()?;
     Ok(())
 }

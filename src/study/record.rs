@@ -13,6 +13,10 @@
 //! wall_s_all, wall_s_1_runs, wall_s_all_runs, pairs_per_step`, then the derived
 //! `s_per_particle_step_1, particle_steps_per_s_all, pair_interactions_per_s_1,
 //! pair_interactions_per_s_all`.
+//!
+//! A row's dimension is its case's ([`Row::dimension`]: the 3D cases are named `*_3d`); the
+//! file has no column for it, so 2D and 3D rows share one file and older files read as they
+//! did.
 
 use super::axis::AXES;
 use super::metric::METRICS;
@@ -89,6 +93,12 @@ impl Row {
     /// The time a study ranks by: the all-threads median, or else the one-thread median.
     pub fn time(&self) -> Option<f64> {
         self.wall_s_all.or(self.wall_s_1)
+    }
+
+    /// The dimension of the row's case, 2 or 3 (from the case: `study.csv` has no column for
+    /// it; a case no longer known is taken as 2D, as every case of older studies was).
+    pub fn dimension(&self) -> usize {
+        super::case::dimension_of(&self.case)
     }
 
     /// The value of axis `name`.

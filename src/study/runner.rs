@@ -5,7 +5,12 @@
 //! every pass, the integrator and the run-time monitor with its default checks); building the
 //! scene and the case's measurements are not in it. A run at one thread builds and steps the
 //! scene in a rayon pool of one thread with serial pair passes; "all threads" is rayon's
-//! default pool size. Runs the monitor stops are recorded with the reason and not repeated.
+//! default pool size. Runs the monitor stops are recorded with the reason and not repeated;
+//! a run whose scene cannot be built (a periodic axis shorter than twice the kernel's reach
+//! at that resolution, say) is recorded `invalid:` with the scene's own message.
+//!
+//! A scene is built and stepped in the dimension its file states (`dimension`, 2 or 3): one
+//! generic step loop, `run_once` choosing `D`.
 
 use super::case::Observer;
 use super::metric::Errors;
@@ -37,8 +42,22 @@ fn pool(threads: usize) -> Result<rayon::ThreadPool, String> {
         .map_err(|e| format!("cannot start a thread pool: {e}"))
 }
 
-/// Builds, steps and measures `spec` once on `threads` threads (0: all).
+/// Builds, steps and measures `spec` once on `threads` threads (0: all), in the dimension
+/// the scene states (`Err` for one other than 2 or 3, or a scene that cannot be built).
 fn run_once(run: &Run, spec: &SceneSpec, threads: usize) -> Result<Timed, String> {
+    match spec.dimension().map_err(|e| e.to_string())? {
+        2 => run_once_in::<2>(run, spec, threads),
+        3 => run_once_in::<3>(run, spec, threads),
+        d => Err(format!("key `dimension`: must be 2 or 3, got {d}")),
+    }
+}
+
+/// [`run_once`] in `D` dimensions.
+fn run_once_in<const D: usize>(
+    run: &Run,
+    spec: &SceneSpec,
+    threads: usize,
+) -> Result<Timed, String> {
     let pool = pool(threads)?;
     let threads = pool.current_num_threads();
     pool.install(|| {
@@ -48,10 +67,10 @@ fn run_once(run: &Run, spec: &SceneSpec, threads: usize) -> Result<Timed, String
         } else {
             ThreadsSpec::Parallel
         };
-        let mut scene = spec.build().map_err(|e| e.to_string())?;
-        let mut observer: Box<dyn Observer> = (run.case.observer)(&scene);
+        let mut scene = spec.build_in::<D>().map_err(|e| e.to_string())?;
+        let mut observer: Box<dyn Observer<D>> = run.case.observer(&scene)?;
         let t_end = spec.run.end_time;
-        let unit = (run.case.time_unit)(&spec);
+        let unit = run.case.time_unit(&spec);
         let sim = &mut scene.sim;
         observer.sample(sim);
         let mut wall = Duration::ZERO;
@@ -67,7 +86,7 @@ fn run_once(run: &Run, spec: &SceneSpec, threads: usize) -> Result<Timed, String
                     status = format!(
                         "stopped: {} at {} = {:.4}",
                         report.check,
-                        run.case.time_label,
+                        run.case.time_label(),
                         report.time / unit
                     );
                     break;
@@ -202,17 +221,14 @@ pub fn measure(plan: &StudyPlan, run: &Run) -> Row {
 
 /// An estimate of a run's cost, to weigh the progress bar: particles times the steps the
 /// initial time step implies, times the timed runs (a one-thread run counted as
-/// `threads_all^0.8` of an all-threads one).
+/// `threads_all^0.8` of an all-threads one). 0 for a run that cannot be built.
 fn estimated_cost(plan: &StudyPlan, run: &Run) -> f64 {
     let Ok(spec) = &run.spec else { return 0.0 };
-    let Ok(scene) = spec.build() else { return 0.0 };
-    let dt = scene
-        .sim
-        .config
-        .timestep
-        .dt(&scene.sim.dt_limits())
-        .max(1e-300);
-    let steps = (spec.run.end_time / dt).max(1.0);
+    let per_run = match spec.dimension {
+        2 => particle_steps_in::<2>(spec),
+        3 => particle_steps_in::<3>(spec),
+        _ => None,
+    };
     let all = rayon::current_num_threads() as f64;
     let runs: f64 = plan
         .threads
@@ -220,7 +236,21 @@ fn estimated_cost(plan: &StudyPlan, run: &Run) -> f64 {
         .map(|&t| if t == 1 { all.powf(0.8) } else { 1.0 })
         .sum::<f64>()
         * plan.repeats as f64;
-    scene.sim.particles.len() as f64 * steps * runs
+    per_run.unwrap_or(0.0) * runs
+}
+
+/// Particles times the steps to `spec`'s end time at its initial time step, in `D`
+/// dimensions (`None` when the scene cannot be built).
+fn particle_steps_in<const D: usize>(spec: &SceneSpec) -> Option<f64> {
+    let scene = spec.build_in::<D>().ok()?;
+    let dt = scene
+        .sim
+        .config
+        .timestep
+        .dt(&scene.sim.dt_limits())
+        .max(1e-300);
+    let steps = (spec.run.end_time / dt).max(1.0);
+    Some(scene.sim.particles.len() as f64 * steps)
 }
 
 /// How a study reports its progress.

@@ -1,5 +1,6 @@
 //! The `sph` program end to end: a bad scene is refused before anything is written, a short
-//! Taylor–Green run writes every output file, and `sph study recommend` reads a study.
+//! Taylor–Green run writes every output file, `sph study recommend` reads a study and
+//! `sph study --plan` names the plan.
 
 use std::path::PathBuf;
 use std::process::{Command, Output};
@@ -265,6 +266,53 @@ fn study_recommend_reads_a_study_and_refuses_bad_arguments() {
         text(&bad)
     );
     assert!(!out.exists(), "nothing may be written for a bad --cases");
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn study_plans_are_chosen_by_name_and_an_unknown_one_is_refused() {
+    let text = |o: &Output| {
+        format!(
+            "{}{}",
+            String::from_utf8_lossy(&o.stdout),
+            String::from_utf8_lossy(&o.stderr)
+        )
+    };
+    let dir = temp_dir("study-plan");
+    let out = dir.join("out");
+    let out = out.to_str().unwrap();
+    let unknown = sph(&["study", "--plan", "3D", "--out", out]);
+    assert_eq!(unknown.status.code(), Some(2), "{}", text(&unknown));
+    assert!(
+        text(&unknown).contains("unknown plan `3D`; did you mean `3d`? (known: quick, full, 3d)"),
+        "{}",
+        text(&unknown)
+    );
+    // The 3d plan has the 3D cases only; --quick with --plan names two plans.
+    let two_d = sph(&[
+        "study",
+        "--plan",
+        "3d",
+        "--cases",
+        "dam_break",
+        "--out",
+        out,
+    ]);
+    assert_eq!(two_d.status.code(), Some(2), "{}", text(&two_d));
+    assert!(
+        text(&two_d).contains("unknown case `dam_break`")
+            && text(&two_d).contains(
+                "(known: taylor_green_3d, poiseuille_3d, hydrostatic_tank_3d, dam_break_3d)"
+            ),
+        "{}",
+        text(&two_d)
+    );
+    let both = sph(&["study", "--quick", "--plan", "3d", "--out", out]);
+    assert_eq!(both.status.code(), Some(2), "{}", text(&both));
+    assert!(
+        !dir.join("out").exists(),
+        "nothing may be written for a bad plan"
+    );
     std::fs::remove_dir_all(&dir).ok();
 }
 

@@ -4,7 +4,7 @@ use sph::study::plan::*;
 
 #[test]
 fn every_run_of_the_shipped_plans_is_a_valid_scene() {
-    for plan in [StudyPlan::quick(), StudyPlan::full()] {
+    for plan in [StudyPlan::quick(), StudyPlan::full(), StudyPlan::three_d()] {
         for run in plan.runs() {
             let spec = run
                 .spec
@@ -60,4 +60,28 @@ fn unknown_cases_are_named() {
         .only_cases(&["poiseuille".into()])
         .unwrap();
     assert_eq!(p.cases.len(), 1);
+}
+
+#[test]
+fn every_level_of_the_3d_plan_builds_its_periodic_axes_included() {
+    // A periodic axis must be a whole number of spacings and at least twice the kernel's
+    // reach; the plan's levels are chosen so (the runner would record `invalid:` otherwise).
+    let plan = StudyPlan::three_d();
+    let runs = plan.runs();
+    assert!(runs.iter().all(|r| r.case.dimension == 3));
+    for run in &runs {
+        let spec = run.spec.as_ref().unwrap();
+        assert_eq!(spec.dimension, 3);
+        if let Err(e) = spec.build_3d() {
+            panic!("{} {} @ {}: {e}", run.case.name, run.config, run.level);
+        }
+    }
+}
+
+#[test]
+fn plans_are_found_by_name() {
+    for name in PLAN_NAMES {
+        assert_eq!(StudyPlan::named(name).unwrap().name, *name);
+    }
+    assert!(StudyPlan::named("2d").is_none());
 }
