@@ -15,11 +15,14 @@
 //!   fluid's mechanical energy;
 //! - [`simulation`]: all of the above, one step at a time;
 //! - [`output`]: ParaView (`.vtu`/`.pvd`) files;
-//! - [`lattice`]: particle blocks and wall layers for building scenes.
+//! - [`lattice`]: particle blocks and wall layers for building scenes;
+//! - [`decomposition`]: ranks owning Morton ranges of cells, balanced by particle count, and
+//!   each rank's halo (for runs over several processes).
 
 pub mod body_force;
 pub mod boundary;
 pub mod connectivity;
+pub mod decomposition;
 pub mod domain;
 pub mod effects;
 pub mod energy;
