@@ -17,7 +17,8 @@
 //! - [`output`]: ParaView (`.vtu`/`.pvd`) files;
 //! - [`lattice`]: particle blocks and wall layers for building scenes;
 //! - [`decomposition`]: ranks owning Morton ranges of cells, balanced by particle count, and
-//!   each rank's halo (for runs over several processes).
+//!   each rank's halo (for runs over several processes); [`halo_traffic`]: what a halo
+//!   exchange sends per step, from the plan's gathers.
 
 pub mod body_force;
 pub mod boundary;
@@ -29,6 +30,7 @@ pub mod energy;
 pub mod error;
 pub mod force_field;
 pub mod free_surface;
+pub mod halo_traffic;
 pub mod integrator;
 pub mod kernel;
 pub mod lattice;

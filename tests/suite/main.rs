@@ -15,6 +15,7 @@ mod bad_scenes;
 mod bodies;
 mod body_force_time;
 mod cli;
+mod decomposition;
 mod delta_sph;
 mod density_summation;
 mod effects;
