@@ -64,32 +64,25 @@ fn check<const D: usize>(sim: &Simulation<D>, ranks: usize) -> f64 {
     selected as f64 / whole as f64
 }
 
+/// `name` at `resolution`, run `steps` steps, then checked for 2 and 4 ranks.
+fn check_scene<const D: usize>(name: &str, resolution: usize, steps: usize) {
+    let mut spec = common::scene(name);
+    spec.discretisation.resolution = resolution;
+    let mut scene = spec.build_in::<D>().unwrap();
+    for _ in 0..steps {
+        scene.sim.step().unwrap();
+    }
+    for ranks in [2, 4] {
+        let ratio = check(&scene.sim, ranks);
+        assert!(
+            ratio < 0.9,
+            "{D}D: the plan's selection is {ratio} of whole particles"
+        );
+    }
+}
+
 #[test]
 fn halos_hold_every_pair_that_crosses_a_rank_in_2d_and_3d() {
-    let mut spec = common::scene("dam_break");
-    spec.discretisation.resolution = 20;
-    let mut scene = spec.build().unwrap();
-    for _ in 0..200 {
-        scene.sim.step().unwrap();
-    }
-    for ranks in [2, 4] {
-        let ratio = check(&scene.sim, ranks);
-        assert!(
-            ratio < 0.9,
-            "2D: the plan's selection is {ratio} of whole particles"
-        );
-    }
-    let mut spec = common::scene("dam_break_3d");
-    spec.discretisation.resolution = 8;
-    let mut scene = spec.build_3d().unwrap();
-    for _ in 0..100 {
-        scene.sim.step().unwrap();
-    }
-    for ranks in [2, 4] {
-        let ratio = check(&scene.sim, ranks);
-        assert!(
-            ratio < 0.9,
-            "3D: the plan's selection is {ratio} of whole particles"
-        );
-    }
+    check_scene::<2>("dam_break", 20, 200);
+    check_scene::<3>("dam_break_3d", 8, 100);
 }

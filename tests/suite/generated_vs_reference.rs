@@ -177,34 +177,44 @@ fn a_mismatched_reference_is_detected() {
     assert!(report.drho > 1e-6, "{report}");
 }
 
-#[test]
-fn dam_break_positions_agree_over_200_steps() {
+/// `spec` run `steps` steps by the hand-written loop reference and by the generated scheme,
+/// in `D` dimensions: the largest position difference relative to the largest position,
+/// and the largest displacement of the loop run from the start.
+fn loop_against_generated<const D: usize>(
+    spec: &sph::scenes::spec::SceneSpec,
+    steps: usize,
+) -> (f64, f64) {
     use sph::scenes::spec::Implementation;
+    let start = spec.build_in::<D>().unwrap().sim.particles.x;
     let mut runs = Vec::new();
     for implementation in [Implementation::Loop, Implementation::Generated] {
-        let mut spec = common::scene("dam_break");
+        let mut spec = spec.clone();
         spec.scheme.implementation = implementation;
-        let mut scene = spec.build().unwrap();
-        for _ in 0..200 {
+        let mut scene = spec.build_in::<D>().unwrap_or_else(|e| panic!("{e}"));
+        for _ in 0..steps {
             scene.sim.step().unwrap();
         }
-        runs.push(scene.sim.particles);
+        runs.push(scene.sim.particles.x);
     }
-    let (a, b) = (&runs[0], &runs[1]);
-    let scale = a.x.iter().map(|x| x.norm()).fold(0.0, f64::max);
-    let diff =
-        a.x.iter()
-            .zip(&b.x)
+    let largest = |a: &[sph_runtime::Vector<D>], b: &[sph_runtime::Vector<D>]| {
+        a.iter()
+            .zip(b)
             .map(|(x, y)| (x - y).norm())
-            .fold(0.0, f64::max);
-    let moved =
-        a.x.iter()
-            .zip(&common::scene("dam_break").build().unwrap().sim.particles.x)
-            .map(|(x, y)| (x - y).norm())
-            .fold(0.0, f64::max);
-    println!("dam break, 200 steps: generated vs loop positions differ by {:.3e} relative (largest displacement {moved:.3e})", diff / scale);
+            .fold(0.0, f64::max)
+    };
+    let scale = runs[0].iter().map(|x| x.norm()).fold(0.0, f64::max);
+    (
+        largest(&runs[0], &runs[1]) / scale,
+        largest(&runs[0], &start),
+    )
+}
+
+#[test]
+fn dam_break_positions_agree_over_200_steps() {
+    let (diff, moved) = loop_against_generated::<2>(&common::scene("dam_break"), 200);
+    println!("dam break, 200 steps: generated vs loop positions differ by {diff:.3e} relative (largest displacement {moved:.3e})");
     assert!(moved > 1e-4, "the particles must have moved");
-    assert!(diff / scale < 1e-9);
+    assert!(diff < 1e-9);
 }
 
 /// The 3D tank (`scenes/hydrostatic_tank_3d.toml`, H/dx = 8) run by the hand-written loop
@@ -212,27 +222,10 @@ fn dam_break_positions_agree_over_200_steps() {
 /// positions agree to 1e-9 relative.
 #[test]
 fn the_3d_tank_positions_agree_over_100_steps() {
-    use sph::scenes::spec::Implementation;
-    let mut runs = Vec::new();
-    for implementation in [Implementation::Loop, Implementation::Generated] {
-        let mut spec = common::scene("hydrostatic_tank_3d");
-        spec.discretisation.resolution = 8;
-        spec.scheme.implementation = implementation;
-        let mut scene = spec.build_3d().unwrap_or_else(|e| panic!("{e}"));
-        for _ in 0..100 {
-            scene.sim.step().unwrap();
-        }
-        runs.push(scene.sim.particles);
-    }
-    let (a, b) = (&runs[0], &runs[1]);
-    let scale = a.x.iter().map(|x| x.norm()).fold(0.0, f64::max);
-    let diff =
-        a.x.iter()
-            .zip(&b.x)
-            .map(|(x, y)| (x - y).norm())
-            .fold(0.0, f64::max);
-    let speed = a.u.iter().map(|u| u.norm()).fold(0.0, f64::max);
-    println!("3D tank, 100 steps: generated vs loop positions differ by {:.3e} relative (largest speed {speed:.3e} m/s)", diff / scale);
-    assert!(speed > 1e-6, "the particles must have moved");
-    assert!(diff / scale < 1e-9);
+    let mut spec = common::scene("hydrostatic_tank_3d");
+    spec.discretisation.resolution = 8;
+    let (diff, moved) = loop_against_generated::<3>(&spec, 100);
+    println!("3D tank, 100 steps: generated vs loop positions differ by {diff:.3e} relative (largest displacement {moved:.3e} m)");
+    assert!(moved > 1e-6, "the particles must have moved");
+    assert!(diff < 1e-9);
 }

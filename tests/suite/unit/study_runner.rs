@@ -21,22 +21,18 @@ fn a_3d_level_that_breaks_a_periodic_axis_is_recorded_invalid() {
         threads: vec![1],
     };
     let runs = plan.runs();
-    let short = measure(&plan, &runs[0]);
-    assert!(
-        short.status.starts_with("invalid: ")
-            && short.status.contains("periodic axis 2")
-            && short.status.contains("twice the interaction radius"),
-        "{}",
-        short.status
-    );
-    let ragged = measure(&plan, &runs[1]);
-    assert!(
-        ragged.status.starts_with("invalid: ")
-            && ragged.status.contains("periodic axis 2")
-            && ragged.status.contains("multiples of dx"),
-        "{}",
-        ragged.status
-    );
+    let [short, ragged] =
+        [(0, "twice the interaction radius"), (1, "multiples of dx")].map(|(k, why)| {
+            let row = measure(&plan, &runs[k]);
+            assert!(
+                row.status.starts_with("invalid: ")
+                    && row.status.contains("periodic axis 2")
+                    && row.status.contains(why),
+                "{}",
+                row.status
+            );
+            row
+        });
     for row in [&short, &ragged] {
         assert_eq!(
             (row.case.as_str(), row.error, row.steps),
