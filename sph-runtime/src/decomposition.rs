@@ -117,9 +117,28 @@ impl<const D: usize> Decomposition<D> {
     /// in a stencil cell of a cell holding one of `rank`'s particles.
     pub fn halo(&self, x: &[Vector<D>], rank: usize) -> Vec<usize> {
         let cells: Vec<usize> = x.iter().map(|p| self.grid.cell(p)).collect();
+        self.halo_of(x, &cells, &self.owners(x), rank)
+    }
+
+    /// [`Decomposition::halo`] of every rank, the cells and owners found once.
+    pub fn halos(&self, x: &[Vector<D>]) -> Vec<Vec<usize>> {
+        let cells: Vec<usize> = x.iter().map(|p| self.grid.cell(p)).collect();
         let owners = self.owners(x);
+        (0..self.ranks())
+            .map(|rank| self.halo_of(x, &cells, &owners, rank))
+            .collect()
+    }
+
+    /// The halo of `rank`, given each particle's cell and owner.
+    fn halo_of(
+        &self,
+        x: &[Vector<D>],
+        cells: &[usize],
+        owners: &[usize],
+        rank: usize,
+    ) -> Vec<usize> {
         let mut near = vec![false; self.grid.len()];
-        for (p, _) in x.iter().zip(&owners).filter(|(_, &o)| o == rank) {
+        for (p, _) in x.iter().zip(owners).filter(|(_, &o)| o == rank) {
             self.grid
                 .for_each_stencil_cell(&self.grid.coords(p), |s| near[s] = true);
         }

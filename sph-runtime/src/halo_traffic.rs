@@ -54,16 +54,16 @@ pub fn halo_traffic<const D: usize>(
     let counts = decomposition.counts(&p.x);
     let selected = selected_particle_bytes(plan);
     let whole = whole_particle_bytes(p) * plan.passes.len();
-    (0..decomposition.ranks())
-        .map(|rank| {
-            let halo = decomposition.halo(&p.x, rank).len();
-            HaloTraffic {
-                rank,
-                owned: counts[rank],
-                halo,
-                selected_bytes: halo * selected,
-                whole_bytes: halo * whole,
-            }
+    decomposition
+        .halos(&p.x)
+        .iter()
+        .enumerate()
+        .map(|(rank, halo)| HaloTraffic {
+            rank,
+            owned: counts[rank],
+            halo: halo.len(),
+            selected_bytes: halo.len() * selected,
+            whole_bytes: halo.len() * whole,
         })
         .collect()
 }

@@ -27,7 +27,7 @@ fn check<const D: usize>(sim: &Simulation<D>, ranks: usize) -> f64 {
     let p = &sim.particles;
     let d = Decomposition::balanced(&p.x, &sim.domain, reach(sim), ranks);
     let owners = d.owners(&p.x);
-    let halos: Vec<Vec<usize>> = (0..ranks).map(|r| d.halo(&p.x, r)).collect();
+    let halos = d.halos(&p.x);
     let mut crossing = 0;
     for (i, j) in sim.pairs().iter() {
         let r = owners[i];
