@@ -479,7 +479,8 @@ impl SceneSpec {
 
     /// Checks every value and builds a 2D scene with the scheme `[scheme]` names. Nothing is
     /// written anywhere. Warnings (see [`effects`]) are in [`Scene::warnings`]. A 3D scene
-    /// is built by [`SceneSpec::build_3d`], either by [`SceneSpec::build_in`].
+    /// is built by [`SceneSpec::build_3d`]; code generic in the dimension calls
+    /// [`SceneSpec::build_in`].
     pub fn build(&self) -> Result<Scene, SceneError> {
         self.build_in::<2>()
     }
