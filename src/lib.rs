@@ -10,6 +10,8 @@
 //! - [`study`]: what accuracy costs in time, measured on the scenes with a known answer;
 //! - `plot`: the pictures (frames, diagnostics, study plots; feature `plots`);
 //! - [`data`]: the reference data the scenes are compared with;
+//! - [`distributed`]: a simulation run over several ranks (threads here, processes under
+//!   `mpirun`);
 //! - `cli`: the `sph` program (feature `cli`, on by default: without it, `default-features =
 //!   false`, the library compiles neither clap, indicatif nor plotters).
 
@@ -21,6 +23,7 @@ pub mod check;
 #[cfg(feature = "cli")]
 pub mod cli;
 pub mod data;
+pub mod distributed;
 pub mod error;
 pub mod expr;
 pub mod format;

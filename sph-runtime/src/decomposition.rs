@@ -46,26 +46,89 @@ pub struct Decomposition<const D: usize> {
     grid: CellGrid<D>,
     /// `splits[r]..splits[r + 1]` are rank `r`'s keys (`splits[0] = 0`, the last `u64::MAX`).
     splits: Vec<u64>,
+    /// The owner of each cell (by linear index).
+    cell_owner: Vec<u32>,
+}
+
+/// The distinct keys of `sorted` (ascending) with how often each occurs.
+pub fn key_counts(sorted: &[u64]) -> Vec<(u64, usize)> {
+    let mut out: Vec<(u64, usize)> = Vec::new();
+    for &k in sorted {
+        match out.last_mut() {
+            Some((last, n)) if *last == k => *n += 1,
+            _ => out.push((k, 1)),
+        }
+    }
+    out
+}
+
+/// The rank whose key range `splits` holds `key`.
+fn owner_in(splits: &[u64], key: u64) -> usize {
+    let ranks = splits.len() - 1;
+    splits
+        .partition_point(|&s| s <= key)
+        .saturating_sub(1)
+        .min(ranks - 1)
 }
 
 impl<const D: usize> Decomposition<D> {
     /// The decomposition of the particles at `x` in `domain` over `ranks` ranks (at least 1),
     /// with cells of edge at least `reach`, balanced by particle count.
     pub fn balanced(x: &[Vector<D>], domain: &Domain<D>, reach: f64, ranks: usize) -> Self {
-        let ranks = ranks.max(1);
         let grid = CellGrid::new(domain, reach);
         let mut keys: Vec<u64> = x.iter().map(|p| morton(&grid.coords(p))).collect();
         keys.sort_unstable();
-        let n = keys.len();
+        Self::from_key_counts(grid, &key_counts(&keys), ranks)
+    }
+
+    /// The decomposition balanced over the particle count per cell key `counts` (sorted by
+    /// key, keys distinct; see [`key_counts`]): what ranks that each hold some of the
+    /// particles compute from the union of their counts, equal to [`Self::balanced`] of all
+    /// the particles.
+    pub fn from_key_counts(grid: CellGrid<D>, counts: &[(u64, usize)], ranks: usize) -> Self {
+        let ranks = ranks.max(1);
+        let n: usize = counts.iter().map(|c| c.1).sum();
         let mut splits = Vec::with_capacity(ranks + 1);
         splits.push(0);
+        // `seen` particles lie in the keys before `counts[k]`.
+        let (mut k, mut seen) = (0, 0);
         for r in 1..ranks {
             let at = (r * n).div_ceil(ranks);
-            let split = keys.get(at).copied().unwrap_or(u64::MAX);
+            while k < counts.len() && seen + counts[k].1 <= at {
+                seen += counts[k].1;
+                k += 1;
+            }
+            let split = counts.get(k).map_or(u64::MAX, |c| c.0);
             splits.push(split.max(*splits.last().unwrap()));
         }
         splits.push(u64::MAX);
-        Self { grid, splits }
+        let cell_owner = (0..grid.len())
+            .map(|c| owner_in(&splits, morton(&grid.coords_of(c))) as u32)
+            .collect();
+        Self {
+            grid,
+            splits,
+            cell_owner,
+        }
+    }
+
+    /// The cell grid the decomposition cuts.
+    pub fn grid(&self) -> &CellGrid<D> {
+        &self.grid
+    }
+
+    /// The ranks other than `rank` that own a cell of the stencil around the cell holding
+    /// `x` (ascending): the ranks whose halo a particle of `rank` at `x` is in.
+    pub fn ranks_near(&self, x: &Vector<D>, rank: usize) -> Vec<usize> {
+        let mut near = Vec::new();
+        self.grid.for_each_stencil_cell(&self.grid.coords(x), |s| {
+            let o = self.cell_owner[s] as usize;
+            if o != rank && !near.contains(&o) {
+                near.push(o);
+            }
+        });
+        near.sort_unstable();
+        near
     }
 
     /// The number of ranks.
@@ -78,15 +141,9 @@ impl<const D: usize> Decomposition<D> {
         morton(&self.grid.coords(x))
     }
 
-    /// The rank owning the key `key`.
-    fn owner_of_key(&self, key: u64) -> usize {
-        let r = self.splits.partition_point(|&s| s <= key);
-        r.saturating_sub(1).min(self.ranks() - 1)
-    }
-
     /// The rank owning a particle at `x`.
     pub fn owner(&self, x: &Vector<D>) -> usize {
-        self.owner_of_key(self.key(x))
+        self.cell_owner[self.grid.cell(x)] as usize
     }
 
     /// The owner of every particle.

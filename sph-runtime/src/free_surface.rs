@@ -55,6 +55,15 @@ impl SurfaceClass {
             SurfaceClass::Surface => 2,
         }
     }
+
+    /// The class of a [`Self::code`] (any code above 2 is the surface).
+    pub fn from_code(code: u8) -> Self {
+        match code {
+            0 => SurfaceClass::Interior,
+            1 => SurfaceClass::NearSurface,
+            _ => SurfaceClass::Surface,
+        }
+    }
 }
 
 /// The classification thresholds on `lambda`.

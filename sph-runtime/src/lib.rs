@@ -18,7 +18,9 @@
 //! - [`lattice`]: particle blocks and wall layers for building scenes;
 //! - [`decomposition`]: ranks owning Morton ranges of cells, balanced by particle count, and
 //!   each rank's halo (for runs over several processes); [`halo_traffic`]: what a halo
-//!   exchange sends per step, from the plan's gathers.
+//!   exchange sends per step, from the plan's gathers; [`halo`]: what a simulation that is
+//!   one rank asks of the others, [`halo_exchange`]: migration, halo copies and rebalancing
+//!   over a [`transport`] (MPI, or threads of one process).
 
 pub mod body_force;
 pub mod boundary;
@@ -30,6 +32,8 @@ pub mod energy;
 pub mod error;
 pub mod force_field;
 pub mod free_surface;
+pub mod halo;
+pub mod halo_exchange;
 pub mod halo_traffic;
 pub mod integrator;
 pub mod kernel;
@@ -47,6 +51,7 @@ pub mod shifting;
 pub mod simulation;
 pub mod simulation_state;
 pub mod timestep;
+pub mod transport;
 pub mod vector;
 pub mod viscosity_alpha;
 pub mod wall_motion;

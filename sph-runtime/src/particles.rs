@@ -1,9 +1,10 @@
 //! Structure-of-arrays particle storage.
 //!
-//! Particles are stored in three consecutive ranges: fluid `0..n_fluid`, wall
-//! `n_fluid..n_owned`, and halo copies `n_owned..len` (copies of particles owned elsewhere,
-//! kept for a future domain decomposition; no code creates them yet). Each field is one
-//! `Vec`, so a pass over the pair list streams only the fields it reads.
+//! Particles are stored in consecutive ranges: fluid `0..n_fluid`, then walls
+//! `n_fluid..n_owned` (`n_owned` is the length). A rank of a run over several processes
+//! stores its halo copies inside the same two ranges, each sorted by global id, and knows
+//! which are its own from its [`crate::halo::Halo`] (see there why). Each field is one `Vec`,
+//! so a pass over the pair list streams only the fields it reads.
 //!
 //! Built-in fields: position `x`, velocity `u`, ghost velocity `ug` (the velocity a wall
 //! particle shows to the viscous term; equal to `u` for fluid particles, see
@@ -105,6 +106,13 @@ impl<const D: usize> Particles<D> {
             s.id.push(s.id.len() as u64);
         }
         s
+    }
+
+    /// Declares the first `n_fluid` stored particles fluid and the rest walls, all owned
+    /// (after a halo exchange has filled the columns: [`crate::halo_exchange`]).
+    pub(crate) fn set_fluid_count(&mut self, n_fluid: usize) {
+        self.n_fluid = n_fluid;
+        self.n_owned = self.len();
     }
 
     /// Makes sure there are `columns` auxiliary columns, each as long as the particle set

@@ -168,6 +168,8 @@ pub struct AfterStepContext<'a, const D: usize> {
     pub dt: f64,
     /// The initial particle spacing.
     pub spacing: f64,
+    /// The largest fluid speed after the step, `u_max` (of all ranks, in a distributed run).
+    pub max_speed: f64,
 }
 
 /// A WCSPH scheme: rates from particles and pairs, plus its equation of state.

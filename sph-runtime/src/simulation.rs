@@ -20,6 +20,7 @@ use crate::boundary::{self, BoundaryContext, WallModel};
 use crate::domain::Domain;
 use crate::error::Error;
 use crate::force_field::ForceField;
+use crate::halo::{Copies, Field, Halo, Local};
 use crate::integrator::{Integrator, Stepper};
 use crate::kernel::{Kernel, SmoothingKernel};
 use crate::monitor::{
@@ -121,6 +122,9 @@ pub struct Simulation<const D: usize> {
     profile: StepProfile,
     /// The pair passes of each rate set: what [`StepProfile::pair_evaluations`] counts.
     rate_passes: RatePasses,
+    /// The other ranks, when this simulation is one rank of a run over several processes
+    /// ([`Self::distribute`]).
+    halo: Option<Box<dyn Halo<D>>>,
 }
 
 impl<const D: usize> Simulation<D> {
@@ -168,6 +172,7 @@ impl<const D: usize> Simulation<D> {
             pairs_stale: true,
             pending_dt: 0.0,
             drifted: false,
+            halo: None,
         };
         sim.evaluate(RateSet::All);
         sim.monitor.maybe_set_energy_reference(
@@ -183,6 +188,86 @@ impl<const D: usize> Simulation<D> {
             0,
         );
         Ok(sim)
+    }
+
+    /// Makes this simulation, as set up in one process with every particle, one rank of a
+    /// run over several: it keeps the particles `halo` says this rank owns and the copies of
+    /// its neighbours' it needs (see [`crate::halo`]), and from then on steps with the other
+    /// ranks, each step equal bit for bit to the single-process run's (the module docs say
+    /// why). Every rank calls it on the same state.
+    ///
+    /// `Err` for what a run over ranks does not carry yet: moving walls, per-wall slip
+    /// conditions, and the energy-growth check (a sum over the fluid).
+    pub fn distribute(mut self, halo: Box<dyn Halo<D>>) -> Result<Self, Error> {
+        let unsupported = if !self.config.moving_walls.is_empty() {
+            Some("moving walls")
+        } else if !self.config.free_slip.is_empty() {
+            Some("free-slip walls")
+        } else if self.config.monitor.max_energy_growth.is_some() {
+            Some("the monitor's energy-growth check")
+        } else {
+            None
+        };
+        if let Some(what) = unsupported {
+            return Err(Error::Distributed(format!(
+                "{what} are not carried over ranks yet; run it in one process"
+            )));
+        }
+        self.halo = Some(halo);
+        self.redistribute(true);
+        Ok(self)
+    }
+
+    /// The other ranks, when this simulation is one rank of several.
+    pub fn halo(&self) -> Option<&dyn Halo<D>> {
+        self.halo.as_deref()
+    }
+
+    /// Per stored particle: true for those this process owns (all but halo copies).
+    pub fn owned(&self) -> Vec<bool> {
+        match &self.halo {
+            Some(h) => h.owned().to_vec(),
+            None => vec![true; self.particles.len()],
+        }
+    }
+
+    /// Migration and a new halo when the halo says they are due (or `force`); the pair list
+    /// is then found afresh.
+    fn redistribute(&mut self, force: bool) {
+        let Some(halo) = self.halo.as_mut() else {
+            return;
+        };
+        let changed = halo.redistribute(
+            Local {
+                particles: &mut self.particles,
+                rates: &mut self.rates,
+                surface: &mut self.surface_classes,
+            },
+            force,
+        );
+        if changed {
+            self.search = make_search(self.config.search, self.kernel.support(), self.config.exec);
+            self.pairs = PairList::default();
+            self.update_pairs();
+            if self.last_good_step == self.step {
+                self.last_good.clone_from(&self.particles);
+            }
+        }
+    }
+
+    /// Copies the owners' `fields` over the halo copies (nothing in one process).
+    fn copy_halo(&mut self, fields: &[Field], copies: Copies) {
+        if let Some(halo) = self.halo.as_mut() {
+            halo.copy_fields(&mut self.particles, fields, copies);
+        }
+    }
+
+    /// The largest `value` over all ranks (`value` in one process).
+    fn global_max(&mut self, value: f64) -> f64 {
+        match self.halo.as_mut() {
+            Some(halo) => halo.max(value),
+            None => value,
+        }
     }
 
     /// Simulated time.
@@ -367,6 +452,27 @@ impl<const D: usize> Simulation<D> {
         )
     }
 
+    /// [`Self::dt_limits`] with the top speed and acceleration of every rank.
+    fn step_limits(&mut self) -> DtLimits {
+        if self.halo.is_none() {
+            return self.dt_limits();
+        }
+        let p = &self.particles;
+        let accel = p
+            .fluid()
+            .map(|i| self.rates.du[i].norm())
+            .fold(0.0, f64::max);
+        let speed = p.max_speed();
+        let (speed, accel) = (self.global_max(speed), self.global_max(accel));
+        self.config.timestep.limits(
+            self.kernel.h(),
+            self.scheme.sound_speed(),
+            self.scheme.kinematic_viscosity(),
+            speed,
+            accel,
+        )
+    }
+
     /// Where the steps' wall time went since the simulation was set up or the profile last
     /// reset (`sph bench` prints it).
     pub fn profile(&self) -> &StepProfile {
@@ -388,7 +494,8 @@ impl<const D: usize> Simulation<D> {
     }
 
     fn step_untimed(&mut self) -> Result<StepInfo, Box<MonitorReport>> {
-        let limits = self.dt_limits();
+        self.redistribute(false);
+        let limits = self.step_limits();
         let dt = self.config.timestep.dt(&limits);
         if self.config.monitor.cfl && monitor::cfl::exceeds(dt, &limits) {
             let v = self.cfl_violation(dt, limits);
@@ -401,7 +508,12 @@ impl<const D: usize> Simulation<D> {
         self.pending_dt = dt;
         self.config.integrator.advance(self, dt);
         let after = Stopwatch::start();
-        if let Some(shifting) = self.config.shifting {
+        if let Some(mut shifting) = self.config.shifting {
+            if self.halo.is_some() && shifting.velocity_scale.is_none() {
+                // The velocity scale is the fluid's top speed, that of every rank.
+                let top = self.particles.max_speed();
+                shifting.velocity_scale = Some(self.global_max(top));
+            }
             shifting.apply(
                 &mut self.particles,
                 &self.pairs,
@@ -412,7 +524,22 @@ impl<const D: usize> Simulation<D> {
                 self.config.exec,
                 &mut self.surface_classes,
             );
+            if let Some(halo) = self.halo.as_mut() {
+                let moved: &[Field] = if shifting.correct_density {
+                    &[Field::Position, Field::Density]
+                } else {
+                    &[Field::Position]
+                };
+                halo.copy_fields(&mut self.particles, moved, Copies::Fluid);
+                halo.copy_classes(&mut self.surface_classes);
+            }
         }
+        let max_speed = if self.scheme.moves_after_step() {
+            let local = self.particles.max_speed();
+            self.global_max(local)
+        } else {
+            0.0
+        };
         self.scheme.after_step(&mut AfterStepContext {
             particles: &mut self.particles,
             pairs: &self.pairs,
@@ -420,7 +547,11 @@ impl<const D: usize> Simulation<D> {
             exec: self.config.exec,
             dt,
             spacing: self.config.spacing,
+            max_speed,
         });
+        if self.scheme.moves_after_step() {
+            self.copy_halo(&[Field::Position], Copies::Fluid);
+        }
         after.stop(&mut self.profile.after_step);
         // The corrections moved the particles after the pair list was made for them: bring
         // it up to date now, so that the next step's first evaluation (kick-drift-kick's
@@ -511,7 +642,22 @@ impl<const D: usize> Simulation<D> {
             closest_r2: (self.rates.min_r2.len() == self.particles.len())
                 .then_some(self.rates.min_r2.as_slice()),
         };
-        self.monitor.check(&self.config.monitor, &input)?;
+        let checked = self.monitor.check(&self.config.monitor, &input);
+        if let Some(halo) = self.halo.as_mut() {
+            // Every rank stops when one does.
+            let code = checked.as_ref().err().map(|r| r.check.index());
+            if let (Some((rank, code)), Ok(())) = (halo.first(code), &checked) {
+                let check = monitor::Check::ALL[code as usize];
+                return Err(Box::new(MonitorReport::on_another_rank(
+                    check,
+                    rank,
+                    self.step,
+                    self.time,
+                    self.last_good_step,
+                )));
+            }
+        }
+        checked?;
         self.last_good.clone_from(&self.particles);
         self.last_good_step = self.step;
         Ok(())
@@ -610,6 +756,9 @@ impl<const D: usize> Stepper for Simulation<D> {
                 exec: self.config.exec,
             };
             self.scheme.update_fields(&mut fctx);
+            if self.rate_passes.fields {
+                self.copy_halo(&[Field::Density, Field::Aux], Copies::All);
+            }
             self.equation_of_state();
             fields.stop(&mut self.profile.fields);
             let walls = Stopwatch::start();
@@ -624,6 +773,10 @@ impl<const D: usize> Stepper for Simulation<D> {
                 exec: self.config.exec,
             };
             boundary::apply(self.config.walls, &mut self.particles, &ctx);
+            self.copy_halo(
+                &[Field::Density, Field::Pressure, Field::GhostVelocity],
+                Copies::Walls,
+            );
             walls.stop(&mut self.profile.walls);
         }
         self.rates.reset(self.particles.len(), set);
@@ -639,6 +792,9 @@ impl<const D: usize> Stepper for Simulation<D> {
         };
         let rates = Stopwatch::start();
         self.scheme.rates(&ctx, &mut self.rates);
+        if let Some(halo) = self.halo.as_mut() {
+            halo.copy_rates(&mut self.rates, set);
+        }
         rates.stop(&mut self.profile.rates);
         self.profile.pair_evaluations += self.rate_passes.of_set(set) * self.pairs.len() as u64;
         if let (Some(field), true) = (&self.config.force_field, set.momentum()) {
@@ -659,6 +815,8 @@ impl<const D: usize> Stepper for Simulation<D> {
 struct RatePasses {
     density: u64,
     momentum: u64,
+    /// `update_fields` may define fields by sums (a plan with field passes, or no plan).
+    fields: bool,
 }
 
 impl RatePasses {
@@ -667,12 +825,14 @@ impl RatePasses {
             return RatePasses {
                 density: 1,
                 momentum: 1,
+                fields: true,
             };
         };
         let count = |kind: &str| plan.passes.iter().filter(|p| p.kind == kind).count() as u64;
         RatePasses {
             density: count("density"),
             momentum: count("momentum"),
+            fields: plan.passes.iter().any(|p| p.kind.starts_with("field")),
         }
     }
 

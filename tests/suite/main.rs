@@ -18,6 +18,7 @@ mod cli;
 mod decomposition;
 mod delta_sph;
 mod density_summation;
+mod distributed;
 mod effects;
 mod generated_vs_reference;
 mod kernels;

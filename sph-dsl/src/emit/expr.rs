@@ -97,8 +97,8 @@ impl Emitter<'_> {
             Node::BodyForce => quote!(ctx.body_force),
             Node::Global(k) => match k {
                 Global::Dt => quote!(ctx.dt),
-                // Derived where it is needed: only an update that runs reads it.
-                Global::UMax => quote!(p.max_speed()),
+                // The runtime's, over every rank of a distributed run.
+                Global::UMax => quote!(ctx.max_speed),
                 Global::Dp => quote!(ctx.spacing),
                 Global::WDp => quote!(::sph::__private::runtime::kernel::SmoothingKernel::w(
                     kernel,

@@ -425,7 +425,7 @@ mod tests {
         // Every function with a row loop: the constant is bound before it, never inside it.
         let mut hoisted = Vec::new();
         for (function, constant) in [
-            ("fn after_step", "p . max_speed ()"),
+            ("fn after_step", "ctx . max_speed"),
             ("fn __rates", "self . params . rho0"),
         ] {
             for body in code.split(function).skip(1) {

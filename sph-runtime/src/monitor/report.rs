@@ -30,6 +30,21 @@ pub enum Check {
 }
 
 impl Check {
+    /// Every check, in a fixed order ([`Self::index`] is the position in it).
+    pub const ALL: [Check; 6] = [
+        Check::NonFinite,
+        Check::DensityBand,
+        Check::LeftDomain,
+        Check::PairDistance,
+        Check::EnergyGrowth,
+        Check::Cfl,
+    ];
+
+    /// The check's position in [`Self::ALL`] (what ranks send each other).
+    pub fn index(self) -> u32 {
+        Check::ALL.iter().position(|&c| c == self).unwrap_or(0) as u32
+    }
+
     /// A short name (as in `report.json`).
     pub fn name(self) -> &'static str {
         match self {
@@ -190,6 +205,34 @@ pub struct MonitorReport {
 }
 
 impl MonitorReport {
+    /// The report of a rank whose own particles passed when rank `rank` stopped the run of
+    /// all ranks by a breach of `check` (that rank's report lists the particles).
+    pub fn on_another_rank(
+        check: Check,
+        rank: usize,
+        step: u64,
+        time: f64,
+        last_good_step: u64,
+    ) -> Self {
+        Self {
+            step,
+            time,
+            check,
+            stopped: true,
+            field: Cow::Borrowed("rank"),
+            value: rank as f64,
+            reason: format!(
+                "rank {rank} found a breach of the {} check in its particles (its report lists them); this rank's passed",
+                check.name()
+            ),
+            offenders: Vec::new(),
+            offending: 0,
+            terms_at: String::new(),
+            last_good_step,
+            repeated: 0,
+        }
+    }
+
     /// Ids of the listed offenders (and their pair partners).
     pub fn flagged_ids(&self) -> Vec<u64> {
         let mut ids: Vec<u64> = self

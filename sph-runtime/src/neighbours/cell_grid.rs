@@ -97,6 +97,16 @@ impl<const D: usize> CellGrid<D> {
         idx
     }
 
+    /// Cell coordinates of a linear index (the inverse of [`CellGrid::linear`]).
+    pub fn coords_of(&self, mut idx: usize) -> [usize; D] {
+        let mut c = [0usize; D];
+        for (ca, &n) in c.iter_mut().zip(&self.n_cells) {
+            *ca = idx % n;
+            idx /= n;
+        }
+        c
+    }
+
     /// Cell (linear index) of a position.
     #[inline]
     pub fn cell(&self, x: &Vector<D>) -> usize {

@@ -1,0 +1,196 @@
+//! A run over several ranks equals the single-process run bit for bit
+//! (`sph::distributed`, `sph_runtime::halo`): the dam break (Adami walls, gravity) and the
+//! Taylor-Green vortex (periodic, shifting) after 200 steps on 2 and 4 ranks that are threads
+//! of this process, with halo rebuilds, migration and rebalancing forced often. The dam break
+//! is distributed after 1000 steps of one process, while its front runs along the floor.
+
+use crate::common;
+
+use sph::distributed::{halo_config, owned_state, run_on_threads, ParticleState};
+use sph_runtime::Simulation;
+
+/// The scene `name` at `resolution`, as one process builds it, restored to its state after
+/// `warm_up` steps (so that particles move across cells in the steps compared: the dam
+/// break's column has barely started to fall after 200 steps).
+fn build<const D: usize>(
+    name: &str,
+    resolution: usize,
+    warm_up: u64,
+) -> impl Fn() -> Simulation<D> + Sync {
+    let mut spec = common::scene(name);
+    spec.discretisation.resolution = resolution;
+    warmed(
+        move || spec.build_in::<D>().expect("the scene builds").sim,
+        warm_up,
+    )
+}
+
+/// `make`'s simulation after `warm_up` steps: stepped once here, restored in every call.
+fn warmed<const D: usize>(
+    make: impl Fn() -> Simulation<D> + Sync,
+    warm_up: u64,
+) -> impl Fn() -> Simulation<D> + Sync {
+    let mut sim = make();
+    for _ in 0..warm_up {
+        sim.step().expect("the warm-up passes its checks");
+    }
+    let state = sim.state();
+    move || {
+        let mut sim = make();
+        sim.restore(state.clone()).expect("the state restores");
+        sim
+    }
+}
+
+/// The single-process state after `steps` steps.
+fn single<const D: usize>(make: &dyn Fn() -> Simulation<D>, steps: u64) -> Vec<ParticleState<D>> {
+    let mut sim = make();
+    for _ in 0..steps {
+        sim.step()
+            .expect("the single-process run passes its checks");
+    }
+    owned_state(&sim)
+}
+
+/// Asserts every particle of `run` has the bits of `reference`'s.
+fn assert_equal<const D: usize>(
+    what: &str,
+    run: &[ParticleState<D>],
+    reference: &[ParticleState<D>],
+) {
+    assert_eq!(run.len(), reference.len(), "{what}: particle count");
+    for (a, b) in run.iter().zip(reference) {
+        assert_eq!(a.id, b.id, "{what}: ids");
+        let same = a.x == b.x
+            && a.u == b.u
+            && a.rho.to_bits() == b.rho.to_bits()
+            && a.p.to_bits() == b.p.to_bits();
+        assert!(
+            same,
+            "{what}: particle {} differs: {a:?} against {b:?}",
+            a.id
+        );
+    }
+}
+
+/// Runs `name` on 1 process and on 2 and 4 ranks: with the halo's own schedule, and with
+/// a rebuild every 10 steps and a recut every second rebuild.
+fn check_scene<const D: usize>(name: &str, resolution: usize, warm_up: u64, steps: u64) {
+    let make = build::<D>(name, resolution, warm_up);
+    let reference = single(&make, steps);
+    for ranks in [2, 4] {
+        let run = run_on_threads(ranks, &make, halo_config, steps).unwrap();
+        assert_equal(&format!("{name}, {ranks} ranks"), &run.state, &reference);
+        let forced = run_on_threads(
+            ranks,
+            &make,
+            |sim| {
+                let mut c = halo_config(sim);
+                c.rebuild_every = 10;
+                c.rebalance_every = 2;
+                c
+            },
+            steps,
+        )
+        .unwrap();
+        assert_equal(
+            &format!("{name}, {ranks} ranks, forced rebuilds"),
+            &forced.state,
+            &reference,
+        );
+        let migrated: u64 = forced.stats.iter().map(|s| s.migrated).sum();
+        let rebalances = forced.stats[0].rebalances;
+        let rebuilds = forced.stats[0].rebuilds;
+        println!(
+            "{name}, {ranks} ranks: equal bit for bit after {steps} steps; forced: {rebuilds} rebuilds, {rebalances} recuts, {migrated} particles migrated; own schedule: {} rebuilds",
+            run.stats[0].rebuilds
+        );
+        assert!(rebuilds >= steps / 10, "{name}: {rebuilds} rebuilds");
+        assert!(rebalances >= rebuilds / 2, "{name}: {rebalances} recuts");
+        assert!(migrated > 0, "{name}, {ranks} ranks: no particle migrated");
+    }
+}
+
+#[test]
+fn the_dam_break_on_two_and_four_ranks_equals_one_process() {
+    check_scene::<2>("dam_break", 20, 1000, 200);
+}
+
+#[test]
+fn the_taylor_green_vortex_on_two_and_four_ranks_equals_one_process() {
+    check_scene::<2>("taylor_green", 30, 0, 200);
+}
+
+/// Every library scheme with its optional terms on the dam break, on 3 ranks: equal to one
+/// process bit for bit (δ-SPH's gradient pass, summation density, EDAC's pressure, an
+/// after-step shifting block among them).
+#[test]
+fn every_library_scheme_on_three_ranks_equals_one_process() {
+    let mut report = Vec::new();
+    for s in sph::schemes::library() {
+        let mut spec = sph::scenes::variant::with_scheme(&common::scene("dam_break"), &s);
+        spec.discretisation.resolution = 16;
+        // The optional terms the dam break leaves off, on: sun2017's after-step shifting
+        // (scaled by the fastest speed of all ranks) and monaghan2000's artificial stress.
+        for e in s.effects.effects {
+            if ["shifting", "artificial_stress", "diffusion"].contains(&e.name) {
+                spec.scheme.set_effect(e.name, true);
+            }
+        }
+        let make = warmed(
+            move || spec.build_in::<2>().expect("the scene builds").sim,
+            300,
+        );
+        let reference = single(&make, 100);
+        match run_on_threads(3, &make, halo_config, 100) {
+            Ok(run) => {
+                let differs = run.state.len() != reference.len()
+                    || run.state.iter().zip(&reference).any(|(a, b)| a != b);
+                report.push(format!(
+                    "{}: {}",
+                    s.name,
+                    if differs { "DIFFERS" } else { "equal" }
+                ));
+            }
+            Err(e) => report.push(format!("{}: failed: {e} DIFFERS", s.name)),
+        }
+    }
+    println!("{}", report.join("\n"));
+    assert!(
+        !report.iter().any(|r| r.ends_with("DIFFERS")),
+        "{report:#?}"
+    );
+}
+
+/// The 3D dam break on 2 and 4 ranks, rebuilt every 10 steps: equal to one process bit for bit.
+#[test]
+fn the_3d_dam_break_on_two_and_four_ranks_equals_one_process() {
+    let make = build::<3>("dam_break_3d", 8, 1000);
+    let reference = single(&make, 100);
+    for ranks in [2, 4] {
+        let run = run_on_threads(
+            ranks,
+            &make,
+            |sim| {
+                let mut c = halo_config(sim);
+                c.rebuild_every = 10;
+                c.rebalance_every = 2;
+                c
+            },
+            100,
+        )
+        .unwrap();
+        assert_equal(
+            &format!("dam_break_3d, {ranks} ranks"),
+            &run.state,
+            &reference,
+        );
+        let migrated: u64 = run.stats.iter().map(|s| s.migrated).sum();
+        let halo: u64 = run.stats.iter().map(|s| s.halo).sum();
+        println!("dam_break_3d, {ranks} ranks: equal bit for bit; {migrated} migrated, {halo} halo copies of {} particles", reference.len());
+        assert!(
+            migrated > 0,
+            "dam_break_3d, {ranks} ranks: no particle migrated"
+        );
+    }
+}
