@@ -93,6 +93,11 @@ pub struct HaloStats {
     pub owned: u64,
     /// Halo copies it holds now.
     pub halo: u64,
+    /// Copies of its particles the other ranks hold now (what one exchange sends).
+    pub shared: u64,
+    /// Bytes of one whole particle as a rebuild sends it (state, auxiliary columns, rates,
+    /// surface class): what an exchange would send per copy if it shipped whole particles.
+    pub record_bytes: u64,
     /// Halo rebuilds (the first distribution included).
     pub rebuilds: u64,
     /// Recuts of the key ranges (the first included).

@@ -241,6 +241,7 @@ impl<const D: usize> RankHalo<D> {
             .collect();
         let records: Vec<Vec<f64>> = all.into_iter().map(|(r, _)| r).collect();
         record.unpack(&records, local.particles, local.rates, local.surface);
+        self.stats.record_bytes = 8 * record.width as u64;
         self.decomposition = Some(d);
         self.built_at = local.particles.x.clone();
         self.steps_since_rebuild = 0;
@@ -480,6 +481,7 @@ impl<const D: usize> Halo<D> for RankHalo<D> {
         let mut stats = self.stats;
         stats.halo = self.owned.iter().filter(|&&o| !o).count() as u64;
         stats.owned = self.owned.len() as u64 - stats.halo;
+        stats.shared = self.send.iter().map(|(_, list)| list.len() as u64).sum();
         stats
     }
 }
