@@ -11,7 +11,7 @@
 //! rows), each rank's halo copies over its owned particles, and per step per rank the halo
 //! exchanges, their messages and bytes (mean and largest over ranks), the bytes the same
 //! exchanges would send if they shipped whole particles, the rebuilds' bytes, and the
-//! largest resident memory of a rank. Strong scaling: the same scene on more ranks; weak: a
+//! largest resident memory of a rank, and the all-gathers per step. Strong scaling: the same scene on more ranks; weak: a
 //! resolution that grows with the ranks (`RESOLUTION ∝ P^(1/D)`).
 
 use sph::distributed::{distribute, halo_config};
@@ -95,6 +95,7 @@ fn measure<const D: usize>(spec: &SceneSpec, steps: u64, warm_up: u64, world: Mp
         (end.rebuild_bytes - start.rebuild_bytes) as f64 / s,
         (end.rebuilds - start.rebuilds) as f64,
         max_resident_mib(),
+        (end.reductions - start.reductions) as f64 / s,
     ];
     let mut gather = world.duplicate();
     let all = gather.all_gather(&mine);
@@ -111,7 +112,7 @@ fn measure<const D: usize>(spec: &SceneSpec, steps: u64, warm_up: u64, world: Mp
          halo_over_owned_max={:.3} exchanges_per_step={:.2} messages_per_step_rank={:.2} \
          exchange_bytes_per_step_rank_mean={:.0} exchange_bytes_per_step_rank_max={:.0} \
          whole_particle_bytes_per_step_rank_mean={:.0} rebuild_bytes_per_step_rank_mean={:.0} \
-         rebuilds={} max_rss_mib={:.1}",
+         rebuilds={} max_rss_mib={:.1} reductions_per_step={:.2}",
         spec.name,
         rayon::current_num_threads(),
         pairs_per_step / median,
@@ -125,6 +126,7 @@ fn measure<const D: usize>(spec: &SceneSpec, steps: u64, warm_up: u64, world: Mp
         mean(6),
         all[0][7],
         max(8),
+        mean(9),
     );
 }
 

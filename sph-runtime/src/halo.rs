@@ -110,6 +110,9 @@ pub struct HaloStats {
     /// Messages and bytes this rank sent in them.
     pub exchange_messages: u64,
     pub exchange_bytes: u64,
+    /// All-gathers (global maxima, the monitor's decision, imbalance, recuts): each costs
+    /// `log2 P` latencies.
+    pub reductions: u64,
     /// Messages and bytes this rank sent in rebuilds (migration and halo copies).
     pub rebuild_messages: u64,
     pub rebuild_bytes: u64,

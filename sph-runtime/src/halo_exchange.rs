@@ -132,7 +132,6 @@ impl<const D: usize> RankHalo<D> {
             .flat_map(|&(k, n)| [f64::from_bits(k), n as f64])
             .collect();
         let mut all: Vec<(u64, usize)> = self
-            .transport
             .all_gather(&mine)
             .iter()
             .flat_map(|m| m.chunks(2).map(|c| (c[0].to_bits(), c[1] as usize)))
@@ -252,12 +251,18 @@ impl<const D: usize> RankHalo<D> {
     /// The fullest rank's count over the mean, minus one.
     fn imbalance(&mut self) -> f64 {
         let mine = self.owned.iter().filter(|&&o| o).count() as f64;
-        let counts: Vec<f64> = self.transport.all_gather(&[mine]).concat();
+        let counts: Vec<f64> = self.all_gather(&[mine]).concat();
         let total: f64 = counts.iter().sum();
         if total == 0.0 {
             return 0.0;
         }
         counts.iter().fold(0.0, |m: f64, &c| m.max(c)) * counts.len() as f64 / total - 1.0
+    }
+
+    /// [`Transport::all_gather`], counted in the stats.
+    fn all_gather(&mut self, value: &[f64]) -> Vec<Vec<f64>> {
+        self.stats.reductions += 1;
+        self.transport.all_gather(value)
     }
 
     /// [`Transport::exchange`], counted in the stats (as a halo exchange between rebuilds
@@ -460,14 +465,14 @@ impl<const D: usize> Halo<D> for RankHalo<D> {
     }
 
     fn max(&mut self, value: f64) -> f64 {
-        (self.transport.all_gather(&[value]).concat())
+        (self.all_gather(&[value]).concat())
             .into_iter()
             .fold(f64::NEG_INFINITY, f64::max)
     }
 
     fn first(&mut self, value: Option<u32>) -> Option<(usize, u32)> {
         let mine = value.map_or(-1.0, f64::from);
-        let all = self.transport.all_gather(&[mine]).concat();
+        let all = self.all_gather(&[mine]).concat();
         all.iter()
             .position(|&v| v >= 0.0)
             .map(|r| (r, all[r] as u32))

@@ -681,6 +681,11 @@ impl<const D: usize> Simulation<D> {
         let search = Stopwatch::start();
         self.search
             .update(&self.particles.x, &self.domain, &mut self.pairs);
+        // A halo copy's row would be cut at the halo's edge, and the owner's result is
+        // copied over it after every pass anyway: it sums nothing.
+        if let Some(halo) = &self.halo {
+            self.pairs.keep_rows(halo.owned());
+        }
         self.pairs_stale = false;
         search.stop(&mut self.profile.neighbours);
         self.profile.searches += 1;

@@ -47,8 +47,41 @@ impl PairList {
         list
     }
 
+    /// Empties the rows `i` with `!keep[i]` (their columns stay columns of other rows).
+    pub fn keep_rows(&mut self, keep: &[bool]) {
+        let mut at = 0usize;
+        let mut start = self.offsets.first().copied().unwrap_or(0) as usize;
+        for (offset, &kept) in self.offsets[1..].iter_mut().zip(keep) {
+            let end = *offset as usize;
+            if kept {
+                self.cols.copy_within(start..end, at);
+                at += end - start;
+            }
+            start = end;
+            *offset = at as u32;
+        }
+        self.cols.truncate(at);
+    }
+
     /// Iterates over all pairs `(i, j)`.
     pub fn iter(&self) -> impl Iterator<Item = (usize, usize)> + '_ {
         (0..self.n_rows()).flat_map(move |i| self.row(i).iter().map(move |&j| (i, j as usize)))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn keep_rows_empties_the_other_rows_and_keeps_the_order_of_the_kept() {
+        let mut list = PairList::from_rows(&[vec![1, 2], vec![0], vec![0, 1], vec![2]]);
+        list.keep_rows(&[true, false, true, false]);
+        assert_eq!(list.n_rows(), 4);
+        assert_eq!(list.row(0), &[1, 2]);
+        assert!(list.row(1).is_empty());
+        assert_eq!(list.row(2), &[0, 1]);
+        assert!(list.row(3).is_empty());
+        assert_eq!(list.len(), 4);
     }
 }
