@@ -1,6 +1,6 @@
 //! A simulation run over several ranks: the halo a rank is given, and runs whose ranks are
-//! threads of this process (what the tests compare with the single-process run; `mpirun`
-//! runs ranks as processes, the `mpi` feature's [`crate::mpi_transport`]).
+//! threads of this process (what the tests compare with the single-process run; under
+//! `mpirun` the ranks are processes, with the `sph-mpi` crate's `MpiTransport`).
 //!
 //! Every rank builds the scene as one process would, then keeps its own particles and its
 //! halo ([`sph_runtime::Simulation::distribute`]); from then on each step of the ranks
