@@ -7,6 +7,7 @@
 use crate::common;
 
 use sph::distributed::{halo_config, owned_state, run_on_threads, ParticleState};
+use sph_runtime::halo_exchange::HaloConfig;
 use sph_runtime::Simulation;
 
 /// The scene `name` at `resolution`, as one process builds it, restored to its state after
@@ -40,6 +41,14 @@ fn warmed<const D: usize>(
         sim.restore(state.clone()).expect("the state restores");
         sim
     }
+}
+
+/// The halo settings of `sim` with a rebuild every 10 steps and a recut every second one.
+fn forced_rebuilds<const D: usize>(sim: &Simulation<D>) -> HaloConfig {
+    let mut c = halo_config(sim);
+    c.rebuild_every = 10;
+    c.rebalance_every = 2;
+    c
 }
 
 /// The single-process state after `steps` steps.
@@ -81,18 +90,7 @@ fn check_scene<const D: usize>(name: &str, resolution: usize, warm_up: u64, step
     for ranks in [2, 4] {
         let run = run_on_threads(ranks, &make, halo_config, steps).unwrap();
         assert_equal(&format!("{name}, {ranks} ranks"), &run.state, &reference);
-        let forced = run_on_threads(
-            ranks,
-            &make,
-            |sim| {
-                let mut c = halo_config(sim);
-                c.rebuild_every = 10;
-                c.rebalance_every = 2;
-                c
-            },
-            steps,
-        )
-        .unwrap();
+        let forced = run_on_threads(ranks, &make, forced_rebuilds, steps).unwrap();
         assert_equal(
             &format!("{name}, {ranks} ranks, forced rebuilds"),
             &forced.state,
@@ -168,18 +166,7 @@ fn the_3d_dam_break_on_two_and_four_ranks_equals_one_process() {
     let make = build::<3>("dam_break_3d", 8, 1000);
     let reference = single(&make, 100);
     for ranks in [2, 4] {
-        let run = run_on_threads(
-            ranks,
-            &make,
-            |sim| {
-                let mut c = halo_config(sim);
-                c.rebuild_every = 10;
-                c.rebalance_every = 2;
-                c
-            },
-            100,
-        )
-        .unwrap();
+        let run = run_on_threads(ranks, &make, forced_rebuilds, 100).unwrap();
         assert_equal(
             &format!("dam_break_3d, {ranks} ranks"),
             &run.state,
