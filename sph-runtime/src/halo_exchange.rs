@@ -382,7 +382,8 @@ impl<const D: usize> Halo<D> for RankHalo<D> {
         };
         let n_aux = p.aux.len();
         let width: usize = fields.iter().map(|f| field_width::<D>(*f, n_aux)).sum();
-        let mut got: Vec<(usize, Vec<f64>)> = Vec::new();
+        // The received values, flat, `width` per copy, and the copies' indices.
+        let (mut at, mut values) = (Vec::new(), Vec::new());
         let source: &Particles<D> = p;
         self.exchange(
             kinds,
@@ -392,12 +393,15 @@ impl<const D: usize> Halo<D> for RankHalo<D> {
                     put_field(source, *f, i, m);
                 }
             },
-            |i, v| got.push((i, v.to_vec())),
+            |i, v| {
+                at.push(i);
+                values.extend_from_slice(v);
+            },
         );
-        for (i, v) in got {
-            let mut at = 0;
+        for (&i, v) in at.iter().zip(values.chunks(width.max(1))) {
+            let mut k = 0;
             for f in fields {
-                at += get_field(p, *f, i, &v[at..]);
+                k += get_field(p, *f, i, &v[k..]);
             }
         }
     }
@@ -407,7 +411,7 @@ impl<const D: usize> Halo<D> for RankHalo<D> {
         let (dp, r2) = (rates.dp.len() == n, rates.min_r2.len() == n);
         let width = usize::from(set.density()) * (1 + usize::from(dp))
             + usize::from(set.momentum()) * (D + usize::from(r2));
-        let mut got: Vec<(usize, Vec<f64>)> = Vec::new();
+        let (mut targets, mut values) = (Vec::new(), Vec::new());
         let source: &Rates<D> = rates;
         self.exchange(
             |_| true,
@@ -426,9 +430,12 @@ impl<const D: usize> Halo<D> for RankHalo<D> {
                     }
                 }
             },
-            |i, v| got.push((i, v.to_vec())),
+            |i, v| {
+                targets.push(i);
+                values.extend_from_slice(v);
+            },
         );
-        for (i, v) in got {
+        for (&i, v) in targets.iter().zip(values.chunks(width.max(1))) {
             let mut at = 0;
             if set.density() {
                 rates.drho[i] = v[at];
