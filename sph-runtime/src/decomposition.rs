@@ -50,13 +50,25 @@ pub struct Decomposition<const D: usize> {
     cell_owner: Vec<u32>,
 }
 
-/// The distinct keys of `sorted` (ascending) with how often each occurs.
-pub fn key_counts(sorted: &[u64]) -> Vec<(u64, usize)> {
+/// The particle count per cell key of the positions `x` in `grid`, sorted by key, keys
+/// distinct: what [`Decomposition::from_key_counts`] cuts.
+pub fn key_counts<'a, const D: usize>(
+    grid: &CellGrid<D>,
+    x: impl Iterator<Item = &'a Vector<D>>,
+) -> Vec<(u64, usize)> {
+    let mut keys: Vec<(u64, usize)> = x.map(|p| (morton(&grid.coords(p)), 1)).collect();
+    keys.sort_unstable();
+    merge_key_counts(keys)
+}
+
+/// `(key, count)` pairs sorted by key, with the counts of equal keys added: the union of
+/// several ranks' [`key_counts`].
+pub fn merge_key_counts(sorted: impl IntoIterator<Item = (u64, usize)>) -> Vec<(u64, usize)> {
     let mut out: Vec<(u64, usize)> = Vec::new();
-    for &k in sorted {
+    for (k, n) in sorted {
         match out.last_mut() {
-            Some((last, n)) if *last == k => *n += 1,
-            _ => out.push((k, 1)),
+            Some((last, m)) if *last == k => *m += n,
+            _ => out.push((k, n)),
         }
     }
     out
@@ -76,9 +88,8 @@ impl<const D: usize> Decomposition<D> {
     /// with cells of edge at least `reach`, balanced by particle count.
     pub fn balanced(x: &[Vector<D>], domain: &Domain<D>, reach: f64, ranks: usize) -> Self {
         let grid = CellGrid::new(domain, reach);
-        let mut keys: Vec<u64> = x.iter().map(|p| morton(&grid.coords(p))).collect();
-        keys.sort_unstable();
-        Self::from_key_counts(grid, &key_counts(&keys), ranks)
+        let counts = key_counts(&grid, x.iter());
+        Self::from_key_counts(grid, &counts, ranks)
     }
 
     /// The decomposition balanced over the particle count per cell key `counts` (sorted by

@@ -21,7 +21,7 @@
 //! particles one message per exchange, with the asked-for fields of those particles in id
 //! order; a rank that holds no copy of another's particles exchanges nothing with it.
 
-use crate::decomposition::{key_counts, Decomposition};
+use crate::decomposition::{key_counts, merge_key_counts, Decomposition};
 use crate::domain::Domain;
 use crate::free_surface::SurfaceClass;
 use crate::halo::{Copies, Field, Halo, HaloStats, Local};
@@ -122,12 +122,8 @@ impl<const D: usize> RankHalo<D> {
     /// The key ranges recut over every rank's particles `x[i]` with `keep(i)`.
     fn rebalance(&mut self, x: &[Vector<D>], keep: impl Fn(usize) -> bool) {
         let grid = CellGrid::new(&self.domain, self.reach());
-        let mut keys: Vec<u64> = (0..x.len())
-            .filter(|&i| keep(i))
-            .map(|i| crate::decomposition::morton(&grid.coords(&x[i])))
-            .collect();
-        keys.sort_unstable();
-        let mine: Vec<f64> = key_counts(&keys)
+        let kept = (0..x.len()).filter(|&i| keep(i)).map(|i| &x[i]);
+        let mine: Vec<f64> = key_counts(&grid, kept)
             .iter()
             .flat_map(|&(k, n)| [f64::from_bits(k), n as f64])
             .collect();
@@ -137,13 +133,7 @@ impl<const D: usize> RankHalo<D> {
             .flat_map(|m| m.chunks(2).map(|c| (c[0].to_bits(), c[1] as usize)))
             .collect();
         all.sort_unstable();
-        let mut merged: Vec<(u64, usize)> = Vec::with_capacity(all.len());
-        for (k, n) in all {
-            match merged.last_mut() {
-                Some((last, m)) if *last == k => *m += n,
-                _ => merged.push((k, n)),
-            }
-        }
+        let merged = merge_key_counts(all);
         self.decomposition = Some(Decomposition::from_key_counts(
             grid,
             &merged,

@@ -438,39 +438,36 @@ impl<const D: usize> Simulation<D> {
 
     /// The stability limits at the current state.
     pub fn dt_limits(&self) -> DtLimits {
+        let (speed, accel) = self.top_speed_and_acceleration();
+        self.limits_at(speed, accel)
+    }
+
+    /// The fluid's largest speed and acceleration (of this rank's particles).
+    fn top_speed_and_acceleration(&self) -> (f64, f64) {
         let p = &self.particles;
-        let max_accel = p
+        let accel = p
             .fluid()
             .map(|i| self.rates.du[i].norm())
             .fold(0.0, f64::max);
+        (p.max_speed(), accel)
+    }
+
+    /// The stability limits for a top speed and acceleration.
+    fn limits_at(&self, max_speed: f64, max_accel: f64) -> DtLimits {
         self.config.timestep.limits(
             self.kernel.h(),
             self.scheme.sound_speed(),
             self.scheme.kinematic_viscosity(),
-            p.max_speed(),
+            max_speed,
             max_accel,
         )
     }
 
     /// [`Self::dt_limits`] with the top speed and acceleration of every rank.
     fn step_limits(&mut self) -> DtLimits {
-        if self.halo.is_none() {
-            return self.dt_limits();
-        }
-        let p = &self.particles;
-        let accel = p
-            .fluid()
-            .map(|i| self.rates.du[i].norm())
-            .fold(0.0, f64::max);
-        let speed = p.max_speed();
+        let (speed, accel) = self.top_speed_and_acceleration();
         let (speed, accel) = (self.global_max(speed), self.global_max(accel));
-        self.config.timestep.limits(
-            self.kernel.h(),
-            self.scheme.sound_speed(),
-            self.scheme.kinematic_viscosity(),
-            speed,
-            accel,
-        )
+        self.limits_at(speed, accel)
     }
 
     /// Where the steps' wall time went since the simulation was set up or the profile last
