@@ -90,9 +90,7 @@ pub fn run_on_threads<const D: usize>(
                 s.spawn(move || -> Result<Rank<D>, String> {
                     let sim = build();
                     let cfg = config(&sim);
-                    let domain = sim.domain.clone();
-                    let halo = RankHalo::new(Box::new(t), domain, cfg);
-                    let mut sim = sim.distribute(Box::new(halo)).map_err(|e| e.to_string())?;
+                    let mut sim = distribute(sim, Box::new(t), cfg).map_err(|e| e.to_string())?;
                     for _ in 0..steps {
                         sim.step().map_err(|r| r.to_string())?;
                     }
