@@ -75,24 +75,59 @@ impl Transport for MpiTransport {
         let mut counts: Vec<Count> = vec![0; size];
         self.world
             .all_gather_into(&(value.len() as Count), &mut counts[..]);
-        let displs: Vec<Count> = counts
-            .iter()
-            .scan(0, |at, &n| {
-                let d = *at;
-                *at += n;
-                Some(d)
-            })
-            .collect();
+        let displs = offsets(&counts);
         let total: usize = counts.iter().map(|&n| n as usize).sum();
         let mut all = vec![0.0; total];
         {
             let mut partition = PartitionMut::new(&mut all[..], &counts[..], &displs[..]);
             self.world.all_gather_varcount_into(value, &mut partition);
         }
-        counts
-            .iter()
-            .zip(&displs)
-            .map(|(&n, &d)| all[d as usize..(d + n) as usize].to_vec())
-            .collect()
+        split(&all, &counts, &displs)
     }
+
+    fn gather_bytes(&mut self, bytes: &[u8]) -> Option<Vec<Vec<u8>>> {
+        // Open MPI refuses a gather whose part is empty (MPI_ERR_ARG): each part travels
+        // after one byte, taken off at rank 0.
+        let bytes = [&[0u8][..], bytes].concat();
+        let bytes = &bytes[..];
+        let root = self.world.process_at_rank(0);
+        let n = bytes.len() as Count;
+        if self.rank() != 0 {
+            root.gather_into(&n);
+            root.gather_varcount_into(bytes);
+            return None;
+        }
+        let mut counts: Vec<Count> = vec![0; self.size()];
+        root.gather_into_root(&n, &mut counts[..]);
+        let displs = offsets(&counts);
+        let total: usize = counts.iter().map(|&n| n as usize).sum();
+        let mut all = vec![0u8; total];
+        {
+            let mut partition = PartitionMut::new(&mut all[..], &counts[..], &displs[..]);
+            root.gather_varcount_into_root(bytes, &mut partition);
+        }
+        let parts = split(&all, &counts, &displs);
+        Some(parts.into_iter().map(|p| p[1..].to_vec()).collect())
+    }
+}
+
+/// Where each rank's part starts in a buffer of parts of `counts` elements.
+fn offsets(counts: &[Count]) -> Vec<Count> {
+    counts
+        .iter()
+        .scan(0, |at, &n| {
+            let d = *at;
+            *at += n;
+            Some(d)
+        })
+        .collect()
+}
+
+/// The parts of `all` that start at `displs` and hold `counts` elements.
+fn split<T: Clone>(all: &[T], counts: &[Count], displs: &[Count]) -> Vec<Vec<T>> {
+    counts
+        .iter()
+        .zip(displs)
+        .map(|(&n, &d)| all[d as usize..(d + n) as usize].to_vec())
+        .collect()
 }

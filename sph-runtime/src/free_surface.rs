@@ -245,7 +245,23 @@ impl FreeSurface {
         p: &Particles<D>,
         around: &Neighbourhood<'_, D>,
     ) -> SurfaceField<D> {
-        let first = self.points(p, around);
+        self.detect_exchanging(p, around, &mut |_| {})
+    }
+
+    /// [`Self::detect`] on one rank of several: `exchange` gives the halo copies their
+    /// owners' first classes (which the refinement reads at neighbours) between the passes.
+    pub fn detect_exchanging<const D: usize>(
+        &self,
+        p: &Particles<D>,
+        around: &Neighbourhood<'_, D>,
+        exchange: &mut dyn FnMut(&mut [SurfaceClass]),
+    ) -> SurfaceField<D> {
+        let mut first = self.points(p, around);
+        let mut classes: Vec<SurfaceClass> = first.iter().map(|pt| pt.class).collect();
+        exchange(&mut classes);
+        for (pt, c) in first.iter_mut().zip(classes) {
+            pt.class = c;
+        }
         let (domain, kernel) = (around.domain, around.kernel);
         let nf = p.n_fluid();
         let support2 = kernel.support().powi(2);

@@ -76,10 +76,15 @@ pub trait Halo<const D: usize>: Send {
     fn copy_rates(&mut self, rates: &mut Rates<D>, set: RateSet);
     /// Copies the owners' surface classes over the halo copies' (fluid rows).
     fn copy_classes(&mut self, classes: &mut [SurfaceClass]);
+    /// Copies the owners' `values` (`width` per fluid particle, fluid rows) over the halo
+    /// copies': the per-particle results of a pass that a later pass reads at neighbours.
+    fn copy_fluid_values(&mut self, values: &mut [f64], width: usize);
     /// The largest `value` of all ranks.
     fn max(&mut self, value: f64) -> f64;
     /// The first rank (lowest number) whose `value` is `Some`, with it.
     fn first(&mut self, value: Option<u32>) -> Option<(usize, u32)>;
+    /// Every rank's `bytes` at rank 0, in rank order (`None` on the others): output.
+    fn gather_bytes(&mut self, bytes: &[u8]) -> Option<Vec<Vec<u8>>>;
     /// Per local particle: true for the particles this rank owns, false for halo copies.
     fn owned(&self) -> &[bool];
     /// What the halo has done so far.

@@ -461,6 +461,21 @@ impl<const D: usize> Halo<D> for RankHalo<D> {
         }
     }
 
+    fn copy_fluid_values(&mut self, values: &mut [f64], width: usize) {
+        let nf = values.len() / width.max(1);
+        let mut got: Vec<(usize, Vec<f64>)> = Vec::new();
+        let source: &[f64] = values;
+        self.exchange(
+            |i| i < nf,
+            width,
+            |i, m| m.extend_from_slice(&source[i * width..(i + 1) * width]),
+            |i, v| got.push((i, v.to_vec())),
+        );
+        for (i, v) in got {
+            values[i * width..(i + 1) * width].copy_from_slice(&v);
+        }
+    }
+
     fn max(&mut self, value: f64) -> f64 {
         (self.all_gather(&[value]).concat())
             .into_iter()
@@ -473,6 +488,11 @@ impl<const D: usize> Halo<D> for RankHalo<D> {
         all.iter()
             .position(|&v| v >= 0.0)
             .map(|r| (r, all[r] as u32))
+    }
+
+    fn gather_bytes(&mut self, bytes: &[u8]) -> Option<Vec<Vec<u8>>> {
+        self.stats.reductions += 1;
+        self.transport.gather_bytes(bytes)
     }
 
     fn owned(&self) -> &[bool] {

@@ -115,6 +115,45 @@ impl<const D: usize> Particles<D> {
         self.n_owned = self.len();
     }
 
+    /// The particles at `rows` of `sources`, `(source, index)` pairs with the fluid rows
+    /// first, all owned: a rank's owned particles, or the ranks' particles merged.
+    pub fn take_rows(sources: &[&Particles<D>], rows: &[(usize, usize)]) -> Particles<D> {
+        let mut out = Particles::<D>::default();
+        let n_aux = sources.first().map_or(0, |p| p.aux.len());
+        out.aux = vec![Vec::with_capacity(rows.len()); n_aux];
+        let mut n_fluid = 0;
+        for &(k, i) in rows {
+            let p = sources[k];
+            n_fluid += usize::from(i < p.n_fluid());
+            out.x.push(p.x[i]);
+            out.u.push(p.u[i]);
+            out.ug.push(p.ug[i]);
+            out.rho.push(p.rho[i]);
+            out.p.push(p.p[i]);
+            out.m.push(p.m[i]);
+            out.id.push(p.id[i]);
+            for (c, column) in out.aux.iter_mut().enumerate() {
+                column.push(p.aux[c][i]);
+            }
+        }
+        out.set_fluid_count(n_fluid);
+        out
+    }
+
+    /// Each particle's storage index by its global id.
+    pub fn index_of_ids(&self) -> std::collections::HashMap<u64, usize> {
+        self.id.iter().enumerate().map(|(i, &id)| (id, i)).collect()
+    }
+
+    /// The particles `keep` marks (a rank's owned ones, without its halo copies).
+    pub fn select(&self, keep: &[bool]) -> Particles<D> {
+        let rows: Vec<(usize, usize)> = (0..self.len())
+            .filter(|&i| keep[i])
+            .map(|i| (0, i))
+            .collect();
+        Self::take_rows(&[self], &rows)
+    }
+
     /// Makes sure there are `columns` auxiliary columns, each as long as the particle set
     /// (new entries are 0).
     pub fn ensure_aux(&mut self, columns: usize) {

@@ -31,7 +31,7 @@ use crate::pair_pass::{for_each_particle, Execution};
 use crate::particles::Particles;
 use crate::profile::{StepProfile, Stopwatch};
 use crate::scheme::{AfterStepContext, FieldContext, RateContext, RateSet, Rates, Scheme};
-use crate::shifting::Shifting;
+use crate::shifting::{ShiftExchange, Shifting};
 use crate::simulation_state::SimulationState;
 use crate::timestep::{DtLimits, TimestepConfig};
 use crate::wall_motion::MovingWalls;
@@ -125,6 +125,34 @@ pub struct Simulation<const D: usize> {
     /// The other ranks, when this simulation is one rank of a run over several processes
     /// ([`Self::distribute`]).
     halo: Option<Box<dyn Halo<D>>>,
+    /// The walls as one process numbers them, for a distributed simulation to give its local
+    /// walls their slip condition and motion after each redistribution.
+    global_walls: Option<GlobalWalls>,
+    /// Over several ranks: every rank has its fluid's surface classes (after the first
+    /// surface-aware shift, or from the state it was distributed with).
+    classified: bool,
+}
+
+/// A shift's exchanges between its passes over a rank's halo.
+struct HaloShiftExchange<'a, const D: usize>(&'a mut (dyn Halo<D> + 'static));
+
+impl<const D: usize> ShiftExchange<D> for HaloShiftExchange<'_, D> {
+    fn positions(&mut self, p: &mut Particles<D>) {
+        self.0.copy_fields(p, &[Field::Position], Copies::Fluid);
+    }
+
+    fn fluid_values(&mut self, values: &mut [f64], width: usize) {
+        self.0.copy_fluid_values(values, width);
+    }
+}
+
+/// Per-wall settings in one process's numbering: the wall of id `first_id + k` is wall `k`.
+struct GlobalWalls {
+    first_id: u64,
+    /// Per wall: free-slip (empty when every wall is no-slip).
+    free_slip: Vec<bool>,
+    /// Each moving group's range of walls.
+    groups: Vec<std::ops::Range<usize>>,
 }
 
 impl<const D: usize> Simulation<D> {
@@ -173,6 +201,8 @@ impl<const D: usize> Simulation<D> {
             pending_dt: 0.0,
             drifted: false,
             halo: None,
+            global_walls: None,
+            classified: false,
         };
         sim.evaluate(RateSet::All);
         sim.monitor.maybe_set_energy_reference(
@@ -196,26 +226,34 @@ impl<const D: usize> Simulation<D> {
     /// ranks, each step equal bit for bit to the single-process run's (the module docs say
     /// why). Every rank calls it on the same state.
     ///
-    /// `Err` for what a run over ranks does not carry yet: moving walls, per-wall slip
-    /// conditions, and the energy-growth check (a sum over the fluid).
+    /// Moving walls and per-wall slip conditions follow their particles from rank to rank
+    /// (by global id). `Err` for what a run over ranks does not carry yet: the energy-growth
+    /// check (a sum over the fluid in one order).
     pub fn distribute(mut self, halo: Box<dyn Halo<D>>) -> Result<Self, Error> {
-        let unsupported = if !self.config.moving_walls.is_empty() {
-            Some("moving walls")
-        } else if !self.config.free_slip.is_empty() {
-            Some("free-slip walls")
-        } else if self.config.monitor.max_energy_growth.is_some() {
-            Some("the monitor's energy-growth check")
-        } else {
-            None
-        };
-        if let Some(what) = unsupported {
-            return Err(Error::Distributed(format!(
-                "{what} are not carried over ranks yet; run it in one process"
-            )));
+        self.distribute_here(halo)?;
+        Ok(self)
+    }
+
+    /// [`Self::distribute`] in place; `Err` leaves the simulation as it was.
+    pub fn distribute_here(&mut self, halo: Box<dyn Halo<D>>) -> Result<(), Error> {
+        if self.config.monitor.max_energy_growth.is_some() {
+            return Err(Error::Distributed(
+                "the monitor's energy-growth check is not carried over ranks yet; run it in \
+                 one process or leave out `monitor.max_energy_growth`"
+                    .into(),
+            ));
         }
+        let walls = self.particles.walls();
+        self.global_walls = Some(GlobalWalls {
+            first_id: self.particles.id.get(walls.start).copied().unwrap_or(0),
+            free_slip: self.config.free_slip.clone(),
+            groups: (self.config.moving_walls.groups.iter())
+                .map(|g| g.walls.clone())
+                .collect(),
+        });
         self.halo = Some(halo);
         self.redistribute(true);
-        Ok(self)
+        Ok(())
     }
 
     /// The other ranks, when this simulation is one rank of several.
@@ -228,6 +266,55 @@ impl<const D: usize> Simulation<D> {
         match &self.halo {
             Some(h) => h.owned().to_vec(),
             None => vec![true; self.particles.len()],
+        }
+    }
+
+    /// This rank's number and the number of ranks (`(0, 1)` in one process).
+    pub fn rank(&self) -> (usize, usize) {
+        self.halo.as_ref().map_or((0, 1), |h| (h.rank(), h.ranks()))
+    }
+
+    /// True on every rank when `flag` is true on any: a decision the ranks must take
+    /// together (a checkpoint due by one rank's clock). Every rank must call it.
+    pub fn any_rank(&mut self, flag: bool) -> bool {
+        self.global_max(f64::from(u8::from(flag))) > 0.0
+    }
+
+    /// Rank 0's `value` on every rank (what the others pass is not used): a decision rank 0
+    /// takes for all (an output due by its files' cursors). Every rank must call it.
+    pub fn rank_zero_value(&mut self, value: f64) -> f64 {
+        let mine = if self.rank().0 == 0 {
+            value
+        } else {
+            f64::NEG_INFINITY
+        };
+        self.global_max(mine)
+    }
+
+    /// Every rank's `bytes` at rank 0, in rank order, and `None` on the other ranks (`[bytes]`
+    /// in one process). Every rank must call it.
+    pub fn gather_bytes(&mut self, bytes: &[u8]) -> Option<Vec<Vec<u8>>> {
+        match self.halo.as_mut() {
+            Some(halo) => halo.gather_bytes(bytes),
+            None => Some(vec![bytes.to_vec()]),
+        }
+    }
+
+    /// The state of the particles this rank owns (the whole [`Self::state`] in one process):
+    /// what one rank's checkpoint holds, and what [`SimulationState::merge`] makes the
+    /// single-process state of.
+    pub fn owned_state(&self) -> SimulationState<D> {
+        match &self.halo {
+            Some(halo) => self.state().owned_rows(halo.owned()),
+            None => self.state(),
+        }
+    }
+
+    /// Brings the pair list up to date with the positions, if it is not (after a restore it
+    /// is found at the next evaluation; a measure that reads it before that calls this).
+    pub fn refresh_pairs(&mut self) {
+        if self.pairs_stale {
+            self.update_pairs();
         }
     }
 
@@ -246,12 +333,40 @@ impl<const D: usize> Simulation<D> {
             force,
         );
         if changed {
+            self.localise_walls();
             self.search = make_search(self.config.search, self.kernel.support(), self.config.exec);
             self.pairs = PairList::default();
             self.update_pairs();
             if self.last_good_step == self.step {
                 self.last_good.clone_from(&self.particles);
             }
+        }
+    }
+
+    /// Gives the walls this rank holds (owned and copies, sorted by id) their slip condition
+    /// and their moving group, and the moving ones their velocity and acceleration now
+    /// (those of the end of the last step, from the same position and time).
+    fn localise_walls(&mut self) {
+        let Some(global) = &self.global_walls else {
+            return;
+        };
+        let ids = &self.particles.id[self.particles.walls()];
+        let local = |k: usize| ids.partition_point(|&id| id < global.first_id + k as u64);
+        if !global.free_slip.is_empty() {
+            self.config.free_slip = (ids.iter())
+                .map(|&id| global.free_slip[(id - global.first_id) as usize])
+                .collect();
+        }
+        let groups = self.config.moving_walls.groups.iter_mut();
+        for (group, range) in groups.zip(&global.groups) {
+            group.walls = local(range.start)..local(range.end);
+        }
+        if !self.config.moving_walls.is_empty() {
+            self.config.moving_walls.acceleration.clear();
+            let t = self.time;
+            self.config
+                .moving_walls
+                .set_velocity(&mut self.particles, t);
         }
     }
 
@@ -291,20 +406,25 @@ impl<const D: usize> Simulation<D> {
     }
 
     /// The free-surface field of the current state over the current pair list (see
-    /// [`crate::free_surface`]), with the shifting's thresholds when it has them.
-    pub fn free_surface(&self) -> crate::free_surface::SurfaceField<D> {
+    /// [`crate::free_surface`]), with the shifting's thresholds when it has them. Over several
+    /// ranks every rank must call it (the classes are exchanged between its passes); the
+    /// halo copies' values are not their owners'.
+    pub fn free_surface(&mut self) -> crate::free_surface::SurfaceField<D> {
         let fs = (self.config.shifting)
             .and_then(|s| s.free_surface)
             .unwrap_or_default();
-        fs.detect(
-            &self.particles,
-            &crate::pair_pass::Neighbourhood {
-                pairs: &self.pairs,
-                domain: &self.domain,
-                kernel: &self.kernel,
-                exec: self.config.exec,
-            },
-        )
+        let around = crate::pair_pass::Neighbourhood {
+            pairs: &self.pairs,
+            domain: &self.domain,
+            kernel: &self.kernel,
+            exec: self.config.exec,
+        };
+        let halo = &mut self.halo;
+        fs.detect_exchanging(&self.particles, &around, &mut |classes| {
+            if let Some(h) = halo.as_mut() {
+                h.copy_classes(classes);
+            }
+        })
     }
 
     /// The last state that passed the monitor's checks (with `every = 1`, the state before
@@ -511,7 +631,32 @@ impl<const D: usize> Simulation<D> {
                 let top = self.particles.max_speed();
                 shifting.velocity_scale = Some(self.global_max(top));
             }
-            shifting.apply(
+            // Whether this is the first surface-aware shift: a decision of all ranks (one
+            // without fluid has its classes, none, from the start).
+            let first =
+                self.halo.is_some() && shifting.free_surface.is_some() && !self.classified && {
+                    let mine = self.surface_classes.len() != self.particles.n_fluid();
+                    self.any_rank(mine)
+                };
+            self.classified = self.halo.is_some() && shifting.free_surface.is_some();
+            if let (Some(halo), true) = (self.halo.as_mut(), first) {
+                // The classes a first shift starts from, the owners' on the halo copies.
+                self.surface_classes = shifting.classify(
+                    &self.particles,
+                    &self.pairs,
+                    &self.domain,
+                    &self.kernel,
+                    self.config.exec,
+                );
+                halo.copy_classes(&mut self.surface_classes);
+            }
+            let mut none = ();
+            let mut over_ranks = self.halo.as_deref_mut().map(HaloShiftExchange);
+            let exchange: &mut dyn ShiftExchange<D> = match over_ranks.as_mut() {
+                Some(h) => h,
+                None => &mut none,
+            };
+            shifting.apply_exchanging(
                 &mut self.particles,
                 &self.pairs,
                 &self.domain,
@@ -520,6 +665,7 @@ impl<const D: usize> Simulation<D> {
                 dt,
                 self.config.exec,
                 &mut self.surface_classes,
+                exchange,
             );
             if let Some(halo) = self.halo.as_mut() {
                 let moved: &[Field] = if shifting.correct_density {

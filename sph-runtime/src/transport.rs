@@ -4,7 +4,8 @@
 //!
 //! Messages are `f64` buffers (ids and counts travel as their bit patterns, which `f64`
 //! carries exactly). Every rank makes the same sequence of calls; a call returns when this
-//! rank has what it asked for.
+//! rank has what it asked for. Output (frames' diagnostics, probes, checkpoints) gathers
+//! bytes at rank 0 ([`Transport::gather_bytes`]).
 
 use std::sync::mpsc::{channel, Receiver, Sender};
 
@@ -20,6 +21,38 @@ pub trait Transport: Send {
     fn exchange(&mut self, messages: Vec<(usize, Vec<f64>)>, from: &[usize]) -> Vec<Vec<f64>>;
     /// Every rank's `value`, in rank order.
     fn all_gather(&mut self, value: &[f64]) -> Vec<Vec<f64>>;
+    /// Every rank's `bytes` at rank 0, in rank order (`None` on the other ranks). The default
+    /// carries them through [`Self::all_gather`], eight bytes to an `f64` bit pattern after
+    /// their length.
+    fn gather_bytes(&mut self, bytes: &[u8]) -> Option<Vec<Vec<u8>>> {
+        let all = self.all_gather(&bytes_to_words(bytes));
+        (self.rank() == 0).then(|| all.iter().map(|w| words_to_bytes(w)).collect())
+    }
+}
+
+/// `bytes` as `f64` bit patterns: the length, then eight bytes to a word (the last padded).
+pub fn bytes_to_words(bytes: &[u8]) -> Vec<f64> {
+    let mut out = Vec::with_capacity(1 + bytes.len().div_ceil(8));
+    out.push(f64::from_bits(bytes.len() as u64));
+    out.extend(bytes.chunks(8).map(|c| {
+        let mut word = [0u8; 8];
+        word[..c.len()].copy_from_slice(c);
+        f64::from_bits(u64::from_le_bytes(word))
+    }));
+    out
+}
+
+/// The bytes [`bytes_to_words`] packed.
+pub fn words_to_bytes(words: &[f64]) -> Vec<u8> {
+    let Some((len, words)) = words.split_first() else {
+        return Vec::new();
+    };
+    let mut out: Vec<u8> = words
+        .iter()
+        .flat_map(|w| w.to_bits().to_le_bytes())
+        .collect();
+    out.truncate(len.to_bits() as usize);
+    out
 }
 
 /// Ranks that are threads of one process, joined by a channel for every ordered pair of
@@ -86,6 +119,28 @@ impl Transport for InProcess {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn bytes_survive_packing_into_words_whatever_their_length() {
+        for n in [0usize, 1, 7, 8, 9, 23] {
+            // Bytes that make NaN and subnormal bit patterns too.
+            let bytes: Vec<u8> = (0..n).map(|k| (255 - 37 * k) as u8).collect();
+            assert_eq!(words_to_bytes(&bytes_to_words(&bytes)), bytes, "{n} bytes");
+        }
+    }
+
+    #[test]
+    fn rank_zero_gathers_every_ranks_bytes_in_rank_order() {
+        let got: Vec<Option<Vec<Vec<u8>>>> = std::thread::scope(|s| {
+            let handles: Vec<_> = InProcess::ranks(3)
+                .into_iter()
+                .map(|mut t| s.spawn(move || t.gather_bytes(&vec![t.rank() as u8; t.rank() + 1])))
+                .collect();
+            handles.into_iter().map(|h| h.join().unwrap()).collect()
+        });
+        assert_eq!(got[0], Some(vec![vec![0], vec![1, 1], vec![2, 2, 2]]));
+        assert_eq!((got[1].clone(), got[2].clone()), (None, None));
+    }
 
     #[test]
     fn ranks_exchange_messages_and_gather_values_in_rank_order() {

@@ -273,6 +273,7 @@ fn checkpoint_cost<const D: usize>(
             state: scene.sim.state(),
             output: OutputCursor::default(),
             probes: None,
+            pieces: Vec::new(),
         };
         checkpoint::write(&path, &checkpoint)?;
         times.push(start.elapsed());

@@ -17,6 +17,17 @@
 //! CBOR stores every `f64` exactly (in fewer bytes when a shorter float holds it without
 //! loss), so a restored state is the saved one to the bit.
 //!
+//! # Over several ranks
+//!
+//! A run over `P` ranks (`mpirun`, see [`super::ranks`]) writes one file per rank: each rank
+//! `r > 0` its particles' state as a checkpoint of its own, `checkpoint.rankRRRR.stepS.bin`
+//! ([`piece_name`]), then rank 0 `checkpoint.bin`, whose `state` holds rank 0's particles and
+//! whose `pieces` names the other files. [`read`] reads the pieces a manifest names (each
+//! checked as above, and for being of the same scene and step) and merges the states
+//! ([`sph_runtime::SimulationState::merge`]) into the one-process state, which resumes on any
+//! number of ranks. A piece's name holds its step, so the pieces of the checkpoint before stay
+//! until the new manifest is in place.
+//!
 //! # Writing
 //!
 //! The file is written to `checkpoint.bin.part`, flushed to the disk (`fsync`), and renamed
@@ -51,6 +62,15 @@ pub struct Checkpoint<const D: usize = 2> {
     pub output: OutputCursor<D>,
     /// `probes.csv`'s cursor, for a scene with probes.
     pub probes: Option<ProbeCursor>,
+    /// In a run over several ranks, the other ranks' files, in rank order (see the module
+    /// docs); empty in one process.
+    #[serde(default)]
+    pub pieces: Vec<String>,
+}
+
+/// The file of rank `rank`'s part of the checkpoint at `step`.
+pub fn piece_name(rank: usize, step: u64) -> String {
+    format!("checkpoint.rank{rank:04}.step{step:09}.bin")
 }
 
 /// The scene a run runs: the file's text and the command line's changes to it (and its
@@ -208,10 +228,45 @@ fn checked_payload<'a>(bytes: &'a [u8], path: &Path) -> Result<&'a [u8], Checkpo
     Ok(payload)
 }
 
-/// Reads the checkpoint of a `D`-dimensional run at `path`.
+/// Reads the checkpoint of a `D`-dimensional run at `path`, with the pieces of the other
+/// ranks it names merged into its state (see the module docs).
 pub fn read<const D: usize>(path: &Path) -> Result<Checkpoint<D>, CheckpointError> {
     let bytes = std::fs::read(path).map_err(|e| error(path, format!("cannot read: {e}")))?;
-    decode(&bytes, path)
+    let mut checkpoint: Checkpoint<D> = decode(&bytes, path)?;
+    if checkpoint.pieces.is_empty() {
+        return Ok(checkpoint);
+    }
+    let dir = path.parent().unwrap_or(Path::new("."));
+    let mut states = Vec::with_capacity(checkpoint.pieces.len() + 1);
+    for name in &checkpoint.pieces {
+        let piece_path = dir.join(name);
+        let bytes = std::fs::read(&piece_path).map_err(|e| {
+            error(
+                &piece_path,
+                format!("cannot read this rank's part of {}: {e}", path.display()),
+            )
+        })?;
+        let piece: Checkpoint<D> = decode(&bytes, &piece_path)?;
+        if piece.scene != checkpoint.scene || piece.state.step != checkpoint.state.step {
+            return Err(error(
+                &piece_path,
+                format!(
+                    "is of step {} of the scene {}, and {} of step {} of {}: not this checkpoint's part",
+                    piece.state.step,
+                    piece.scene.origin,
+                    path.display(),
+                    checkpoint.state.step,
+                    checkpoint.scene.origin
+                ),
+            ));
+        }
+        states.push(piece.state);
+    }
+    states.insert(0, checkpoint.state.clone());
+    checkpoint.state = SimulationState::merge(states)
+        .map_err(|e| error(path, format!("its ranks' parts do not fit together: {e}")))?;
+    checkpoint.pieces.clear();
+    Ok(checkpoint)
 }
 
 /// What a checkpoint says of its run before its state is read: the program and the scene

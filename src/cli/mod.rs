@@ -24,6 +24,7 @@ pub mod explain;
 pub mod new;
 pub mod output_folder;
 pub mod plan;
+pub mod ranks;
 pub mod run;
 pub mod study;
 

@@ -1,9 +1,11 @@
 //! The output folder of `sph run`: which files in it belong to a run, and what a new run may
 //! do with a folder that already holds one.
 //!
-//! A run writes only files of known names ([`is_run_file`]): its frames `frame_NNNNN.vtu`,
-//! the collection `*.pvd`, `diagnostics.csv`/`.png`, `probes.csv`/`.png`, `frame.png`,
-//! `report.txt`/`.json`, `last_good.vtu`, `failed.vtu`, `checkpoint.bin`, and the `.part` files
+//! A run writes only files of known names ([`is_run_file`]): its frames `frame_NNNNN.vtu`
+//! (over several ranks `frame_NNNNN.pvtu` and its pieces `frame_NNNNN.rankRRRR.vtu`), the
+//! collection `*.pvd`, `diagnostics.csv`/`.png`, `probes.csv`/`.png`, `frame.png`,
+//! `report.txt`/`.json`, `last_good.vtu`, `failed.vtu`, `checkpoint.bin` (and its ranks' parts
+//! `checkpoint.rankRRRR.stepSSSSSSSSS.bin`), and the `.part` files
 //! it writes them through (a `.part` is left only where a run was killed while writing). Before
 //! a run:
 //!
@@ -34,14 +36,44 @@ const RUN_FILES: [&str; 10] = [
 /// Whether a file name is one `sph run` writes (a `.part` counts as its file).
 pub fn is_run_file(name: &str) -> bool {
     let name = name.strip_suffix(".part").unwrap_or(name);
-    RUN_FILES.contains(&name) || name.ends_with(".pvd") || is_frame(name)
+    RUN_FILES.contains(&name)
+        || name.ends_with(".pvd")
+        || is_frame(name)
+        || is_checkpoint_piece(name)
 }
 
-/// `frame_` followed by digits and `.vtu`.
+/// Digits only, at least one.
+fn digits(s: &str) -> Option<usize> {
+    (!s.is_empty() && s.bytes().all(|b| b.is_ascii_digit()))
+        .then(|| s.parse().ok())
+        .flatten()
+}
+
+/// The number of a frame file: `frame_K.vtu` (one process), `frame_K.pvtu` and its pieces
+/// `frame_K.rankR.vtu` (several ranks), `K` and `R` digits.
+pub fn frame_number(name: &str) -> Option<usize> {
+    let rest = name.strip_prefix("frame_")?;
+    if let Some(k) = rest.strip_suffix(".pvtu") {
+        return digits(k);
+    }
+    let rest = rest.strip_suffix(".vtu")?;
+    match rest.split_once(".rank") {
+        Some((k, r)) => digits(r).and(digits(k)),
+        None => digits(rest),
+    }
+}
+
 fn is_frame(name: &str) -> bool {
-    name.strip_prefix("frame_")
-        .and_then(|rest| rest.strip_suffix(".vtu"))
-        .is_some_and(|digits| !digits.is_empty() && digits.bytes().all(|b| b.is_ascii_digit()))
+    frame_number(name).is_some()
+}
+
+/// A rank's part of a checkpoint, `checkpoint.rankR.stepS.bin` (see
+/// [`super::checkpoint::piece_name`]).
+pub fn is_checkpoint_piece(name: &str) -> bool {
+    name.strip_prefix("checkpoint.rank")
+        .and_then(|rest| rest.strip_suffix(".bin"))
+        .and_then(|rest| rest.split_once(".step"))
+        .is_some_and(|(r, s)| digits(r).is_some() && digits(s).is_some())
 }
 
 /// Makes `dir` ready for a new run: removes its `.part` files and, with `force`, its run
@@ -100,7 +132,11 @@ fn refusal(dir: &Path, finished: &[PathBuf]) -> String {
         .iter()
         .filter_map(|p| p.file_name()?.to_str().map(str::to_owned))
         .collect();
-    let frames = names.iter().filter(|n| is_frame(n)).count();
+    // A frame over ranks is a `.pvtu` and its pieces: counted once.
+    let mut numbers: Vec<usize> = names.iter().filter_map(|n| frame_number(n)).collect();
+    numbers.sort_unstable();
+    numbers.dedup();
+    let frames = numbers.len();
     let mut listed: Vec<String> = names.iter().filter(|n| !is_frame(n)).cloned().collect();
     if frames > 0 {
         listed.insert(

@@ -30,6 +30,7 @@
 //! and the run goes on bit for bit as the uninterrupted run would.
 
 use super::checkpoint::{self, Checkpoint, OutputCursor, ProbeCursor, Progress, SceneIdentity};
+use super::ranks::World;
 use crate::scenes::builtin::{builtin, builtin_names};
 use crate::scenes::load::{build_parsed_in, located_warnings, parse_scene};
 use crate::scenes::probes::Probes;
@@ -44,9 +45,12 @@ use sph::plot::diagnostics::draw_diagnostics;
 use sph::plot::frame::{draw_frame, FrameField, FrameLabel};
 use sph::scenes::variant::with_scheme;
 use sph::schemes::{find_scheme, scheme_names};
+use sph_runtime::halo_exchange::RankHalo;
 use sph_runtime::monitor::MonitorReport;
-use sph_runtime::output::{write_vtu, write_vtu_flagged, write_vtu_with, PvdCollection};
-use sph_runtime::{Particles, Simulation};
+use sph_runtime::output::{
+    write_pvtu, write_vtu, write_vtu_flagged, write_vtu_with, PvdCollection,
+};
+use sph_runtime::{Particles, Simulation, SimulationState};
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -182,8 +186,10 @@ struct Started<const D: usize> {
 }
 
 /// Runs `sph run`; see the module documentation for exit codes and files. A run the
-/// monitor stopped is exit code 1, its report already printed.
+/// monitor stopped is exit code 1, its report already printed. Under `mpirun` this process
+/// is one rank of the run ([`super::ranks`]).
 pub fn run(args: &RunArgs) -> Result<ExitCode, Error> {
+    let mut world = World::start()?;
     let text = match &args.resume {
         Some(dir) => {
             checkpoint::read_scene(&dir.join(checkpoint::FILE)).map(|s| (s.text, s.origin))
@@ -199,31 +205,72 @@ pub fn run(args: &RunArgs) -> Result<ExitCode, Error> {
         .and_then(|(text, origin)| parse_scene(&text, &origin).ok())
         .map_or(2, |spec| spec.dimension);
     match dimension {
-        3 => run_in::<3>(args),
-        _ => run_in::<2>(args),
+        3 => run_in::<3>(args, &mut world),
+        _ => run_in::<2>(args, &mut world),
     }
 }
 
 /// [`run`] for a scene of `D` dimensions.
-fn run_in<const D: usize>(args: &RunArgs) -> Result<ExitCode, Error> {
+fn run_in<const D: usize>(args: &RunArgs, world: &mut World) -> Result<ExitCode, Error> {
+    let rank = world.rank();
+    let started = match &args.resume {
+        Some(dir) => resume::<D>(args, dir, rank),
+        None => start::<D>(args, rank),
+    };
+    // Every rank builds the same scene and fails alike; rank 0 alone prepares the folder.
+    // Rank 0 reports what failed, the others end with it.
+    if !world.all(started.is_ok()) {
+        return match started {
+            Err(e) if rank == 0 => Err(e),
+            Err(e) => Ok(ExitCode::from(e.exit_code())),
+            Ok(_) => Ok(ExitCode::from(2)),
+        };
+    }
     let Started {
         mut scene,
         settings,
         dir,
         resume,
-    } = match &args.resume {
-        Some(dir) => resume::<D>(args, dir)?,
-        None => start::<D>(args)?,
-    };
-    match execute(&settings, &mut scene, &dir, resume)? {
-        Outcome::Finished => Ok(ExitCode::SUCCESS),
-        Outcome::Stopped => Ok(ExitCode::from(1)),
+    } = started?;
+    let mut view = None;
+    if let Some(transport) = world.transport.take() {
+        // Rank 0 measures and writes what one process would from the ranks' merged state,
+        // in a simulation of its own.
+        if rank == 0 {
+            let mut one = prepare::<D>(&settings.identity)?.0.sim;
+            if let Some(c) = &resume {
+                one.restore(c.state.clone())?;
+            }
+            view = Some(one);
+        }
+        let config = crate::distributed::halo_config(&scene.sim);
+        let halo = RankHalo::new(transport, scene.sim.domain.clone(), config);
+        let distributed = scene.sim.distribute_here(Box::new(halo));
+        if let Err(e) = distributed {
+            // The same on every rank (the scene's configuration).
+            return match rank {
+                0 => Err(e.into()),
+                _ => Ok(ExitCode::from(1)),
+            };
+        }
+    }
+    let ranks = scene.sim.rank().1;
+    match execute(&settings, &mut scene, &dir, resume, view) {
+        Ok(Outcome::Finished) => Ok(ExitCode::SUCCESS),
+        Ok(Outcome::Stopped) => Ok(ExitCode::from(1)),
+        Err(e) if ranks > 1 => {
+            // The other ranks may wait for this one in a collective call: ending the process
+            // without finalising MPI makes mpirun end the job.
+            eprintln!("rank {rank}: {}", Error::from(e).render());
+            std::process::exit(1)
+        }
+        Err(e) => Err(e.into()),
     }
 }
 
 /// A new run: the scene built with the command line's changes, its folder made ready (see
 /// [`super::output_folder`]).
-fn start<const D: usize>(args: &RunArgs) -> Result<Started<D>, Error> {
+fn start<const D: usize>(args: &RunArgs, rank: usize) -> Result<Started<D>, Error> {
     let (text, origin) = scene_source(args.scene.as_deref().unwrap_or(DEFAULT_SCENE))?;
     let identity = SceneIdentity {
         origin,
@@ -241,7 +288,12 @@ fn start<const D: usize>(args: &RunArgs) -> Result<Started<D>, Error> {
         .out
         .clone()
         .unwrap_or_else(|| Path::new("out").join(&name));
-    super::output_folder::prepare(&dir, args.force)?;
+    if rank == 0 {
+        super::output_folder::prepare(&dir, args.force)?;
+        // Every rank writes its frames' pieces into it.
+        std::fs::create_dir_all(&dir)
+            .map_err(|e| Error::io(&dir, "cannot create the output folder", e))?;
+    }
     let png_field = args.png_field.unwrap_or(FrameField::Speed);
     let settings = Settings::new(&scene, identity, name, png_field, args.quiet)?;
     Ok(Started {
@@ -255,7 +307,7 @@ fn start<const D: usize>(args: &RunArgs) -> Result<Started<D>, Error> {
 /// `--resume DIR`: the checkpoint read, the scene it names built again and restored to it;
 /// `Err` names the checkpoint and what is wrong (missing, damaged, another version, a scene
 /// that changed or no longer builds the same particles). Writes nothing.
-fn resume<const D: usize>(args: &RunArgs, dir: &Path) -> Result<Started<D>, Error> {
+fn resume<const D: usize>(args: &RunArgs, dir: &Path, rank: usize) -> Result<Started<D>, Error> {
     let path = dir.join(checkpoint::FILE);
     if !path.exists() {
         return Err(Error::input(
@@ -305,7 +357,9 @@ fn resume<const D: usize>(args: &RunArgs, dir: &Path) -> Result<Started<D>, Erro
             ),
         )
     })?;
-    super::output_folder::remove_parts(dir)?;
+    if rank == 0 {
+        super::output_folder::remove_parts(dir)?;
+    }
     let settings = Settings::new(&scene, identity, name, png_field, args.quiet)?;
     Ok(Started {
         scene,
@@ -528,13 +582,17 @@ impl<const D: usize> Output<D> {
         let pvd = PvdCollection::with_entries(dir.join(format!("{name}.pvd")), cursor.pvd);
         pvd.write()
             .with_context(|| format!("--resume: cannot write {}", pvd.path().display()))?;
-        for k in cursor.frames.. {
-            let frame = dir.join(format!("frame_{k:05}.vtu"));
-            if !frame.exists() {
-                break;
+        // Later frames, written in one process or over ranks (pieces and `.pvtu`).
+        for entry in std::fs::read_dir(dir)? {
+            let name = entry?.file_name();
+            let Some(name) = name.to_str() else { continue };
+            let later =
+                super::output_folder::frame_number(name).is_some_and(|k| k >= cursor.frames);
+            if later {
+                let frame = dir.join(name);
+                std::fs::remove_file(&frame)
+                    .with_context(|| format!("--resume: cannot remove {}", frame.display()))?;
             }
-            std::fs::remove_file(&frame)
-                .with_context(|| format!("--resume: cannot remove {}", frame.display()))?;
         }
         Ok(Self {
             dir: dir.to_owned(),
@@ -563,25 +621,27 @@ impl<const D: usize> Output<D> {
         })
     }
 
-    /// Writes a frame, its diagnostics row and its `.pvd` entry, in that order.
-    fn frame(&mut self, sim: &Simulation<D>, measure: &dyn SceneMeasure<D>, dt: f64) -> Result<()> {
+    /// Records frame `self.frames`, whose files every rank has written
+    /// ([`write_frame_part`]): over `ranks > 1` its `.pvtu`, then its diagnostics row, then its
+    /// `.pvd` entry, in that order. `sim` holds every particle (the ranks' merged state).
+    fn record(
+        &mut self,
+        sim: &Simulation<D>,
+        measure: &dyn SceneMeasure<D>,
+        dt: f64,
+        ranks: usize,
+    ) -> Result<()> {
         let start = Instant::now();
-        let file = format!("frame_{:05}.vtu", self.frames);
-        let path = self.dir.join(&file);
-        // The free-surface field (walls: lambda 1, class 0), for a user to see what shifting
-        // treats as surface.
-        let field = sim.free_surface();
-        let mut lambda: Vec<f64> = field.points.iter().map(|s| s.lambda).collect();
-        let mut class: Vec<f64> = field.points.iter().map(|s| s.class.code().into()).collect();
-        lambda.resize(sim.particles.owned().len(), 1.0);
-        class.resize(sim.particles.owned().len(), 0.0);
-        write_vtu_with(
-            &path,
-            &sim.particles,
-            &[("lambda", lambda), ("surface", class)],
-        )
-        .with_context(|| format!("cannot write {}", path.display()))?;
-
+        let file = if ranks > 1 {
+            let file = format!("frame_{:05}.pvtu", self.frames);
+            let pieces: Vec<String> = (0..ranks).map(|r| piece_file(self.frames, r)).collect();
+            let path = self.dir.join(&file);
+            write_pvtu(&path, &pieces, &FRAME_ARRAYS)
+                .with_context(|| format!("cannot write {}", path.display()))?;
+            file
+        } else {
+            frame_file(self.frames)
+        };
         let p = &sim.particles;
         let (min_rho, max_rho) = p.fluid().fold((f64::NAN, f64::NAN), |(lo, hi), i| {
             (lo.min(p.rho[i]), hi.max(p.rho[i]))
@@ -625,6 +685,46 @@ impl<const D: usize> Output<D> {
         self.time += start.elapsed();
         Ok(())
     }
+}
+
+/// The extra point-data arrays of a frame: the free-surface field (walls: lambda 1, class
+/// 0), for a user to see what shifting treats as surface.
+const FRAME_ARRAYS: [&str; 2] = ["lambda", "surface"];
+
+/// The file of frame `k` in one process.
+fn frame_file(k: usize) -> String {
+    format!("frame_{k:05}.vtu")
+}
+
+/// Rank `rank`'s piece of frame `k` in a run over several ranks.
+fn piece_file(k: usize, rank: usize) -> String {
+    format!("frame_{k:05}.rank{rank:04}.vtu")
+}
+
+/// Writes this rank's part of frame `k`: the frame itself in one process, the piece of the
+/// particles it owns over several ranks (with [`FRAME_ARRAYS`]).
+fn write_frame_part<const D: usize>(dir: &Path, k: usize, sim: &mut Simulation<D>) -> Result<()> {
+    let (rank, ranks) = sim.rank();
+    let path = dir.join(if ranks > 1 {
+        piece_file(k, rank)
+    } else {
+        frame_file(k)
+    });
+    let owned = sim.owned();
+    let field = sim.free_surface();
+    let n = sim.particles.len();
+    let column =
+        |f: &dyn Fn(usize) -> f64| -> Vec<f64> { (0..n).filter(|&i| owned[i]).map(f).collect() };
+    let lambda = column(&|i| field.points.get(i).map_or(1.0, |s| s.lambda));
+    let class = column(&|i| field.points.get(i).map_or(0.0, |s| s.class.code().into()));
+    let particles = if ranks > 1 {
+        std::borrow::Cow::Owned(sim.particles.select(&owned))
+    } else {
+        std::borrow::Cow::Borrowed(&sim.particles)
+    };
+    let arrays = [(FRAME_ARRAYS[0], lambda), (FRAME_ARRAYS[1], class)];
+    write_vtu_with(&path, &particles, &arrays)
+        .with_context(|| format!("cannot write {}", path.display()))
 }
 
 /// `probes.csv`: the scene's probes every `interval`, and its rows for `probes.png`.
@@ -689,6 +789,11 @@ impl ProbeLog {
         })
     }
 
+    /// Whether the simulation at time `t` has reached the next probe time.
+    fn due(&self, t: f64) -> bool {
+        t >= self.next as f64 * self.interval * (1.0 - 1e-12)
+    }
+
     /// Writes a row when the simulation has reached the next probe time (or `force`).
     fn sample<const D: usize>(
         &mut self,
@@ -697,8 +802,7 @@ impl ProbeLog {
         force: bool,
     ) -> Result<()> {
         let t = sim.time();
-        let due = t >= self.next as f64 * self.interval * (1.0 - 1e-12);
-        if !(due || force) || self.rows.last().is_some_and(|r| r[0] == t) {
+        if !(self.due(t) || force) || self.rows.last().is_some_and(|r| r[0] == t) {
             return Ok(());
         }
         let mut values = vec![t];
@@ -725,18 +829,82 @@ fn progress_bar(quiet: bool) -> ProgressBar {
     bar
 }
 
+/// Rank 0's files: the frames' record and the probe log (`None` on the other ranks).
+struct Files<const D: usize> {
+    out: Output<D>,
+    probes: Option<ProbeLog>,
+}
+
+/// What is due after a step, as rank 0 decides it for every rank.
+const FRAME: u64 = 1;
+const PROBE: u64 = 2;
+const CHECKPOINT: u64 = 4;
+
+/// Rank 0's `due` flags and frame count on every rank (as they are in one process).
+fn agree<const D: usize>(sim: &mut Simulation<D>, due: u64, frames: usize) -> (u64, usize) {
+    if sim.rank().1 == 1 {
+        return (due, frames);
+    }
+    let code = sim.rank_zero_value((frames as u64 * 8 + due) as f64) as u64;
+    (code % 8, (code / 8) as usize)
+}
+
+/// The one-process state of the run now, for rank 0 to measure and write: `sim` itself in
+/// one process; over several ranks every rank sends the state of the particles it owns and
+/// rank 0 merges them into `view` (see [`super::ranks`]). `None` on the other ranks. Every
+/// rank must call it.
+fn gather<'a, const D: usize>(
+    sim: &'a mut Simulation<D>,
+    view: &'a mut Option<Simulation<D>>,
+) -> Result<Option<&'a Simulation<D>>> {
+    if sim.rank().1 == 1 {
+        return Ok(Some(sim));
+    }
+    let mut bytes = Vec::new();
+    ciborium::into_writer(&sim.owned_state(), &mut bytes)
+        .context("cannot encode this rank's state")?;
+    let Some(parts) = sim.gather_bytes(&bytes) else {
+        return Ok(None);
+    };
+    let states = parts
+        .iter()
+        .map(|b| ciborium::from_reader(&b[..]))
+        .collect::<Result<Vec<SimulationState<D>>, _>>()
+        .context("cannot decode a rank's state")?;
+    let merged = SimulationState::merge(states)?;
+    let one = view.as_mut().context("rank 0 holds the one-process view")?;
+    one.restore(merged)?;
+    one.refresh_pairs();
+    Ok(Some(one))
+}
+
+/// The sum of every rank's `value`, at rank 0 (`value` on the others and in one process).
+fn sum_over_ranks<const D: usize>(sim: &mut Simulation<D>, value: u64) -> u64 {
+    match sim.gather_bytes(&value.to_le_bytes()) {
+        Some(all) if sim.rank().1 > 1 => all
+            .iter()
+            .map(|b| u64::from_le_bytes(b[..8].try_into().unwrap_or([0; 8])))
+            .sum(),
+        _ => value,
+    }
+}
+
 fn execute<const D: usize>(
     settings: &Settings,
     scene: &mut Scene<D>,
     dir: &Path,
     resume: Option<Checkpoint<D>>,
+    mut view: Option<Simulation<D>>,
 ) -> Result<Outcome> {
     let name = settings.name.as_str();
     let end = scene.spec.run.end_time;
     let interval = scene.spec.run.output_interval;
-    let n = scene.sim.particles.len();
-    if !settings.quiet {
-        let p = &scene.sim.particles;
+    let (rank, ranks) = scene.sim.rank();
+    let quiet = settings.quiet || rank > 0;
+    // Every particle of the run (rank 0's view holds them all).
+    let whole = view.as_ref().map_or(&scene.sim.particles, |v| &v.particles);
+    let n = whole.len();
+    if !quiet {
         let from = match &resume {
             Some(_) => format!(
                 "from step {} (t = {:.6e}) of {}",
@@ -746,11 +914,16 @@ fn execute<const D: usize>(
             ),
             None => "writing".to_owned(),
         };
+        let over = if ranks > 1 {
+            format!(" over {ranks} MPI ranks")
+        } else {
+            String::new()
+        };
         println!(
-            "{name}: {} particles ({} fluid, {} wall), dx = {}, to t = {end}, {from} to {}",
+            "{name}: {} particles ({} fluid, {} wall), dx = {}, to t = {end}{over}, {from} to {}",
             n,
-            p.n_fluid(),
-            p.walls().len(),
+            whole.n_fluid(),
+            whole.walls().len(),
             scene.dx,
             dir.display()
         );
@@ -760,33 +933,47 @@ fn execute<const D: usize>(
     let sim = &mut scene.sim;
     let measure = scene.measure.as_ref();
     let png_at = settings.identity.png_at;
-    let (mut out, mut probe_log, mut progress) = match resume {
+    let mut files: Option<Files<D>> = None;
+    let mut last_saved: Option<u64>;
+    let mut progress = match resume {
         None => {
-            let mut out = Output::create(dir, name, measure, png_at)?;
-            let mut log = ProbeLog::create(dir, probes, probe_interval)?;
-            out.frame(sim, measure, 0.0)?;
-            if let Some(log) = log.as_mut() {
-                log.sample(sim, probes, true)?;
+            write_frame_part(dir, 0, sim)?;
+            if let Some(one) = gather(sim, &mut view)? {
+                let mut out = Output::create(dir, name, measure, png_at)?;
+                out.record(one, measure, 0.0, ranks)?;
+                let mut log = ProbeLog::create(dir, probes, probe_interval)?;
+                if let Some(log) = log.as_mut() {
+                    log.sample(one, probes, true)?;
+                }
+                files = Some(Files { out, probes: log });
             }
             let progress = Progress {
                 next_frame: 1,
                 ..Progress::default()
             };
-            save(settings, sim, dir, &mut out, log.as_mut(), progress)?;
-            (out, log, progress)
+            save(settings, sim, dir, files.as_mut(), progress)?;
+            last_saved = Some(sim.steps());
+            progress
         }
         Some(checkpoint) => {
-            let progress = checkpoint.output.progress;
-            let out = Output::resume(dir, name, measure, png_at, checkpoint.output)?;
-            let log = match checkpoint.probes {
-                Some(cursor) => Some(ProbeLog::resume(dir, probes, probe_interval, cursor)?),
-                None => None,
-            };
-            (out, log, progress)
+            let mut progress = checkpoint.output.progress;
+            if rank == 0 {
+                let out = Output::resume(dir, name, measure, png_at, checkpoint.output)?;
+                let log = match checkpoint.probes {
+                    Some(cursor) => Some(ProbeLog::resume(dir, probes, probe_interval, cursor)?),
+                    None => None,
+                };
+                files = Some(Files { out, probes: log });
+            }
+            // Every report the checkpoint holds was printed (a checkpoint over ranks holds
+            // every rank's, merged).
+            progress.warned = sim.monitor().reports().len();
+            last_saved = Some(sim.steps());
+            progress
         }
     };
 
-    let bar = progress_bar(settings.quiet);
+    let bar = progress_bar(quiet);
     bar.set_message(format!(
         "step {} t = {:.4e} n = {n}",
         sim.steps(),
@@ -797,6 +984,11 @@ fn execute<const D: usize>(
     let mut last_checkpoint = started;
     let steps_before = sim.steps();
     let pairs_before = progress.pair_sum;
+    let prefix = if ranks > 1 {
+        format!("rank {rank}: ")
+    } else {
+        String::new()
+    };
     while sim.time() < end {
         let result = sim.step();
         let reports = sim.monitor().reports();
@@ -804,7 +996,7 @@ fn execute<const D: usize>(
             .iter()
             .filter(|r| !r.stopped)
         {
-            bar.suspend(|| eprintln!("warning: {w}"));
+            bar.suspend(|| eprintln!("{prefix}warning: {w}"));
         }
         progress.warned = reports.len();
         match result {
@@ -814,39 +1006,62 @@ fn execute<const D: usize>(
             }
             Err(report) => {
                 bar.abandon();
-                eprintln!("{report}");
-                write_report(dir, name, sim, Some(&report))?;
-                let good = dir.join("last_good.vtu");
-                let failed = dir.join("failed.vtu");
-                write_vtu(&good, sim.last_good())
-                    .with_context(|| format!("cannot write {}", good.display()))?;
-                write_vtu_flagged(&failed, &sim.particles, &flags(sim, &report))
-                    .with_context(|| format!("cannot write {}", failed.display()))?;
-                eprintln!(
-                    "wrote {}/report.txt, report.json, last_good.vtu (the state after step {}) and failed.vtu (after step {}, offending particles flagged)",
-                    dir.display(),
-                    sim.last_good_step(),
-                    report.step,
-                );
-                let rate = Rate::since(sim, steps_before, progress.pair_sum - pairs_before);
-                summary(sim, started.elapsed(), out.time, rate, &out, None);
+                let pairs = sum_over_ranks(sim, progress.pair_sum - pairs_before);
+                let rate = Rate {
+                    steps: sim.steps() - steps_before,
+                    pairs,
+                    particles: n,
+                };
+                stop(
+                    dir,
+                    name,
+                    sim,
+                    &mut view,
+                    *report,
+                    rate,
+                    started,
+                    files.as_ref(),
+                )?;
                 return Ok(Outcome::Stopped);
             }
         }
         let t = sim.time();
-        if let Some(log) = probe_log.as_mut() {
-            log.sample(sim, probes, false)?;
+        let mut due = 0;
+        if let Some(f) = &files {
+            if f.probes.as_ref().is_some_and(|log| log.due(t)) {
+                due |= PROBE;
+            }
+            if settings
+                .checkpoints
+                .due(sim.steps(), last_checkpoint.elapsed())
+            {
+                due |= CHECKPOINT;
+            }
         }
         if t >= progress.next_frame as f64 * interval * (1.0 - 1e-12) {
-            out.frame(sim, measure, progress.dt)?;
-            // A step longer than the interval passes several output times: skip those.
-            progress.next_frame = ((t / interval) * (1.0 + 1e-12)).floor() as u64 + 1;
+            due |= FRAME;
         }
-        if settings
-            .checkpoints
-            .due(sim.steps(), last_checkpoint.elapsed())
-        {
-            save(settings, sim, dir, &mut out, probe_log.as_mut(), progress)?;
+        let (due, frames) = agree(sim, due, files.as_ref().map_or(0, |f| f.out.frames));
+        if due & FRAME != 0 {
+            write_frame_part(dir, frames, sim)?;
+        }
+        if due & (FRAME | PROBE) != 0 {
+            if let (Some(one), Some(f)) = (gather(sim, &mut view)?, files.as_mut()) {
+                if let Some(log) = f.probes.as_mut() {
+                    log.sample(one, probes, false)?;
+                }
+                if due & FRAME != 0 {
+                    f.out.record(one, measure, progress.dt, ranks)?;
+                }
+            }
+            // A step longer than the interval passes several output times: skip those.
+            if due & FRAME != 0 {
+                progress.next_frame = ((t / interval) * (1.0 + 1e-12)).floor() as u64 + 1;
+            }
+        }
+        if due & CHECKPOINT != 0 {
+            save(settings, sim, dir, files.as_mut(), progress)?;
+            last_saved = Some(sim.steps());
             last_checkpoint = Instant::now();
         }
         if last_draw.elapsed() > Duration::from_millis(50) {
@@ -855,15 +1070,43 @@ fn execute<const D: usize>(
             bar.set_position(((t / end).min(1.0) * 10_000.0) as u64);
         }
     }
-    if out.last_frame_time != sim.time() {
-        out.frame(sim, measure, progress.dt)?;
+    let last_frame = files
+        .as_ref()
+        .is_some_and(|f| f.out.last_frame_time != sim.time());
+    let (due, frames) = agree(
+        sim,
+        u64::from(last_frame) * FRAME,
+        files.as_ref().map_or(0, |f| f.out.frames),
+    );
+    if due & FRAME != 0 {
+        write_frame_part(dir, frames, sim)?;
     }
-    if let Some(log) = probe_log.as_mut() {
-        log.sample(sim, probes, true)?;
+    if let (Some(one), Some(f)) = (gather(sim, &mut view)?, files.as_mut()) {
+        if due & FRAME != 0 {
+            f.out.record(one, measure, progress.dt, ranks)?;
+        }
+        if let Some(log) = f.probes.as_mut() {
+            log.sample(one, probes, true)?;
+        }
     }
-    // The finished state: `--resume` with a later `--end-time` goes on from here.
-    save(settings, sim, dir, &mut out, probe_log.as_mut(), progress)?;
-    if let Some(log) = probe_log.as_ref() {
+    // The finished state: `--resume` with a later `--end-time` goes on from here (a resumed
+    // run that took no step has it already).
+    if last_saved != Some(sim.steps()) {
+        save(settings, sim, dir, files.as_mut(), progress)?;
+    }
+    let pairs = sum_over_ranks(sim, progress.pair_sum - pairs_before);
+    let rate = Rate {
+        steps: sim.steps() - steps_before,
+        pairs,
+        particles: n,
+    };
+    let wall = started.elapsed();
+    bar.finish_and_clear();
+    let (Some(f), Some(one)) = (files.as_ref(), view.as_ref().or(Some(&*sim))) else {
+        return Ok(Outcome::Finished);
+    };
+    let out = &f.out;
+    if let Some(log) = f.probes.as_ref() {
         let path = dir.join("probes.png");
         let title = format!("{}: probes", scene.spec.name);
         draw_diagnostics(&path, &title, &log.header, &log.rows, &probes.panels())
@@ -876,13 +1119,11 @@ fn execute<const D: usize>(
             );
         }
     }
-    bar.finish_and_clear();
-    let wall = started.elapsed();
 
     let png = dir.join("frame.png");
     let (png_time, particles) = match &out.png_frame {
         Some((_, t, p)) => (*t, p),
-        None => (sim.time(), &sim.particles),
+        None => (one.time(), &one.particles),
     };
     let label = FrameLabel {
         scene: &scene.spec.name,
@@ -898,11 +1139,10 @@ fn execute<const D: usize>(
         draw_diagnostics(&path, &title, &out.header, &out.rows, &panels)
             .with_context(|| format!("cannot write {}", path.display()))?;
     }
-    let rate = Rate::since(sim, steps_before, progress.pair_sum - pairs_before);
-    summary(sim, wall, out.time, rate, &out, Some(png_time));
-    let warnings = sim.monitor().warnings().count();
+    summary(one, wall, out.time, rate, out, Some(png_time));
+    let warnings = one.monitor().warnings().count();
     if warnings > 0 {
-        write_report(dir, name, sim, None)?;
+        write_report(dir, name, one, None)?;
         eprintln!(
             "the monitor warned {warnings} time{}: see {}",
             if warnings == 1 { "" } else { "s" },
@@ -912,43 +1152,144 @@ fn execute<const D: usize>(
     Ok(Outcome::Finished)
 }
 
-/// Writes the run's checkpoint (see [`checkpoint`]): the simulation's state and where the
-/// output files stand now. Its time counts as output time.
-fn save<const D: usize>(
-    settings: &Settings,
-    sim: &Simulation<D>,
+/// The run stopped by the monitor's `report` (on every rank: the ranks stop together): rank
+/// 0 prints the report of the rank that found the breach and writes `report.txt`,
+/// `report.json`, `last_good.vtu` and `failed.vtu` from the merged state.
+#[allow(clippy::too_many_arguments)]
+fn stop<const D: usize>(
     dir: &Path,
-    out: &mut Output<D>,
-    probes: Option<&mut ProbeLog>,
-    progress: Progress,
+    name: &str,
+    sim: &mut Simulation<D>,
+    view: &mut Option<Simulation<D>>,
+    report: MonitorReport,
+    rate: Rate,
+    started: Instant,
+    files: Option<&Files<D>>,
 ) -> Result<()> {
-    let start = Instant::now();
-    let checkpoint = Checkpoint {
-        program: format!("sph {}", env!("CARGO_PKG_VERSION")),
-        scene: settings.identity.clone(),
-        state: sim.state(),
-        output: out.cursor(progress)?,
-        probes: probes.map(ProbeLog::cursor).transpose()?,
+    // A rank whose particles passed says which rank's did not; that rank's report names them.
+    let report = if sim.rank().1 > 1 {
+        let mine = serde_json::to_vec(&report)?;
+        sim.gather_bytes(&mine).map(|all| {
+            all.iter()
+                .filter_map(|b| serde_json::from_slice::<MonitorReport>(b).ok())
+                .find(|r| r.field != "rank")
+                .unwrap_or(report)
+        })
+    } else {
+        Some(report)
     };
-    checkpoint::write(&dir.join(checkpoint::FILE), &checkpoint)?;
-    out.time += start.elapsed();
+    let (Some(one), Some(mut report), Some(files)) = (gather(sim, view)?, report, files) else {
+        return Ok(());
+    };
+    report.renumber(&one.particles.index_of_ids());
+    eprintln!("{report}");
+    write_report(dir, name, one, Some(&report))?;
+    let good = dir.join("last_good.vtu");
+    let failed = dir.join("failed.vtu");
+    write_vtu(&good, one.last_good())
+        .with_context(|| format!("cannot write {}", good.display()))?;
+    write_vtu_flagged(&failed, &one.particles, &flags(one, &report))
+        .with_context(|| format!("cannot write {}", failed.display()))?;
+    eprintln!(
+        "wrote {}/report.txt, report.json, last_good.vtu (the state after step {}) and failed.vtu (after step {}, offending particles flagged)",
+        dir.display(),
+        one.last_good_step(),
+        report.step,
+    );
+    summary(
+        one,
+        started.elapsed(),
+        files.out.time,
+        rate,
+        &files.out,
+        None,
+    );
     Ok(())
 }
 
-/// The steps and pair evaluations this process ran (a resumed run counts from its
-/// checkpoint), for the summary's rates.
+/// Writes the run's checkpoint (see [`checkpoint`]): the simulation's state and where the
+/// output files stand now; over several ranks each rank's part, then rank 0's manifest (see
+/// [`super::ranks`]). Every rank must call it. Its time counts as output time.
+fn save<const D: usize>(
+    settings: &Settings,
+    sim: &mut Simulation<D>,
+    dir: &Path,
+    files: Option<&mut Files<D>>,
+    progress: Progress,
+) -> Result<()> {
+    let start = Instant::now();
+    let (rank, ranks) = sim.rank();
+    let step = sim.steps();
+    let program = format!("sph {}", env!("CARGO_PKG_VERSION"));
+    let Some(files) = files else {
+        // A rank's part, then its word to rank 0, then rank 0's verdict.
+        let piece = Checkpoint {
+            program,
+            scene: settings.identity.clone(),
+            state: sim.owned_state(),
+            output: OutputCursor::default(),
+            probes: None,
+            pieces: Vec::new(),
+        };
+        let path = dir.join(checkpoint::piece_name(rank, step));
+        let status = checkpoint::write(&path, &piece)
+            .err()
+            .map_or(String::new(), |e| e.to_string());
+        sim.gather_bytes(status.as_bytes());
+        if sim.rank_zero_value(0.0) > 0.0 {
+            anyhow::bail!("the checkpoint at step {step} could not be written (rank 0 says why)");
+        }
+        return Ok(());
+    };
+    let failure = match sim.gather_bytes(b"") {
+        Some(words) if ranks > 1 => words
+            .into_iter()
+            .find(|w| !w.is_empty())
+            .map(|w| String::from_utf8_lossy(&w).into_owned()),
+        _ => None,
+    };
+    let pieces: Vec<String> = (1..ranks)
+        .map(|r| checkpoint::piece_name(r, step))
+        .collect();
+    let written = match failure {
+        Some(why) => Err(anyhow::anyhow!(why)),
+        None => (|| -> Result<()> {
+            let checkpoint = Checkpoint {
+                program,
+                scene: settings.identity.clone(),
+                state: sim.owned_state(),
+                output: files.out.cursor(progress)?,
+                probes: files.probes.as_mut().map(ProbeLog::cursor).transpose()?,
+                pieces: pieces.clone(),
+            };
+            checkpoint::write(&dir.join(checkpoint::FILE), &checkpoint)?;
+            Ok(())
+        })(),
+    };
+    if ranks > 1 {
+        sim.rank_zero_value(f64::from(u8::from(written.is_err())));
+    }
+    written?;
+    // The parts of earlier checkpoints (and of an earlier run over ranks) are no longer named.
+    for entry in std::fs::read_dir(dir)? {
+        let name = entry?.file_name();
+        let Some(name) = name.to_str() else { continue };
+        if super::output_folder::is_checkpoint_piece(name) && !pieces.iter().any(|p| p == name) {
+            let path = dir.join(name);
+            std::fs::remove_file(&path)
+                .with_context(|| format!("cannot remove {}", path.display()))?;
+        }
+    }
+    files.out.time += start.elapsed();
+    Ok(())
+}
+
+/// The steps and pair evaluations of this run (all ranks; a resumed run counts from its
+/// checkpoint), and its particles, for the summary's rates.
 struct Rate {
     steps: u64,
     pairs: u64,
-}
-
-impl Rate {
-    fn since<const D: usize>(sim: &Simulation<D>, steps_before: u64, pairs: u64) -> Self {
-        Rate {
-            steps: sim.steps() - steps_before,
-            pairs,
-        }
-    }
+    particles: usize,
 }
 
 /// `flagged` values for the owned particles: 2 for the report's worst offender, 1 for the
@@ -962,9 +1303,10 @@ fn flags<const D: usize>(sim: &Simulation<D>, report: &MonitorReport) -> Vec<u8>
             flags[i] = 1;
         }
     }
+    // By id: over several ranks an offender's index is the one on its rank.
     if let Some(worst) = report.offenders.first() {
-        if let Some(f) = flags.get_mut(worst.index) {
-            *f = 2;
+        if let Some(i) = p.owned().find(|&i| p.id[i] == worst.id) {
+            flags[i] = 2;
         }
     }
     flags
@@ -1020,7 +1362,7 @@ fn summary<const D: usize>(
 ) {
     let s = wall.as_secs_f64().max(1e-9);
     let steps = rate.steps;
-    let n = sim.particles.len() as f64;
+    let n = rate.particles as f64;
     println!(
         "{steps} steps to t = {:.6} in {:.3} s (of which output {:.3} s): {:.3e} particle-steps/s, {:.3e} pair interactions/s",
         sim.time(),

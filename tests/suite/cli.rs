@@ -714,3 +714,47 @@ fn max_particles_refuses_a_scene_above_it_and_writes_nothing() {
     assert_eq!(run.status.code(), Some(0), "{stderr}");
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// A program built without the `mpi` feature, started by `mpirun` as one of several ranks
+/// (Open MPI's and MPICH's environment say so), refuses to run rather than run the whole
+/// scene on every rank: exit 2, the flag that builds it with MPI named, nothing written.
+#[test]
+fn without_the_mpi_feature_a_rank_of_several_is_refused_and_writes_nothing() {
+    let dir = temp_dir("mpi");
+    let out = dir.join("out");
+    for var in ["OMPI_COMM_WORLD_SIZE", "PMI_SIZE"] {
+        let run = Command::new(env!("CARGO_BIN_EXE_sph"))
+            .args(["run", "taylor_green", "--quiet", "--out"])
+            .arg(&out)
+            .env(var, "2")
+            .output()
+            .expect("sph runs");
+        let stderr = String::from_utf8_lossy(&run.stderr);
+        assert_eq!(run.status.code(), Some(2), "{var}: {stderr}");
+        assert!(
+            stderr.contains("one of 2 ranks") && stderr.contains("--features mpi"),
+            "{var}: {stderr}"
+        );
+        assert!(!out.exists(), "{var}: the output folder was created");
+    }
+    // One rank is one process: the run goes on.
+    let run = Command::new(env!("CARGO_BIN_EXE_sph"))
+        .args([
+            "run",
+            "taylor_green",
+            "--quiet",
+            "--end-time",
+            "0.01",
+            "--out",
+        ])
+        .arg(&out)
+        .env("OMPI_COMM_WORLD_SIZE", "1")
+        .output()
+        .expect("sph runs");
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    std::fs::remove_dir_all(&dir).ok();
+}

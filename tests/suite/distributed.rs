@@ -181,3 +181,119 @@ fn the_3d_dam_break_on_two_and_four_ranks_equals_one_process() {
         );
     }
 }
+
+/// Walls that move (the rotating ring of `rotating_disc`, the cavity's sliding lid),
+/// free-slip walls (Buchner's tank) and shifting whose densities follow the shift
+/// (`correct_density`, whose filter reads the halo copies' kernel sums) on 3 ranks, rebuilt
+/// every 10 steps: equal to one process bit for bit, and particles migrate.
+#[test]
+fn moving_and_free_slip_walls_and_corrected_shifting_on_three_ranks_equal_one_process() {
+    let cavity = {
+        let mut spec = common::scene("lid_driven_cavity");
+        spec.discretisation.resolution = 30;
+        spec.shifting
+            .as_mut()
+            .expect("the cavity shifts")
+            .correct_density = true;
+        spec
+    };
+    let disc = common::scene("rotating_disc");
+    let mut buchner = common::scene("buchner_dam_break");
+    buchner.discretisation.resolution = 12;
+    for (name, spec, warm_up) in [
+        ("rotating_disc", disc, 0),
+        ("lid_driven_cavity with correct_density", cavity, 200),
+        ("buchner_dam_break (free-slip walls)", buchner, 300),
+    ] {
+        let make = warmed(
+            move || spec.build_in::<2>().expect("the scene builds").sim,
+            warm_up,
+        );
+        let steps = 150;
+        let reference = single(&make, steps);
+        let run = run_on_threads(3, &make, forced_rebuilds, steps).unwrap();
+        assert_equal(&format!("{name}, 3 ranks"), &run.state, &reference);
+        let migrated: u64 = run.stats.iter().map(|s| s.migrated).sum();
+        println!("{name}, 3 ranks: equal bit for bit after {steps} steps, {migrated} migrated");
+        assert!(migrated > 0, "{name}: no particle migrated");
+    }
+}
+
+/// Each rank's state of the particles it owns (`Simulation::owned_state`), merged
+/// (`SimulationState::merge`), is the one-process state to the bit, and it goes on as that
+/// state does in one process and on another number of ranks: what a checkpoint over ranks
+/// holds and how it resumes.
+#[test]
+fn the_ranks_states_merge_into_the_one_process_state_which_resumes_on_any_number_of_ranks() {
+    use sph::distributed::distribute;
+    use sph_runtime::transport::InProcess;
+    use sph_runtime::SimulationState;
+    let make = build::<2>("dam_break", 20, 1000);
+    let (steps, more) = (100, 100);
+    let mut one = make();
+    for _ in 0..steps {
+        one.step().unwrap();
+    }
+    let pieces: Vec<SimulationState<2>> = std::thread::scope(|s| {
+        let handles: Vec<_> = InProcess::ranks(3)
+            .into_iter()
+            .map(|t| {
+                let make = &make;
+                s.spawn(move || {
+                    let sim = make();
+                    let config = forced_rebuilds(&sim);
+                    let mut sim = distribute(sim, Box::new(t), config).unwrap();
+                    for _ in 0..steps {
+                        sim.step().unwrap();
+                    }
+                    sim.owned_state()
+                })
+            })
+            .collect();
+        handles.into_iter().map(|h| h.join().unwrap()).collect()
+    });
+    let owned: Vec<usize> = pieces.iter().map(|p| p.particles.len()).collect();
+    assert!(owned.iter().all(|&n| n > 0), "{owned:?}");
+    let merged = SimulationState::merge(pieces.clone()).unwrap();
+    let whole = one.state();
+    assert!(merged.particles == whole.particles, "the particles differ");
+    assert!(merged.rates == whole.rates, "the rates differ");
+    assert!(
+        merged.last_good == whole.last_good,
+        "the last good state differs"
+    );
+    assert_eq!(
+        (merged.time.to_bits(), merged.step, merged.last_good_step),
+        (whole.time.to_bits(), whole.step, whole.last_good_step)
+    );
+    // Two pieces with a particle in common are refused, as are pieces of different steps.
+    let twice = SimulationState::merge(vec![pieces[0].clone(), pieces[0].clone()]);
+    assert!(twice
+        .unwrap_err()
+        .to_string()
+        .contains("in the states of two ranks"));
+    let mut later = pieces.clone();
+    later[1].step += 1;
+    assert!(SimulationState::merge(later)
+        .unwrap_err()
+        .to_string()
+        .contains("rank 1"));
+    // Resumed from the merged state: in one process and on 2 ranks, as the run went on.
+    for _ in 0..more {
+        one.step().unwrap();
+    }
+    let reference = owned_state(&one);
+    let resumed = || {
+        let mut sim = make();
+        sim.restore(merged.clone()).unwrap();
+        sim
+    };
+    assert_equal(
+        "resumed in one process",
+        &single(&resumed, more),
+        &reference,
+    );
+    let run = run_on_threads(2, resumed, halo_config, more).unwrap();
+    assert_equal("resumed on 2 ranks", &run.state, &reference);
+    println!("3 ranks' states merged after {steps} steps: the one-process state; resumed in one process and on 2 ranks, equal after {more} more");
+}

@@ -177,6 +177,47 @@ impl<const D: usize> Monitor<D> {
         self.reports.iter().filter(|r| !r.stopped)
     }
 
+    /// The monitors of the ranks of one run as one: every rank's reports, by step (rank order
+    /// within a step), each check's episode open where it is open on any rank (at its latest
+    /// report), the first rank's energy reference and CFL note (the time step and its limits
+    /// are global, so they are the same on every rank). An offender's `index` stays the index
+    /// on its rank until [`Self::renumber`].
+    pub fn merge<'a>(monitors: impl IntoIterator<Item = &'a Monitor<D>>) -> Monitor<D> {
+        let monitors: Vec<&Monitor<D>> = monitors.into_iter().collect();
+        // (step, rank, index on its rank) for each report.
+        let mut order: Vec<(u64, usize, usize)> = (monitors.iter().enumerate())
+            .flat_map(|(k, m)| {
+                m.reports
+                    .iter()
+                    .enumerate()
+                    .map(move |(i, r)| (r.step, k, i))
+            })
+            .collect();
+        order.sort_unstable();
+        let mut merged = Monitor::<D> {
+            energy: monitors.first().and_then(|m| m.energy.clone()),
+            cfl: monitors.first().and_then(|m| m.cfl),
+            ..Monitor::default()
+        };
+        for (at, &(_, k, i)) in order.iter().enumerate() {
+            merged.reports.push(monitors[k].reports[i].clone());
+            for slot in 0..merged.open.len() {
+                if monitors[k].open[slot] == Some(i) {
+                    merged.open[slot] = Some(at);
+                }
+            }
+        }
+        merged
+    }
+
+    /// Gives the offenders of every report their index by global id (`index_of`, id to
+    /// storage index): after [`Self::merge`], the indices of the one-process order.
+    pub fn renumber(&mut self, index_of: &std::collections::HashMap<u64, usize>) {
+        for r in &mut self.reports {
+            r.renumber(index_of);
+        }
+    }
+
     /// Notes a step whose `dt` exceeded its limit; the worst since the last check is kept.
     pub fn note_cfl(&mut self, v: CflViolation) {
         if self.cfl.as_ref().is_none_or(|w| v.ratio() > w.ratio()) {

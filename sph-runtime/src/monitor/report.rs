@@ -233,6 +233,16 @@ impl MonitorReport {
         }
     }
 
+    /// Gives each offender its index by its global id (`index_of`, id to storage index): a report of one rank of several, read against
+    /// the one-process order. An offender not in `ids` keeps its index.
+    pub fn renumber(&mut self, index_of: &std::collections::HashMap<u64, usize>) {
+        for o in &mut self.offenders {
+            if let Some(&i) = index_of.get(&o.id) {
+                o.index = i;
+            }
+        }
+    }
+
     /// Ids of the listed offenders (and their pair partners).
     pub fn flagged_ids(&self) -> Vec<u64> {
         let mut ids: Vec<u64> = self

@@ -80,7 +80,7 @@ pub fn render(entries: &[(f64, String)]) -> String {
 }
 
 /// Escapes text for an XML attribute value.
-fn escape(s: &str) -> String {
+pub(crate) fn escape(s: &str) -> String {
     let mut out = String::with_capacity(s.len());
     for c in s.chars() {
         match c {

@@ -2,4 +2,4 @@
 
 pub mod sun2017_delta_plus;
 
-pub use sun2017_delta_plus::Shifting;
+pub use sun2017_delta_plus::{ShiftExchange, Shifting};

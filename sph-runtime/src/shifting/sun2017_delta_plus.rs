@@ -122,6 +122,20 @@ impl Default for Shifting {
     }
 }
 
+/// What a shift over several ranks exchanges between its passes: a later pass reads at
+/// the halo copies what only their owners compute. Nothing to do in one process (`()`).
+pub trait ShiftExchange<const D: usize> {
+    /// The owners' shifted positions over the fluid halo copies'.
+    fn positions(&mut self, p: &mut Particles<D>);
+    /// The owners' `values` (`width` per fluid particle) over the fluid halo copies'.
+    fn fluid_values(&mut self, values: &mut [f64], width: usize);
+}
+
+impl<const D: usize> ShiftExchange<D> for () {
+    fn positions(&mut self, _p: &mut Particles<D>) {}
+    fn fluid_values(&mut self, _values: &mut [f64], _width: usize) {}
+}
+
 impl Shifting {
     /// Moves the fluid particles of `p` by the shifting displacement for a step `dt` (and,
     /// with `correct_density`, gives their densities its divergence). `surface` carries the
@@ -139,6 +153,28 @@ impl Shifting {
         exec: Execution,
         surface: &mut Vec<SurfaceClass>,
     ) {
+        let mut none = ();
+        self.apply_exchanging(
+            p, pairs, domain, kernel, spacing, dt, exec, surface, &mut none,
+        );
+    }
+
+    /// [`Self::apply`] on one rank of several: `exchange` brings the halo copies the owners'
+    /// shifted positions before `correct_density`'s kernel sums, and its sums before its
+    /// filter.
+    #[allow(clippy::too_many_arguments)]
+    pub fn apply_exchanging<const D: usize>(
+        &self,
+        p: &mut Particles<D>,
+        pairs: &PairList,
+        domain: &Domain<D>,
+        kernel: &Kernel,
+        spacing: f64,
+        dt: f64,
+        exec: Execution,
+        surface: &mut Vec<SurfaceClass>,
+        exchange: &mut dyn ShiftExchange<D>,
+    ) {
         let around = Neighbourhood {
             pairs,
             domain,
@@ -151,11 +187,34 @@ impl Shifting {
             domain.wrap(&mut p.x[i]);
         }
         if self.correct_density {
-            let change = kernel_sum_change(p, &around, &sums_before);
+            exchange.positions(p);
+            let change = kernel_sum_change(p, &around, &sums_before, exchange);
             for (rho, c) in p.rho.iter_mut().zip(change) {
                 *rho += c;
             }
         }
+    }
+
+    /// The fluid particles' surface classes from a pass of their own (what the first call
+    /// of [`Self::apply`] starts from); empty without free-surface detection. Over several
+    /// ranks the halo copies' classes are then the owners' (their rows are cut).
+    pub fn classify<const D: usize>(
+        &self,
+        p: &Particles<D>,
+        pairs: &PairList,
+        domain: &Domain<D>,
+        kernel: &Kernel,
+        exec: Execution,
+    ) -> Vec<SurfaceClass> {
+        let around = Neighbourhood {
+            pairs,
+            domain,
+            kernel,
+            exec,
+        };
+        self.free_surface.map_or(Vec::new(), |fs| {
+            (fs.points(p, &around).iter()).map(|pt| pt.class).collect()
+        })
     }
 
     /// The shift of every fluid particle (capped, none at a free surface, along the wall at
@@ -314,6 +373,7 @@ fn kernel_sum_change<const D: usize>(
     p: &Particles<D>,
     around: &Neighbourhood<'_, D>,
     before: &[f64],
+    exchange: &mut dyn ShiftExchange<D>,
 ) -> Vec<f64> {
     let Neighbourhood {
         pairs,
@@ -338,6 +398,10 @@ fn kernel_sum_change<const D: usize>(
             }
         },
     );
+    // The filter reads `(c_j, S_j)` at neighbours: the owners' at the halo copies.
+    let mut flat: Vec<f64> = sums.iter().flat_map(|&(c, w)| [c, w]).collect();
+    exchange.fluid_values(&mut flat, 2);
+    let sums: Vec<(f64, f64)> = flat.chunks(2).map(|v| (v[0], v[1])).collect();
     let mut smoothed = vec![0.0; nf];
     for_each_row(
         exec,

@@ -2,7 +2,7 @@
 //! by name, and a write that fails leaves the previous checkpoint as it was.
 
 use sph::cli::checkpoint::{
-    decode, encode, read, write, Checkpoint, OutputCursor, Progress, SceneIdentity,
+    decode, encode, piece_name, read, write, Checkpoint, OutputCursor, Progress, SceneIdentity,
 };
 use sph::scenes::builtin::builtin;
 use sph::scenes::load::{build_parsed, parse_scene};
@@ -52,6 +52,7 @@ fn checkpoint() -> Checkpoint {
             },
         },
         probes: None,
+        pieces: Vec::new(),
     }
 }
 
@@ -122,4 +123,52 @@ fn a_failed_write_keeps_the_previous_checkpoint() {
     assert_eq!(std::fs::read(&path).unwrap(), before);
     assert_eq!(read::<2>(&path).expect("still readable").output.frames, 1);
     std::fs::remove_dir_all(&dir).ok();
+}
+
+/// A checkpoint over two ranks: `checkpoint.bin` with rank 0's particles (here the even
+/// ids) naming rank 1's part (the odd ones); `read` merges them into the whole state, and a
+/// missing part or one of another step is refused by name.
+#[test]
+fn a_checkpoint_in_parts_reads_back_as_the_whole_state() {
+    let dir = temp_dir("parts");
+    let whole = checkpoint();
+    let even: Vec<bool> = whole
+        .state
+        .particles
+        .id
+        .iter()
+        .map(|id| id % 2 == 0)
+        .collect();
+    let odd: Vec<bool> = even.iter().map(|e| !e).collect();
+    let step = whole.state.step;
+    let part = Checkpoint {
+        state: whole.state.clone().owned_rows(&odd),
+        output: OutputCursor::default(),
+        ..whole.clone()
+    };
+    write(&dir.join(piece_name(1, step)), &part).unwrap();
+    let manifest = Checkpoint {
+        state: whole.state.clone().owned_rows(&even),
+        pieces: vec![piece_name(1, step)],
+        ..whole.clone()
+    };
+    let path = dir.join("checkpoint.bin");
+    write(&path, &manifest).unwrap();
+    let back = read::<2>(&path).unwrap();
+    assert_eq!(back.state.particles, whole.state.particles);
+    assert_eq!(back.state.rates, whole.state.rates);
+    assert_eq!(back.state.last_good, whole.state.last_good);
+    assert!(back.pieces.is_empty());
+
+    let mut later = part.clone();
+    later.state.step += 1;
+    write(&dir.join(piece_name(1, step)), &later).unwrap();
+    let problem = read::<2>(&path).unwrap_err().to_string();
+    assert!(problem.contains("not this checkpoint's part"), "{problem}");
+    std::fs::remove_file(dir.join(piece_name(1, step))).unwrap();
+    let problem = read::<2>(&path).unwrap_err().to_string();
+    assert!(
+        problem.contains(&piece_name(1, step)) && problem.contains("cannot read"),
+        "{problem}"
+    );
 }

@@ -14,6 +14,11 @@ fn run_files_are_known_by_name() {
         "diagnostics.csv",
         "report.json",
         "failed.vtu",
+        // A run over several ranks: a frame's `.pvtu` and pieces, a rank's checkpoint part.
+        "frame_00003.pvtu",
+        "frame_00003.rank0001.vtu",
+        "checkpoint.rank0002.step000000120.bin",
+        "checkpoint.rank0002.step000000120.bin.part",
     ] {
         assert!(is_run_file(name), "{name}");
     }
@@ -23,6 +28,9 @@ fn run_files_are_known_by_name() {
         "notes.txt",
         "mesh.vtu",
         "scene.toml",
+        "frame_00003.rank.vtu",
+        "frame_x.pvtu",
+        "checkpoint.rank0002.bin",
     ] {
         assert!(!is_run_file(name), "{name}");
     }

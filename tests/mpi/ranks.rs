@@ -4,51 +4,19 @@
 //! `mpirun -np 4 --oversubscribe`, with the halo's own schedule and with a rebuild every 10
 //! steps and a recut every second one (so that migration and rebalancing happen).
 //!
-//! `cargo test -p sph-mpi --features mpi` runs this file's `main`, which starts itself under
-//! `mpirun`; each rank runs the single-process reference too and compares its own particles
-//! with it, and rank 0 reports the cases that differ.
+//! The test's `main` starts itself under `mpirun` with [`RANK_ENV`] set; each rank then runs
+//! [`as_rank`]: the single-process reference too, compared with its own particles, and rank
+//! 0 reports the cases that differ.
 
 use sph::distributed::{distribute, halo_config, owned_state, ParticleState};
 use sph::scenes::spec::SceneSpec;
 use sph_mpi::{MpiTransport, Transport};
 use sph_runtime::halo_exchange::HaloConfig;
 use sph_runtime::Simulation;
-use std::process::{Command, ExitCode};
+use std::process::ExitCode;
 
-const RANK_ENV: &str = "SPH_MPI_TEST_RANK";
-
-fn main() -> ExitCode {
-    if std::env::var_os(RANK_ENV).is_some() {
-        return as_rank();
-    }
-    let exe = std::env::current_exe().expect("the test's own path");
-    let mut failed = false;
-    for np in [2, 4] {
-        let out = Command::new("mpirun")
-            .args(["-np", &np.to_string(), "--oversubscribe"])
-            .arg(&exe)
-            .env(RANK_ENV, "1")
-            // One thread per rank: 4 ranks on a 2-core machine.
-            .env("RAYON_NUM_THREADS", "1")
-            // CI containers run as root, which OpenMPI refuses unless told.
-            .env("OMPI_ALLOW_RUN_AS_ROOT", "1")
-            .env("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
-            .output()
-            .expect("mpirun starts (Debian: openmpi-bin)");
-        print!("{}", String::from_utf8_lossy(&out.stdout));
-        eprint!("{}", String::from_utf8_lossy(&out.stderr));
-        if !out.status.success() {
-            println!("mpirun -np {np}: FAILED ({})", out.status);
-            failed = true;
-        }
-    }
-    if failed {
-        ExitCode::FAILURE
-    } else {
-        println!("test result: ok. runs on 2 and 4 MPI ranks equal one process bit for bit");
-        ExitCode::SUCCESS
-    }
-}
+/// Set in the ranks' environment: the process is a rank of [`as_rank`]'s runs.
+pub const RANK_ENV: &str = "SPH_MPI_TEST_RANK";
 
 /// The built-in scene `name` at `resolution`, after `warm_up` single-process steps.
 fn build(name: &str, resolution: usize, warm_up: u64) -> Simulation<2> {
@@ -63,7 +31,7 @@ fn build(name: &str, resolution: usize, warm_up: u64) -> Simulation<2> {
 
 /// One rank: every case, each checked against the single-process run; the exit code says
 /// whether this rank's particles all matched.
-fn as_rank() -> ExitCode {
+pub fn as_rank() -> ExitCode {
     let (_universe, world) = MpiTransport::initialize().expect("MPI initialises");
     let mut failures = 0.0;
     for (name, resolution, warm_up) in [("dam_break", 20, 1000), ("taylor_green", 30, 0)] {
