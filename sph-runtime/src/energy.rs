@@ -119,9 +119,20 @@ pub fn mechanical_energy<const D: usize>(
     scheme: &dyn Scheme<D>,
     potential: &Potential<'_, D>,
 ) -> Energy {
+    mechanical_energy_of(p, scheme, potential, None)
+}
+
+/// [`mechanical_energy`] of the fluid particles `owned` marks (all with `None`): one rank's
+/// share of a run over several.
+pub fn mechanical_energy_of<const D: usize>(
+    p: &Particles<D>,
+    scheme: &dyn Scheme<D>,
+    potential: &Potential<'_, D>,
+    owned: Option<&[bool]>,
+) -> Energy {
     let rho0 = scheme.rho0();
     let mut e = Energy::default();
-    for i in p.fluid() {
+    for i in p.fluid().filter(|&i| owned.is_none_or(|o| o[i])) {
         let m = p.m[i];
         e.kinetic += 0.5 * m * p.u[i].norm_squared();
         e.potential += m * potential.at(&p.x[i]).unwrap_or(0.0);

@@ -81,6 +81,9 @@ pub trait Halo<const D: usize>: Send {
     fn copy_fluid_values(&mut self, values: &mut [f64], width: usize);
     /// The largest `value` of all ranks.
     fn max(&mut self, value: f64) -> f64;
+    /// The sums over all ranks of `values` (each rank's the same length), added in rank
+    /// order: the same bits on every rank.
+    fn sum(&mut self, values: &[f64]) -> Vec<f64>;
     /// The first rank (lowest number) whose `value` is `Some`, with it.
     fn first(&mut self, value: Option<u32>) -> Option<(usize, u32)>;
     /// Every rank's `bytes` at rank 0, in rank order (`None` on the others): output.

@@ -482,6 +482,17 @@ impl<const D: usize> Halo<D> for RankHalo<D> {
             .fold(f64::NEG_INFINITY, f64::max)
     }
 
+    fn sum(&mut self, values: &[f64]) -> Vec<f64> {
+        let all = self.all_gather(values);
+        let mut total = vec![0.0; values.len()];
+        for part in &all {
+            for (t, v) in total.iter_mut().zip(part) {
+                *t += v;
+            }
+        }
+        total
+    }
+
     fn first(&mut self, value: Option<u32>) -> Option<(usize, u32)> {
         let mine = value.map_or(-1.0, f64::from);
         let all = self.all_gather(&[mine]).concat();

@@ -216,6 +216,8 @@ impl<const D: usize> Simulation<D> {
                 t: 0.0,
             },
             0,
+            None,
+            None,
         );
         Ok(sim)
     }
@@ -227,8 +229,9 @@ impl<const D: usize> Simulation<D> {
     /// why). Every rank calls it on the same state.
     ///
     /// Moving walls and per-wall slip conditions follow their particles from rank to rank
-    /// (by global id). `Err` for what a run over ranks does not carry yet: the energy-growth
-    /// check (a sum over the fluid in one order).
+    /// (by global id); the energy-growth check sums the ranks' energies (see
+    /// [`crate::monitor::energy_growth`]). Every setting is carried today: the `Result` is for one
+    /// a halo cannot carry.
     pub fn distribute(mut self, halo: Box<dyn Halo<D>>) -> Result<Self, Error> {
         self.distribute_here(halo)?;
         Ok(self)
@@ -236,13 +239,6 @@ impl<const D: usize> Simulation<D> {
 
     /// [`Self::distribute`] in place; `Err` leaves the simulation as it was.
     pub fn distribute_here(&mut self, halo: Box<dyn Halo<D>>) -> Result<(), Error> {
-        if self.config.monitor.max_energy_growth.is_some() {
-            return Err(Error::Distributed(
-                "the monitor's energy-growth check is not carried over ranks yet; run it in \
-                 one process or leave out `monitor.max_energy_growth`"
-                    .into(),
-            ));
-        }
         let walls = self.particles.walls();
         self.global_walls = Some(GlobalWalls {
             first_id: self.particles.id.get(walls.start).copied().unwrap_or(0),
@@ -764,7 +760,33 @@ impl<const D: usize> Simulation<D> {
     /// Runs the monitor's checks on the current state now; a state that passes becomes
     /// [`Self::last_good`].
     pub fn check(&mut self) -> Result<(), Box<MonitorReport>> {
+        // Over several ranks the energy check sums the ranks' shares of the fluid's energy.
+        let owned = self.halo.as_ref().map(|h| h.owned().to_vec());
+        let energy = match (self.halo.as_mut(), &owned) {
+            (Some(halo), Some(owned)) if self.config.monitor.max_energy_growth.is_some() => {
+                let potential = crate::energy::Potential {
+                    g: self.config.body_force.g,
+                    field: self.config.force_field.as_deref(),
+                    t: self.time,
+                };
+                let mine = crate::energy::mechanical_energy_of(
+                    &self.particles,
+                    self.scheme.as_ref(),
+                    &potential,
+                    Some(owned),
+                );
+                let all = halo.sum(&[mine.kinetic, mine.potential, mine.elastic]);
+                Some(crate::energy::Energy {
+                    kinetic: all[0],
+                    potential: all[1],
+                    elastic: all[2],
+                })
+            }
+            _ => None,
+        };
         let input = CheckInput {
+            owned: owned.as_deref(),
+            energy,
             ctx: RateContext {
                 particles: &self.particles,
                 pairs: &self.pairs,

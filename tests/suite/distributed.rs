@@ -297,3 +297,86 @@ fn the_ranks_states_merge_into_the_one_process_state_which_resumes_on_any_number
     assert_equal("resumed on 2 ranks", &run.state, &reference);
     println!("3 ranks' states merged after {steps} steps: the one-process state; resumed in one process and on 2 ranks, equal after {more} more");
 }
+
+/// The energy-growth check over ranks: the total is the ranks' sum, so every rank takes the
+/// same decision. A decaying vortex passes on 3 ranks as in one process (bit for bit); with
+/// its fastest particle kicked, every rank stops at the step one process stops, with the
+/// growth one process finds to round-off, and the rank that owns the kicked particle names
+/// it first.
+#[test]
+fn the_energy_check_over_ranks_stops_where_one_process_stops() {
+    use sph::distributed::distribute;
+    use sph_runtime::monitor::{Check, MonitorReport};
+    use sph_runtime::transport::InProcess;
+    let mut spec = common::scene("taylor_green");
+    spec.discretisation.resolution = 30;
+    spec.monitor.max_energy_growth = Some(0.01);
+    let make = move || spec.build_in::<2>().expect("the scene builds").sim;
+    let reference = single(&make, 100);
+    let run = run_on_threads(3, &make, halo_config, 100).unwrap();
+    assert_equal(
+        "taylor_green with the energy check, 3 ranks",
+        &run.state,
+        &reference,
+    );
+
+    // The kick: the fastest particle's velocity times 8 after 5 steps.
+    let mut one = make();
+    for _ in 0..5 {
+        one.step().unwrap();
+    }
+    let fast = one.limit_inputs().fastest.unwrap();
+    let id = one.particles.id[fast];
+    one.particles.u[fast] *= 8.0;
+    let expected = one.step().expect_err("the kick breaks the energy check");
+    assert_eq!(expected.check, Check::EnergyGrowth);
+    let reports: Vec<MonitorReport> = std::thread::scope(|s| {
+        let handles: Vec<_> = InProcess::ranks(3)
+            .into_iter()
+            .map(|t| {
+                let make = &make;
+                s.spawn(move || {
+                    let sim = make();
+                    let config = halo_config(&sim);
+                    let mut sim = distribute(sim, Box::new(t), config).unwrap();
+                    for _ in 0..5 {
+                        sim.step().unwrap();
+                    }
+                    let p = &mut sim.particles;
+                    if let Some(k) = (0..p.len()).find(|&k| p.id[k] == id) {
+                        p.u[k] *= 8.0;
+                    }
+                    *sim.step().expect_err("every rank stops")
+                })
+            })
+            .collect();
+        handles.into_iter().map(|h| h.join().unwrap()).collect()
+    });
+    for (rank, r) in reports.iter().enumerate() {
+        assert_eq!(
+            (r.check, r.step),
+            (Check::EnergyGrowth, expected.step),
+            "rank {rank}: {r}"
+        );
+        let off = (r.value - expected.value).abs() / expected.value;
+        assert!(
+            off < 1e-12,
+            "rank {rank}: growth {} against {}",
+            r.value,
+            expected.value
+        );
+        assert_eq!(r.value.to_bits(), reports[0].value.to_bits(), "rank {rank}");
+    }
+    let named = reports
+        .iter()
+        .filter(|r| r.offenders.first().is_some_and(|o| o.id == id))
+        .count();
+    assert_eq!(
+        named, 1,
+        "the kicked particle {id} is named first by its owner alone"
+    );
+    println!(
+        "energy check on 3 ranks: stops at step {} with growth {} (one process {}), the owner names particle {id}",
+        reports[0].step, reports[0].value, expected.value
+    );
+}

@@ -137,6 +137,11 @@ pub struct CheckInput<'a, const D: usize> {
     /// Per row, the squared distance to the closest neighbour as the last momentum pass
     /// found it ([`crate::scheme::Rates::min_r2`]); `None` when the scheme does not give it.
     pub closest_r2: Option<&'a [f64]>,
+    /// Over several ranks: the particles this rank owns (the others are halo copies).
+    pub owned: Option<&'a [bool]>,
+    /// Over several ranks, with the energy check on: the fluid's mechanical energy summed
+    /// over the ranks (see [`energy_growth`]).
+    pub energy: Option<crate::energy::Energy>,
 }
 
 /// The monitor's state over a run: the energy reference, the episodes in progress, the
@@ -179,7 +184,8 @@ impl<const D: usize> Monitor<D> {
 
     /// The monitors of the ranks of one run as one: every rank's reports, by step (rank order
     /// within a step), each check's episode open where it is open on any rank (at its latest
-    /// report), the first rank's energy reference and CFL note (the time step and its limits
+    /// report), the energy reference of every rank's particles, the first rank's CFL note (the
+    /// time step and its limits
     /// are global, so they are the same on every rank). An offender's `index` stays the index
     /// on its rank until [`Self::renumber`].
     pub fn merge<'a>(monitors: impl IntoIterator<Item = &'a Monitor<D>>) -> Monitor<D> {
@@ -195,7 +201,7 @@ impl<const D: usize> Monitor<D> {
             .collect();
         order.sort_unstable();
         let mut merged = Monitor::<D> {
-            energy: monitors.first().and_then(|m| m.energy.clone()),
+            energy: EnergyReference::merge(monitors.iter().filter_map(|m| m.energy.as_ref())),
             cfl: monitors.first().and_then(|m| m.cfl),
             ..Monitor::default()
         };
@@ -227,6 +233,7 @@ impl<const D: usize> Monitor<D> {
 
     /// Takes the energy reference at this state if it is due (energy checked, none yet, the
     /// body force fully ramped in).
+    #[allow(clippy::too_many_arguments)]
     pub fn maybe_set_energy_reference(
         &mut self,
         config: &MonitorConfig<D>,
@@ -235,12 +242,16 @@ impl<const D: usize> Monitor<D> {
         body_force: &BodyForce<D>,
         potential: &Potential<'_, D>,
         step: u64,
+        owned: Option<&[bool]>,
+        total: Option<crate::energy::Energy>,
     ) {
         if config.max_energy_growth.is_some()
             && self.energy.is_none()
             && body_force.factor(potential.t) == 1.0
         {
-            self.energy = Some(EnergyReference::new(p, scheme, potential, step));
+            self.energy = Some(EnergyReference::new(
+                p, scheme, potential, step, owned, total,
+            ));
         }
     }
 
@@ -335,6 +346,8 @@ impl<const D: usize> Monitor<D> {
                 input.body_force,
                 &potential,
                 input.step,
+                input.owned,
+                input.energy,
             );
             // A non-finite state has no meaningful energy; that check already reported it.
             if let (Some(reference), true) = (&self.energy, all_finite) {
@@ -346,6 +359,8 @@ impl<const D: usize> Monitor<D> {
                         reference,
                         max_growth,
                         cap,
+                        input.owned,
+                        input.energy,
                     ));
                 }
             }
