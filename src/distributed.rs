@@ -71,6 +71,34 @@ pub struct ThreadRun<const D: usize> {
     pub times: Vec<f64>,
 }
 
+/// Runs `then` on `ranks` ranks that are threads of this process, each given its part of the
+/// simulation `build` makes (distributed with the halo settings `config` gives): the ranks'
+/// results in rank order, or the first rank's set-up error.
+pub fn on_threads<const D: usize, T: Send>(
+    ranks: usize,
+    build: impl Fn() -> Simulation<D> + Sync,
+    config: impl Fn(&Simulation<D>) -> HaloConfig + Sync,
+    then: impl Fn(Simulation<D>) -> T + Sync,
+) -> Result<Vec<T>, String> {
+    let transports = InProcess::ranks(ranks);
+    let results: Vec<Result<T, String>> = std::thread::scope(|s| {
+        let handles: Vec<_> = transports
+            .into_iter()
+            .map(|t| {
+                let (build, config, then) = (&build, &config, &then);
+                s.spawn(move || -> Result<T, String> {
+                    let sim = build();
+                    let cfg = config(&sim);
+                    let sim = distribute(sim, Box::new(t), cfg).map_err(|e| e.to_string())?;
+                    Ok(then(sim))
+                })
+            })
+            .collect();
+        handles.into_iter().map(|h| h.join().unwrap()).collect()
+    });
+    results.into_iter().collect()
+}
+
 /// Runs `steps` steps of the simulation `build` makes on `ranks` ranks that are threads of
 /// this process, with the halo settings `config` gives; `Err` is the first rank's error
 /// (set-up, or the monitor's report).
@@ -80,27 +108,14 @@ pub fn run_on_threads<const D: usize>(
     config: impl Fn(&Simulation<D>) -> HaloConfig + Sync,
     steps: u64,
 ) -> Result<ThreadRun<D>, String> {
-    let transports = InProcess::ranks(ranks);
     type Rank<const D: usize> = (Vec<ParticleState<D>>, HaloStats, f64);
-    let results: Vec<Result<Rank<D>, String>> = std::thread::scope(|s| {
-        let handles: Vec<_> = transports
-            .into_iter()
-            .map(|t| {
-                let (build, config) = (&build, &config);
-                s.spawn(move || -> Result<Rank<D>, String> {
-                    let sim = build();
-                    let cfg = config(&sim);
-                    let mut sim = distribute(sim, Box::new(t), cfg).map_err(|e| e.to_string())?;
-                    for _ in 0..steps {
-                        sim.step().map_err(|r| r.to_string())?;
-                    }
-                    let stats = sim.halo().map(|h| h.stats()).unwrap_or_default();
-                    Ok((owned_state(&sim), stats, sim.time()))
-                })
-            })
-            .collect();
-        handles.into_iter().map(|h| h.join().unwrap()).collect()
-    });
+    let results = on_threads(ranks, build, config, |mut sim| -> Result<Rank<D>, String> {
+        for _ in 0..steps {
+            sim.step().map_err(|r| r.to_string())?;
+        }
+        let stats = sim.halo().map(|h| h.stats()).unwrap_or_default();
+        Ok((owned_state(&sim), stats, sim.time()))
+    })?;
     let mut run = ThreadRun {
         state: Vec::new(),
         stats: Vec::new(),

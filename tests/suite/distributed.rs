@@ -6,7 +6,7 @@
 
 use crate::common;
 
-use sph::distributed::{halo_config, owned_state, run_on_threads, ParticleState};
+use sph::distributed::{halo_config, on_threads, owned_state, run_on_threads, ParticleState};
 use sph_runtime::halo_exchange::HaloConfig;
 use sph_runtime::Simulation;
 
@@ -225,8 +225,6 @@ fn moving_and_free_slip_walls_and_corrected_shifting_on_three_ranks_equal_one_pr
 /// holds and how it resumes.
 #[test]
 fn the_ranks_states_merge_into_the_one_process_state_which_resumes_on_any_number_of_ranks() {
-    use sph::distributed::distribute;
-    use sph_runtime::transport::InProcess;
     use sph_runtime::SimulationState;
     let make = build::<2>("dam_break", 20, 1000);
     let (steps, more) = (100, 100);
@@ -234,24 +232,13 @@ fn the_ranks_states_merge_into_the_one_process_state_which_resumes_on_any_number
     for _ in 0..steps {
         one.step().unwrap();
     }
-    let pieces: Vec<SimulationState<2>> = std::thread::scope(|s| {
-        let handles: Vec<_> = InProcess::ranks(3)
-            .into_iter()
-            .map(|t| {
-                let make = &make;
-                s.spawn(move || {
-                    let sim = make();
-                    let config = forced_rebuilds(&sim);
-                    let mut sim = distribute(sim, Box::new(t), config).unwrap();
-                    for _ in 0..steps {
-                        sim.step().unwrap();
-                    }
-                    sim.owned_state()
-                })
-            })
-            .collect();
-        handles.into_iter().map(|h| h.join().unwrap()).collect()
-    });
+    let pieces: Vec<SimulationState<2>> = on_threads(3, &make, forced_rebuilds, |mut sim| {
+        for _ in 0..steps {
+            sim.step().unwrap();
+        }
+        sim.owned_state()
+    })
+    .unwrap();
     let owned: Vec<usize> = pieces.iter().map(|p| p.particles.len()).collect();
     assert!(owned.iter().all(|&n| n > 0), "{owned:?}");
     let merged = SimulationState::merge(pieces.clone()).unwrap();
@@ -305,9 +292,7 @@ fn the_ranks_states_merge_into_the_one_process_state_which_resumes_on_any_number
 /// it first.
 #[test]
 fn the_energy_check_over_ranks_stops_where_one_process_stops() {
-    use sph::distributed::distribute;
     use sph_runtime::monitor::{Check, MonitorReport};
-    use sph_runtime::transport::InProcess;
     let mut spec = common::scene("taylor_green");
     spec.discretisation.resolution = 30;
     spec.monitor.max_energy_growth = Some(0.01);
@@ -330,28 +315,17 @@ fn the_energy_check_over_ranks_stops_where_one_process_stops() {
     one.particles.u[fast] *= 8.0;
     let expected = one.step().expect_err("the kick breaks the energy check");
     assert_eq!(expected.check, Check::EnergyGrowth);
-    let reports: Vec<MonitorReport> = std::thread::scope(|s| {
-        let handles: Vec<_> = InProcess::ranks(3)
-            .into_iter()
-            .map(|t| {
-                let make = &make;
-                s.spawn(move || {
-                    let sim = make();
-                    let config = halo_config(&sim);
-                    let mut sim = distribute(sim, Box::new(t), config).unwrap();
-                    for _ in 0..5 {
-                        sim.step().unwrap();
-                    }
-                    let p = &mut sim.particles;
-                    if let Some(k) = (0..p.len()).find(|&k| p.id[k] == id) {
-                        p.u[k] *= 8.0;
-                    }
-                    *sim.step().expect_err("every rank stops")
-                })
-            })
-            .collect();
-        handles.into_iter().map(|h| h.join().unwrap()).collect()
-    });
+    let reports: Vec<MonitorReport> = on_threads(3, &make, halo_config, |mut sim| {
+        for _ in 0..5 {
+            sim.step().unwrap();
+        }
+        let p = &mut sim.particles;
+        if let Some(k) = (0..p.len()).find(|&k| p.id[k] == id) {
+            p.u[k] *= 8.0;
+        }
+        *sim.step().expect_err("every rank stops")
+    })
+    .unwrap();
     for (rank, r) in reports.iter().enumerate() {
         assert_eq!(
             (r.check, r.step),
