@@ -38,7 +38,4 @@ pub enum Error {
     /// A state restored into a simulation it was not taken from.
     #[error("{0}")]
     StateMismatch(String),
-    /// What a run over several ranks cannot do yet.
-    #[error("{0}")]
-    Distributed(String),
 }
