@@ -3,7 +3,7 @@
 //! - [`sph_scheme!`]: write a WCSPH variant as equations; get a type implementing
 //!   [`runtime::Scheme`]; the language is described in [`language`];
 //! - [`schemes`]: the library of variants written that way;
-//! - [`reference`]: the source paper's WCSPH scheme written by hand (loop and matrix forms);
+//! - [`reference`](mod@reference): the source paper's WCSPH scheme written by hand (loop and matrix forms);
 //! - [`check`]: compare any scheme's rates with a reference on random particle sets;
 //! - [`scenes`]: dam break, hydrostatic tank, Taylor–Green and Poiseuille, and any case built
 //!   from bodies (shapes, initial fields as [`expr`] expressions, probes), from TOML files;

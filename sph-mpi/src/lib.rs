@@ -1,5 +1,5 @@
 //! The halo exchange's [`Transport`] over MPI: each rank of a run is a process that `mpirun`
-//! starts ([`MpiTransport`]), built with the `mpi` feature.
+//! starts (`MpiTransport`), built with the `mpi` feature.
 //!
 //! [`Transport::exchange`] posts one non-blocking send per message (`MPI_Isend`), then
 //! receives one message from each rank asked for, in order, each of the size its probe

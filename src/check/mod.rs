@@ -1,5 +1,5 @@
 //! Checking a scheme on seeded random particle sets: against a reference's rates (here),
-//! for the properties every correct scheme has ([`properties`]), and against another scheme
+//! for the properties every correct scheme has ([`properties`](mod@properties)), and against another scheme
 //! effect by effect ([`terms`]).
 //!
 //! Each set is a jittered lattice of fluid particles with random velocities and densities,

@@ -5,7 +5,7 @@
 //! `toml` 0.8 fills a `[T; 2]` from the first two elements of an array and drops the rest
 //! without a word, so the fields are read whole, as vectors: [`components`] and
 //! [`optional_components`] (named in `#[serde(deserialize_with = ...)]`) refuse any length
-//! but 2 or 3 while the file is parsed, and [`vector`], [`array`] refuse a length other than
+//! but 2 or 3 while the file is parsed, and [`vector`], [`array()`] refuse a length other than
 //! the scene's dimension `D` when the scene is built, naming the key.
 
 use super::SceneError;

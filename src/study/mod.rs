@@ -1,7 +1,7 @@
 //! `sph study`: what accuracy costs in time, measured.
 //!
-//! A study runs each [case](case) (a scene with a known answer) in many configurations —
-//! the case's baseline scene with one [axis](axis) set otherwise: kernel and cut-off,
+//! A study runs each [case] (a scene with a known answer) in many configurations —
+//! the case's baseline scene with one [axis] set otherwise: kernel and cut-off,
 //! `h/dx`, scheme, shifting, wall model, viscous operator, diffusion, integrator, CFL number,
 //! neighbour search — each at several resolutions ([`plan`]). Every run records its errors
 //! against the exact answer ([`metric`]) and its wall time, the median of `repeats` runs on

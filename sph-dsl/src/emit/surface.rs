@@ -1,7 +1,7 @@
 //! The scheme's public API: `NameParams<D>` (with `NAMES` and `from_fn`), `Name<D>` (its
 //! constants, constructors and effect selection) and `impl Scheme<D> for Name<D>`.
 //!
-//! One function, [`write`], writes it for both outcomes of a compilation:
+//! One function, [`write()`], writes it for both outcomes of a compilation:
 //! - a block that compiled: its constants and its code ([`Code`]) in place;
 //! - a block with errors ([`stub`]): the same items with empty constants and bodies that
 //!   never run, so that code using the scheme (`Name::new`, `NameParams { .. }`,
@@ -59,7 +59,7 @@ pub struct Code {
     pub stages: TokenStream,
 }
 
-/// What [`write`] writes.
+/// What [`write()`] writes.
 pub struct Surface<'a> {
     pub name: &'a Ident,
     /// Attributes on every item (the stub's `#[allow(dead_code)]`).

@@ -12,7 +12,7 @@
 //!   rows and columns removed and re-inserted;
 //! - [`VerletList`]: candidates within `R + skin`, rebuilt when a particle has moved `skin / 2`.
 //!
-//! [`brute_force`] is the `O(N^2)` definition the others are tested against.
+//! [`brute_force()`] is the `O(N^2)` definition the others are tested against.
 
 pub mod brute_force;
 pub mod cell_grid;
