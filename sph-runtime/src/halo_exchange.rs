@@ -447,17 +447,10 @@ impl<const D: usize> Halo<D> for RankHalo<D> {
     }
 
     fn copy_classes(&mut self, classes: &mut [SurfaceClass]) {
-        let nf = classes.len();
-        let mut got: Vec<(usize, SurfaceClass)> = Vec::new();
-        let source: &[SurfaceClass] = classes;
-        self.exchange(
-            |i| i < nf,
-            1,
-            |i, m| m.push(f64::from(source[i].code())),
-            |i, v| got.push((i, SurfaceClass::from_code(v[0] as u8))),
-        );
-        for (i, c) in got {
-            classes[i] = c;
+        let mut codes: Vec<f64> = classes.iter().map(|c| f64::from(c.code())).collect();
+        self.copy_fluid_values(&mut codes, 1);
+        for (c, code) in classes.iter_mut().zip(codes) {
+            *c = SurfaceClass::from_code(code as u8);
         }
     }
 

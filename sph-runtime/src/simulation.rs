@@ -652,7 +652,7 @@ impl<const D: usize> Simulation<D> {
                 Some(h) => h,
                 None => &mut none,
             };
-            shifting.apply_exchanging(
+            shifting.apply(
                 &mut self.particles,
                 &self.pairs,
                 &self.domain,

@@ -161,34 +161,22 @@ fn same_ids<const D: usize>(a: &Particles<D>, b: &Particles<D>) -> bool {
 /// keep for every particle (`dp` of a scheme that does not evolve it, `min_r2` of one that
 /// does not fold it) is left empty.
 fn take_rates<const D: usize>(sources: &[(&Rates<D>, usize)], rows: &[(usize, usize)]) -> Rates<D> {
-    fn column<'a, T: Copy + 'a>(
+    /// The column `of` picks, where every source holds it whole.
+    fn column<const D: usize, T: Copy>(
+        sources: &[(&Rates<D>, usize)],
         rows: &[(usize, usize)],
-        of: impl Fn(usize) -> Option<&'a [T]>,
+        of: impl Fn(&Rates<D>) -> &Vec<T>,
     ) -> Vec<T> {
-        let whole = (0..=rows.iter().map(|r| r.0).max().unwrap_or(0)).all(|k| of(k).is_some());
-        if !whole {
+        if !sources.iter().all(|&(r, n)| of(r).len() == n) {
             return Vec::new();
         }
-        rows.iter().map(|&(k, i)| of(k).unwrap()[i]).collect()
+        rows.iter().map(|&(k, i)| of(sources[k].0)[i]).collect()
     }
-    let full = |v_len: usize, n: usize| v_len == n;
     Rates {
-        drho: column(rows, |k| {
-            let (r, n) = sources[k];
-            full(r.drho.len(), n).then_some(&r.drho[..])
-        }),
-        du: column(rows, |k| {
-            let (r, n) = sources[k];
-            full(r.du.len(), n).then_some(&r.du[..])
-        }),
-        dp: column(rows, |k| {
-            let (r, n) = sources[k];
-            full(r.dp.len(), n).then_some(&r.dp[..])
-        }),
-        min_r2: column(rows, |k| {
-            let (r, n) = sources[k];
-            full(r.min_r2.len(), n).then_some(&r.min_r2[..])
-        }),
+        drho: column(sources, rows, |r| &r.drho),
+        du: column(sources, rows, |r| &r.du),
+        dp: column(sources, rows, |r| &r.dp),
+        min_r2: column(sources, rows, |r| &r.min_r2),
     }
 }
 

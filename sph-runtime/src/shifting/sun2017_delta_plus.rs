@@ -140,30 +140,11 @@ impl Shifting {
     /// Moves the fluid particles of `p` by the shifting displacement for a step `dt` (and,
     /// with `correct_density`, gives their densities its divergence). `surface` carries the
     /// fluid particles' surface classes from one call to the next (see the module docs; empty
-    /// at the start).
+    /// at the start). On one rank of several, `exchange` brings the halo copies the owners'
+    /// shifted positions before `correct_density`'s kernel sums, and its sums before its
+    /// filter; `&mut ()` in one process.
     #[allow(clippy::too_many_arguments)]
     pub fn apply<const D: usize>(
-        &self,
-        p: &mut Particles<D>,
-        pairs: &PairList,
-        domain: &Domain<D>,
-        kernel: &Kernel,
-        spacing: f64,
-        dt: f64,
-        exec: Execution,
-        surface: &mut Vec<SurfaceClass>,
-    ) {
-        let mut none = ();
-        self.apply_exchanging(
-            p, pairs, domain, kernel, spacing, dt, exec, surface, &mut none,
-        );
-    }
-
-    /// [`Self::apply`] on one rank of several: `exchange` brings the halo copies the owners'
-    /// shifted positions before `correct_density`'s kernel sums, and its sums before its
-    /// filter.
-    #[allow(clippy::too_many_arguments)]
-    pub fn apply_exchanging<const D: usize>(
         &self,
         p: &mut Particles<D>,
         pairs: &PairList,
@@ -526,6 +507,7 @@ mod tests {
             0.01,
             exec,
             &mut classes,
+            &mut (),
         );
         (before, p, domain, kernel)
     }
