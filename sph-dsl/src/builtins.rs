@@ -75,6 +75,12 @@ pub enum Storage {
     Ug,
     /// 1 for fluid particles, 0 for walls.
     Fluid,
+    /// The free-surface class the runtime detects after a step (`sph_runtime::free_surface`):
+    /// 0 interior, 1 near the surface, 2 on it. Read only by `after_step` updates.
+    Surface,
+    /// The outward unit normal of the free surface (zero where there is no direction), from
+    /// the same detection. Read only by `after_step` updates.
+    SurfaceNormal,
     /// A field the scheme declares beyond `rho`, `p`, `u`, defined by an equation with sums
     /// (a renormalised gradient) and stored per particle in the runtime's auxiliary columns.
     Aux(AuxName),
@@ -132,7 +138,7 @@ impl Storage {
     /// Built-in fields: name, storage, shape, unit in `dim` space dimensions. A volume is
     /// `m^dim` and a mass `kg m^(dim - 3)` (in 2D, per metre of depth), so that a density is
     /// `kg/m^3` in every dimension.
-    pub fn builtin(dim: u8) -> [(&'static str, Storage, Shape, Unit); 5] {
+    pub fn builtin(dim: u8) -> [(&'static str, Storage, Shape, Unit); 7] {
         let (l, m, t) = (Unit::LENGTH, Unit::MASS, Unit::TIME);
         let d = dim as i32;
         [
@@ -141,7 +147,14 @@ impl Storage {
             ("m", Storage::M, Shape::Scalar, m * l.powi(d - 3)),
             ("ug", Storage::Ug, Shape::Vector, l / t),
             ("fluid", Storage::Fluid, Shape::Scalar, Unit::ONE),
+            ("surface", Storage::Surface, Shape::Scalar, Unit::ONE),
+            ("normal", Storage::SurfaceNormal, Shape::Vector, Unit::ONE),
         ]
+    }
+
+    /// True for the fields the runtime computes after a step only (the free surface).
+    pub fn after_step_only(&self) -> bool {
+        matches!(self, Storage::Surface | Storage::SurfaceNormal)
     }
 
     pub fn name(&self) -> &str {
@@ -154,6 +167,8 @@ impl Storage {
             Storage::M => "m",
             Storage::Ug => "ug",
             Storage::Fluid => "fluid",
+            Storage::Surface => "surface",
+            Storage::SurfaceNormal => "normal",
             Storage::Aux(name) => name.as_str(),
         }
     }

@@ -93,7 +93,8 @@ pub fn pass_cost(plan: &Plan, pass: &PairPass, d: u32) -> Cost {
                 Storage::U | Storage::X | Storage::Ug => {
                     j_vectors.insert(s.name());
                 }
-                Storage::Fluid => {}
+                // Not a column the pass gathers (and never read at `j`, the check refuses it).
+                Storage::Fluid | Storage::Surface | Storage::SurfaceNormal => {}
                 Storage::Aux(name) => {
                     if info.shape == Shape::Vector {
                         j_vectors.insert(name.as_str());

@@ -162,6 +162,28 @@ pub struct SurfaceField<const D: usize> {
 }
 
 impl<const D: usize> SurfaceField<D> {
+    /// The field of no particle (what a pass that reads none is given).
+    pub fn empty() -> Self {
+        Self { points: Vec::new() }
+    }
+
+    /// The class code of particle `i` as a number (0 interior, 1 near the surface, 2 on
+    /// it): what a block reads as `surface_i`. A particle without a point (a wall) is
+    /// interior.
+    #[inline]
+    pub fn code(&self, i: usize) -> f64 {
+        self.points.get(i).map_or(0.0, |pt| pt.class.code() as f64)
+    }
+
+    /// The outward unit normal of particle `i` (zero where there is none, and for a
+    /// particle without a point): what a block reads as `normal_i`.
+    #[inline]
+    pub fn normal(&self, i: usize) -> Vector<D> {
+        self.points
+            .get(i)
+            .map_or(Vector::<D>::zeros(), |pt| pt.normal)
+    }
+
     /// The number of fluid particles of each class: `[interior, near, surface]`.
     pub fn counts(&self) -> [usize; 3] {
         let mut c = [0; 3];

@@ -170,6 +170,9 @@ pub struct AfterStepContext<'a, const D: usize> {
     pub spacing: f64,
     /// The largest fluid speed after the step, `u_max` (of all ranks, in a distributed run).
     pub max_speed: f64,
+    /// The free surface of the positions after the step (`surface_i`, `normal_i` in a
+    /// block): detected when [`Scheme::reads_free_surface`], otherwise empty.
+    pub surface: &'a crate::free_surface::SurfaceField<D>,
 }
 
 /// A WCSPH scheme: rates from particles and pairs, plus its equation of state.
@@ -210,6 +213,13 @@ pub trait Scheme<const D: usize>: Send + Sync {
     fn moves_after_step(&self) -> bool {
         self.plan()
             .is_some_and(|p| p.passes.iter().any(|p| p.kind == "after step"))
+    }
+
+    /// Whether [`Self::after_step`] reads the free surface (a block's `surface_i` or
+    /// `normal_i`), so that the runtime must detect it before the pass (two pair passes,
+    /// [`crate::free_surface::FreeSurface::detect`]); the default reads none.
+    fn reads_free_surface(&self) -> bool {
+        false
     }
 
     /// True when the scheme evolves the pressure by its own rate `d(p)/dt` (EDAC) instead of

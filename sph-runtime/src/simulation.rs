@@ -679,6 +679,11 @@ impl<const D: usize> Simulation<D> {
         } else {
             0.0
         };
+        let surface = if self.scheme.reads_free_surface() {
+            self.free_surface()
+        } else {
+            crate::free_surface::SurfaceField::empty()
+        };
         self.scheme.after_step(&mut AfterStepContext {
             particles: &mut self.particles,
             pairs: &self.pairs,
@@ -687,6 +692,7 @@ impl<const D: usize> Simulation<D> {
             dt,
             spacing: self.config.spacing,
             max_speed,
+            surface: &surface,
         });
         if self.scheme.moves_after_step() {
             self.copy_halo(&[Field::Position], Copies::Fluid);

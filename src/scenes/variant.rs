@@ -7,7 +7,7 @@
 //! | --- | --- |
 //! | `viscosity_morris` | `viscosity` (its own viscous term) |
 //! | `diffusion`, `diffusion_fluid` | `damping` for EDAC (pressure damping takes its place) |
-//! | a `[shifting]` table | the `shifting` effect, for a block that writes shifting itself |
+//! | a `[shifting]` table | the `shifting` effect, for a block that writes shifting itself (`shifting_surface` where the table respects a free surface and the block has that effect) |
 //!
 //! and effects the scheme does not have are dropped. Parameters: `nu` becomes an artificial
 //! viscosity `alpha = 8 nu / (h c0)` for a scheme that takes `alpha` instead (Monaghan's
@@ -36,8 +36,17 @@ pub fn with_scheme(spec: &SceneSpec, scheme: &LibraryScheme) -> SceneSpec {
             effects.push(e.to_string());
         }
     }
-    if has("shifting") && spec.shifting.take().is_some() {
-        effects.push("shifting".into());
+    if has("shifting") {
+        if let Some(table) = spec.shifting.take() {
+            // The block's own surface-aware shift where the table's would respect the surface.
+            let aware = table.free_surface.unwrap_or(spec.has_free_surface());
+            let effect = if aware && has("shifting_surface") {
+                "shifting_surface"
+            } else {
+                "shifting"
+            };
+            effects.push(effect.into());
+        }
     }
     spec.scheme.effects = effects;
     let (dx, rho0, c0) = (spec.dx(), spec.fluid.rho0, spec.fluid.c0);

@@ -1,6 +1,8 @@
 //! Post-step updates in the language: δ⁺ shifting written as `after_step x += ...` in the
 //! `sun2017` block moves particles exactly as the runtime's hand-written `[shifting]` does
-//! (Taylor–Green, 60 steps), and switching the effect off leaves them unshifted.
+//! (Taylor–Green, 60 steps), and switching the effect off leaves them unshifted; its
+//! `shifting_surface`, which reads the runtime's free-surface field, moves them as the
+//! runtime's surface-aware shifting does (the free disc).
 
 use crate::common;
 
@@ -128,4 +130,81 @@ fn the_pair_list_is_updated_after_the_pass_only_when_it_moved_particles() {
             "shifting effect {effect}"
         );
     }
+}
+
+/// The free disc (`scenes/rotating_free_disc.toml`, R/dx = 20, a free surface all round)
+/// shifted by the runtime's surface-aware `[shifting]`, or by the block's `shifting_surface`
+/// or blind `shifting` (`sun2017`), or not at all.
+fn free_disc(shift: Option<&str>) -> SceneSpec {
+    let mut spec = common::scene("rotating_free_disc");
+    match shift {
+        Some("runtime") => {}
+        Some(effect) => {
+            spec.scheme.name = "sun2017".into();
+            spec.shifting = None;
+            spec.scheme.effects.push(effect.into());
+        }
+        None => spec.shifting = None,
+    }
+    spec
+}
+
+/// Largest distance between matching particles, in a free domain.
+fn largest_distance(a: &[[f64; 2]], b: &[[f64; 2]]) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(p, q)| (p[0] - q[0]).hypot(p[1] - q[1]))
+        .fold(0.0, f64::max)
+}
+
+/// The block's `shifting_surface` reads the runtime's one free-surface detection
+/// (`surface_i`, `normal_i`) and moves particles as the runtime's surface-aware shifting
+/// does. Over a first step the two classify alike (the runtime classifies its first shift's
+/// neighbours in a pass of its own), so they agree to round-off. Later the runtime reads its
+/// neighbours' classes one step old, to save a pass, and the block the current ones; over
+/// 40 steps of the disc no particle's refined class comes out differently, so they still
+/// agree to round-off (measured 8e-15 dx), but a longer run may part them where a
+/// neighbour changes class. The blind shift moves the surface particles, which the aware
+/// ones leave in place.
+#[test]
+fn surface_aware_shifting_in_the_language_equals_the_runtime_one() {
+    let dx = free_disc(None).dx();
+    let run = |shift, steps| positions(&free_disc(shift), steps);
+    let (runtime, language) = (run(Some("runtime"), 1), run(Some("shifting_surface"), 1));
+    let (blind, unshifted) = (run(Some("shifting"), 1), run(None, 1));
+    let same = largest_distance(&runtime, &language) / dx;
+    let moved = largest_distance(&language, &unshifted) / dx;
+    let surface = largest_distance(&language, &blind) / dx;
+    println!(
+        "first step: language vs runtime {same:.2e} dx; aware shift {moved:.2e} dx; aware vs blind {surface:.2e} dx"
+    );
+    assert!(
+        same < 1e-12,
+        "the two aware shiftings differ by {same:e} dx"
+    );
+    assert!(
+        moved > 1e-6,
+        "the aware shift moved particles by {moved:e} dx"
+    );
+    assert!(
+        surface > 0.1 * moved,
+        "aware and blind shifts differ by only {surface:e} dx (shift {moved:e} dx)"
+    );
+    let steps = 40;
+    let (runtime, language) = (
+        run(Some("runtime"), steps),
+        run(Some("shifting_surface"), steps),
+    );
+    let unshifted = run(None, steps);
+    let lag = largest_distance(&runtime, &language) / dx;
+    let moved = largest_distance(&language, &unshifted) / dx;
+    println!("after {steps} steps: language vs runtime {lag:.2e} dx; aware shift {moved:.2e} dx");
+    assert!(
+        lag < 1e-12,
+        "after {steps} steps the two aware shiftings differ by {lag:e} dx (shift {moved:e} dx)"
+    );
+    assert!(
+        moved > 1e-3,
+        "the aware shift moved particles by {moved:e} dx"
+    );
 }

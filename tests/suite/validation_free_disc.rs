@@ -115,12 +115,28 @@ pub fn run_spec(
     // The physics measured to the end: the default monitor would stop a run at its first
     // clump (see `the_default_monitor_stops_the_clumping_disc`).
     spec.monitor.min_pair_distance = 0.0;
+    // A scheme with shifting of its own (`sun2017`) has no `[shifting]` to change, but its
+    // effects: `shifting` (blind) or `shifting_surface`.
+    let own = ["shifting", "shifting_surface"];
+    let had_own = spec
+        .scheme
+        .effects
+        .iter()
+        .any(|e| own.contains(&e.as_str()));
+    spec.scheme.effects.retain(|e| !own.contains(&e.as_str()));
     match shifting {
         None => spec.shifting = None,
-        // A scheme with shifting of its own (`sun2017`) has no `[shifting]` to change.
         Some(aware) => {
             if let Some(shifting) = spec.shifting.as_mut() {
                 shifting.free_surface = Some(aware);
+            }
+            if had_own {
+                let effect = if aware {
+                    "shifting_surface"
+                } else {
+                    "shifting"
+                };
+                spec.scheme.effects.push(effect.into());
             }
         }
     }

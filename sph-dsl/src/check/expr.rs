@@ -107,6 +107,33 @@ impl Checker<'_> {
             .map(|b| (b.1, b.2, Some(b.3)))
     }
 
+    /// Whether `storage`, read as `s` at `loc`, may be read in `ctx`: the free-surface
+    /// fields (`surface`, `normal`) are what the runtime detects once a step is taken, for
+    /// each particle's own row, so only an `after_step` update reads them, and only at `i`.
+    /// Records the error otherwise.
+    fn after_step_field(
+        &mut self,
+        s: &str,
+        storage: Storage,
+        loc: Locality,
+        ctx: Context,
+        span: Span,
+    ) -> bool {
+        if !storage.after_step_only() {
+            return true;
+        }
+        let name = storage.name();
+        let message = if ctx != Context::AfterStep {
+            format!("`{s}` is the free surface the runtime detects once a step is taken: it may appear only in `after_step` updates")
+        } else if loc != Locality::I {
+            format!("`{s}`: the free surface is detected for each particle's own row; read `{name}_i`, not a neighbour's value")
+        } else {
+            return true;
+        };
+        self.diag.error(span, message);
+        false
+    }
+
     fn name(&mut self, id: &Ident, ctx: Context, in_sum: bool) -> Option<Typed> {
         let s = id.to_string();
         let span = id.span();
@@ -204,6 +231,9 @@ impl Checker<'_> {
                     );
                     return None;
                 }
+                if !self.after_step_field(&s, storage, Locality::Pair, ctx, span) {
+                    return None;
+                }
                 let leaf = |kind, loc| Typed {
                     kind,
                     shape,
@@ -235,6 +265,9 @@ impl Checker<'_> {
                         );
                         return None;
                     }
+                    if !self.after_step_field(&s, storage, loc, ctx, span) {
+                        return None;
+                    }
                     self.reads.entry(storage).or_insert(span);
                     return t(TKind::Field(storage, loc), shape, loc, unit);
                 }
@@ -246,6 +279,9 @@ impl Checker<'_> {
                     span,
                     format!("inside `sum_j(...)` say whose value this is: `{s}_i` or `{s}_j`"),
                 );
+                return None;
+            }
+            if !self.after_step_field(&s, storage, Locality::I, ctx, span) {
                 return None;
             }
             self.reads.entry(storage).or_insert(span);

@@ -29,6 +29,10 @@ impl Emitter<'_> {
             Storage::V => quote!((p.m[#idx] / p.rho[#idx])),
             Storage::Ug => quote!(p.ug[#idx]),
             Storage::Fluid => quote!((if #idx < nf { 1.0f64 } else { 0.0f64 })),
+            // The runtime's detection, handed to `after_step` (the only place the check
+            // lets them be read).
+            Storage::Surface => quote!(ctx.surface.code(#idx)),
+            Storage::SurfaceNormal => quote!(ctx.surface.normal(#idx)),
             Storage::Aux(name) => {
                 let col = self.aux_column(name);
                 match self.aux_shape(name) {

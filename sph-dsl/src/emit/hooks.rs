@@ -89,8 +89,10 @@ impl Emitter<'_> {
     /// `after_step`: the sums of the after-step pass over the fluid rows, then each row's
     /// update (terms of switched effects guarded at run time) added to its position, wrapped
     /// into a periodic box; and `moves_after_step`, true when any of those effects is on (the
-    /// runtime then brings the pair list up to date after the pass). `None` when the block
-    /// has no `after_step` item.
+    /// runtime then brings the pair list up to date after the pass), and `reads_free_surface`,
+    /// true when an effect that is on reads `surface_i` or `normal_i` (the runtime then
+    /// detects the free surface before the pass). `None` when the block has no `after_step`
+    /// item.
     pub(super) fn after_step_fn(&mut self) -> Option<TokenStream> {
         let plan = self.plan;
         plan.rate(Storage::X)?;
@@ -121,10 +123,24 @@ impl Emitter<'_> {
             })
             .unwrap_or_default();
         let any_on = self.effects_on(&names);
+        // The free-surface field, which the runtime detects before the pass only when an
+        // effect that is on reads it.
+        let mut surface_readers = self.readers(Storage::Surface);
+        surface_readers.extend(self.readers(Storage::SurfaceNormal));
+        let reads_surface = if surface_readers.is_empty() {
+            quote!(false)
+        } else {
+            self.effects_on(&surface_readers)
+        };
         Some(quote! {
             #[allow(unused_parens, clippy::all)]
             fn moves_after_step(&self) -> bool {
                 #any_on
+            }
+
+            #[allow(unused_parens, clippy::all)]
+            fn reads_free_surface(&self) -> bool {
+                #reads_surface
             }
 
             #[allow(unused_variables, unused_parens, clippy::all)]

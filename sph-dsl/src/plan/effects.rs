@@ -56,7 +56,17 @@ pub(super) fn variants(effects: &[EffectPlan], decls: &Effects) -> (Vec<u64>, bo
             free.push(k);
         }
     }
-    let valid = decls.combinations(fixed, &free);
+    // Switchable row-level and after-step effects are guarded at run time, not told apart
+    // by variants: two of them may be exclusive (`sun2017`'s `shifting` and
+    // `shifting_surface`), so only the always-on ones take part in the exclusions here.
+    let always = effects
+        .iter()
+        .enumerate()
+        .filter(|(_, e)| e.always)
+        .fold(0u64, |m, (k, _)| m | (1 << k));
+    let valid = decls
+        .combinations(always, &free)
+        .map(|sets| sets.into_iter().map(|m| m | fixed).collect::<Vec<u64>>());
     match (&decls.specialise, valid) {
         (None, Some(all)) if all.len() <= MAX_VARIANTS => (all, true),
         // `check::effects::check_variant_count` refuses a block whose switchable pair
@@ -180,6 +190,36 @@ mod tests {
         let gravity = bit(&p, "gravity");
         assert!(p.variants.iter().all(|v| v & gravity != 0));
         assert!(!p.effects[gravity.trailing_zeros() as usize].pair_level);
+    }
+
+    /// Two exclusive `after_step` effects (each guarded at run time, like a body force) are
+    /// in every variant: before, the exclusion emptied the list, and the emitted scheme had
+    /// no variant to run.
+    #[test]
+    fn exclusive_after_step_effects_leave_the_variants_whole() {
+        let p = crate::compile(quote! {
+            pub scheme Shifted {
+                kernel: wendland_c2;
+                param c0: m/s, rho0: kg/m^3, nu: m^2/s;
+                field rho: kg/m^3, p: Pa, u: vec m/s;
+                p = c0 * c0 * (rho - rho0);
+                effect continuity: d(rho)/dt += -rho_i * sum_j(dot(u_j - u_i, gradW_ij) * V_j);
+                effect pressure: d(u)/dt += -1 / rho_i * sum_j((p_j + p_i) * gradW_ij * V_j);
+                effect viscosity: d(u)/dt += 8 * nu * sum_j(dot(u_i - u_j, dx_ij) / (r2_ij + 0.01 * h * h) * gradW_ij * V_j);
+                effect blind: after_step x += -h * dt * u_max * sum_j(gradW_ij * V_j);
+                effect aware: after_step x += -h * dt * u_max * select(surface_i > 1.5, 0, 1) * sum_j(gradW_ij * V_j);
+                exclusive: blind, aware;
+                always: continuity, pressure;
+                limit viscous: nu;
+                d(x)/dt = u;
+            }
+        })
+        .unwrap_or_else(|(d, _)| panic!("{:?}", d.messages()))
+        .plan;
+        assert_eq!(p.variants.len(), 2, "{:?}", p.variants);
+        assert!(p.complete);
+        let both = bit(&p, "blind") | bit(&p, "aware");
+        assert!(p.variants.iter().all(|v| v & both == both));
     }
 
     /// Restricting to the density effects drops the momentum pass and its sums; restricting
