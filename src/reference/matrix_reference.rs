@@ -13,38 +13,151 @@
 //! and each sum over `j` is a sparse matrix-vector product with the volume vector,
 //! `(M V)_i = sum_k [rows_k = i] M_k V[cols_k]`. This stores about a dozen pair-length vectors
 //! (the paper's §6 estimate of 10N–100N entries); it exists to check the fused loop and to
-//! measure what materialising costs. Execution is serial, as in the paper.
+//! measure what materialising costs.
+//!
+//! The interaction matrix is a [`nalgebra_sparse::CsrMatrix`] assembled from the pair list
+//! at each evaluation (its [`nalgebra_sparse::pattern::SparsityPattern`] is `I`'s; one
+//! matrix whose values each product overwrites, so the pattern is stored once). The
+//! gathers, the elementwise operations and the products run on the scene's execution
+//! (serial, or rows and pair chunks on the rayon pool, [`sph_runtime::pair_pass`]); every
+//! entry and every row sum is computed in the same order either way, so the results are the
+//! same bits for any thread count.
 
 use super::{delegate_paper_wcsph, PaperWcsph, Viscosity};
+use nalgebra_sparse::pattern::SparsityPattern;
+use nalgebra_sparse::CsrMatrix;
 use sph_runtime::kernel::SmoothingKernel;
 use sph_runtime::neighbours::PairList;
+use sph_runtime::pair_pass::{for_each_particle, Execution};
 use sph_runtime::{RateContext, Rates, Scheme};
+use std::sync::Mutex;
 
 /// The paper's scheme as gathers, elementwise vector operations and sparse mat-vecs.
-#[derive(Clone, Debug)]
+#[derive(Debug)]
 pub struct MatrixReference {
     pub params: PaperWcsph,
+    /// The pair-length and particle-length vectors of the last evaluation, reused by the
+    /// next: allocating a dozen fresh vectors per evaluation spent half the time in page
+    /// faults (47% of a step in the kernel at 10⁵ particles, `perf`).
+    workspace: Mutex<Workspace>,
+}
+
+impl Clone for MatrixReference {
+    fn clone(&self) -> Self {
+        Self::new(self.params)
+    }
 }
 
 impl MatrixReference {
     pub fn new(params: PaperWcsph) -> Self {
-        Self { params }
+        Self {
+            params,
+            workspace: Mutex::new(Workspace::default()),
+        }
     }
 }
 
-/// `y_i = sum_{k in row i} vals_k v[cols_k]`.
-pub fn spmv(pairs: &PairList, vals: &[f64], v: &[f64]) -> Vec<f64> {
-    (0..pairs.n_rows())
-        .map(|i| {
-            let (a, b) = (pairs.offsets[i] as usize, pairs.offsets[i + 1] as usize);
-            (a..b).map(|k| vals[k] * v[pairs.cols[k] as usize]).sum()
-        })
-        .collect()
+/// Vectors kept from one evaluation to the next.
+#[derive(Debug, Default)]
+pub struct Workspace {
+    reals: Vec<Vec<f64>>,
+    indices: Vec<Vec<usize>>,
 }
 
-/// `field[cols] - field[rows]` for a scalar field.
-fn gather_diff(pairs: &PairList, f: &[f64]) -> Vec<f64> {
-    pairs.iter().map(|(i, j)| f[j] - f[i]).collect()
+impl Workspace {
+    /// A vector of `len` values that the caller overwrites (its old contents stay).
+    fn reals(&mut self, len: usize) -> Vec<f64> {
+        let mut v = self.reals.pop().unwrap_or_default();
+        v.resize(len, 0.0);
+        v
+    }
+
+    fn indices(&mut self) -> Vec<usize> {
+        let mut v = self.indices.pop().unwrap_or_default();
+        v.clear();
+        v
+    }
+}
+
+/// The interaction matrix `I` of a pair list: its pattern as a CSR matrix (whose values each
+/// product sets) and the row of every non-zero (the paper's `rows` vector, for gathers).
+pub struct Interaction {
+    pub matrix: CsrMatrix<f64>,
+    pub rows: Vec<usize>,
+    exec: Execution,
+    workspace: Workspace,
+}
+
+impl Interaction {
+    /// `I` of `pairs` (square: every particle is a row and a column), its vectors taken
+    /// from `workspace`.
+    pub fn new(pairs: &PairList, exec: Execution, mut workspace: Workspace) -> Self {
+        let n = pairs.n_rows();
+        let mut offsets = workspace.indices();
+        offsets.extend(pairs.offsets.iter().map(|&o| o as usize));
+        let mut cols = workspace.indices();
+        cols.extend(pairs.cols.iter().map(|&c| c as usize));
+        let mut rows = workspace.indices();
+        rows.extend((0..n).flat_map(|i| std::iter::repeat_n(i, pairs.row(i).len())));
+        let pattern = SparsityPattern::try_from_offsets_and_indices(n, n, offsets, cols)
+            .expect("a pair list is a valid sparsity pattern: sorted rows, columns in range");
+        let values = workspace.reals(pattern.nnz());
+        let matrix = CsrMatrix::try_from_pattern_and_values(pattern, values)
+            .expect("one value per non-zero");
+        Self {
+            matrix,
+            rows,
+            exec,
+            workspace,
+        }
+    }
+
+    /// Vectors taken from [`Self::pair_vector`] or [`Self::product`], back for reuse.
+    pub fn recycle(&mut self, used: impl IntoIterator<Item = Vec<f64>>) {
+        self.workspace.reals.extend(used);
+    }
+
+    /// Every vector back, for the next evaluation.
+    pub fn into_workspace(self) -> Workspace {
+        let mut ws = self.workspace;
+        let (pattern, values) = self.matrix.into_pattern_and_values();
+        let (offsets, cols) = pattern.disassemble();
+        ws.indices.extend([offsets, cols, self.rows]);
+        ws.reals.push(values);
+        ws
+    }
+
+    /// The number of non-zeros (pairs).
+    pub fn nnz(&self) -> usize {
+        self.rows.len()
+    }
+
+    /// The pair-length vector `f(k, i, j)` over the non-zeros `k = (i, j)` (a gather or an
+    /// elementwise operation).
+    pub fn pair_vector(&mut self, f: impl Fn(usize, usize, usize) -> f64 + Sync) -> Vec<f64> {
+        let mut out = self.workspace.reals(self.nnz());
+        let (rows, cols) = (&self.rows, self.matrix.col_indices());
+        for_each_particle(self.exec, 0..out.len(), &mut out, |k, o| {
+            *o = f(k, rows[k], cols[k]);
+        });
+        out
+    }
+
+    /// `M v`, where `M` has the pattern of `I` and the values `vals` (one per non-zero).
+    pub fn product(&mut self, vals: &[f64], v: &[f64]) -> Vec<f64> {
+        let mut y = self.workspace.reals(self.matrix.nrows());
+        let exec = self.exec;
+        let values = self.matrix.values_mut();
+        for_each_particle(exec, 0..values.len(), values, |k, a| *a = vals[k]);
+        let m = &self.matrix;
+        for_each_particle(exec, 0..y.len(), &mut y, |i, yi| {
+            let row = m.row(i);
+            *yi = (row.values().iter().zip(row.col_indices()))
+                .map(|(a, &c)| a * v[c])
+                .sum();
+        });
+        y
+    }
 }
 
 impl<const D: usize> Scheme<D> for MatrixReference {
@@ -60,54 +173,46 @@ impl<const D: usize> Scheme<D> for MatrixReference {
         let nf = p.n_fluid();
         let eta2 = prm.eta2();
         let volume: Vec<f64> = (0..p.len()).map(|i| p.volume(i)).collect();
+        let workspace = std::mem::take(&mut *self.workspace.lock().expect("not poisoned"));
+        let mut inter = Interaction::new(pairs, ctx.exec, workspace);
 
         // Gathers: one pair-length vector per matrix and component.
-        let dx_pairs: Vec<_> = pairs
-            .iter()
-            .map(|(i, j)| ctx.domain.delta(&p.x[i], &p.x[j]))
-            .collect();
+        let delta = |i: usize, j: usize| ctx.domain.delta(&p.x[i], &p.x[j]);
         let dx: Vec<Vec<f64>> = (0..D)
-            .map(|a| dx_pairs.iter().map(|d| d[a]).collect())
+            .map(|a| inter.pair_vector(|_, i, j| delta(i, j)[a]))
             .collect();
         let du: Vec<Vec<f64>> = (0..D)
-            .map(|a| pairs.iter().map(|(i, j)| p.u[j][a] - p.u[i][a]).collect())
+            .map(|a| inter.pair_vector(|_, i, j| p.u[j][a] - p.u[i][a]))
             .collect();
         let dug: Vec<Vec<f64>> = (0..D)
-            .map(|a| pairs.iter().map(|(i, j)| p.ug[j][a] - p.u[i][a]).collect())
+            .map(|a| inter.pair_vector(|_, i, j| p.ug[j][a] - p.u[i][a]))
             .collect();
-        let drho = gather_diff(pairs, &p.rho);
-        let dp: Vec<f64> = pairs.iter().map(|(i, j)| p.p[j] + p.p[i]).collect();
+        let drho = inter.pair_vector(|_, i, j| p.rho[j] - p.rho[i]);
+        let dp = inter.pair_vector(|_, i, j| p.p[j] + p.p[i]);
 
         // Elementwise.
-        let r2: Vec<f64> = (0..pairs.len())
-            .map(|k| (0..D).map(|a| dx[a][k] * dx[a][k]).sum())
-            .collect();
-        let grad_w_size: Vec<f64> = r2.iter().map(|&r| prm.kernel.w_f(r).1).collect();
+        let r2 = inter.pair_vector(|k, _, _| (0..D).map(|a| dx[a][k] * dx[a][k]).sum());
+        let grad_w_size = inter.pair_vector(|k, _, _| prm.kernel.w_f(r2[k]).1);
         let grad_w: Vec<Vec<f64>> = (0..D)
-            .map(|a| dx[a].iter().zip(&grad_w_size).map(|(d, g)| d * g).collect())
+            .map(|a| inter.pair_vector(|k, _, _| dx[a][k] * grad_w_size[k]))
             .collect();
         let dot = |u: &[Vec<f64>], v: &[Vec<f64>], k: usize| {
             (0..D).map(|a| u[a][k] * v[a][k]).sum::<f64>()
         };
         let visc_factor = 2.0 * (D as f64 + 2.0);
-        let pi: Vec<f64> = (0..pairs.len())
-            .map(|k| visc_factor * dot(&dug, &dx, k) / (r2[k] + eta2))
-            .collect();
+        let pi = inter.pair_vector(|k, _, _| visc_factor * dot(&dug, &dx, k) / (r2[k] + eta2));
 
         // Continuity and diffusion.
-        let cont_vals: Vec<f64> = (0..pairs.len()).map(|k| dot(&du, &grad_w, k)).collect();
-        let diff_vals: Vec<f64> = (0..pairs.len())
-            .map(|k| {
-                let wall_col = pairs.cols[k] as usize >= nf;
-                if wall_col && !prm.diffusion_with_walls {
-                    0.0
-                } else {
-                    drho[k] * dot(&dx, &grad_w, k) / (r2[k] + eta2)
-                }
-            })
-            .collect();
-        let cont = spmv(pairs, &cont_vals, &volume);
-        let diff = spmv(pairs, &diff_vals, &volume);
+        let cont_vals = inter.pair_vector(|k, _, _| dot(&du, &grad_w, k));
+        let diff_vals = inter.pair_vector(|k, _, j| {
+            if j >= nf && !prm.diffusion_with_walls {
+                0.0
+            } else {
+                drho[k] * dot(&dx, &grad_w, k) / (r2[k] + eta2)
+            }
+        });
+        let cont = inter.product(&cont_vals, &volume);
+        let diff = inter.product(&diff_vals, &volume);
         let dcoef = prm.diffusion_coefficient();
         let n_rows = if ctx.wall_density_rates {
             p.owned().end
@@ -119,40 +224,26 @@ impl<const D: usize> Scheme<D> for MatrixReference {
                 out.drho[i] = -p.rho[i] * cont[i] + dcoef * diff[i];
             }
         }
-        if !ctx.set.momentum() {
-            return;
-        }
 
         // Momentum, component by component.
-        for a in 0..D {
-            let press = spmv(
-                pairs,
-                &dp.iter()
-                    .zip(&grad_w[a])
-                    .map(|(x, g)| x * g)
-                    .collect::<Vec<_>>(),
-                &volume,
-            );
+        for a in (0..D).filter(|_| ctx.set.momentum()) {
+            let press_vals = inter.pair_vector(|k, _, _| dp[k] * grad_w[a][k]);
+            let press = inter.product(&press_vals, &volume);
             let visc = match prm.viscosity {
-                Viscosity::None => vec![0.0; pairs.n_rows()],
-                Viscosity::Paper { .. } => spmv(
-                    pairs,
-                    &pi.iter()
-                        .zip(&grad_w[a])
-                        .map(|(x, g)| x * g)
-                        .collect::<Vec<_>>(),
-                    &volume,
-                ),
+                Viscosity::None => None,
+                Viscosity::Paper { .. } => {
+                    let vals = inter.pair_vector(|k, _, _| pi[k] * grad_w[a][k]);
+                    let visc = inter.product(&vals, &volume);
+                    inter.recycle([vals]);
+                    Some(visc)
+                }
                 Viscosity::Morris { .. } => {
-                    let vals: Vec<f64> = pairs
-                        .iter()
-                        .enumerate()
-                        .map(|(k, (i, j))| {
-                            (p.rho[i] + p.rho[j]) * dot(&dx, &grad_w, k) / (r2[k] + eta2)
-                                * dug[a][k]
-                        })
-                        .collect();
-                    spmv(pairs, &vals, &volume)
+                    let vals = inter.pair_vector(|k, i, j| {
+                        (p.rho[i] + p.rho[j]) * dot(&dx, &grad_w, k) / (r2[k] + eta2) * dug[a][k]
+                    });
+                    let visc = inter.product(&vals, &volume);
+                    inter.recycle([vals]);
+                    Some(visc)
                 }
             };
             for i in 0..nf {
@@ -161,8 +252,23 @@ impl<const D: usize> Scheme<D> for MatrixReference {
                     Viscosity::Paper { nu } => nu * prm.rho0 / p.rho[i],
                     Viscosity::Morris { nu } => nu / p.rho[i],
                 };
-                out.du[i][a] = -press[i] / p.rho[i] + ctx.body_force[a] + visc_coef * visc[i];
+                let visc_i = visc.as_ref().map_or(0.0, |v| v[i]);
+                out.du[i][a] = -press[i] / p.rho[i] + ctx.body_force[a] + visc_coef * visc_i;
             }
+            inter.recycle([press_vals, press].into_iter().chain(visc));
         }
+        inter.recycle([
+            drho,
+            dp,
+            r2,
+            grad_w_size,
+            pi,
+            cont_vals,
+            diff_vals,
+            cont,
+            diff,
+        ]);
+        inter.recycle(dx.into_iter().chain(du).chain(dug).chain(grad_w));
+        *self.workspace.lock().expect("not poisoned") = inter.into_workspace();
     }
 }

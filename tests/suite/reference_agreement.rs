@@ -153,3 +153,73 @@ fn split_passes_equal_the_fused_pass() {
         "serial split passes must reproduce the parallel fused pass bit for bit"
     );
 }
+
+/// The literal matrix formulation on the rayon pool gives the serial run's bits (every entry
+/// and row sum in the same order; the second evaluation also reuses the first's vectors,
+/// stale values and all), and its product is nalgebra-sparse's own CSR matrix-vector
+/// product.
+#[test]
+fn the_matrix_formulation_is_the_same_on_any_execution_and_its_product_the_crates() {
+    use sph::reference::matrix_reference::Interaction;
+    let (mut p, domain) = random_set::<2>(
+        RandomSet {
+            seed: 11,
+            n: 40,
+            periodic: false,
+        },
+        0.1,
+        1000.0,
+    );
+    let kernel = Kernel::new(KernelChoice::of(&sph::kernels::WENDLAND_C2), 0.13, 2);
+    let params = PaperWcsph {
+        kernel,
+        rho0: 1000.0,
+        c0: 20.0,
+        diffusion: Diffusion::MolteniColagrossi { delta: 0.1 },
+        diffusion_with_walls: true,
+        viscosity: Viscosity::Morris { nu: 1e-3 },
+    };
+    for i in 0..p.len() {
+        p.p[i] = params.pressure(p.rho[i]);
+    }
+    let mut pairs = PairList::default();
+    CellListRebuild::new(0.26).update(&p.x, &domain, &mut pairs);
+    let scheme = MatrixReference::new(params);
+    let run = |exec| {
+        let mut out = Rates::zeros(p.len());
+        let ctx = RateContext {
+            particles: &p,
+            pairs: &pairs,
+            domain: &domain,
+            body_force: Vector2::new(0.0, -9.81),
+            wall_density_rates: true,
+            set: RateSet::All,
+            exec,
+            spacing: 0.1,
+        };
+        scheme.rates(&ctx, &mut out);
+        out
+    };
+    let serial = run(Execution::Serial);
+    assert!(serial.drho.iter().any(|&v| v != 0.0));
+    assert_eq!(
+        serial,
+        run(Execution::Parallel),
+        "serial and parallel differ"
+    );
+
+    let mut inter = Interaction::new(&pairs, Execution::Parallel, Default::default());
+    let vals: Vec<f64> = (0..inter.nnz()).map(|k| (k as f64 * 0.37).sin()).collect();
+    let v: Vec<f64> = (0..p.len()).map(|i| p.volume(i)).collect();
+    let ours = inter.product(&vals, &v);
+    let crates = &inter.matrix * &nalgebra::DVector::from_vec(v.clone());
+    let scale = crates.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    let worst = ours
+        .iter()
+        .zip(crates.iter())
+        .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+    assert!(
+        worst <= 1e-14 * scale,
+        "product differs from nalgebra-sparse's by {worst:e} (scale {scale:e})"
+    );
+}
