@@ -24,37 +24,36 @@ pub fn inverse_or_identity<const D: usize>(m: &Matrix<D>) -> Matrix<D> {
     if !(scale.is_finite() && scale > 0.0) {
         return Matrix::<D>::identity();
     }
-    // Gauss–Jordan elimination with partial pivoting on `[a | inv]`; `det` is the product of
-    // the pivots (up to sign).
-    let (mut a, mut inv) = (*m, Matrix::<D>::identity());
-    let mut det = 1.0f64;
-    for c in 0..D {
-        let pivot = (c..D)
-            .max_by(|&x, &y| a[(x, c)].abs().total_cmp(&a[(y, c)].abs()))
-            .unwrap_or(c);
-        if a[(pivot, c)] == 0.0 {
-            return Matrix::<D>::identity();
+    // Refused where `m` is singular relative to its own scale.
+    match determinant_and_inverse(m) {
+        Some((det, inv))
+            if det.abs() > 1e-6 * scale.powi(D as i32) && inv.iter().all(|v| v.is_finite()) =>
+        {
+            inv
         }
-        a.swap_rows(c, pivot);
-        inv.swap_rows(c, pivot);
-        let d = a[(c, c)];
-        det *= d;
-        for k in 0..D {
-            a[(c, k)] /= d;
-            inv[(c, k)] /= d;
-        }
-        for r in (0..D).filter(|&r| r != c) {
-            let f = a[(r, c)];
-            for k in 0..D {
-                a[(r, k)] -= f * a[(c, k)];
-                inv[(r, k)] -= f * inv[(c, k)];
-            }
-        }
+        _ => Matrix::<D>::identity(),
     }
-    if det.abs() > 1e-6 * scale.powi(D as i32) && inv.iter().all(|v| v.is_finite()) {
-        inv
-    } else {
-        Matrix::<D>::identity()
+}
+
+/// `det m` and `m^-1` (`None` where nalgebra finds `m` singular), by nalgebra's closed forms
+/// for 2 x 2 and 3 x 3 (its fixed-size types, which a generic `D` cannot name) and its LU
+/// decomposition otherwise.
+fn determinant_and_inverse<const D: usize>(m: &Matrix<D>) -> Option<(f64, Matrix<D>)> {
+    let entries = m.iter().copied();
+    let back = |inv: &[f64]| Matrix::<D>::from_iterator(inv.iter().copied());
+    match D {
+        2 => {
+            let a = nalgebra::Matrix2::from_iterator(entries);
+            Some((a.determinant(), back(a.try_inverse()?.as_slice())))
+        }
+        3 => {
+            let a = nalgebra::Matrix3::from_iterator(entries);
+            Some((a.determinant(), back(a.try_inverse()?.as_slice())))
+        }
+        _ => {
+            let a = nalgebra::DMatrix::from_iterator(D, D, entries);
+            Some((a.determinant(), back(a.try_inverse()?.as_slice())))
+        }
     }
 }
 

@@ -3,15 +3,16 @@
 //! at 5 a): the surge front, the fluid volume `sum m/rho` and the spacing at the free surface
 //! (the mean distance from a surface particle to its nearest fluid neighbour, in dx).
 //!
-//! Measured: surface-aware shifting (the default) keeps the front within 1.192% of the run
-//! without shifting. The issue asks 1%, which this does not meet (a limitation in the
+//! Measured: surface-aware shifting (the default) keeps the front within 1.004% of the run
+//! without shifting. The issue asks 1%, which this does not quite meet (a limitation in the
 //! README): the front is one particle, and which one leads moves with round-off alone — the
 //! same physics measured 1.09%, then 0.83% after the sum of `B_i` changed at round-off, then
 //! 1.007% once kernels were evaluated from their compiled items (the root at the support
-//! factored out), 0.909% with the strength-reduction pass, and 1.192% once the pair list was
+//! factored out), 0.909% with the strength-reduction pass, 1.192% once the pair list was
 //! brought up to date after each shift (before, the next step's density rate summed the
-//! pairs of the positions before the shift). The test asserts what is measured, below
-//! 1.25%. The volume stays within 0.10% (as without shifting)
+//! pairs of the positions before the shift), and 1.004% with nalgebra's inverse in the
+//! surface normal (the hand-written Gauss–Jordan one before). The test asserts what is
+//! measured, below 1.1%. The volume stays within 0.10% (as without shifting)
 //! and the surface spacing at 1.00 dx; shifting that ignores the surface runs the front 31%
 //! ahead and opens the surface to 1.63 dx.
 
@@ -128,9 +129,9 @@ fn surface_aware_shifting_leaves_the_dam_break_as_it_was() {
             none.surface_spacing
         );
     }
-    // Measured 1.192% (the issue's bound, 1%, is within the measure's round-off spread,
+    // Measured 1.004% (the issue's bound, 1%, is within the measure's round-off spread,
     // 0.83-1.19%: see the module docs), 0.10%, 1.00 dx.
-    assert!(front_deviation(&aware, &none) < 0.0125);
+    assert!(front_deviation(&aware, &none) < 0.011);
     assert!(aware.volume < 0.005);
     assert!(aware.surface_spacing <= 1.2);
     // What the surface treatment fixes (measured 31%, 1.63 dx).

@@ -116,7 +116,7 @@ fn free_disc_for_every_scheme() {
             // Measured: without shifting every scheme but the artificial stress's lets the
             // disc fall apart; with surface-aware shifting all hold it but becker2007 (its
             // summation density is clamped at rho0, so it has no tension to hold the disc),
-            // crespo2015 (its artificial viscosity pairs particles: closest 0.131 dx, 10 bodies);
+            // crespo2015 (its artificial viscosity pairs particles: closest 0.160 dx, 11 bodies);
             // sun2017 holds it with its own `shifting_surface` in place of the runtime's.
             let expected = match (s.name, aware.is_some()) {
                 ("monaghan2000", _) => true,

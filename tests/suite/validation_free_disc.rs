@@ -185,7 +185,7 @@ pub fn run_spec(
 
 #[test]
 fn surface_aware_shifting_holds_the_free_disc_longest() {
-    // A third of a revolution. Measured: surface-aware shifting |L/L0 - 1| 0.55%, closest
+    // A third of a revolution. Measured: surface-aware shifting |L/L0 - 1| 0.51%, closest
     // pair 0.44 dx, radius +6.3%; surface-blind shifting 45%, radius +51%; no shifting L
     // exact (the pressure and the paper's viscosity are central forces), closest pair 0.11 dx
     // (clumps), radius +32%.
