@@ -223,11 +223,12 @@ fn over_four_revolutions_the_free_disc_breaks_up() {
 /// scene (surface-aware shifting, no tensile-instability control) once its particles clump:
 /// within one time unit of the first pair closer than 0.05 dx (found by sampling the same run
 /// with the check off every 0.05), as the issue asks. Measured: first pair below 0.05 dx at
-/// t = 2.40, stopped at t = 2.80, 0.40 later (before the pair list was brought up to date
-/// after each shift: 2.60 and 4.31, 1.71 later). The report ranks each `d(u)/dt` term by its
+/// t = 2.40, stopped at t = 2.59, 0.19 later (2.80 with the hand-written inverse before
+/// nalgebra's; before the pair list was brought up to date after each shift: 2.60 and 4.31,
+/// 1.71 later). The report ranks each `d(u)/dt` term by its
 /// share of the pair's closing acceleration (each term's rate at the partner minus at the
-/// offender, from all their neighbours). At this stop the pair still approaches (at 0.0113),
-/// pressure pushes it apart (-0.28) and the viscosity pulls it together (+0.076), so the
+/// offender, from all their neighbours). At this stop the pair still approaches (at 0.0182),
+/// pressure pushes it apart (-0.13) and the viscosity pulls it together (+0.14), so the
 /// report names the viscosity first: the issue's "a report naming pressure" is **not met**
 /// on this run (it was, with pressure +0.045 and viscosity -0.008, at the old stop). The test
 /// asserts the stop's time, that the report ranks both terms and that it says the pair
