@@ -142,10 +142,13 @@ mod tests {
         assert_eq!((got[1].clone(), got[2].clone()), (None, None));
     }
 
+    /// What each rank received, and what the all-gather gave it.
+    type RankResult = (Vec<Vec<f64>>, Vec<Vec<f64>>);
+
     #[test]
     fn ranks_exchange_messages_and_gather_values_in_rank_order() {
         let ranks = InProcess::ranks(3);
-        let results: Vec<(Vec<Vec<f64>>, Vec<Vec<f64>>)> = std::thread::scope(|s| {
+        let results: Vec<RankResult> = std::thread::scope(|s| {
             let handles: Vec<_> = ranks
                 .into_iter()
                 .map(|mut t| {
