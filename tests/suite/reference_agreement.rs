@@ -107,12 +107,23 @@ fn loop_and_matrix_references_agree_in_3d() {
     println!("loop vs matrix reference in 3D: largest relative difference {worst:e}");
 }
 
-#[test]
-fn split_passes_equal_the_fused_pass() {
+/// A seeded random set with walls (`n` per side), the paper's scheme with Molteni–Colagrossi
+/// diffusion (walls included) and `viscosity`, its pressures from its densities, and its
+/// pairs.
+fn wall_set(
+    seed: u64,
+    n: usize,
+    viscosity: Viscosity,
+) -> (
+    sph_runtime::Particles<2>,
+    sph_runtime::Domain<2>,
+    PaperWcsph,
+    PairList,
+) {
     let (mut p, domain) = random_set::<2>(
         RandomSet {
-            seed: 7,
-            n: 15,
+            seed,
+            n,
             periodic: false,
         },
         0.1,
@@ -125,13 +136,19 @@ fn split_passes_equal_the_fused_pass() {
         c0: 20.0,
         diffusion: Diffusion::MolteniColagrossi { delta: 0.1 },
         diffusion_with_walls: true,
-        viscosity: Viscosity::Paper { nu: 1e-3 },
+        viscosity,
     };
     for i in 0..p.len() {
         p.p[i] = params.pressure(p.rho[i]);
     }
     let mut pairs = PairList::default();
     CellListRebuild::new(0.26).update(&p.x, &domain, &mut pairs);
+    (p, domain, params, pairs)
+}
+
+#[test]
+fn split_passes_equal_the_fused_pass() {
+    let (p, domain, params, pairs) = wall_set(7, 15, Viscosity::Paper { nu: 1e-3 });
     let s = LoopReference::new(params);
     let all = rates(&s, &p, &pairs, &domain, true, 0.1);
     let mut split = Rates::zeros(p.len());
@@ -161,29 +178,7 @@ fn split_passes_equal_the_fused_pass() {
 #[test]
 fn the_matrix_formulation_is_the_same_on_any_execution_and_its_product_the_crates() {
     use sph::reference::matrix_reference::Interaction;
-    let (mut p, domain) = random_set::<2>(
-        RandomSet {
-            seed: 11,
-            n: 40,
-            periodic: false,
-        },
-        0.1,
-        1000.0,
-    );
-    let kernel = Kernel::new(KernelChoice::of(&sph::kernels::WENDLAND_C2), 0.13, 2);
-    let params = PaperWcsph {
-        kernel,
-        rho0: 1000.0,
-        c0: 20.0,
-        diffusion: Diffusion::MolteniColagrossi { delta: 0.1 },
-        diffusion_with_walls: true,
-        viscosity: Viscosity::Morris { nu: 1e-3 },
-    };
-    for i in 0..p.len() {
-        p.p[i] = params.pressure(p.rho[i]);
-    }
-    let mut pairs = PairList::default();
-    CellListRebuild::new(0.26).update(&p.x, &domain, &mut pairs);
+    let (p, domain, params, pairs) = wall_set(11, 40, Viscosity::Morris { nu: 1e-3 });
     let scheme = MatrixReference::new(params);
     let run = |exec| {
         let mut out = Rates::zeros(p.len());
