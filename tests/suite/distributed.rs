@@ -121,10 +121,11 @@ fn the_taylor_green_vortex_on_two_and_four_ranks_equals_one_process() {
 
 /// Every library scheme with its optional terms on the dam break, on 3 ranks: equal to one
 /// process bit for bit (δ-SPH's gradient pass, summation density, EDAC's pressure, an
-/// after-step shifting block among them).
+/// after-step shifting block among them, blind and reading the free surface).
 #[test]
 fn every_library_scheme_on_three_ranks_equals_one_process() {
     let mut report = Vec::new();
+    let mut runs: Vec<(String, sph::scenes::spec::SceneSpec)> = Vec::new();
     for s in sph::schemes::library() {
         let mut spec = sph::scenes::variant::with_scheme(&common::scene("dam_break"), &s);
         spec.discretisation.resolution = 16;
@@ -135,6 +136,16 @@ fn every_library_scheme_on_three_ranks_equals_one_process() {
                 spec.scheme.set_effect(e.name, true);
             }
         }
+        // sun2017's surface-aware shift too, which reads the detection made over the ranks.
+        if s.effects.index("shifting_surface").is_some() {
+            let mut aware = spec.clone();
+            aware.scheme.set_effect("shifting", false);
+            aware.scheme.set_effect("shifting_surface", true);
+            runs.push((format!("{} (shifting_surface)", s.name), aware));
+        }
+        runs.push((s.name.to_string(), spec));
+    }
+    for (name, spec) in runs {
         let make = warmed(
             move || spec.build_in::<2>().expect("the scene builds").sim,
             300,
@@ -145,12 +156,11 @@ fn every_library_scheme_on_three_ranks_equals_one_process() {
                 let differs = run.state.len() != reference.len()
                     || run.state.iter().zip(&reference).any(|(a, b)| a != b);
                 report.push(format!(
-                    "{}: {}",
-                    s.name,
+                    "{name}: {}",
                     if differs { "DIFFERS" } else { "equal" }
                 ));
             }
-            Err(e) => report.push(format!("{}: failed: {e} DIFFERS", s.name)),
+            Err(e) => report.push(format!("{name}: failed: {e} DIFFERS")),
         }
     }
     println!("{}", report.join("\n"));

@@ -157,7 +157,9 @@ fn free_disc_for_every_scheme() {
 /// `mueller2024_printed` 2.53%; since the pair list is brought up to date after each shift
 /// (the next step's density rate used to sum the pairs of the positions before it) they are
 /// 3.16% (three particles) and 1.87%, held to 3.3%; the others 1.22–2.48% (`antuono2010`
-/// 1.27%, `fourtakas2019` 1.22%, `crespo2015` 1.98%, `edac` 1.80%, `becker2007` 2.48%).
+/// 1.27%, `fourtakas2019` 1.22%, `crespo2015` 1.98%, `edac` 1.80%, `becker2007` 2.48%). With
+/// nalgebra's inverse in the surface normal: 2.90% and 1.93%; `antuono2010` 1.30%,
+/// `fourtakas2019` 2.17%, `crespo2015` 1.98%, `edac` 1.79%, `becker2007` 1.93%.
 #[test]
 #[ignore = "long tier: the dam break with shifting for every scheme (about 2 minutes)"]
 fn dam_break_with_shifting_for_every_scheme() {

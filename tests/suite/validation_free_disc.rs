@@ -206,8 +206,8 @@ fn surface_aware_shifting_holds_the_free_disc_longest() {
 /// Over four revolutions the disc breaks up whatever the shifting: the lattice-seeded surface
 /// modes grow at `Omega sqrt(m - 1)` (module docs), so the bound (|L/L0 - 1| <= 0.5%,
 /// closest pair >= 0.5 dx, radius within 1% at t = 25) asks for what an accurate solver cannot
-/// give. Measured at t = 25.1: surface-aware |L/L0 - 1| 1.69%, closest pair 0.000 dx, radius
-/// +1716%, 128 bodies; surface-blind 61%, 1.02 dx, +2093%, 1264 bodies; none 0.000%,
+/// give. Measured at t = 25.1: surface-aware |L/L0 - 1| 1.60%, closest pair 0.001 dx, radius
+/// +1740%, 93 bodies; surface-blind 61%, 1.02 dx, +2093%, 1264 bodies; none 0.000%,
 /// 0.021 dx, +2157%, 189 bodies.
 #[test]
 #[ignore = "long tier: the free disc over four revolutions, three runs (about 1 minute)"]
