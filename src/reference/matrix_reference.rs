@@ -11,7 +11,8 @@
 //! ```
 //!
 //! and each sum over `j` is a sparse matrix-vector product with the volume vector,
-//! `(M V)_i = sum_k [rows_k = i] M_k V[cols_k]`. This stores about a dozen pair-length vectors
+//! `(M V)_i = sum_k [rows_k = i] M_k V[cols_k]`, each term's values `M_k` written into the
+//! matrix itself. This stores about a dozen pair-length vectors
 //! (the paper's §6 estimate of 10N–100N entries); it exists to check the fused loop and to
 //! measure what materialising costs.
 //!
@@ -143,12 +144,20 @@ impl Interaction {
         out
     }
 
-    /// `M v`, where `M` has the pattern of `I` and the values `vals` (one per non-zero).
-    pub fn product(&mut self, vals: &[f64], v: &[f64]) -> Vec<f64> {
+    /// `M v`, where `M` has the pattern of `I` and the value `vals(k, i, j)` at each non-zero
+    /// `k = (i, j)`, written into the matrix's own values.
+    pub fn product(
+        &mut self,
+        vals: impl Fn(usize, usize, usize) -> f64 + Sync,
+        v: &[f64],
+    ) -> Vec<f64> {
         let mut y = self.workspace.reals(self.matrix.nrows());
-        let exec = self.exec;
-        let values = self.matrix.values_mut();
-        for_each_particle(exec, 0..values.len(), values, |k, a| *a = vals[k]);
+        let (exec, rows) = (self.exec, &self.rows);
+        let (pattern, values) = self.matrix.pattern_and_values_mut();
+        let cols = pattern.minor_indices();
+        for_each_particle(exec, 0..values.len(), values, |k, a| {
+            *a = vals(k, rows[k], cols[k]);
+        });
         let m = &self.matrix;
         for_each_particle(exec, 0..y.len(), &mut y, |i, yi| {
             let row = m.row(i);
@@ -203,16 +212,15 @@ impl<const D: usize> Scheme<D> for MatrixReference {
         let pi = inter.pair_vector(|k, _, _| visc_factor * dot(&dug, &dx, k) / (r2[k] + eta2));
 
         // Continuity and diffusion.
-        let cont_vals = inter.pair_vector(|k, _, _| dot(&du, &grad_w, k));
-        let diff_vals = inter.pair_vector(|k, _, j| {
+        let cont = inter.product(|k, _, _| dot(&du, &grad_w, k), &volume);
+        let diff_vals = |k: usize, _: usize, j: usize| {
             if j >= nf && !prm.diffusion_with_walls {
                 0.0
             } else {
                 drho[k] * dot(&dx, &grad_w, k) / (r2[k] + eta2)
             }
-        });
-        let cont = inter.product(&cont_vals, &volume);
-        let diff = inter.product(&diff_vals, &volume);
+        };
+        let diff = inter.product(diff_vals, &volume);
         let dcoef = prm.diffusion_coefficient();
         let n_rows = if ctx.wall_density_rates {
             p.owned().end
@@ -227,23 +235,17 @@ impl<const D: usize> Scheme<D> for MatrixReference {
 
         // Momentum, component by component.
         for a in (0..D).filter(|_| ctx.set.momentum()) {
-            let press_vals = inter.pair_vector(|k, _, _| dp[k] * grad_w[a][k]);
-            let press = inter.product(&press_vals, &volume);
+            let press = inter.product(|k, _, _| dp[k] * grad_w[a][k], &volume);
             let visc = match prm.viscosity {
                 Viscosity::None => None,
                 Viscosity::Paper { .. } => {
-                    let vals = inter.pair_vector(|k, _, _| pi[k] * grad_w[a][k]);
-                    let visc = inter.product(&vals, &volume);
-                    inter.recycle([vals]);
-                    Some(visc)
+                    Some(inter.product(|k, _, _| pi[k] * grad_w[a][k], &volume))
                 }
                 Viscosity::Morris { .. } => {
-                    let vals = inter.pair_vector(|k, i, j| {
+                    let vals = |k: usize, i: usize, j: usize| {
                         (p.rho[i] + p.rho[j]) * dot(&dx, &grad_w, k) / (r2[k] + eta2) * dug[a][k]
-                    });
-                    let visc = inter.product(&vals, &volume);
-                    inter.recycle([vals]);
-                    Some(visc)
+                    };
+                    Some(inter.product(vals, &volume))
                 }
             };
             for i in 0..nf {
@@ -255,7 +257,7 @@ impl<const D: usize> Scheme<D> for MatrixReference {
                 let visc_i = visc.as_ref().map_or(0.0, |v| v[i]);
                 out.du[i][a] = -press[i] / p.rho[i] + ctx.body_force[a] + visc_coef * visc_i;
             }
-            inter.recycle([press_vals, press].into_iter().chain(visc));
+            inter.recycle([press].into_iter().chain(visc));
         }
         inter.recycle([
             drho,
@@ -263,8 +265,6 @@ impl<const D: usize> Scheme<D> for MatrixReference {
             r2,
             grad_w_size,
             pi,
-            cont_vals,
-            diff_vals,
             cont,
             diff,
         ]);

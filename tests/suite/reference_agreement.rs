@@ -206,7 +206,7 @@ fn the_matrix_formulation_is_the_same_on_any_execution_and_its_product_the_crate
     let mut inter = Interaction::new(&pairs, Execution::Parallel, Default::default());
     let vals: Vec<f64> = (0..inter.nnz()).map(|k| (k as f64 * 0.37).sin()).collect();
     let v: Vec<f64> = (0..p.len()).map(|i| p.volume(i)).collect();
-    let ours = inter.product(&vals, &v);
+    let ours = inter.product(|k, _, _| vals[k], &v);
     let crates = &inter.matrix * &nalgebra::DVector::from_vec(v.clone());
     let scale = crates.iter().fold(0.0f64, |m, x| m.max(x.abs()));
     let worst = ours
