@@ -259,15 +259,7 @@ impl<const D: usize> Scheme<D> for MatrixReference {
             }
             inter.recycle([press].into_iter().chain(visc));
         }
-        inter.recycle([
-            drho,
-            dp,
-            r2,
-            grad_w_size,
-            pi,
-            cont,
-            diff,
-        ]);
+        inter.recycle([drho, dp, r2, grad_w_size, pi, cont, diff]);
         inter.recycle(dx.into_iter().chain(du).chain(dug).chain(grad_w));
         *self.workspace.lock().expect("not poisoned") = inter.into_workspace();
     }

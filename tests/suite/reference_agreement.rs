@@ -146,6 +146,31 @@ fn wall_set(
     (p, domain, params, pairs)
 }
 
+/// `scheme`'s rates `set` of a [`wall_set`] (walls evolve, gravity down) on `exec`, into `out`.
+fn evaluate(
+    scheme: &dyn Scheme<2>,
+    (p, pairs, domain): (
+        &sph_runtime::Particles<2>,
+        &PairList,
+        &sph_runtime::Domain<2>,
+    ),
+    set: RateSet,
+    exec: Execution,
+    out: &mut Rates<2>,
+) {
+    let ctx = RateContext {
+        particles: p,
+        pairs,
+        domain,
+        body_force: Vector2::new(0.0, -9.81),
+        wall_density_rates: true,
+        set,
+        exec,
+        spacing: 0.1,
+    };
+    scheme.rates(&ctx, out);
+}
+
 #[test]
 fn split_passes_equal_the_fused_pass() {
     let (p, domain, params, pairs) = wall_set(7, 15, Viscosity::Paper { nu: 1e-3 });
@@ -153,17 +178,13 @@ fn split_passes_equal_the_fused_pass() {
     let all = rates(&s, &p, &pairs, &domain, true, 0.1);
     let mut split = Rates::zeros(p.len());
     for set in [RateSet::Density, RateSet::Momentum] {
-        let ctx = RateContext {
-            particles: &p,
-            pairs: &pairs,
-            domain: &domain,
-            body_force: Vector2::new(0.0, -9.81),
-            wall_density_rates: true,
+        evaluate(
+            &s,
+            (&p, &pairs, &domain),
             set,
-            exec: Execution::Serial,
-            spacing: 0.1,
-        };
-        s.rates(&ctx, &mut split);
+            Execution::Serial,
+            &mut split,
+        );
     }
     assert_eq!(
         all, split,
@@ -182,17 +203,7 @@ fn the_matrix_formulation_is_the_same_on_any_execution_and_its_product_the_crate
     let scheme = MatrixReference::new(params);
     let run = |exec| {
         let mut out = Rates::zeros(p.len());
-        let ctx = RateContext {
-            particles: &p,
-            pairs: &pairs,
-            domain: &domain,
-            body_force: Vector2::new(0.0, -9.81),
-            wall_density_rates: true,
-            set: RateSet::All,
-            exec,
-            spacing: 0.1,
-        };
-        scheme.rates(&ctx, &mut out);
+        evaluate(&scheme, (&p, &pairs, &domain), RateSet::All, exec, &mut out);
         out
     };
     let serial = run(Execution::Serial);
