@@ -12,9 +12,11 @@
 //!
 //! and each sum over `j` is a sparse matrix-vector product with the volume vector,
 //! `(M V)_i = sum_k [rows_k = i] M_k V[cols_k]`, each term's values `M_k` written into the
-//! matrix itself. This stores about a dozen pair-length vectors
-//! (the paper's §6 estimate of 10N–100N entries); it exists to check the fused loop and to
-//! measure what materialising costs.
+//! matrix itself. This stores about twenty pair-length vectors, some 370 values per particle
+//! beyond what the fused passes hold at about 20 pairs per particle (measured by
+//! `sph-bench/matrix_vs_fused.sh`: 3.6 kB per particle against 0.63 kB; the paper's §6
+//! estimate was 10N–100N entries); it exists to check the fused loop and to measure what
+//! materialising costs.
 //!
 //! The interaction matrix is a [`nalgebra_sparse::CsrMatrix`] assembled from the pair list
 //! at each evaluation (its [`nalgebra_sparse::pattern::SparsityPattern`] is `I`'s; one
