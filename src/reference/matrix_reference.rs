@@ -139,10 +139,13 @@ impl Interaction {
     /// elementwise operation).
     pub fn pair_vector(&mut self, f: impl Fn(usize, usize, usize) -> f64 + Sync) -> Vec<f64> {
         let mut out = self.workspace.reals(self.nnz());
-        let (rows, cols) = (&self.rows, self.matrix.col_indices());
-        for_each_particle(self.exec, 0..out.len(), &mut out, |k, o| {
-            *o = f(k, rows[k], cols[k]);
-        });
+        fill_pairs(
+            self.exec,
+            &self.rows,
+            self.matrix.col_indices(),
+            &mut out,
+            f,
+        );
         out
     }
 
@@ -154,14 +157,10 @@ impl Interaction {
         v: &[f64],
     ) -> Vec<f64> {
         let mut y = self.workspace.reals(self.matrix.nrows());
-        let (exec, rows) = (self.exec, &self.rows);
         let (pattern, values) = self.matrix.pattern_and_values_mut();
-        let cols = pattern.minor_indices();
-        for_each_particle(exec, 0..values.len(), values, |k, a| {
-            *a = vals(k, rows[k], cols[k]);
-        });
+        fill_pairs(self.exec, &self.rows, pattern.minor_indices(), values, vals);
         let m = &self.matrix;
-        for_each_particle(exec, 0..y.len(), &mut y, |i, yi| {
+        for_each_particle(self.exec, 0..y.len(), &mut y, |i, yi| {
             let row = m.row(i);
             *yi = (row.values().iter().zip(row.col_indices()))
                 .map(|(a, &c)| a * v[c])
@@ -169,6 +168,17 @@ impl Interaction {
         });
         y
     }
+}
+
+/// `out[k] = f(k, rows[k], cols[k])` over the non-zeros, on `exec`.
+fn fill_pairs(
+    exec: Execution,
+    rows: &[usize],
+    cols: &[usize],
+    out: &mut [f64],
+    f: impl Fn(usize, usize, usize) -> f64 + Sync,
+) {
+    for_each_particle(exec, 0..out.len(), out, |k, o| *o = f(k, rows[k], cols[k]));
 }
 
 impl<const D: usize> Scheme<D> for MatrixReference {
