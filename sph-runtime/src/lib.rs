@@ -1,7 +1,8 @@
 //! Runtime for SPH schemes: what generated and hand-written schemes run on.
 //!
 //! - [`particles`]: structure-of-arrays storage of fluid, wall and (later) halo particles;
-//! - [`kernel`]: smoothing kernels `W` and `F = -(1/r) dW/dr`;
+//! - [`kernel`]: smoothing kernels `W` and `F = -(1/r) dW/dr`; [`kernel_cache`]: their values
+//!   kept from a momentum pass for the density pass at the same positions;
 //! - [`neighbours`]: pair lists (cell-list rebuild, the paper's incremental update, Verlet);
 //! - [`pair_pass`]: the executor that traverses the pair list;
 //! - [`scheme`]: the trait every scheme implements;
@@ -37,6 +38,7 @@ pub mod halo_exchange;
 pub mod halo_traffic;
 pub mod integrator;
 pub mod kernel;
+pub mod kernel_cache;
 pub mod lattice;
 pub mod linalg;
 pub mod monitor;

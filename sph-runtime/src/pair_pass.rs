@@ -6,8 +6,11 @@
 //! serially, or in parallel over fixed chunks of rows with rayon. Because each row is folded
 //! by one thread in column order, results are bit-identical for any thread count.
 //!
-//! Later traversal strategies (symmetric half-pair evaluation, SIMD batches, spatial
-//! re-ordering) belong here, behind the same signature.
+//! [`for_each_row_indexed`] also hands the pass each pair's place in the list, and
+//! [`for_each_row_storing`] a value to write per pair (the kernel values a momentum pass keeps
+//! for the next density pass, [`crate::kernel_cache`]). Later traversal strategies (symmetric
+//! half-pair evaluation, SIMD batches, spatial re-ordering) belong here, behind the same
+//! signature.
 
 use crate::neighbours::PairList;
 use crate::vector::Vector;
@@ -72,6 +75,124 @@ pub fn for_each_row<A, I, P>(
             *slot = acc;
         }
     });
+}
+
+/// [`for_each_row`] with each pair's place in the list: `pair(i, j, k, acc)` where
+/// `pairs.cols[k] == j` (a pass that reads a value stored per pair, such as the kernel values
+/// of [`crate::kernel_cache`]).
+///
+/// ```
+/// use sph_runtime::neighbours::PairList;
+/// use sph_runtime::pair_pass::{for_each_row_indexed, Execution};
+/// let pairs = PairList::from_rows(&[vec![1u32], vec![0, 2], vec![1]]);
+/// let per_pair = [10.0, 20.0, 30.0, 40.0];
+/// let mut sums = vec![0.0; 3];
+/// for_each_row_indexed(Execution::Serial, &pairs, 0..3, &mut sums, |_| 0.0, |_, _, k, s| {
+///     *s += per_pair[k]
+/// });
+/// assert_eq!(sums, [10.0, 50.0, 40.0]);
+/// ```
+pub fn for_each_row_indexed<A, I, P>(
+    exec: Execution,
+    pairs: &PairList,
+    rows: Range<usize>,
+    out: &mut [A],
+    init: I,
+    pair: P,
+) where
+    A: Send,
+    I: Fn(usize) -> A + Sync,
+    P: Fn(usize, usize, usize, &mut A) + Sync,
+{
+    let start = rows.start;
+    run_chunks(exec, rows, out, |c, chunk| {
+        for (k, slot) in chunk.iter_mut().enumerate() {
+            let i = start + c * ROW_CHUNK + k;
+            let first = pairs.offsets[i] as usize;
+            let mut acc = init(i);
+            for (n, &j) in pairs.row(i).iter().enumerate() {
+                pair(i, j as usize, first + n, &mut acc);
+            }
+            *slot = acc;
+        }
+    });
+}
+
+/// [`for_each_row`] that also writes one value per pair: `pair(i, j, value, acc)` with
+/// `value = &mut store[k - pairs.offsets[rows.start]]` for the pair at `k` of the list, so
+/// `store` holds the rows' pairs in list order (its length must be their number). The chunks
+/// of rows own disjoint ranges of `store`, so it runs in parallel like [`for_each_row`] and
+/// writes the same values for any thread count.
+///
+/// ```
+/// use sph_runtime::neighbours::PairList;
+/// use sph_runtime::pair_pass::{for_each_row_storing, Execution};
+/// let pairs = PairList::from_rows(&[vec![1u32], vec![0, 2], vec![1]]);
+/// let (mut count, mut stored) = (vec![0usize; 3], vec![0usize; 4]);
+/// for_each_row_storing(Execution::Parallel, &pairs, 0..3, &mut count, &mut stored, |_| 0,
+///     |i, j, value, n| {
+///         *value = 10 * i + j;
+///         *n += 1;
+///     });
+/// assert_eq!((count, stored), (vec![1, 2, 1], vec![1, 10, 12, 21]));
+/// ```
+pub fn for_each_row_storing<A, E, I, P>(
+    exec: Execution,
+    pairs: &PairList,
+    rows: Range<usize>,
+    out: &mut [A],
+    store: &mut [E],
+    init: I,
+    pair: P,
+) where
+    A: Send,
+    E: Send,
+    I: Fn(usize) -> A + Sync,
+    P: Fn(usize, usize, &mut E, &mut A) + Sync,
+{
+    let offset = |i: usize| pairs.offsets[i] as usize;
+    assert_eq!(
+        store.len(),
+        offset(rows.end) - offset(rows.start),
+        "the store must hold one value per pair of the rows"
+    );
+    assert_eq!(
+        out.len(),
+        rows.len(),
+        "output length must match the row range"
+    );
+    // Each chunk of rows with the range of `store` its pairs own.
+    let mut pieces = Vec::with_capacity(rows.len().div_ceil(ROW_CHUNK));
+    let mut rest = store;
+    for a in rows.clone().step_by(ROW_CHUNK) {
+        let b = (a + ROW_CHUNK).min(rows.end);
+        let (piece, tail) = rest.split_at_mut(offset(b) - offset(a));
+        pieces.push((a, piece));
+        rest = tail;
+    }
+    let fold = |(a, piece): (usize, &mut [E]), chunk: &mut [A]| {
+        let mut at = 0;
+        for (k, slot) in chunk.iter_mut().enumerate() {
+            let i = a + k;
+            let row = pairs.row(i);
+            let mut acc = init(i);
+            for (&j, value) in row.iter().zip(&mut piece[at..at + row.len()]) {
+                pair(i, j as usize, value, &mut acc);
+            }
+            at += row.len();
+            *slot = acc;
+        }
+    };
+    match exec {
+        Execution::Serial => pieces
+            .into_iter()
+            .zip(out.chunks_mut(ROW_CHUNK))
+            .for_each(|(piece, chunk)| fold(piece, chunk)),
+        Execution::Parallel => pieces
+            .into_par_iter()
+            .zip(out.par_chunks_mut(ROW_CHUNK))
+            .for_each(|(piece, chunk)| fold(piece, chunk)),
+    }
 }
 
 /// A neighbour `j` of a row `i`, with the pair's geometry and the kernel at it.

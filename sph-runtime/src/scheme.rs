@@ -27,6 +27,11 @@ pub struct Rates<const D: usize> {
     /// folds into its pair loop for the monitor's closest-pair check. Empty when the scheme
     /// does not provide it (hand-written schemes): the monitor then makes a pass of its own.
     pub min_r2: Vec<f64>,
+    /// The kernel values a generated momentum pass keeps for the next density pass at the
+    /// same positions ([`crate::kernel_cache`]); not part of the state (never saved, never
+    /// compared).
+    #[serde(skip)]
+    pub kernel_cache: crate::kernel_cache::KernelCache,
 }
 
 impl<const D: usize> Rates<D> {
@@ -37,6 +42,7 @@ impl<const D: usize> Rates<D> {
             du: vec![Vector::<D>::zeros(); n],
             dp: vec![0.0; n],
             min_r2: Vec::new(),
+            kernel_cache: Default::default(),
         }
     }
 

@@ -440,7 +440,14 @@ impl<const D: usize> Simulation<D> {
     pub fn state(&self) -> SimulationState<D> {
         SimulationState {
             particles: self.particles.clone(),
-            rates: self.rates.clone(),
+            rates: Rates {
+                drho: self.rates.drho.clone(),
+                du: self.rates.du.clone(),
+                dp: self.rates.dp.clone(),
+                min_r2: self.rates.min_r2.clone(),
+                // Values kept for this pair list are no part of the state.
+                kernel_cache: Default::default(),
+            },
             time: self.time,
             step: self.step,
             last_good: self.last_good.clone(),
@@ -858,6 +865,8 @@ impl<const D: usize> Simulation<D> {
             self.pairs.keep_rows(halo.owned());
         }
         self.pairs_stale = false;
+        // Kernel values kept from a momentum pass belong to the list before this one.
+        self.rates.kernel_cache.invalidate();
         search.stop(&mut self.profile.neighbours);
         self.profile.searches += 1;
     }
@@ -956,6 +965,10 @@ impl<const D: usize> Stepper for Simulation<D> {
             walls.stop(&mut self.profile.walls);
         }
         self.rates.reset(self.particles.len(), set);
+        // Kick-drift-kick's momentum pass closes a step at the positions the next step's
+        // density pass opens with: it keeps its kernel values for it (`kernel_cache`).
+        self.rates.kernel_cache.keep =
+            set == RateSet::Momentum && self.config.integrator == Integrator::KickDriftKick;
         let ctx = RateContext {
             particles: &self.particles,
             pairs: &self.pairs,

@@ -177,6 +177,8 @@ fn take_rates<const D: usize>(sources: &[(&Rates<D>, usize)], rows: &[(usize, us
         du: column(sources, rows, |r| &r.du),
         dp: column(sources, rows, |r| &r.dp),
         min_r2: column(sources, rows, |r| &r.min_r2),
+        // The values belong to the pair list of the particles they were computed for.
+        kernel_cache: Default::default(),
     }
 }
 

@@ -21,6 +21,7 @@ mod density_summation;
 mod distributed;
 mod effects;
 mod generated_vs_reference;
+mod kernel_cache;
 mod kernels;
 mod monitor;
 mod neighbours_dam_break;

@@ -17,6 +17,67 @@ pub(super) enum Rows {
     One,
 }
 
+/// A pair loop's code: `before` the loop, then per pair `geometry`, `kernel` and `rest`.
+pub(super) struct PairLoop {
+    pub before: TokenStream,
+    pub geometry: TokenStream,
+    pub kernel: TokenStream,
+    pub rest: TokenStream,
+}
+
+/// The kernel values a density pass reads, which the momentum pass before it keeps for it
+/// (`sph_runtime::kernel_cache`): the column of `KernelCache` that holds them, the value
+/// a momentum pass stores from its `__wf`, and the `__wf` a density pass rebuilds from the
+/// stored value (the part it does not read is zero, and unread).
+#[derive(Clone, Copy, PartialEq)]
+pub(super) enum KernelReads {
+    W,
+    F,
+    Both,
+}
+
+impl KernelReads {
+    fn of(terms: &BTreeSet<PairTerm>) -> Option<Self> {
+        match (terms.contains(&PairTerm::W), terms.contains(&PairTerm::F)) {
+            (true, true) => Some(Self::Both),
+            (true, false) => Some(Self::W),
+            (false, true) => Some(Self::F),
+            (false, false) => None,
+        }
+    }
+
+    fn column(self) -> TokenStream {
+        match self {
+            Self::W => quote!(w),
+            Self::F => quote!(f),
+            Self::Both => quote!(wf),
+        }
+    }
+
+    fn zero(self) -> TokenStream {
+        match self {
+            Self::Both => quote!((0.0f64, 0.0f64)),
+            _ => quote!(0.0f64),
+        }
+    }
+
+    fn stored(self) -> TokenStream {
+        match self {
+            Self::W => quote!(__wf.0),
+            Self::F => quote!(__wf.1),
+            Self::Both => quote!(__wf),
+        }
+    }
+
+    fn rebuilt(self, value: TokenStream) -> TokenStream {
+        match self {
+            Self::W => quote!(let __wf = (#value, 0.0f64);),
+            Self::F => quote!(let __wf = (0.0f64, #value);),
+            Self::Both => quote!(let __wf = #value;),
+        }
+    }
+}
+
 impl Emitter<'_> {
     /// The pieces of one loop over the pair list computing the sums of `passes`:
     /// `(before the loop, per pair)`. `cond(k)` guards the accumulation of slot `k`. With
@@ -29,20 +90,21 @@ impl Emitter<'_> {
         min_r2: Option<usize>,
         rows: Rows,
     ) -> (TokenStream, TokenStream) {
-        let g = &self.plan.graph;
-        let rt = quote!(::sph::__private::runtime);
-        let mut pair_nodes: BTreeSet<NodeId> = BTreeSet::new();
-        let mut terms: BTreeSet<PairTerm> = BTreeSet::new();
-        let mut slots: BTreeSet<usize> = BTreeSet::new();
-        for pass in passes {
-            pair_nodes.extend(pass.pair_nodes.iter().copied());
-            terms.extend(pass.pair_terms.iter().copied());
-            slots.extend(pass.sums.iter().copied());
-        }
-        if min_r2.is_some() {
+        let l = self.pair_loop_parts(passes, cond, min_r2, rows);
+        let (geometry, kernel, rest) = (l.geometry, l.kernel, l.rest);
+        (l.before, quote!(#geometry #kernel #rest))
+    }
+
+    /// The pair terms the sums of `passes` read, closed over their inputs (gradW needs dx
+    /// and F, F needs r2, ...); with `min_r2`, `r2` too.
+    pub(super) fn pair_terms(&self, passes: &[&PairPass], min_r2: bool) -> BTreeSet<PairTerm> {
+        let mut terms: BTreeSet<PairTerm> = passes
+            .iter()
+            .flat_map(|p| p.pair_terms.iter().copied())
+            .collect();
+        if min_r2 {
             terms.insert(PairTerm::R2);
         }
-        // Close the pair terms over their inputs (gradW needs dx and F, F needs r2, ...).
         let mut stack: Vec<PairTerm> = terms.iter().copied().collect();
         while let Some(t) = stack.pop() {
             for &d in t.inputs() {
@@ -51,23 +113,46 @@ impl Emitter<'_> {
                 }
             }
         }
-        let mut per_pair = TokenStream::new();
+        terms
+    }
+
+    /// [`Self::pair_loop`] in its parts: the per-pair code is `geometry` (`__dx`, `__r2`),
+    /// then `kernel` (`let __wf = (W, F);`, empty when no sum reads the kernel), then `rest`,
+    /// so that a pass can take its kernel values from elsewhere ([`KernelReads`]).
+    pub(super) fn pair_loop_parts(
+        &self,
+        passes: &[&PairPass],
+        cond: impl Fn(usize) -> TokenStream,
+        min_r2: Option<usize>,
+        rows: Rows,
+    ) -> PairLoop {
+        let g = &self.plan.graph;
+        let rt = quote!(::sph::__private::runtime);
+        let mut pair_nodes: BTreeSet<NodeId> = BTreeSet::new();
+        let mut slots: BTreeSet<usize> = BTreeSet::new();
+        for pass in passes {
+            pair_nodes.extend(pass.pair_nodes.iter().copied());
+            slots.extend(pass.sums.iter().copied());
+        }
+        let terms = self.pair_terms(passes, min_r2.is_some());
+        let mut geometry = TokenStream::new();
         if terms.contains(&PairTerm::Dx) {
-            per_pair.extend(quote!(let __dx = domain.delta(&p.x[i], &p.x[j]);));
+            geometry.extend(quote!(let __dx = domain.delta(&p.x[i], &p.x[j]);));
         }
         if terms.contains(&PairTerm::R2) {
-            per_pair.extend(quote!(let __r2 = __dx.norm_squared();));
+            geometry.extend(quote!(let __r2 = __dx.norm_squared();));
         }
         // The block's own kernel inline (its coefficients as literals); another kernel a
         // scene chose through its descriptor's compiled evaluation.
         let reads_kernel = terms.contains(&PairTerm::W) || terms.contains(&PairTerm::F);
+        let mut kernel = TokenStream::new();
         if reads_kernel {
             let inline = crate::kernel::emit::evaluation(
                 &self.checked.kernel.lowered,
                 quote!(&__scales),
                 quote!(__r2),
             );
-            per_pair.extend(quote!(
+            kernel.extend(quote!(
                 let __wf = if __own_kernel {
                     #inline
                 } else {
@@ -75,6 +160,7 @@ impl Emitter<'_> {
                 };
             ));
         }
+        let mut per_pair = TokenStream::new();
         let reads_volume = pair_nodes
             .iter()
             .any(|n| matches!(g.node(*n), Node::Field(Storage::V, _)));
@@ -114,7 +200,12 @@ impl Emitter<'_> {
                 let __scales = *kernel.scales();
             ));
         }
-        (before, per_pair)
+        PairLoop {
+            before,
+            geometry,
+            kernel,
+            rest: per_pair,
+        }
     }
 
     /// The accumulator tuple's type and zero for `slots`, numbering them in order; with
@@ -324,7 +415,7 @@ impl Emitter<'_> {
             };
         }
         let fused = wanted == Wanted::All;
-        let (before, per_pair) = self.pair_loop(
+        let l = self.pair_loop_parts(
             &passes,
             |k| {
                 let mut c = if generic {
@@ -340,6 +431,8 @@ impl Emitter<'_> {
             min_r2,
             Rows::All,
         );
+        let traversal = self.rate_traversal(wanted, &l, &acc_ty);
+        let before = &l.before;
         let store_min = min_r2.map(|k| {
             let pos = syn::Index::from(k);
             quote!(out.min_r2[i] = acc.#pos;)
@@ -355,9 +448,7 @@ impl Emitter<'_> {
             let zero: #acc_ty = #acc_zero;
             let mut accs = ::std::vec![zero; n_rows];
             #before
-            #rt::pair_pass::for_each_row(ctx.exec, ctx.pairs, 0..n_rows, &mut accs, |_| zero, |i, j, a| {
-                #per_pair
-            });
+            #traversal
             #clear_min
             #row_consts
             for (i, acc) in accs.iter().enumerate() {
@@ -365,6 +456,82 @@ impl Emitter<'_> {
                 #u_row
                 #store_min
             }
+        }
+    }
+}
+
+impl Emitter<'_> {
+    /// The traversal of a rates function's pair loop `l` over the rows `0..n_rows` into
+    /// `accs`. Under kick-drift-kick a momentum pass is followed by a density pass at the
+    /// same positions: when the density pass reads the kernel, the momentum pass keeps the
+    /// values it reads in `out.kernel_cache` (when asked to, by `keep`), and the density
+    /// pass reads them back for the fluid rows while they are `valid` instead of evaluating
+    /// the kernel (wall rows, which the momentum pass does not visit, evaluate it). The same
+    /// values either way, so the same bits. `acc_ty` is the accumulator's type.
+    fn rate_traversal(&self, wanted: Wanted, l: &PairLoop, acc_ty: &TokenStream) -> TokenStream {
+        let rt = quote!(::sph::__private::runtime);
+        let (geometry, kernel, rest) = (&l.geometry, &l.kernel, &l.rest);
+        let plain = quote!(
+            #rt::pair_pass::for_each_row(ctx.exec, ctx.pairs, 0..n_rows, &mut accs, |_| zero, |i, j, a| {
+                #geometry #kernel #rest
+            });
+        );
+        let density = self.plan.pass(PassKind::Density);
+        let reads = density.and_then(|d| KernelReads::of(&self.pair_terms(&[d], false)));
+        let Some(reads) = reads.filter(|_| !kernel.is_empty()) else {
+            return plain;
+        };
+        let (column, zero, stored) = (reads.column(), reads.zero(), reads.stored());
+        match wanted {
+            Wanted::Momentum => quote! {
+                if out.kernel_cache.keep {
+                    let __cache = &mut out.kernel_cache;
+                    __cache.#column.clear();
+                    __cache.#column.resize(ctx.pairs.offsets[n_rows] as usize, #zero);
+                    #rt::pair_pass::for_each_row_storing(
+                        ctx.exec, ctx.pairs, 0..n_rows, &mut accs, &mut __cache.#column, |_| zero,
+                        |i, j, __kept, a| {
+                            #geometry #kernel
+                            *__kept = #stored;
+                            #rest
+                        },
+                    );
+                    __cache.valid = true;
+                } else {
+                    #plain
+                }
+            },
+            Wanted::Density => {
+                let rebuilt = reads.rebuilt(quote!(__kept[__k]));
+                quote! {
+                    // One evaluating closure for the rows without kept values (all of them,
+                    // or the wall rows), one reading them.
+                    let __evaluated = |i: usize, j: usize, a: &mut #acc_ty| {
+                        #geometry #kernel #rest
+                    };
+                    let __fluid_rows = nf.min(n_rows);
+                    let __kept = &out.kernel_cache.#column;
+                    if out.kernel_cache.valid
+                        && __kept.len() == ctx.pairs.offsets[__fluid_rows] as usize
+                    {
+                        let (__fluid, __walls) = accs.split_at_mut(__fluid_rows);
+                        #rt::pair_pass::for_each_row_indexed(
+                            ctx.exec, ctx.pairs, 0..__fluid_rows, __fluid, |_| zero,
+                            |i, j, __k, a| {
+                                #geometry #rebuilt #rest
+                            },
+                        );
+                        #rt::pair_pass::for_each_row(
+                            ctx.exec, ctx.pairs, __fluid_rows..n_rows, __walls, |_| zero, &__evaluated,
+                        );
+                    } else {
+                        #rt::pair_pass::for_each_row(
+                            ctx.exec, ctx.pairs, 0..n_rows, &mut accs, |_| zero, &__evaluated,
+                        );
+                    }
+                }
+            }
+            Wanted::All => plain,
         }
     }
 }

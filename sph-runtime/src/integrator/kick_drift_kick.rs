@@ -15,7 +15,9 @@
 //! ```
 //!
 //! Two pair passes per step (density, then momentum), one neighbour update. `F` at the end of
-//! a step is reused at the start of the next. The viscous part of `F` sees `u_{n+1/2}`.
+//! a step is reused at the start of the next. The viscous part of `F` sees `u_{n+1/2}`. The
+//! density pass runs at the positions of the momentum pass before it, so it reads the kernel
+//! values that pass kept ([`crate::kernel_cache`]) instead of evaluating the kernel again.
 
 use super::Stepper;
 use crate::scheme::RateSet;
