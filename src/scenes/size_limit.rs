@@ -10,12 +10,13 @@
 //! (volume) for layers inside. Unions and differences count all their
 //! parts, so the estimate is never much below the count. A box's outside layers with `open`
 //! sides are counted exactly: the lattice cells of the box grown by `d` on each closed side,
-//! less the box. A run holds about [`bytes_per_particle`] per particle: 1200 B in 2D
+//! less the box. A run holds about [`bytes_per_particle`] per particle: 1300 B in 2D
 //! (measured by `sph bench dam_break --resolution 160 --threads 1`, 2.5·10⁴ particles with
-//! the paper's scheme: 877 B, and 1198 B while a checkpoint is written, which copies the
-//! state), 2000 B in 3D (a particle has about 60 pairs, not 20: `sph bench dam_break_3d
-//! --resolution 28 --threads 1`, 9.5·10⁴ particles, 1457 B and 1822 B while a checkpoint is
-//! written; 1538 B at `--resolution 76`, 9.6·10⁵ particles), and the default limit is the
+//! the paper's scheme: 893 B, and 1244 B while a checkpoint is written, which copies the
+//! state), 2100 B in 3D (a particle has about 60 pairs, not 20: `sph bench dam_break_3d
+//! --resolution 28 --threads 1`, 9.5·10⁴ particles, 1599 B and 2041 B while a checkpoint is
+//! written; both with the kernel values the momentum pass keeps, 8 B per stored pair of a
+//! fluid row, `sph_runtime::kernel_cache`), and the default limit is the
 //! particle count that fills half the machine's memory (`MemTotal` of `/proc/meminfo`; 8 GB
 //! where it cannot be read).
 //! `run.max_particles` in the scene, or `--max-particles` on the command line, replaces it.
@@ -29,9 +30,9 @@ use sph_runtime::Domain;
 /// list, rates, monitor copy, and the copy a checkpoint makes while it is written).
 pub fn bytes_per_particle(dimension: usize) -> f64 {
     if dimension == 3 {
-        2000.0
+        2100.0
     } else {
-        1200.0
+        1300.0
     }
 }
 

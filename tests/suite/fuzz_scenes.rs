@@ -115,8 +115,12 @@ proptest! {
         let origin = format!("{name}.toml");
         let outcome = catch_unwind(AssertUnwindSafe(|| {
             let Ok(mut spec) = parse_scene(&text, &origin) else { return };
-            // Bounded, so that a mutated resolution is refused rather than built for minutes.
-            spec.run.max_particles = Some(20_000);
+            // Bounded, so that a mutated resolution is refused rather than built for minutes,
+            // and a mutation that makes every particle a neighbour of every other holds
+            // 6000^2 pairs, not 20000^2: at 20 000 one random case of a suite run on a
+            // 23 GB machine was killed for memory (24 GB). 6000 builds every 2D built-in
+            // scene (the largest has 5024 particles) and `poiseuille_3d`.
+            spec.run.max_particles = Some(6_000);
             match spec.dimension {
                 3 => build_and_step::<3>(&spec, &text, &origin),
                 _ => build_and_step::<2>(&spec, &text, &origin),
