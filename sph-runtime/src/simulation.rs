@@ -966,9 +966,12 @@ impl<const D: usize> Stepper for Simulation<D> {
         }
         self.rates.reset(self.particles.len(), set);
         // Kick-drift-kick's momentum pass closes a step at the positions the next step's
-        // density pass opens with: it keeps its kernel values for it (`kernel_cache`).
-        self.rates.kernel_cache.keep =
-            set == RateSet::Momentum && self.config.integrator == Integrator::KickDriftKick;
+        // density pass opens with: it keeps its kernel values for it (`kernel_cache`),
+        // unless a shift will move the particles in between.
+        self.rates.kernel_cache.keep = set == RateSet::Momentum
+            && self.config.integrator == Integrator::KickDriftKick
+            && self.config.shifting.is_none()
+            && !self.scheme.moves_after_step();
         let ctx = RateContext {
             particles: &self.particles,
             pairs: &self.pairs,

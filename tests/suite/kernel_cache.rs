@@ -157,8 +157,11 @@ fn a_new_pair_list_drops_the_kept_kernel_values() {
     shifted_spec.discretisation.resolution = 20;
     let mut shifted = shifted_spec.build().unwrap();
     shifted.sim.step().unwrap();
+    let cache = &shifted.sim.rates.kernel_cache;
+    assert!(!cache.valid, "values kept across the shift's new pair list");
+    // A run that shifts after every step does not keep values it would drop.
     assert!(
-        !shifted.sim.rates.kernel_cache.valid,
-        "values kept across the shift's new pair list"
+        !cache.keep && cache.f.is_empty(),
+        "values kept for a shifted run"
     );
 }
