@@ -54,7 +54,7 @@ pub struct BenchArgs {
     #[arg(long, value_name = "NAME")]
     pub scheme: Option<String>,
     /// The most particles the scene may build, replacing `run.max_particles` (default:
-    /// those that fill half of this machine's memory at about 1.2 kB each in 2D, 2 kB in 3D).
+    /// those that fill half of this machine's memory at about 1.3 kB each in 2D, 2.1 kB in 3D).
     #[arg(long, value_name = "N")]
     pub max_particles: Option<u64>,
 }
