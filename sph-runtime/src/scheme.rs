@@ -46,6 +46,18 @@ impl<const D: usize> Rates<D> {
         }
     }
 
+    /// A copy of the rates without the kernel values kept for the current pair list (what a
+    /// saved state holds).
+    pub fn without_kernel_cache(&self) -> Self {
+        Self {
+            drho: self.drho.clone(),
+            du: self.du.clone(),
+            dp: self.dp.clone(),
+            min_r2: self.min_r2.clone(),
+            kernel_cache: Default::default(),
+        }
+    }
+
     /// Resizes to `n` particles and zeroes the entries of `set` (`dp` with the density).
     pub fn reset(&mut self, n: usize, set: RateSet) {
         if set.density() || self.drho.len() != n {

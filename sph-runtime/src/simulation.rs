@@ -440,14 +440,7 @@ impl<const D: usize> Simulation<D> {
     pub fn state(&self) -> SimulationState<D> {
         SimulationState {
             particles: self.particles.clone(),
-            rates: Rates {
-                drho: self.rates.drho.clone(),
-                du: self.rates.du.clone(),
-                dp: self.rates.dp.clone(),
-                min_r2: self.rates.min_r2.clone(),
-                // Values kept for this pair list are no part of the state.
-                kernel_cache: Default::default(),
-            },
+            rates: self.rates.without_kernel_cache(),
             time: self.time,
             step: self.step,
             last_good: self.last_good.clone(),

@@ -486,7 +486,7 @@ impl Emitter<'_> {
             Wanted::Momentum => quote! {
                 if out.kernel_cache.keep {
                     let __cache = &mut out.kernel_cache;
-                    __cache.#column.clear();
+                    // Every entry is written by the pass: only a longer list zero-fills.
                     __cache.#column.resize(ctx.pairs.offsets[n_rows] as usize, #zero);
                     #rt::pair_pass::for_each_row_storing(
                         ctx.exec, ctx.pairs, 0..n_rows, &mut accs, &mut __cache.#column, |_| zero,
