@@ -203,6 +203,69 @@ fn a_pair_report_says_whether_the_pair_approaches_or_separates() {
     }
 }
 
+/// How a stopped pair got there (`sph_runtime::monitor::approach`): a pair that comes within
+/// the approach distance (5 x the bound, here 0.25 dx) is recorded with the terms acting on
+/// it then; the record is kept while the pair stays within that distance and dropped once it
+/// separates, so the stop reports the pair's latest approach. The record survives
+/// `report.json` (serde) unchanged.
+#[test]
+fn a_stopped_pair_reports_how_it_approached() {
+    let text = taylor_green_text("[monitor]\nmin_pair_distance = 0.05\n");
+    let place = |sim: &mut Simulation<2>, dx: f64, gap: f64| {
+        sim.particles.x[20] = sim.particles.x[21] + Vector2::new(gap * dx, 0.0);
+        sim.particles.u[20] = sim.particles.u[21];
+    };
+    // Within the approach distance, above the bound: no stop, a record; then the stop.
+    let mut scene = build(&text);
+    let dx = scene.dx;
+    let sim = &mut scene.sim;
+    sim.step().unwrap();
+    place(sim, dx, 0.2);
+    sim.step().expect("0.2 dx is above the bound");
+    let recorded = sim.steps();
+    sim.step()
+        .expect("the pair stays above the bound for a step");
+    place(sim, dx, 0.02);
+    let r = stop(sim);
+    assert_eq!(
+        (r.check, r.offenders[0].partner),
+        (Check::PairDistance, Some(21))
+    );
+    let a = r.offenders[0]
+        .approach
+        .as_ref()
+        .expect("an approach record");
+    assert_eq!(a.step, recorded, "{r}");
+    assert!((a.within / dx - 0.25).abs() < 1e-12, "{a:?}");
+    assert!((a.distance / dx - 0.2).abs() < 0.02, "{a:?}");
+    assert!(
+        matches!(&a.terms, Terms::Closing(t) if !t.is_empty()),
+        "{a:?}"
+    );
+    assert!(r.to_string().contains("on its way in: first within"), "{r}");
+    let json = serde_json::to_string(&r).unwrap();
+    let back: MonitorReport = serde_json::from_str(&json).unwrap();
+    assert_eq!(back, *r);
+
+    // Separated in between: the record of the first approach is gone, and the stop's own
+    // check records the pair afresh.
+    let mut scene = build(&text);
+    let sim = &mut scene.sim;
+    sim.step().unwrap();
+    place(sim, dx, 0.2);
+    sim.step().unwrap();
+    place(sim, dx, -1.0);
+    sim.step().unwrap();
+    place(sim, dx, 0.02);
+    let r = stop(sim);
+    let a = r.offenders[0]
+        .approach
+        .as_ref()
+        .expect("an approach record");
+    assert_eq!(a.step, r.step, "{r}");
+    assert!(a.distance < 0.05 * dx, "{a:?}");
+}
+
 #[test]
 fn energy_growth_is_caught_and_a_decaying_flow_passes() {
     let text = taylor_green_text("[monitor]\nmax_energy_growth = 0.01\n");

@@ -228,11 +228,13 @@ fn over_four_revolutions_the_free_disc_breaks_up() {
 /// 1.71 later). The report ranks each `d(u)/dt` term by its
 /// share of the pair's closing acceleration (each term's rate at the partner minus at the
 /// offender, from all their neighbours). At this stop the pair still approaches (at 0.0182),
-/// pressure pushes it apart (-0.13) and the viscosity pulls it together (+0.14), so the
-/// report names the viscosity first: the "a report naming pressure" is **not met**
-/// on this run (it was, with pressure +0.045 and viscosity -0.008, at the old stop). The test
-/// asserts the stop's time, that the report ranks both terms and that it says the pair
-/// approaches. A bound above 0.01 dx would stop the
+/// but pressure already pushes it apart (-0.13: the pair has compressed itself) and the
+/// viscosity, braking the approach, reads as pulling it together (+0.14). What brought it
+/// there is in the report's approach record (`sph_runtime::monitor::approach`): at the first
+/// check that found the pair within 0.05 dx, pressure pulled it together most. The test
+/// asserts the stop's time, that the report ranks both terms, that it says the pair
+/// approaches, and that its approach record, taken within 0.05 dx before the stop, names
+/// pressure first with a positive closing acceleration. A bound above 0.01 dx would stop the
 /// shipped dam break, whose surge tongue brings a pair to 0.020 dx. The run without
 /// shifting is not stopped at all: its clumps hold at 0.03–0.1 dx.
 #[test]
@@ -274,6 +276,30 @@ fn the_default_monitor_stops_the_clumping_disc() {
         "{report}"
     );
     assert!(text.contains("the pair is approaching at"), "{report}");
+    // How the pair got there: pressure, when it first came within 0.05 dx.
+    let approach = report.offenders[0]
+        .approach
+        .as_ref()
+        .unwrap_or_else(|| panic!("no approach record: {report}"));
+    println!(
+        "approach record: within {:.3} dx at t = {:.3} (distance {:.4} dx)",
+        approach.within / dx,
+        approach.time,
+        approach.distance / dx
+    );
+    assert!((approach.within / dx - 0.05).abs() < 1e-12, "{approach:?}");
+    assert!(approach.time <= report.time && approach.distance < approach.within);
+    match &approach.terms {
+        sph_runtime::monitor::Terms::Closing(terms) => {
+            assert_eq!(terms[0].effect, "pressure", "{report}");
+            assert!(terms[0].magnitude > 0.0, "{report}");
+        }
+        other => panic!("no closing breakdown on the way in: {other:?}"),
+    }
+    assert!(
+        text.contains("pulling the pair together most then: pressure"),
+        "{report}"
+    );
 }
 
 /// Monaghan's (2000) artificial stress (library scheme `monaghan2000`, effect

@@ -6,7 +6,7 @@
 //! | non-finite values | [`finite`] | NaN/infinity in `x`, `u`, `p`, `rho` (owned particles) | nothing after it means anything: always stops, even when set to warn |
 //! | density band | [`density`] | `|rho/rho0 - 1| <= density_band` (default 0.2) | WCSPH assumes small density variations |
 //! | leaving the domain | [`domain_exit`] | fluid inside the box on its closed sides (walls included) | a particle outside has gone through a wall |
-//! | pair distance | [`pair_distance`] | no pair closer than `min_pair_distance` × spacing (off by default) | clumping (tensile instability), wall penetration |
+//! | pair distance | [`pair_distance`] | no pair closer than `min_pair_distance` × spacing (on by default at 0.01; the report follows the pairs within 5× the bound, [`approach`]) | clumping (tensile instability), wall penetration |
 //! | energy growth | [`energy_growth`] | total mechanical energy at most `(1 + max_energy_growth)` × its reference (off by default) | dissipative schemes only lose energy |
 //! | CFL | [`cfl`] | every step's `dt` within the stability limit of the state it started from | a fixed `dt` outgrows the limit when the flow speeds up |
 //!
@@ -19,11 +19,14 @@
 //! ([`Monitor::reports`]) once per episode (a check failing at consecutive checks warns once,
 //! counting the repeats) and the run goes on.
 //!
-//! Cost per check: one pass over the particles per check switched on, one over the pair
-//! list for the pair distance; the monitor also keeps a copy of the last state that passed
+//! Cost per check: one pass over the particles per check switched on; for the pair
+//! distance, a search of the rows whose closest neighbour (from the momentum pass's
+//! reduction) is within the approach distance, or of the whole pair list for a scheme
+//! without the reduction; the monitor also keeps a copy of the last state that passed
 //! ([`crate::Simulation::last_good`]). With `every = K` the CFL check still sees every step
 //! (the worst one since the last check is reported).
 
+pub mod approach;
 pub mod cfl;
 pub mod density;
 pub mod domain_exit;
@@ -153,6 +156,9 @@ pub struct Monitor<const D: usize> {
     open: [Option<usize>; 6],
     reports: Vec<MonitorReport>,
     cfl: Option<CflViolation>,
+    /// The pairs within the approach distance, and how they got there ([`approach`]).
+    #[serde(default)]
+    approaches: approach::Approaches,
 }
 
 fn slot(check: Check) -> usize {
@@ -315,23 +321,35 @@ impl<const D: usize> Monitor<D> {
             out.extend(domain_exit::find(p, &b, cap));
         }
         if let Some(fraction) = config.min_pair_distance {
-            // The pass's reduction clears the state without a pass of its own; only a pair
-            // below the bound (or a scheme without the reduction) takes the full search that
-            // names the pairs.
-            let limit2 = (fraction * input.spacing).powi(2);
-            let clear = input.closest_r2.is_some_and(|r2| {
-                r2.len() >= p.n_fluid() && r2[..p.n_fluid()].iter().all(|&d| d >= limit2)
+            // The pass's reduction names the rows with a neighbour within the approach
+            // distance without a pass of its own; only those rows (all of them, for a
+            // scheme without the reduction) are searched for the pairs, which both the
+            // approach records and the check take.
+            let within = approach::approach_distance(fraction, input.spacing);
+            let nf = p.n_fluid();
+            let rows: Vec<usize> = match input.closest_r2 {
+                Some(r2) if r2.len() >= nf => {
+                    (0..nf).filter(|&i| r2[i] < within * within).collect()
+                }
+                _ => (0..nf).collect(),
+            };
+            let close = approach::pairs_within(
+                p,
+                input.ctx.pairs,
+                input.ctx.domain,
+                within,
+                rows.into_iter(),
+            );
+            self.approaches.update(&approach::ApproachInput {
+                ctx: &input.ctx,
+                scheme: input.scheme,
+                step: input.step,
+                time: input.time,
+                within,
+                spacing: input.spacing,
+                close: &close,
             });
-            if !clear {
-                out.extend(pair_distance::find(
-                    p,
-                    input.ctx.pairs,
-                    input.ctx.domain,
-                    fraction,
-                    input.spacing,
-                    cap,
-                ));
-            }
+            out.extend(pair_distance::find(&close, fraction, input.spacing, cap));
         }
         if let Some(max_growth) = config.max_energy_growth {
             let potential = Potential {
@@ -396,6 +414,9 @@ impl<const D: usize> Monitor<D> {
                             (r > 0.0 && r.is_finite()).then(|| -(p.u[j] - p.u[c.index]).dot(&d) / r)
                         },
                     ),
+                    approach: partner
+                        .filter(|_| approach::attaches(f.check))
+                        .and_then(|j| self.approaches.of(p.id[c.index], p.id[j]).cloned()),
                     terms: match partner {
                         Some(j) if f.check == Check::PairDistance => {
                             terms::pair_breakdown(input.scheme, &input.ctx, c.index, j, c.field)

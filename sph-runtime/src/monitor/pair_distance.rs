@@ -6,29 +6,23 @@
 
 use super::finding::{Candidate, Finding};
 use super::report::{sig, sig_apart, Check};
-use crate::domain::Domain;
-use crate::neighbours::PairList;
-use crate::particles::{Kind, Particles};
 
-/// Pairs `i < j` (at least one fluid) closer than `fraction * spacing`, closest first. The
-/// candidate is the fluid particle of the pair (the lower index when both are), the other
-/// its partner.
-pub(crate) fn find<const D: usize>(
-    p: &Particles<D>,
-    pairs: &PairList,
-    domain: &Domain<D>,
+/// The pairs of `close` (each `(i, j, r)` once, `i` the fluid particle: what
+/// [`super::approach::pairs_within`] finds) closer than `fraction * spacing`, closest first.
+/// The candidate is the fluid particle of the pair (the lower index when both are), the
+/// other its partner.
+pub(crate) fn find(
+    close: &[(usize, usize, f64)],
     fraction: f64,
     spacing: f64,
     cap: usize,
 ) -> Option<Finding> {
     let limit = fraction * spacing;
-    let owned = p.owned().end;
-    let found: Vec<(f64, Candidate)> = pairs
+    let found: Vec<(f64, Candidate)> = close
         .iter()
-        .filter(|&(i, j)| i < j && j < owned && p.kind(i) == Kind::Fluid)
-        .filter_map(|(i, j)| {
-            let r = domain.delta(&p.x[i], &p.x[j]).norm();
-            (r < limit).then_some((
+        .filter(|&&(_, _, r)| r < limit)
+        .map(|&(i, j, r)| {
+            (
                 -r,
                 Candidate {
                     index: i,
@@ -36,7 +30,7 @@ pub(crate) fn find<const D: usize>(
                     value: r,
                     partner: Some(j),
                 },
-            ))
+            )
         })
         .collect();
     Finding::ranked(Check::PairDistance, found, cap, |closest| {

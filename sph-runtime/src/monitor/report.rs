@@ -141,6 +141,10 @@ pub struct Offender {
     /// The rate terms acting on this particle, at the state named by
     /// [`MonitorReport::terms_at`].
     pub terms: Terms,
+    /// For a pair found too close: the first check that found it within the approach
+    /// distance, and the terms that pulled it together then ([`super::approach`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub approach: Option<super::approach::Approach>,
 }
 
 impl Offender {
@@ -424,13 +428,46 @@ impl fmt::Display for MonitorReport {
                     )?;
                 }
             }
+            if let Some(a) = &o.approach {
+                write_approach(f, a)?;
+            }
         }
         write!(f, "  last good state: after step {}", self.last_good_step)
     }
 }
 
+/// The lines of a pair's approach record: when it first came within the approach distance
+/// and what pulled it together then.
+fn write_approach(f: &mut fmt::Formatter<'_>, a: &super::approach::Approach) -> fmt::Result {
+    writeln!(
+        f,
+        "      on its way in: first within {} dx (after step {}, t = {}), at {} dx, approaching at {}",
+        sig(a.within / a.spacing, 4),
+        a.step,
+        num(a.time),
+        sig(a.distance / a.spacing, 3),
+        num(a.closing_speed)
+    )?;
+    if let Terms::Closing(terms) = &a.terms {
+        if let Some(t) = terms.first() {
+            writeln!(
+                f,
+                "        pulling the pair together most then: {} (closing acceleration {})",
+                t.effect,
+                num(t.magnitude)
+            )?;
+        }
+        let list: Vec<String> = terms
+            .iter()
+            .map(|t| format!("{} {}", t.effect, sig(t.magnitude, 4)))
+            .collect();
+        writeln!(f, "        all d(u)/dt terms then: {}", list.join(", "))?;
+    }
+    Ok(())
+}
+
 /// A number for JSON: finite as a number, otherwise `"NaN"`, `"inf"` or `"-inf"`.
-fn number<S: Serializer>(v: &f64, s: S) -> Result<S::Ok, S::Error> {
+pub(crate) fn number<S: Serializer>(v: &f64, s: S) -> Result<S::Ok, S::Error> {
     if v.is_finite() {
         s.serialize_f64(*v)
     } else if v.is_nan() {
@@ -485,7 +522,7 @@ impl Written {
     }
 }
 
-fn read_number<'de, D: Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
+pub(crate) fn read_number<'de, D: Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
     Written::deserialize(d)?.value()
 }
 
