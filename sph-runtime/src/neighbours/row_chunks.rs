@@ -2,9 +2,10 @@
 //! one update to the next.
 //!
 //! The rows `0..n` are cut into chunks of [`CHUNK`] rows; each chunk's rows are written, in
-//! order, into that chunk's own buffer (over the chunks in parallel, or one after another
-//! for [`Execution::Serial`]), and the buffers are then concatenated in chunk order. The
-//! list is therefore the same for any thread count and either execution. The
+//! order, into that chunk's own buffer, over the chunks in parallel, and the buffers are
+//! then concatenated in chunk order. [`Execution::Serial`] writes the rows in order straight
+//! into the list (no buffers, no copy). The list is therefore the same for any thread count
+//! and either execution. The
 //! buffers keep their capacity between updates, so a step's search allocates nothing once
 //! the pair count has settled (it did allocate and regrow one buffer per chunk every step).
 
@@ -35,6 +36,21 @@ impl RowChunks {
     where
         F: Fn(usize, &mut Vec<u32>) + Sync,
     {
+        if self.exec == Execution::Serial {
+            // One thread writes the rows in order: straight into the list, without the
+            // chunk buffers and their concatenation (a copy of every column).
+            let mut cols = std::mem::take(&mut pairs.cols);
+            cols.clear();
+            pairs.offsets.clear();
+            pairs.offsets.reserve(n + 1);
+            pairs.offsets.push(0);
+            for i in 0..n {
+                row(i, &mut cols);
+                pairs.offsets.push(cols.len() as u32);
+            }
+            pairs.cols = cols;
+            return;
+        }
         let n_chunks = n.div_ceil(CHUNK);
         self.chunks.resize_with(n_chunks, Chunk::default);
         for_each_item(self.exec, &mut self.chunks[..n_chunks], |c, chunk| {
@@ -76,16 +92,21 @@ mod tests {
     /// the list is what the rows say, whatever the buffers held.
     #[test]
     fn a_fill_gives_the_rows_whatever_the_buffers_held() {
-        let mut chunks = RowChunks::default();
-        let mut pairs = PairList::default();
-        for (n, len) in [(3 * CHUNK + 7, 3), (CHUNK - 1, 5), (2 * CHUNK, 1), (0, 2)] {
-            chunks.fill(n, &mut pairs, |i, cols| {
-                cols.extend((0..(i % len) as u32).map(|k| k + i as u32 + 1))
-            });
-            let rows: Vec<Vec<u32>> = (0..n)
-                .map(|i| (0..(i % len) as u32).map(|k| k + i as u32 + 1).collect())
-                .collect();
-            assert_eq!(pairs, PairList::from_rows(&rows), "n = {n}");
+        for exec in [Execution::Parallel, Execution::Serial] {
+            let mut chunks = RowChunks {
+                exec,
+                ..RowChunks::default()
+            };
+            let mut pairs = PairList::default();
+            for (n, len) in [(3 * CHUNK + 7, 3), (CHUNK - 1, 5), (2 * CHUNK, 1), (0, 2)] {
+                chunks.fill(n, &mut pairs, |i, cols| {
+                    cols.extend((0..(i % len) as u32).map(|k| k + i as u32 + 1))
+                });
+                let rows: Vec<Vec<u32>> = (0..n)
+                    .map(|i| (0..(i % len) as u32).map(|k| k + i as u32 + 1).collect())
+                    .collect();
+                assert_eq!(pairs, PairList::from_rows(&rows), "n = {n}, {exec:?}");
+            }
         }
     }
 
