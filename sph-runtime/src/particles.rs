@@ -218,8 +218,13 @@ impl<const D: usize> Particles<D> {
             .sum()
     }
 
-    /// Largest fluid speed.
+    /// Largest fluid speed: the root of the largest `|u|^2` (one square root, not one per
+    /// particle; the same bits, the square root being monotone and correctly rounded).
     pub fn max_speed(&self) -> f64 {
-        self.fluid().map(|i| self.u[i].norm()).fold(0.0, f64::max)
+        self.u[self.fluid()]
+            .iter()
+            .map(|u| u.norm_squared())
+            .fold(0.0, f64::max)
+            .sqrt()
     }
 }

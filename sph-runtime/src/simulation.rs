@@ -561,10 +561,12 @@ impl<const D: usize> Simulation<D> {
     /// The fluid's largest speed and acceleration (of this rank's particles).
     fn top_speed_and_acceleration(&self) -> (f64, f64) {
         let p = &self.particles;
-        let accel = p
-            .fluid()
-            .map(|i| self.rates.du[i].norm())
-            .fold(0.0, f64::max);
+        // The root of the largest square (the same bits as the largest root).
+        let accel = self.rates.du[p.fluid()]
+            .iter()
+            .map(|a| a.norm_squared())
+            .fold(0.0, f64::max)
+            .sqrt();
         (p.max_speed(), accel)
     }
 
