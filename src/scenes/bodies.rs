@@ -124,6 +124,19 @@ pub fn build<const D: usize>(
         estimate += size_limit::body_estimate(body, dx, layers, D);
     }
     size_limit::check(estimate, dx, spec.run.max_particles, D)?;
+    // Then what filling them would scan (a box far larger than its particles).
+    for (k, body) in g.bodies.iter().enumerate() {
+        let pad = match body.role {
+            Role::Fluid => 0.0,
+            Role::Wall => {
+                body.layers
+                    .unwrap_or_else(|| super::wall_layers(params, dx)) as f64
+                    * dx
+            }
+        };
+        let key = format!("geometry.bodies.{k}.shape");
+        size_limit::check_scan(&body.shape, &key, dx, pad, D, spec.run.max_particles)?;
+    }
     for (k, body) in g.bodies.iter().enumerate() {
         let key = format!("geometry.bodies.{k}");
         let points = match body.role {

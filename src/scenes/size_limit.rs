@@ -173,6 +173,57 @@ fn memory_size(bytes: f64) -> String {
     }
 }
 
+/// Lattice points a body's build may scan per particle of the limit: a body is cut out of
+/// the lattice points of its bounding box (grown by its wall layers), so a shape whose box
+/// is far larger than its particles (the difference of two large shapes, a thin diagonal
+/// band) costs its box, not its count.
+pub const SCAN_PER_PARTICLE: f64 = 64.0;
+/// ... and at least this many (a small limit still builds any shape a few spacings wide).
+pub const MIN_SCAN: f64 = 1e7;
+
+/// Refuses a body whose bounding box, grown by `pad` on each side, holds more lattice
+/// points at spacing `dx` than its build may scan ([`SCAN_PER_PARTICLE`] times the particle
+/// limit, at least [`MIN_SCAN`]), at `key` (the body's shape). Without it a mutated scene
+/// could spend hours testing points of a box that holds a few particles.
+pub fn check_scan(
+    shape: &Shape,
+    key: &str,
+    dx: f64,
+    pad: f64,
+    dimension: usize,
+    max_particles: Option<u64>,
+) -> Result<(), SceneError> {
+    let (lo, hi) = match dimension {
+        3 => {
+            let (lo, hi) = shape.bounds::<3>();
+            (
+                lo.iter().copied().collect::<Vec<_>>(),
+                hi.iter().copied().collect::<Vec<_>>(),
+            )
+        }
+        _ => {
+            let (lo, hi) = shape.bounds::<2>();
+            (lo.iter().copied().collect(), hi.iter().copied().collect())
+        }
+    };
+    let points: f64 = lo
+        .iter()
+        .zip(&hi)
+        .map(|(l, h)| ((h - l + 2.0 * pad) / dx).max(0.0) + 2.0)
+        .product();
+    let (limit, why) = limit(max_particles, dimension);
+    let allowed = (SCAN_PER_PARTICLE * limit as f64).max(MIN_SCAN);
+    if points.is_finite() && points <= allowed {
+        return Ok(());
+    }
+    Err(SceneError::new(
+        key,
+        format!(
+            "the shape's bounding box holds about {points:.3e} lattice points at dx = {dx:e},              more than the {allowed:.3e} a body's build may scan ({SCAN_PER_PARTICLE} per              particle of the limit of {limit} particles, {why}); make the shape's box fit              the body, or raise the limit with `run.max_particles` or `--max-particles`"
+        ),
+    ))
+}
+
 /// Refuses an estimate above the limit (`max_particles`, or the default), at the key
 /// `discretisation.resolution`, naming both.
 pub fn check(
@@ -195,4 +246,38 @@ pub fn check(
             memory_size(estimate * bytes)
         ),
     ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn rectangle(min: [f64; 2], max: [f64; 2]) -> Shape {
+        Shape::Rectangle {
+            min: min.to_vec(),
+            max: max.to_vec(),
+        }
+    }
+
+    /// A band one spacing wide left by the difference of two squares a thousand spacings
+    /// wide holds a few thousand particles, but its build would scan its box's million
+    /// lattice points: refused at its key under a limit of 6000 particles, as is a grown
+    /// wall box; the band alone (its own box) builds.
+    #[test]
+    fn a_body_whose_box_dwarfs_its_particles_is_refused_before_its_scan() {
+        let dx = 0.01;
+        let band = Shape::Difference {
+            shape: Box::new(rectangle([0.0, 0.0], [100.0, 100.0])),
+            minus: vec![rectangle([0.0, 0.01], [100.0, 100.0])],
+        };
+        let key = "geometry.bodies.0.shape";
+        let e = check_scan(&band, key, dx, 0.0, 2, Some(6000)).unwrap_err();
+        assert_eq!(e.key, key);
+        assert!(e.message.contains("lattice points"), "{}", e.message);
+        let thin = rectangle([0.0, 0.0], [10.0, 0.01]);
+        assert!(check_scan(&thin, key, dx, 0.0, 2, Some(6000)).is_ok());
+        let wall = rectangle([0.0, 0.0], [0.5, 0.5]);
+        assert!(check_scan(&wall, key, dx, 0.03, 2, Some(6000)).is_ok());
+        assert!(check_scan(&wall, key, dx, 100.0, 2, Some(6000)).is_err());
+    }
 }

@@ -27,7 +27,7 @@
 //! O(N) scan the pair-distance check already makes; a recorded pair costs one evaluation
 //! of the two particles' rate terms, once.
 
-use super::report::{number, read_number, Check, Terms};
+use super::report::{number, read_number, Terms};
 use super::terms::pair_breakdown;
 use crate::domain::Domain;
 use crate::neighbours::PairList;
@@ -187,9 +187,4 @@ pub(crate) fn pairs_within<const D: usize>(
         }
     }
     out
-}
-
-/// Only the pair-distance check attaches records.
-pub(crate) fn attaches(check: Check) -> bool {
-    check == Check::PairDistance
 }

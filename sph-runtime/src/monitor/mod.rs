@@ -415,7 +415,7 @@ impl<const D: usize> Monitor<D> {
                         },
                     ),
                     approach: partner
-                        .filter(|_| approach::attaches(f.check))
+                        .filter(|_| f.check == Check::PairDistance)
                         .and_then(|j| self.approaches.of(p.id[c.index], p.id[j]).cloned()),
                     terms: match partner {
                         Some(j) if f.check == Check::PairDistance => {
