@@ -135,7 +135,7 @@ pub fn build<const D: usize>(
             }
         };
         let key = format!("geometry.bodies.{k}.shape");
-        size_limit::check_scan(&body.shape, &key, dx, pad, D, spec.run.max_particles)?;
+        size_limit::check_scan::<D>(&body.shape, &key, dx, pad, spec.run.max_particles)?;
     }
     for (k, body) in g.bodies.iter().enumerate() {
         let key = format!("geometry.bodies.{k}");

@@ -185,32 +185,20 @@ pub const MIN_SCAN: f64 = 1e7;
 /// points at spacing `dx` than its build may scan ([`SCAN_PER_PARTICLE`] times the particle
 /// limit, at least [`MIN_SCAN`]), at `key` (the body's shape). Without it a mutated scene
 /// could spend hours testing points of a box that holds a few particles.
-pub fn check_scan(
+pub fn check_scan<const D: usize>(
     shape: &Shape,
     key: &str,
     dx: f64,
     pad: f64,
-    dimension: usize,
     max_particles: Option<u64>,
 ) -> Result<(), SceneError> {
-    let (lo, hi) = match dimension {
-        3 => {
-            let (lo, hi) = shape.bounds::<3>();
-            (
-                lo.iter().copied().collect::<Vec<_>>(),
-                hi.iter().copied().collect::<Vec<_>>(),
-            )
-        }
-        _ => {
-            let (lo, hi) = shape.bounds::<2>();
-            (lo.iter().copied().collect(), hi.iter().copied().collect())
-        }
-    };
+    let (lo, hi) = shape.bounds::<D>();
     let points: f64 = lo
         .iter()
-        .zip(&hi)
+        .zip(hi.iter())
         .map(|(l, h)| ((h - l + 2.0 * pad) / dx).max(0.0) + 2.0)
         .product();
+    let dimension = D;
     let (limit, why) = limit(max_particles, dimension);
     let allowed = (SCAN_PER_PARTICLE * limit as f64).max(MIN_SCAN);
     if points.is_finite() && points <= allowed {
@@ -271,13 +259,13 @@ mod tests {
             minus: vec![rectangle([0.0, 0.01], [100.0, 100.0])],
         };
         let key = "geometry.bodies.0.shape";
-        let e = check_scan(&band, key, dx, 0.0, 2, Some(6000)).unwrap_err();
+        let e = check_scan::<2>(&band, key, dx, 0.0, Some(6000)).unwrap_err();
         assert_eq!(e.key, key);
         assert!(e.message.contains("lattice points"), "{}", e.message);
         let thin = rectangle([0.0, 0.0], [10.0, 0.01]);
-        assert!(check_scan(&thin, key, dx, 0.0, 2, Some(6000)).is_ok());
+        assert!(check_scan::<2>(&thin, key, dx, 0.0, Some(6000)).is_ok());
         let wall = rectangle([0.0, 0.0], [0.5, 0.5]);
-        assert!(check_scan(&wall, key, dx, 0.03, 2, Some(6000)).is_ok());
-        assert!(check_scan(&wall, key, dx, 100.0, 2, Some(6000)).is_err());
+        assert!(check_scan::<2>(&wall, key, dx, 0.03, Some(6000)).is_ok());
+        assert!(check_scan::<2>(&wall, key, dx, 100.0, Some(6000)).is_err());
     }
 }

@@ -28,7 +28,7 @@
 //! of the two particles' rate terms, once.
 
 use super::report::{number, read_number, Terms};
-use super::terms::pair_breakdown;
+use super::terms::{closing_speed, pair_breakdown};
 use crate::domain::Domain;
 use crate::neighbours::PairList;
 use crate::particles::{Kind, Particles};
@@ -106,38 +106,34 @@ impl Approaches {
                 ((j, i), (b, a))
             }
         };
-        let mut now: Vec<(f64, Followed)> = Vec::with_capacity(input.close.len());
-        for &(i, j, r) in input.close {
+        // The closest first; ties by the ids, so the choice never depends on the order
+        // the rows were searched in. Only the kept pairs get a record.
+        let mut close = input.close.to_vec();
+        close.sort_by(|a, b| {
+            a.2.total_cmp(&b.2)
+                .then(key(a.0, a.1).1.cmp(&key(b.0, b.1).1))
+        });
+        close.truncate(MAX_RECORDS);
+        let mut now = Vec::with_capacity(close.len());
+        for (i, j, r) in close {
             let (index, id) = key(i, j);
             let kept = self
                 .followed
                 .iter()
                 .find(|f| f.id == id && f.index == index)
                 .map(|f| f.record.clone());
-            let record = kept.unwrap_or_else(|| {
-                let d = input.ctx.domain.delta(&p.x[i], &p.x[j]);
-                let closing = if r > 0.0 {
-                    -(p.u[j] - p.u[i]).dot(&d) / r
-                } else {
-                    0.0
-                };
-                Approach {
-                    within: input.within,
-                    spacing: input.spacing,
-                    step: input.step,
-                    time: input.time,
-                    distance: r,
-                    closing_speed: closing,
-                    terms: pair_breakdown(input.scheme, input.ctx, i, j, "x"),
-                }
+            let record = kept.unwrap_or_else(|| Approach {
+                within: input.within,
+                spacing: input.spacing,
+                step: input.step,
+                time: input.time,
+                distance: r,
+                closing_speed: closing_speed(p, input.ctx.domain, i, j).unwrap_or(0.0),
+                terms: pair_breakdown(input.scheme, input.ctx, i, j, "x"),
             });
-            now.push((r, Followed { index, id, record }));
+            now.push(Followed { index, id, record });
         }
-        // The closest first; ties by the ids, so the choice never depends on the order
-        // the rows were searched in.
-        now.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.id.cmp(&b.1.id)));
-        now.truncate(MAX_RECORDS);
-        self.followed = now.into_iter().map(|(_, f)| f).collect();
+        self.followed = now;
     }
 
     /// The record of the pair of ids `a` and `b`, if it is followed.

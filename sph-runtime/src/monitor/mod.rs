@@ -407,13 +407,9 @@ impl<const D: usize> Monitor<D> {
                     field: c.field.into(),
                     value: c.value,
                     partner: partner.map(|j| p.id[j]),
-                    closing_speed: partner.filter(|_| f.check == Check::PairDistance).and_then(
-                        |j| {
-                            let d = input.ctx.domain.delta(&p.x[c.index], &p.x[j]);
-                            let r = d.norm();
-                            (r > 0.0 && r.is_finite()).then(|| -(p.u[j] - p.u[c.index]).dot(&d) / r)
-                        },
-                    ),
+                    closing_speed: partner
+                        .filter(|_| f.check == Check::PairDistance)
+                        .and_then(|j| terms::closing_speed(p, input.ctx.domain, c.index, j)),
                     approach: partner
                         .filter(|_| f.check == Check::PairDistance)
                         .and_then(|j| self.approaches.of(p.id[c.index], p.id[j]).cloned()),

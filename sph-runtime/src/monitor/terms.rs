@@ -25,6 +25,19 @@ pub(crate) fn breakdown<const D: usize>(
     Terms::Listed(sorted(list, rate_fields(field)))
 }
 
+/// How fast the pair `(i, j)` approaches along the line between them,
+/// `-(u_j - u_i) . e_ij` (negative: moving apart); `None` for a coincident or non-finite pair.
+pub(crate) fn closing_speed<const D: usize>(
+    p: &crate::particles::Particles<D>,
+    domain: &crate::domain::Domain<D>,
+    i: usize,
+    j: usize,
+) -> Option<f64> {
+    let d = domain.delta(&p.x[i], &p.x[j]);
+    let r = d.norm();
+    (r > 0.0 && r.is_finite()).then(|| -(p.u[j] - p.u[i]).dot(&d) / r)
+}
+
 /// The `d(u)/dt` terms on the relative motion of the pair `(i, j)` ([`Terms::Closing`]):
 /// which physics pulls the two together. Falls back to [`breakdown`] of `i` when the pair
 /// has no direction (coincident) or neither particle lists a term.
