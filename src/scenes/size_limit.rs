@@ -207,7 +207,10 @@ pub fn check_scan<const D: usize>(
     Err(SceneError::new(
         key,
         format!(
-            "the shape's bounding box holds about {points:.3e} lattice points at dx = {dx:e},              more than the {allowed:.3e} a body's build may scan ({SCAN_PER_PARTICLE} per              particle of the limit of {limit} particles, {why}); make the shape's box fit              the body, or raise the limit with `run.max_particles` or `--max-particles`"
+            "the shape's bounding box holds about {points:.3e} lattice points at dx = {dx:e}, \
+             more than the {allowed:.3e} a body's build may scan ({SCAN_PER_PARTICLE} per \
+             particle of the limit of {limit} particles, {why}); make the shape's box fit \
+             the body, or raise the limit with `run.max_particles` or `--max-particles`"
         ),
     ))
 }
