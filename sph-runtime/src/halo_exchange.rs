@@ -68,7 +68,7 @@ pub struct RankHalo<const D: usize> {
     config: HaloConfig,
     decomposition: Option<Decomposition<D>>,
     owned: Vec<bool>,
-    /// Per rank whose halo holds some of ours: the local indices sent, in id order.
+    /// Per rank whose halo holds some of ours: the local indices sent, in storage order.
     send: Vec<(usize, Vec<usize>)>,
     /// Per rank some of whose particles we copy: the local indices of the copies, in the
     /// order it sends them.
@@ -145,7 +145,7 @@ impl<const D: usize> RankHalo<D> {
 
     /// Sends the owned particles of `local` that another rank now owns to it, receives
     /// those it now owns, then sends and receives the halo copies, and stores the new local
-    /// set sorted by kind and id.
+    /// set sorted by kind and storage key ([`crate::particles`]).
     fn rebuild(&mut self, local: Local<'_, D>, owned: &[bool]) {
         let me = self.transport.rank();
         let d = self.decomposition.take().expect("decomposed");
@@ -568,8 +568,8 @@ fn get_field<const D: usize>(p: &mut Particles<D>, field: Field, i: usize, v: &[
 }
 
 /// The layout of one particle as a message carries it, everything a rank stores per
-/// particle: `[kind, id, x, u, ug, rho, p, m, aux.., drho, dp, du, class]` (ids as their
-/// bits; rates the owner has not computed travel as 0).
+/// particle: `[kind, id, order, x, u, ug, rho, p, m, aux.., drho, dp, du, class]` (ids and
+/// orders as their bits; rates the owner has not computed travel as 0).
 struct Record {
     width: usize,
     n_aux: usize,
@@ -580,7 +580,7 @@ impl Record {
     fn of<const D: usize>(p: &Particles<D>, surface: &[SurfaceClass]) -> Self {
         let n_aux = p.aux.len();
         Self {
-            width: 2 + 3 * D + 3 + n_aux + 2 + D + 1,
+            width: 3 + 3 * D + 3 + n_aux + 2 + D + 1,
             n_aux,
             classes: !surface.is_empty(),
         }
@@ -597,6 +597,7 @@ impl Record {
         let fluid = i < p.n_fluid();
         out.push(if fluid { 0.0 } else { 1.0 });
         out.push(f64::from_bits(p.id[i]));
+        out.push(f64::from_bits(p.order_key(i)));
         out.extend(p.x[i].iter());
         out.extend(p.u[i].iter());
         out.extend(p.ug[i].iter());
@@ -624,13 +625,14 @@ impl Record {
         out
     }
 
-    /// Sort key: fluid first, then by id.
-    fn order(&self, r: &[f64]) -> (u64, u64) {
-        (r[0] as u64, r[1].to_bits())
+    /// Sort key: fluid first, then by the storage order's key `(order, id)` (that of one
+    /// process, [`crate::particles`]).
+    fn order(&self, r: &[f64]) -> (u64, u64, u64) {
+        (r[0] as u64, r[2].to_bits(), r[1].to_bits())
     }
 
     fn position<const D: usize>(&self, r: &[f64]) -> Vector<D> {
-        Vector::<D>::from_fn(|a, _| r[2 + a])
+        Vector::<D>::from_fn(|a, _| r[3 + a])
     }
 
     /// Replaces the particles, rates and classes with `records` (sorted by [`Self::order`]).
@@ -652,7 +654,8 @@ impl Record {
             let fluid = rec[0] == 0.0;
             n_fluid += usize::from(fluid);
             q.id.push(rec[1].to_bits());
-            let mut at = 2;
+            q.order.push(rec[2].to_bits());
+            let mut at = 3;
             q.x.push(vector(&rec[at..]));
             at += D;
             q.u.push(vector(&rec[at..]));

@@ -4,6 +4,7 @@
 //! - [`kernel`]: smoothing kernels `W` and `F = -(1/r) dW/dr`; [`kernel_cache`]: their values
 //!   kept from a momentum pass for the density pass at the same positions;
 //! - [`neighbours`]: pair lists (cell-list rebuild, the paper's incremental update, Verlet);
+//!   [`reorder`]: the fluid particles renumbered in cell order every few steps;
 //! - [`pair_pass`]: the executor that traverses the pair list;
 //! - [`scheme`]: the trait every scheme implements;
 //! - [`effects`]: the named effects of a scheme and the set a run switches on;
@@ -48,6 +49,7 @@ pub mod pair_pass;
 pub mod particles;
 pub mod plan_info;
 pub mod profile;
+pub mod reorder;
 pub mod scheme;
 pub mod shifting;
 pub mod simulation;

@@ -2,7 +2,7 @@
 //!
 //! Particles are stored in consecutive ranges: fluid `0..n_fluid`, then walls
 //! `n_fluid..n_owned` (`n_owned` is the length). A rank of a run over several processes
-//! stores its halo copies inside the same two ranges, each sorted by global id, and knows
+//! stores its halo copies inside the same two ranges, each in the storage order below, and knows
 //! which are its own from its [`crate::halo::Halo`] (see there why). Each field is one `Vec`,
 //! so a pass over the pair list streams only the fields it reads.
 //!
@@ -11,6 +11,13 @@
 //! [`crate::boundary`]), density `rho`, pressure `p`, mass `m` and a global `id` that survives
 //! re-ordering. The volume is derived: `V_i = m_i / rho_i`. Schemes may keep auxiliary
 //! per-particle columns (`aux`) that one pass writes and a later pass reads.
+//!
+//! **Storage order.** Within each range the particles are stored sorted by the key
+//! `(order, id)`: `order` is the cell a fluid particle was in when the particles were last
+//! renumbered ([`crate::reorder`]; 0 before that, and always 0 for walls). One process and
+//! every rank of a run over several sort by the same key, so a pair loop visits any two
+//! particles in the same relative order everywhere: that is what keeps their sums equal bit
+//! for bit.
 
 use crate::vector::Vector;
 use std::ops::Range;
@@ -44,6 +51,10 @@ pub struct Particles<const D: usize> {
     pub p: Vec<f64>,
     pub m: Vec<f64>,
     pub id: Vec<u64>,
+    /// The storage order's first key (see the module docs): per particle, or empty while
+    /// every key is 0 (a set never renumbered, a state saved before the key existed).
+    #[serde(default)]
+    pub order: Vec<u64>,
     /// Auxiliary per-particle columns a scheme keeps between passes (a renormalised density
     /// gradient: `D` columns), one `Vec` per component; empty until a scheme asks for them.
     pub aux: Vec<Vec<f64>>,
@@ -71,6 +82,7 @@ impl<const D: usize> Clone for Particles<D> {
             p,
             m,
             id,
+            order,
             aux,
             n_fluid,
             n_owned,
@@ -82,6 +94,7 @@ impl<const D: usize> Clone for Particles<D> {
         self.p.clone_from(p);
         self.m.clone_from(m);
         self.id.clone_from(id);
+        self.order.clone_from(order);
         self.aux.clone_from(aux);
         self.n_fluid = *n_fluid;
         self.n_owned = *n_owned;
@@ -121,6 +134,7 @@ impl<const D: usize> Particles<D> {
         let mut out = Particles::<D>::default();
         let n_aux = sources.first().map_or(0, |p| p.aux.len());
         out.aux = vec![Vec::with_capacity(rows.len()); n_aux];
+        let keyed = sources.iter().any(|p| !p.order.is_empty());
         let mut n_fluid = 0;
         for &(k, i) in rows {
             let p = sources[k];
@@ -132,12 +146,54 @@ impl<const D: usize> Particles<D> {
             out.p.push(p.p[i]);
             out.m.push(p.m[i]);
             out.id.push(p.id[i]);
+            if keyed {
+                out.order.push(p.order_key(i));
+            }
             for (c, column) in out.aux.iter_mut().enumerate() {
                 column.push(p.aux[c][i]);
             }
         }
         out.set_fluid_count(n_fluid);
         out
+    }
+
+    /// Particle `i`'s storage-order key `(order, id)` (see the module docs).
+    #[inline]
+    pub fn sort_key(&self, i: usize) -> (u64, u64) {
+        (self.order_key(i), self.id[i])
+    }
+
+    /// Particle `i`'s `order` (0 when the column is empty).
+    #[inline]
+    pub fn order_key(&self, i: usize) -> u64 {
+        self.order.get(i).copied().unwrap_or(0)
+    }
+
+    /// Renumbers the fluid particles: the new fluid particle `k` is the old `perm[k]`, with
+    /// the key `order[k]` (`perm` a permutation of `0..n_fluid`). Every column moves;
+    /// walls and halo copies beyond the fluid range stay where they are.
+    pub fn permute_fluid(&mut self, perm: &[usize], order: &[u64]) {
+        let nf = self.n_fluid;
+        assert_eq!(perm.len(), nf, "a permutation of the fluid particles");
+        assert_eq!(order.len(), nf, "one key per fluid particle");
+        fn apply<T: Copy>(column: &mut [T], perm: &[usize], scratch: &mut Vec<T>) {
+            scratch.clear();
+            scratch.extend(perm.iter().map(|&k| column[k]));
+            column[..perm.len()].copy_from_slice(scratch);
+        }
+        apply(&mut self.x, perm, &mut Vec::new());
+        apply(&mut self.u, perm, &mut Vec::new());
+        apply(&mut self.ug, perm, &mut Vec::new());
+        let mut scalars = Vec::with_capacity(nf);
+        apply(&mut self.rho, perm, &mut scalars);
+        apply(&mut self.p, perm, &mut scalars);
+        apply(&mut self.m, perm, &mut scalars);
+        for column in &mut self.aux {
+            apply(column, perm, &mut scalars);
+        }
+        apply(&mut self.id, perm, &mut Vec::new());
+        self.order.resize(self.len(), 0);
+        self.order[..nf].copy_from_slice(order);
     }
 
     /// Each particle's storage index by its global id.

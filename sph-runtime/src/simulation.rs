@@ -26,10 +26,11 @@ use crate::kernel::{Kernel, SmoothingKernel};
 use crate::monitor::{
     self, CflViolation, CheckInput, LimitInputs, Monitor, MonitorConfig, MonitorReport,
 };
-use crate::neighbours::{make_search, NeighbourSearch, PairList, SearchKind};
+use crate::neighbours::{make_search, CellGrid, NeighbourSearch, PairList, SearchKind};
 use crate::pair_pass::{for_each_particle, Execution};
 use crate::particles::Particles;
 use crate::profile::{StepProfile, Stopwatch};
+use crate::reorder;
 use crate::scheme::{AfterStepContext, FieldContext, RateContext, RateSet, Rates, Scheme};
 use crate::shifting::{ShiftExchange, Shifting};
 use crate::simulation_state::SimulationState;
@@ -59,6 +60,9 @@ pub struct SimulationConfig<const D: usize> {
     /// A force per unit mass that depends on position and time, added to the fluid's
     /// momentum rates (default none; see [`crate::force_field`]).
     pub force_field: Option<Arc<dyn ForceField<D>>>,
+    /// The fluid particles are renumbered in cell order before every step whose number is a
+    /// multiple of this (0: never; default 100; see [`crate::reorder`]).
+    pub reorder_every: u64,
 }
 
 impl<const D: usize> SimulationConfig<D> {
@@ -78,6 +82,7 @@ impl<const D: usize> SimulationConfig<D> {
             moving_walls: MovingWalls::none(),
             free_slip: Vec::new(),
             force_field: None,
+            reorder_every: 100,
         }
     }
 }
@@ -465,11 +470,21 @@ impl<const D: usize> Simulation<D> {
                 now.n_fluid()
             )));
         }
-        if let Some(k) = (0..now.len()).find(|&k| then.id[k] != now.id[k]) {
-            return Err(Error::StateMismatch(format!(
-                "the state's particle {k} has id {} and the scene's {}",
-                then.id[k], now.id[k]
-            )));
+        // The same particles, in any order within each range (a renumbered run's state).
+        for (kind, range) in [("fluid", now.fluid()), ("wall", now.walls())] {
+            let ids = |p: &Particles<D>| {
+                let mut ids = p.id[range.clone()].to_vec();
+                ids.sort_unstable();
+                ids
+            };
+            let (a, b) = (ids(then), ids(now));
+            if let Some(k) = (0..a.len()).find(|&k| a[k] != b[k]) {
+                return Err(Error::StateMismatch(format!(
+                    "the state's {kind} particles are not the scene's: the state has id {} \
+                     where the scene has {} (ids in increasing order, entry {k})",
+                    a[k], b[k]
+                )));
+            }
         }
         if state.wall_acceleration.len() != self.config.moving_walls.acceleration.len() {
             return Err(Error::StateMismatch(format!(
@@ -610,6 +625,14 @@ impl<const D: usize> Simulation<D> {
 
     fn step_untimed(&mut self) -> Result<StepInfo, Box<MonitorReport>> {
         self.redistribute(false);
+        let every = self.config.reorder_every;
+        #[allow(clippy::manual_is_multiple_of)] // `is_multiple_of` is newer than the MSRV (1.83)
+        let due = every > 0 && self.step > 0 && self.step % every == 0;
+        if due {
+            let search = Stopwatch::start();
+            self.reorder();
+            search.stop(&mut self.profile.neighbours);
+        }
         let limits = self.step_limits();
         let dt = self.config.timestep.dt(&limits);
         if self.config.monitor.cfl && monitor::cfl::exceeds(dt, &limits) {
@@ -847,6 +870,75 @@ impl<const D: usize> Simulation<D> {
         for_each_particle(self.config.exec, 0..nf, &mut p.p[..nf], |i, p_i| {
             *p_i = scheme.pressure(rho[i]);
         });
+    }
+
+    /// Renumbers the fluid particles in cell order ([`crate::reorder`]), with everything
+    /// stored per particle; the pair list is then found afresh. Over several ranks every
+    /// rank keys its particles and the forced redistribution sorts them.
+    fn reorder(&mut self) {
+        let grid = CellGrid::new(&self.domain, self.kernel.support());
+        if self.halo.is_some() {
+            let p = &mut self.particles;
+            p.order.resize(p.len(), 0);
+            for i in p.fluid() {
+                p.order[i] = grid.cell(&p.x[i]) as u64;
+            }
+            self.redistribute(true);
+            return;
+        }
+        let (perm, keys) = reorder::cell_order(&self.particles, &grid);
+        self.renumber_fluid(&perm, &keys);
+    }
+
+    /// Renumbers the fluid particles of this process: the new fluid particle `k` is the old
+    /// `perm[k]`, with the storage-order key `keys[k]` ([`crate::particles`]: `keys` must not
+    /// decrease, ties in increasing id), moving everything stored per particle with it; the
+    /// pair list is found afresh at the next evaluation. The run renumbers in cell order on
+    /// its own ([`SimulationConfig::reorder_every`]); `sph bench --shuffle` calls this to
+    /// measure a state whose order a long run has scattered.
+    ///
+    /// # Panics
+    /// On one rank of several (their order is the halo's to keep), and when `perm` is not
+    /// a permutation of the fluid particles or `keys` is not sorted.
+    pub fn renumber_fluid(&mut self, perm: &[usize], keys: &[u64]) {
+        assert!(
+            self.halo.is_none(),
+            "one rank of several cannot renumber its own"
+        );
+        let p = &mut self.particles;
+        let mut seen = vec![false; p.n_fluid()];
+        assert!(
+            perm.len() == p.n_fluid()
+                && perm.iter().all(|&i| !std::mem::replace(&mut seen[i], true)),
+            "not a permutation of the fluid particles"
+        );
+        assert!(
+            (1..perm.len()).all(|k| (keys[k - 1], p.id[perm[k - 1]]) < (keys[k], p.id[perm[k]])),
+            "keys out of order"
+        );
+        if reorder::is_identity(perm) {
+            p.order.resize(p.len(), 0);
+            p.order[..keys.len()].copy_from_slice(keys);
+            if self.last_good.id == p.id {
+                self.last_good.order.clone_from(&p.order);
+            }
+            return;
+        }
+        let last_good_too = self.last_good.id == p.id && self.last_good.n_fluid() == p.n_fluid();
+        p.permute_fluid(perm, keys);
+        if last_good_too {
+            self.last_good.permute_fluid(perm, keys);
+        }
+        let r = &mut self.rates;
+        reorder::permute(&mut r.drho, perm);
+        reorder::permute(&mut r.du, perm);
+        reorder::permute(&mut r.dp, perm);
+        reorder::permute(&mut r.min_r2, perm);
+        reorder::permute(&mut self.surface_classes, perm);
+        self.monitor.renumber(&self.particles.index_of_ids());
+        self.search.renumbered();
+        self.pairs_stale = true;
+        self.rates.kernel_cache.invalidate();
     }
 
     /// Brings the pair list up to date with the current positions.

@@ -76,7 +76,8 @@ impl<const D: usize> SimulationState<D> {
     }
 
     /// The single-process state of the ranks' `pieces` (each [`Self::owned_rows`] of one
-    /// rank, in rank order): rows sorted by kind and id, the monitors' records merged
+    /// rank, in rank order): rows sorted by kind and storage key (one process's order,
+    /// [`crate::particles`]), the monitors' records merged
     /// ([`Monitor::merge`]). `Err` when the pieces are not of one step or hold a particle
     /// twice.
     pub fn merge(pieces: Vec<Self>) -> Result<Self, Error> {
@@ -98,13 +99,13 @@ impl<const D: usize> SimulationState<D> {
             .collect();
         let key = |&(k, i): &(usize, usize)| {
             let p = &pieces[k].particles;
-            (i >= p.n_fluid(), p.id[i])
+            (i >= p.n_fluid(), p.sort_key(i))
         };
         rows.sort_by_key(key);
         if let Some(w) = rows.windows(2).find(|w| key(&w[0]) == key(&w[1])) {
             return Err(Error::StateMismatch(format!(
                 "particle {} is in the states of two ranks",
-                key(&w[0]).1
+                key(&w[0]).1 .1
             )));
         }
         let particles: Vec<&Particles<D>> = pieces.iter().map(|s| &s.particles).collect();

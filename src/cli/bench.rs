@@ -1,5 +1,5 @@
-//! `sph bench [SCENE] [--threads N] [--steps N] [--resolution R] [--scheme NAME]`: what a
-//! scene's step costs.
+//! `sph bench [SCENE] [--threads N] [--steps N] [--resolution R] [--scheme NAME]
+//! [--reorder-every N] [--shuffle]`: what a scene's step costs.
 //!
 //! Builds the scene, takes `--warmup` steps, then `--steps` more with the simulation's
 //! [`StepProfile`] on, and prints the time per step (median and quartiles of the steps),
@@ -57,6 +57,14 @@ pub struct BenchArgs {
     /// those that fill half of this machine's memory at about 1.3 kB each in 2D, 2.1 kB in 3D).
     #[arg(long, value_name = "N")]
     pub max_particles: Option<u64>,
+    /// Renumber the fluid particles in cell order every N steps, replacing the scene's
+    /// `discretisation.reorder_every` (0: never).
+    #[arg(long, value_name = "N")]
+    pub reorder_every: Option<u64>,
+    /// Store the fluid particles in a random order (a fixed seed) before the warm-up: the
+    /// state a long run's mixing tends to, which `--reorder-every` undoes.
+    #[arg(long)]
+    pub shuffle: bool,
 }
 
 /// Runs `sph bench`: exit code 0; 1 when the monitor stops the run before the steps are
@@ -114,6 +122,9 @@ fn prepare(args: &BenchArgs) -> Result<(SceneSpec, String, String), Error> {
     if args.max_particles.is_some() {
         spec.run.max_particles = args.max_particles;
     }
+    if args.reorder_every.is_some() {
+        spec.discretisation.reorder_every = args.reorder_every;
+    }
     if let Some(name) = &args.scheme {
         spec = with_scheme_named(&spec, name)?;
     }
@@ -135,6 +146,14 @@ fn measure<const D: usize>(
         ThreadsSpec::Serial => format!("{} (serial code)", rayon::current_num_threads()),
         ThreadsSpec::Parallel => format!("{} (parallel code)", rayon::current_num_threads()),
     };
+    if args.shuffle {
+        use rand::seq::SliceRandom;
+        use rand::SeedableRng;
+        let mut perm: Vec<usize> = sim.particles.fluid().collect();
+        perm.shuffle(&mut rand_chacha::ChaCha8Rng::seed_from_u64(1));
+        let keys: Vec<u64> = (0..perm.len() as u64).collect();
+        sim.renumber_fluid(&perm, &keys);
+    }
     for _ in 0..args.warmup {
         if let Err(report) = sim.step() {
             eprintln!("the monitor stopped the run during the warm-up:\n{report}");

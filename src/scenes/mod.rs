@@ -433,6 +433,9 @@ impl SceneSpec {
                 ))
             }
         };
+        if let Some(every) = self.discretisation.reorder_every {
+            c.reorder_every = every;
+        }
         Ok(c)
     }
 

@@ -270,6 +270,10 @@ pub struct Discretisation {
     /// Verlet skin, in particle spacings (default 0.5).
     #[serde(default)]
     pub verlet_skin: Option<f64>,
+    /// Renumber the fluid particles in cell order every this many steps (default 100; 0:
+    /// never), so pair loops read neighbours close in memory (`sph_runtime::reorder`).
+    #[serde(default)]
+    pub reorder_every: Option<u64>,
 }
 
 /// Neighbour search names.

@@ -28,6 +28,7 @@ mod neighbours_dam_break;
 mod plain_baseline;
 mod readme_findings;
 mod reference_agreement;
+mod reorder;
 mod resume;
 mod scheme_checks;
 mod stability;

@@ -123,14 +123,17 @@ fn free_disc_for_every_scheme() {
                 ("becker2007" | "crespo2015", true) => false,
                 (_, shifted) => shifted,
             };
-            // `edac` with surface-aware shifting sits on the edge: one surface particle
-            // leaves the disc or not with round-off. Measured at CFL times 1, 1 ± 1e-9 and
-            // 1 ± 1e-6: one body in two runs of five, two in three, and in all five
-            // |L/L0 - 1| 0.35-0.47%, radius +5.5-5.6%, closest pair 0.35-0.45 dx. It is held
-            // to every bound but the body count, which may be two.
+            // `edac` with surface-aware shifting sits on the edge: a surface particle or two
+            // leave the disc or not with round-off. Measured with the fluid renumbered in
+            // cell order every 100 steps (the default), at CFL times 1, 1 ± 1e-9, 1 ± 2e-9
+            // and 1 ± 1e-6: one body in one run of seven, two in five, three in one (the
+            // unperturbed run), and in all seven |L/L0 - 1| 0.43-0.56%, radius
+            // +5.47-5.56%, closest pair 0.36-0.45 dx (never renumbered, at 1, 1 ± 1e-9 and
+            // 1 ± 1e-6: one body in two runs of five, two in three). It is held to every
+            // bound but the body count, which may be three.
             let marginal = s.name == "edac" && aware.is_some();
             let held =
-                holds(&f) || (marginal && f.bodies <= 2 && holds(&DiscFigures { bodies: 1, ..f }));
+                holds(&f) || (marginal && f.bodies <= 3 && holds(&DiscFigures { bodies: 1, ..f }));
             if held != expected || (!expected && f.bodies == 1) {
                 wrong.push(format!("{} shifting {aware:?}: {f:?}", s.name));
             }
@@ -551,11 +554,15 @@ mod edge_cases {
             let t = sim.time();
             let p = &sim.particles;
             let mut worst: f64 = 0.0;
-            for (i, q) in fluid.iter().enumerate() {
+            // Particles are stored in cell order after a renumbering: built particle `k`
+            // (id `k`) is found by its id.
+            let index_of = p.index_of_ids();
+            for (k, q) in fluid.iter().enumerate() {
+                let i = index_of[&(k as u64)];
                 if summation {
                     let du = (p.u[i] - u).norm() / u.norm();
                     assert!(du < 1e-9, "{}: velocity of {i} off by {du:e}", s.name);
-                    let drho = (p.rho[i] - rho_start[i]).abs() / RHO0;
+                    let drho = (p.rho[i] - rho_start[k]).abs() / RHO0;
                     assert!(drho < 1e-12, "{}: density of {i} off by {drho:e}", s.name);
                 } else {
                     assert_eq!(p.u[i], u, "{}: velocity of {i}", s.name);

@@ -136,6 +136,19 @@ impl Approaches {
         self.followed = now;
     }
 
+    /// Follows the particles to their new storage indices after a renumbering (`index_of`:
+    /// index by id); a pair whose particle is gone is dropped.
+    pub fn renumber(&mut self, index_of: &std::collections::HashMap<u64, usize>) {
+        self.followed
+            .retain_mut(|f| match (index_of.get(&f.id.0), index_of.get(&f.id.1)) {
+                (Some(&a), Some(&b)) => {
+                    f.index = (a, b);
+                    true
+                }
+                _ => false,
+            });
+    }
+
     /// The record of the pair of ids `a` and `b`, if it is followed.
     pub fn of(&self, a: u64, b: u64) -> Option<&Approach> {
         let id = (a.min(b), a.max(b));

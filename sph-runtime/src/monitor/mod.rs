@@ -117,7 +117,7 @@ impl<const D: usize> Default for MonitorConfig<D> {
 
 impl<const D: usize> MonitorConfig<D> {
     /// True when the check is due after step `step`.
-    #[allow(clippy::manual_is_multiple_of)] // `is_multiple_of` is newer than the MSRV (1.82)
+    #[allow(clippy::manual_is_multiple_of)] // `is_multiple_of` is newer than the MSRV (1.83)
     pub fn due(&self, step: u64) -> bool {
         step % self.every.max(1) == 0
     }
@@ -228,6 +228,7 @@ impl<const D: usize> Monitor<D> {
         for r in &mut self.reports {
             r.renumber(index_of);
         }
+        self.approaches.renumber(index_of);
     }
 
     /// Notes a step whose `dt` exceeded its limit; the worst since the last check is kept.

@@ -411,9 +411,8 @@ impl fmt::Display for MonitorReport {
                     if let Some(t) = terms.first() {
                         writeln!(
                             f,
-                            "      pulling the pair together most: {} (closing acceleration {}, relative d(u)/dt = {})",
-                            t.effect,
-                            num(t.magnitude),
+                            "      {}, relative d(u)/dt = {})",
+                            closing_lead(t, "pulling the pair together most"),
                             vector(&t.value)
                         )?;
                     }
@@ -452,9 +451,8 @@ fn write_approach(f: &mut fmt::Formatter<'_>, a: &super::approach::Approach) -> 
         if let Some(t) = terms.first() {
             writeln!(
                 f,
-                "        pulling the pair together most then: {} (closing acceleration {})",
-                t.effect,
-                num(t.magnitude)
+                "        {})",
+                closing_lead(t, "pulling the pair together most then")
             )?;
         }
         let list: Vec<String> = terms
@@ -464,6 +462,25 @@ fn write_approach(f: &mut fmt::Formatter<'_>, a: &super::approach::Approach) -> 
         writeln!(f, "        all d(u)/dt terms then: {}", list.join(", "))?;
     }
     Ok(())
+}
+
+/// The head of a closing-acceleration line, without its closing parenthesis: the term that
+/// pulls the pair together most, or, when no term has a positive closing acceleration, that
+/// none does (the pair closes on the speed it already had, against every term).
+fn closing_lead(t: &Term, lead: &str) -> String {
+    if t.magnitude > 0.0 {
+        format!(
+            "{lead}: {} (closing acceleration {}",
+            t.effect,
+            num(t.magnitude)
+        )
+    } else {
+        format!(
+            "no term pulls the pair together: it closes on its own momentum (the least opposed: {}, closing acceleration {}",
+            t.effect,
+            num(t.magnitude)
+        )
+    }
 }
 
 /// A number for JSON: finite as a number, otherwise `"NaN"`, `"inf"` or `"-inf"`.
@@ -541,5 +558,55 @@ fn read_kind<'de, D: Deserializer<'de>>(d: D) -> Result<Kind, D::Error> {
         _ => Err(serde::de::Error::custom(format!(
             "`{word}` is not a particle kind"
         ))),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn pair_report(magnitudes: [f64; 2]) -> String {
+        let term = |effect: &str, magnitude: f64| Term {
+            effect: effect.into(),
+            field: Cow::Borrowed("u"),
+            value: vec![magnitude, 0.0],
+            magnitude,
+        };
+        let mut report = MonitorReport::on_another_rank(Check::PairDistance, 0, 7, 0.5, 6);
+        report.offenders.push(Offender {
+            index: 3,
+            id: 3,
+            kind: Kind::Fluid,
+            position: vec![0.0, 0.0],
+            field: Cow::Borrowed("x"),
+            value: 1e-5,
+            partner: Some(4),
+            closing_speed: Some(0.1),
+            terms: Terms::Closing(vec![
+                term("pressure", magnitudes[0]),
+                term("viscosity", magnitudes[1]),
+            ]),
+            approach: None,
+        });
+        report.to_string()
+    }
+
+    #[test]
+    fn a_pair_report_names_the_term_that_pulls_or_says_none_does() {
+        let pulled = pair_report([2.0, -1.0]);
+        assert!(
+            pulled.contains("pulling the pair together most: pressure (closing acceleration 2"),
+            "{pulled}"
+        );
+        // Every term pushes apart: naming the least opposed as "pulling" would mislead.
+        let coasting = pair_report([-0.5, -1.0]);
+        assert!(
+            !coasting.contains("pulling the pair together most"),
+            "{coasting}"
+        );
+        assert!(
+            coasting.contains("no term pulls the pair together: it closes on its own momentum (the least opposed: pressure, closing acceleration -0.5"),
+            "{coasting}"
+        );
     }
 }

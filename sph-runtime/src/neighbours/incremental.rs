@@ -298,4 +298,8 @@ impl<const D: usize> NeighbourSearch<D> for IncrementalBins<D> {
     fn name(&self) -> &'static str {
         "incremental bins"
     }
+    fn renumbered(&mut self) {
+        // Bins of another length: the next update is a full build.
+        self.cell_of.clear();
+    }
 }

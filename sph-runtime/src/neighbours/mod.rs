@@ -42,6 +42,10 @@ pub trait NeighbourSearch<const D: usize>: Send {
     fn radius(&self) -> f64;
     /// A short name for reports.
     fn name(&self) -> &'static str;
+    /// The particles have been renumbered ([`crate::reorder`]): whatever the search keeps
+    /// by storage index is forgotten, so the next [`Self::update`] builds afresh (its
+    /// allocations kept). A search that keeps nothing between updates does nothing.
+    fn renumbered(&mut self) {}
 }
 
 /// Which neighbour search to use, by name.

@@ -163,4 +163,8 @@ impl<const D: usize> NeighbourSearch<D> for VerletList<D> {
     fn name(&self) -> &'static str {
         "verlet list"
     }
+    fn renumbered(&mut self) {
+        // A reference set of another length is stale: the next update rebuilds.
+        self.x_ref.clear();
+    }
 }
