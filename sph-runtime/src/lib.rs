@@ -42,6 +42,7 @@ pub mod kernel;
 pub mod kernel_cache;
 pub mod lattice;
 pub mod linalg;
+pub mod memory_use;
 pub mod monitor;
 pub mod neighbours;
 pub mod output;

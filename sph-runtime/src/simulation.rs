@@ -872,6 +872,23 @@ impl<const D: usize> Simulation<D> {
         });
     }
 
+    /// What this simulation holds in memory, by part ([`crate::memory_use`]).
+    pub fn memory_use(&self) -> crate::memory_use::MemoryUse {
+        use crate::memory_use::HeapBytes;
+        let mut m = crate::memory_use::MemoryUse::default();
+        m.push("particles", self.particles.heap_bytes(), false);
+        m.push("last good copy", self.last_good.heap_bytes(), false);
+        m.push("rates", self.rates.heap_bytes(), false);
+        m.push("pair list", self.pairs.heap_bytes(), true);
+        m.push(
+            "kept kernel values",
+            self.rates.kernel_cache.heap_bytes(),
+            true,
+        );
+        self.search.memory_parts(&mut m);
+        m
+    }
+
     /// Renumbers the fluid particles in cell order ([`crate::reorder`]), with everything
     /// stored per particle; the pair list is then found afresh. Over several ranks every
     /// rank keys its particles and the forced redistribution sorts them.

@@ -198,13 +198,18 @@ fn measure<const D: usize>(
     print!("{}", report(&profile, &mut per_step, n));
     match (start_rss, memory()) {
         (Some(start), Some(m)) => println!(
-            "memory: peak resident {:.1} MB; {:.0} B per particle above the {:.1} MB before the scene was built",
+            "memory: peak resident {:.1} MB; {:.0} B per particle above the {:.1} MB before the scene was built ({:.0} B per particle resident after the last step)",
             mb(m.peak),
             m.peak.saturating_sub(start) as f64 / n.max(1) as f64,
-            mb(start)
+            mb(start),
+            m.rss.saturating_sub(start) as f64 / n.max(1) as f64,
         ),
         _ => println!("memory: not measured (no /proc/self/status)"),
     }
+    println!(
+        "memory by part (in use): {}",
+        sim.memory_use().summary(n, sim.pairs.len())
+    );
     // After the memory line: a checkpoint holds a copy of the state while it is written.
     match checkpoint_cost(&scene, &origin) {
         Ok((bytes, mut times)) => {

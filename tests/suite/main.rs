@@ -23,6 +23,7 @@ mod effects;
 mod generated_vs_reference;
 mod kernel_cache;
 mod kernels;
+mod memory_use;
 mod monitor;
 mod neighbours_dam_break;
 mod plain_baseline;

@@ -298,6 +298,22 @@ impl<const D: usize> NeighbourSearch<D> for IncrementalBins<D> {
     fn name(&self) -> &'static str {
         "incremental bins"
     }
+    fn memory_parts(&self, m: &mut crate::memory_use::MemoryUse) {
+        use crate::memory_use::{nested_bytes, HeapBytes};
+        let bins = self.grid.heap_bytes()
+            + self.cell_of.heap_bytes()
+            + nested_bytes(&self.members)
+            + self.new_cell.heap_bytes()
+            + self.changed.heap_bytes()
+            + self.is_changed.heap_bytes();
+        m.push("search bins", bins, false);
+        m.push(
+            "incremental candidates",
+            nested_bytes(&self.candidates),
+            true,
+        );
+        m.push("search row buffers", self.chunks.heap_bytes(), true);
+    }
     fn renumbered(&mut self) {
         // Bins of another length: the next update is a full build.
         self.cell_of.clear();

@@ -46,6 +46,11 @@ pub trait NeighbourSearch<const D: usize>: Send {
     /// by storage index is forgotten, so the next [`Self::update`] builds afresh (its
     /// allocations kept). A search that keeps nothing between updates does nothing.
     fn renumbered(&mut self) {}
+    /// Adds the heap the search keeps between updates to `m`, as named parts
+    /// ([`crate::memory_use`]): its own lists and buffers, not the pair list it fills.
+    fn memory_parts(&self, m: &mut crate::memory_use::MemoryUse) {
+        let _ = m;
+    }
 }
 
 /// Which neighbour search to use, by name.

@@ -74,4 +74,10 @@ impl<const D: usize> NeighbourSearch<D> for CellListRebuild<D> {
     fn name(&self) -> &'static str {
         "cell-list rebuild"
     }
+    fn memory_parts(&self, m: &mut crate::memory_use::MemoryUse) {
+        use crate::memory_use::HeapBytes;
+        let grid = self.grid.as_ref().map_or(0, HeapBytes::heap_bytes);
+        m.push("search grid", grid, false);
+        m.push("search row buffers", self.chunks.heap_bytes(), true);
+    }
 }

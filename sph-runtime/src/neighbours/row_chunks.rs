@@ -10,6 +10,7 @@
 //! the pair count has settled (it did allocate and regrow one buffer per chunk every step).
 
 use super::PairList;
+use crate::memory_use::HeapBytes;
 use crate::pair_pass::{for_each_item, Execution};
 
 /// Rows per parallel work item.
@@ -81,6 +82,15 @@ impl RowChunks {
                 pairs.offsets.push(total);
             }
         }
+    }
+}
+
+impl HeapBytes for RowChunks {
+    fn heap_bytes(&self) -> usize {
+        self.chunks
+            .iter()
+            .map(|c| c.counts.heap_bytes() + c.cols.heap_bytes())
+            .sum::<usize>()
     }
 }
 

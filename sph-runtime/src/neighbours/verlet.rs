@@ -167,4 +167,12 @@ impl<const D: usize> NeighbourSearch<D> for VerletList<D> {
         // A reference set of another length is stale: the next update rebuilds.
         self.x_ref.clear();
     }
+    fn memory_parts(&self, m: &mut crate::memory_use::MemoryUse) {
+        use crate::memory_use::HeapBytes;
+        let grid = self.grid.as_ref().map_or(0, HeapBytes::heap_bytes);
+        let reference = self.x_ref.heap_bytes() + self.candidates.offsets.heap_bytes();
+        m.push("search grid and reference", grid + reference, false);
+        m.push("Verlet candidates", self.candidates.cols.heap_bytes(), true);
+        m.push("search row buffers", self.chunks.heap_bytes(), true);
+    }
 }
