@@ -19,6 +19,7 @@
 //! particles in the same relative order everywhere: that is what keeps their sums equal bit
 //! for bit.
 
+use crate::pair_pass::Execution;
 use crate::vector::Vector;
 use std::ops::Range;
 
@@ -62,6 +63,18 @@ pub struct Particles<const D: usize> {
     n_owned: usize,
 }
 
+/// `to = from`, into `to`'s buffer, in parallel blocks of 16 384 entries.
+fn copy_column<T: Copy + Send + Sync>(to: &mut Vec<T>, from: &[T]) {
+    use rayon::prelude::*;
+    to.truncate(from.len());
+    let kept = to.len();
+    to.extend_from_slice(&from[kept..]);
+    to[..kept]
+        .par_chunks_mut(1 << 14)
+        .zip(from[..kept].par_chunks(1 << 14))
+        .for_each(|(t, f)| t.copy_from_slice(f));
+}
+
 /// `clone_from` copies into the columns' existing buffers (the monitor keeps the last good
 /// state this way every step; the derived `clone_from` allocated every column afresh, and at
 /// a few thousand particles each is large enough to be mapped and unmapped by the allocator).
@@ -102,6 +115,43 @@ impl<const D: usize> Clone for Particles<D> {
 }
 
 impl<const D: usize> Particles<D> {
+    /// [`Clone::clone_from`] with the columns copied over the rayon pool on
+    /// [`Execution::Parallel`] (the monitor's copy of the last good state every step was a
+    /// serial part of a parallel step: 2 ms of 24 at 10^5 particles on 2 threads).
+    pub fn copy_from(&mut self, source: &Self, exec: Execution) {
+        if exec == Execution::Serial {
+            return self.clone_from(source);
+        }
+        let Self {
+            x,
+            u,
+            ug,
+            rho,
+            p,
+            m,
+            id,
+            order,
+            aux,
+            n_fluid,
+            n_owned,
+        } = source;
+        copy_column(&mut self.x, x);
+        copy_column(&mut self.u, u);
+        copy_column(&mut self.ug, ug);
+        copy_column(&mut self.rho, rho);
+        copy_column(&mut self.p, p);
+        copy_column(&mut self.m, m);
+        copy_column(&mut self.id, id);
+        copy_column(&mut self.order, order);
+        self.aux.truncate(aux.len());
+        self.aux.resize_with(aux.len(), Vec::new);
+        for (to, from) in self.aux.iter_mut().zip(aux) {
+            copy_column(to, from);
+        }
+        self.n_fluid = *n_fluid;
+        self.n_owned = *n_owned;
+    }
+
     /// Builds storage from fluid and wall particles; ids are assigned in order.
     pub fn new(fluid: &[Particle<D>], walls: &[Particle<D>]) -> Self {
         let mut s = Self {
@@ -282,5 +332,43 @@ impl<const D: usize> Particles<D> {
             .map(|u| u.norm_squared())
             .fold(0.0, f64::max)
             .sqrt()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::vector::Vector2;
+
+    fn particles(n_fluid: usize, n_walls: usize, aux: usize) -> Particles<2> {
+        let make = |k: usize| Particle {
+            x: Vector2::new(k as f64, 0.5 * k as f64),
+            u: Vector2::new(-(k as f64), 1.0),
+            rho: 1000.0 + k as f64,
+            p: k as f64,
+            m: 2.0,
+        };
+        let fluid: Vec<_> = (0..n_fluid).map(make).collect();
+        let walls: Vec<_> = (n_fluid..n_fluid + n_walls).map(make).collect();
+        let mut p = Particles::new(&fluid, &walls);
+        p.aux = (0..aux)
+            .map(|a| (0..p.len()).map(|k| (a * k) as f64).collect())
+            .collect();
+        p
+    }
+
+    /// The parallel copy gives what `clone_from` gives, into buffers longer or shorter than
+    /// the source, with more or fewer auxiliary columns.
+    #[test]
+    fn a_parallel_copy_equals_the_clone_whatever_the_buffers_held() {
+        for (from, into) in [((40_000, 300, 2), (10, 3, 0)), ((7, 2, 1), (50_000, 10, 3))] {
+            let source = particles(from.0, from.1, from.2);
+            let mut copy = particles(into.0, into.1, into.2);
+            copy.copy_from(&source, Execution::Parallel);
+            assert_eq!(copy, source);
+            let mut serial = particles(into.0, into.1, into.2);
+            serial.copy_from(&source, Execution::Serial);
+            assert_eq!(serial, source);
+        }
     }
 }

@@ -854,7 +854,7 @@ impl<const D: usize> Simulation<D> {
             }
         }
         checked?;
-        self.last_good.clone_from(&self.particles);
+        self.last_good.copy_from(&self.particles, self.config.exec);
         self.last_good_step = self.step;
         Ok(())
     }

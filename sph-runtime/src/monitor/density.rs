@@ -3,8 +3,9 @@
 //! a particle far outside the band is being crushed or torn apart, usually by a term that is
 //! wrong for the scene's units or by a time step that is too long.
 
-use super::finding::{Candidate, Finding};
+use super::finding::{scan, Candidate, Finding};
 use super::report::Check;
+use crate::pair_pass::Execution;
 use crate::particles::Particles;
 
 /// Owned particles with a finite density outside `rho0 (1 ± band)`, largest deviation first.
@@ -13,23 +14,21 @@ pub(crate) fn find<const D: usize>(
     rho0: f64,
     band: f64,
     cap: usize,
+    exec: Execution,
 ) -> Option<Finding> {
-    let found: Vec<(f64, Candidate)> = p
-        .owned()
-        .filter_map(|i| {
-            let r = p.rho[i];
-            let deviation = (r / rho0 - 1.0).abs();
-            (deviation > band).then_some((
-                deviation,
-                Candidate {
-                    index: i,
-                    field: "rho",
-                    value: r,
-                    partner: None,
-                },
-            ))
-        })
-        .collect();
+    let found = scan(exec, p.owned(), |i| {
+        let r = p.rho[i];
+        let deviation = (r / rho0 - 1.0).abs();
+        (deviation > band).then_some((
+            deviation,
+            Candidate {
+                index: i,
+                field: "rho",
+                value: r,
+                partner: None,
+            },
+        ))
+    });
     Finding::ranked(Check::DensityBand, found, cap, |_| {
         format!(
             "density left the band rho0 * (1 +- {band}) = [{}, {}]",

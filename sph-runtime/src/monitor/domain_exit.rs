@@ -3,9 +3,10 @@
 //! it has gone through a wall; periodic axes wrap positions and are never breached. An open
 //! side (the top of a tank) is given as an infinite bound ([`super::DomainCheck::Box`]).
 
-use super::finding::{Candidate, Finding};
+use super::finding::{scan, Candidate, Finding};
 use super::report::Check;
 use crate::domain::Domain;
+use crate::pair_pass::Execution;
 use crate::particles::Particles;
 use crate::vector::Vector;
 
@@ -59,22 +60,20 @@ pub(crate) fn find<const D: usize>(
     p: &Particles<D>,
     bounds: &Bounds<D>,
     cap: usize,
+    exec: Execution,
 ) -> Option<Finding> {
-    let found: Vec<(f64, Candidate)> = p
-        .fluid()
-        .filter_map(|i| {
-            let d = bounds.outside(&p.x[i]);
-            (d > 0.0).then_some((
-                d,
-                Candidate {
-                    index: i,
-                    field: "x",
-                    value: d,
-                    partner: None,
-                },
-            ))
-        })
-        .collect();
+    let found = scan(exec, p.fluid(), |i| {
+        let d = bounds.outside(&p.x[i]);
+        (d > 0.0).then_some((
+            d,
+            Candidate {
+                index: i,
+                field: "x",
+                value: d,
+                partner: None,
+            },
+        ))
+    });
     Finding::ranked(Check::LeftDomain, found, cap, |_| {
         format!(
             "distance outside the box {} (walls included, open sides and periodic axes unbounded)",

@@ -2,6 +2,9 @@
 //! bound broken, and the offending particles ranked worst first.
 
 use super::report::Check;
+use crate::pair_pass::Execution;
+use rayon::prelude::*;
+use std::ops::Range;
 
 /// One offending particle (or pair), before positions and terms are attached.
 #[derive(Clone, Debug, PartialEq)]
@@ -48,6 +51,20 @@ impl Finding {
             candidates,
             offending,
         })
+    }
+}
+
+/// The offenders among `rows`: `offends(i)` for each, kept where it gives one, in row order;
+/// over the rayon pool on [`Execution::Parallel`] (the checks' scans were a serial part of a
+/// parallel step), on the calling thread otherwise. The same list either way.
+pub(crate) fn scan(
+    exec: Execution,
+    rows: Range<usize>,
+    offends: impl Fn(usize) -> Option<(f64, Candidate)> + Sync,
+) -> Vec<(f64, Candidate)> {
+    match exec {
+        Execution::Serial => rows.filter_map(offends).collect(),
+        Execution::Parallel => rows.into_par_iter().filter_map(&offends).collect(),
     }
 }
 

@@ -304,7 +304,8 @@ impl<const D: usize> Monitor<D> {
         let p = input.ctx.particles;
         let cap = config.max_listed;
         let mut out = Vec::new();
-        let finite = finite::find(p, cap);
+        let exec = input.ctx.exec;
+        let finite = finite::find(p, cap, exec);
         let all_finite = finite.is_none();
         out.extend(finite);
         out.extend(density::find(
@@ -312,6 +313,7 @@ impl<const D: usize> Monitor<D> {
             input.scheme.rho0(),
             config.density_band,
             cap,
+            exec,
         ));
         let bounds = match config.domain {
             DomainCheck::Off => None,
@@ -319,7 +321,7 @@ impl<const D: usize> Monitor<D> {
             DomainCheck::Box { min, max } => Some(Bounds { min, max }),
         };
         if let Some(b) = bounds {
-            out.extend(domain_exit::find(p, &b, cap));
+            out.extend(domain_exit::find(p, &b, cap, exec));
         }
         if let Some(fraction) = config.min_pair_distance {
             // The pass's reduction names the rows with a neighbour within the approach

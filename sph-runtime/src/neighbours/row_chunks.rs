@@ -70,18 +70,32 @@ impl RowChunks {
             }
             *chunk = Chunk { counts, cols };
         });
-        pairs.cols.clear();
-        pairs.offsets.clear();
-        pairs.offsets.reserve(n + 1);
-        pairs.offsets.push(0);
-        let mut total = 0u32;
+        // The chunks' places in the list, then their columns and row ends copied there over
+        // the chunks in parallel (a serial copy of every column was most of what the
+        // search did not gain from a second thread).
+        let total: usize = self.chunks[..n_chunks].iter().map(|c| c.cols.len()).sum();
+        pairs.cols.resize(total, 0);
+        pairs.offsets.resize(n + 1, 0);
+        pairs.offsets[0] = 0;
+        let mut places = Vec::with_capacity(n_chunks);
+        let (mut cols, mut ends) = (&mut pairs.cols[..], &mut pairs.offsets[1..]);
+        let mut start = 0u32;
         for chunk in &self.chunks[..n_chunks] {
-            pairs.cols.extend_from_slice(&chunk.cols);
-            for &k in &chunk.counts {
-                total += k;
-                pairs.offsets.push(total);
-            }
+            let (c, rest) = std::mem::take(&mut cols).split_at_mut(chunk.cols.len());
+            cols = rest;
+            let (e, rest) = std::mem::take(&mut ends).split_at_mut(chunk.counts.len());
+            ends = rest;
+            places.push((chunk, c, e, start));
+            start += chunk.cols.len() as u32;
         }
+        for_each_item(self.exec, &mut places, |_, (chunk, c, e, start)| {
+            c.copy_from_slice(&chunk.cols);
+            let mut end = *start;
+            for (slot, &k) in e.iter_mut().zip(&chunk.counts) {
+                end += k;
+                *slot = end;
+            }
+        });
     }
 }
 
