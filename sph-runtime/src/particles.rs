@@ -63,9 +63,15 @@ pub struct Particles<const D: usize> {
     n_owned: usize,
 }
 
-/// `to = from`, into `to`'s buffer, in parallel blocks of 16 384 entries.
-fn copy_column<T: Copy + Send + Sync>(to: &mut Vec<T>, from: &[T]) {
+/// `to = from`, into `to`'s buffer; on [`Execution::Parallel`] in blocks of 16 384 entries
+/// over the rayon pool.
+fn copy_column<T: Copy + Send + Sync>(to: &mut Vec<T>, from: &[T], exec: Execution) {
     use rayon::prelude::*;
+    if exec == Execution::Serial {
+        to.clear();
+        to.extend_from_slice(from);
+        return;
+    }
     to.truncate(from.len());
     let kept = to.len();
     to.extend_from_slice(&from[kept..]);
@@ -86,6 +92,15 @@ impl<const D: usize> Clone for Particles<D> {
     }
 
     fn clone_from(&mut self, source: &Self) {
+        self.copy_from(source, Execution::Serial);
+    }
+}
+
+impl<const D: usize> Particles<D> {
+    /// [`Clone::clone_from`] with the columns copied over the rayon pool on
+    /// [`Execution::Parallel`] (the monitor's copy of the last good state every step was a
+    /// serial part of a parallel step: 2 ms of 24 at 10^5 particles on 2 threads).
+    pub fn copy_from(&mut self, source: &Self, exec: Execution) {
         // Every field named (no `..`): a new column fails to compile here until it is copied.
         let Self {
             x,
@@ -100,53 +115,18 @@ impl<const D: usize> Clone for Particles<D> {
             n_fluid,
             n_owned,
         } = source;
-        self.x.clone_from(x);
-        self.u.clone_from(u);
-        self.ug.clone_from(ug);
-        self.rho.clone_from(rho);
-        self.p.clone_from(p);
-        self.m.clone_from(m);
-        self.id.clone_from(id);
-        self.order.clone_from(order);
-        self.aux.clone_from(aux);
-        self.n_fluid = *n_fluid;
-        self.n_owned = *n_owned;
-    }
-}
-
-impl<const D: usize> Particles<D> {
-    /// [`Clone::clone_from`] with the columns copied over the rayon pool on
-    /// [`Execution::Parallel`] (the monitor's copy of the last good state every step was a
-    /// serial part of a parallel step: 2 ms of 24 at 10^5 particles on 2 threads).
-    pub fn copy_from(&mut self, source: &Self, exec: Execution) {
-        if exec == Execution::Serial {
-            return self.clone_from(source);
-        }
-        let Self {
-            x,
-            u,
-            ug,
-            rho,
-            p,
-            m,
-            id,
-            order,
-            aux,
-            n_fluid,
-            n_owned,
-        } = source;
-        copy_column(&mut self.x, x);
-        copy_column(&mut self.u, u);
-        copy_column(&mut self.ug, ug);
-        copy_column(&mut self.rho, rho);
-        copy_column(&mut self.p, p);
-        copy_column(&mut self.m, m);
-        copy_column(&mut self.id, id);
-        copy_column(&mut self.order, order);
+        copy_column(&mut self.x, x, exec);
+        copy_column(&mut self.u, u, exec);
+        copy_column(&mut self.ug, ug, exec);
+        copy_column(&mut self.rho, rho, exec);
+        copy_column(&mut self.p, p, exec);
+        copy_column(&mut self.m, m, exec);
+        copy_column(&mut self.id, id, exec);
+        copy_column(&mut self.order, order, exec);
         self.aux.truncate(aux.len());
         self.aux.resize_with(aux.len(), Vec::new);
         for (to, from) in self.aux.iter_mut().zip(aux) {
-            copy_column(to, from);
+            copy_column(to, from, exec);
         }
         self.n_fluid = *n_fluid;
         self.n_owned = *n_owned;
