@@ -29,7 +29,7 @@ measure() { # threads resolution steps warmup -> "ms q1 q3 particle-steps/s pair
          /^particle-steps per second/ { ps = $NF }
          /^pair evaluations per second/ { for (i = 1; i <= NF; i++) if ($i ~ /^[0-9.]+e[0-9]+$/) pe = $i }
          /^split:/ { nb = $3 }
-         /^memory:/ && !b { for (i = 1; i <= NF; i++) if ($i == "B") b = $(i-1) }
+         /^memory:/ && !b { for (i = 1; i <= NF; i++) if ($i == "B" && !b) b = $(i-1) }
          END { print ms, q1, q3, ps, pe, nb, b }'
 }
 declare -A best
