@@ -206,22 +206,17 @@ impl<const D: usize> Particles<D> {
         let nf = self.n_fluid;
         assert_eq!(perm.len(), nf, "a permutation of the fluid particles");
         assert_eq!(order.len(), nf, "one key per fluid particle");
-        fn apply<T: Copy>(column: &mut [T], perm: &[usize], scratch: &mut Vec<T>) {
-            scratch.clear();
-            scratch.extend(perm.iter().map(|&k| column[k]));
-            column[..perm.len()].copy_from_slice(scratch);
-        }
-        apply(&mut self.x, perm, &mut Vec::new());
-        apply(&mut self.u, perm, &mut Vec::new());
-        apply(&mut self.ug, perm, &mut Vec::new());
-        let mut scalars = Vec::with_capacity(nf);
-        apply(&mut self.rho, perm, &mut scalars);
-        apply(&mut self.p, perm, &mut scalars);
-        apply(&mut self.m, perm, &mut scalars);
+        use crate::reorder::permute;
+        permute(&mut self.x, perm);
+        permute(&mut self.u, perm);
+        permute(&mut self.ug, perm);
+        permute(&mut self.rho, perm);
+        permute(&mut self.p, perm);
+        permute(&mut self.m, perm);
         for column in &mut self.aux {
-            apply(column, perm, &mut scalars);
+            permute(column, perm);
         }
-        apply(&mut self.id, perm, &mut Vec::new());
+        permute(&mut self.id, perm);
         self.order.resize(self.len(), 0);
         self.order[..nf].copy_from_slice(order);
     }

@@ -32,12 +32,17 @@ use crate::particles::Particles;
 /// The fluid particles of `p` in cell order: `perm[k]` is the particle that becomes fluid
 /// particle `k`, `keys[k]` its cell in `grid`. [`is_identity`] tells whether anything moves.
 pub fn cell_order<const D: usize>(p: &Particles<D>, grid: &CellGrid<D>) -> (Vec<usize>, Vec<u64>) {
-    let cells: Vec<u64> = p.fluid().map(|i| grid.cell(&p.x[i]) as u64).collect();
+    let cells = cell_keys(p, grid);
     let mut perm: Vec<usize> = p.fluid().collect();
     // Keys are distinct (ids are), so an unstable sort gives the one order.
     perm.sort_unstable_by_key(|&i| (cells[i], p.id[i]));
     let keys = perm.iter().map(|&i| cells[i]).collect();
     (perm, keys)
+}
+
+/// Each fluid particle's cell in `grid`, the first key of the storage order.
+pub fn cell_keys<const D: usize>(p: &Particles<D>, grid: &CellGrid<D>) -> Vec<u64> {
+    p.fluid().map(|i| grid.cell(&p.x[i]) as u64).collect()
 }
 
 /// True when `perm` leaves every particle where it is.

@@ -895,11 +895,10 @@ impl<const D: usize> Simulation<D> {
     fn reorder(&mut self) {
         let grid = CellGrid::new(&self.domain, self.kernel.support());
         if self.halo.is_some() {
+            let keys = reorder::cell_keys(&self.particles, &grid);
             let p = &mut self.particles;
             p.order.resize(p.len(), 0);
-            for i in p.fluid() {
-                p.order[i] = grid.cell(&p.x[i]) as u64;
-            }
+            p.order[..keys.len()].copy_from_slice(&keys);
             self.redistribute(true);
             return;
         }

@@ -102,10 +102,15 @@ impl<const D: usize> SimulationState<D> {
             (i >= p.n_fluid(), p.sort_key(i))
         };
         rows.sort_by_key(key);
-        if let Some(w) = rows.windows(2).find(|w| key(&w[0]) == key(&w[1])) {
+        // Twice by id, whatever storage keys the two copies carry.
+        let mut ids: Vec<u64> = (pieces.iter())
+            .flat_map(|s| s.particles.id.iter().copied())
+            .collect();
+        ids.sort_unstable();
+        if let Some(w) = ids.windows(2).find(|w| w[0] == w[1]) {
             return Err(Error::StateMismatch(format!(
                 "particle {} is in the states of two ranks",
-                key(&w[0]).1 .1
+                w[0]
             )));
         }
         let particles: Vec<&Particles<D>> = pieces.iter().map(|s| &s.particles).collect();
